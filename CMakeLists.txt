@@ -1,0 +1,66 @@
+# SPDX-License-Identifier: MIT
+cmake_minimum_required(VERSION 3.20)
+project(meshdiff VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+option(MESHDIFF_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(MESHDIFF_FUZZ "Build libFuzzer targets (clang only)" OFF)
+option(MESHDIFF_TESTS "Build the tests" ON)
+
+# One layout for build and install trees: bin/ next to lib/meshdiff/plugins (DESIGN §1).
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(MESHDIFF_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/lib/meshdiff/plugins)
+set(CMAKE_BUILD_RPATH_USE_ORIGIN ON)
+set(CMAKE_BUILD_RPATH "$ORIGIN/../lib;$ORIGIN/../..")
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
+if(MESHDIFF_SANITIZE OR MESHDIFF_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(MESHDIFF_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_package(nlohmann_json REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(Threads REQUIRED)
+
+# Recorded in every ABI stamp: a plugin from another build kind is refused at load time.
+set(MESHDIFF_BUILD_KIND "${CMAKE_BUILD_TYPE}")
+if(MESHDIFF_SANITIZE OR MESHDIFF_FUZZ)
+  set(MESHDIFF_BUILD_KIND "${MESHDIFF_BUILD_KIND}+asan")
+endif()
+
+include(cmake/meshdiff_plugin.cmake)
+
+add_subdirectory(core)
+file(GLOB MESHDIFF_PLUGIN_DIRS LIST_DIRECTORIES true
+     ${CMAKE_SOURCE_DIR}/plugins/readers/* ${CMAKE_SOURCE_DIR}/plugins/metrics/*
+     ${CMAKE_SOURCE_DIR}/plugins/mappings/* ${CMAKE_SOURCE_DIR}/plugins/simplifiers/*)
+list(SORT MESHDIFF_PLUGIN_DIRS)
+set(MESHDIFF_ALL_PLUGINS "" CACHE INTERNAL "")
+foreach(dir ${MESHDIFF_PLUGIN_DIRS})
+  if(EXISTS ${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+add_subdirectory(apps/cli)
+
+if(MESHDIFF_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(MESHDIFF_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()

@@ -1,0 +1,10 @@
+# SPDX-License-Identifier: MIT
+add_library(meshdiff_cli_lib STATIC cli.cpp summary.cpp)
+target_include_directories(meshdiff_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(meshdiff_cli_lib PUBLIC meshdiff_core Boost::program_options
+  nlohmann_json::nlohmann_json)
+
+add_executable(meshdiff main.cpp)
+target_link_libraries(meshdiff PRIVATE meshdiff_cli_lib)
+# A build of the CLI always has its plugins next to it.
+add_dependencies(meshdiff ${MESHDIFF_ALL_PLUGINS})

@@ -1,0 +1,324 @@
+// SPDX-License-Identifier: MIT
+#include "cli.h"
+
+#include <filesystem>
+#include <optional>
+#include <sstream>
+
+#include <boost/program_options.hpp>
+#include <nlohmann/json.hpp>
+
+#include "meshdiff/errors.h"
+#include "meshdiff/mesh_io.h"
+#include "meshdiff/registry.h"
+#include "meshdiff/version.h"
+#include "summary.h"
+
+namespace meshdiff::cli {
+namespace {
+
+namespace po = boost::program_options;
+namespace fs = std::filesystem;
+using json = nlohmann::ordered_json;
+
+//! Thrown for bad usage (exit status 2).
+struct UsageError : std::runtime_error
+{
+    using std::runtime_error::runtime_error;
+};
+
+constexpr const char* usage_text = R"(usage: meshdiff COMMAND [options]
+
+commands:
+  plugins [--json]          every loaded component: kind, id, description, parameters
+  info MESH [--json]        counts and bounding box of one mesh (file or gen: URI)
+  demo [--out DIR]          the main job on built-in data
+
+MESH is a file (.off .obj .ply .stl .wrl .iv, optionally .gz) or a generator URI such as
+gen:icosphere?subdivisions=4, gen:torus?major=1&minor=0.3, gen:isosurface?resolution=60.
+
+options:
+)";
+
+struct Options
+{
+    std::string command;
+    std::vector<std::string> args;
+    std::vector<std::string> plugin_dirs;
+    ParamOverrides overrides;
+    bool json = false;
+    bool quiet = false;
+    std::string out_dir;
+};
+
+po::options_description option_descriptions()
+{
+    po::options_description d;
+    d.add_options()("help,h", "show this help")("version", "print the version")(
+        "json", po::bool_switch(), "machine-readable output (plugins, info)")(
+        "plugin-dir", po::value<std::vector<std::string>>()->composing(),
+        "also load plugins from DIR (repeatable); MESHDIFF_PLUGIN_PATH is read too")(
+        "set", po::value<std::vector<std::string>>()->composing(),
+        "ID.key=value: set a component parameter, e.g. --set reader.stl.weld=false")(
+        "out", po::value<std::string>(), "output folder (demo)")("quiet,q", po::bool_switch(),
+                                                                 "no progress or warnings");
+    return d;
+}
+
+std::string usage()
+{
+    std::ostringstream s;
+    s << usage_text << option_descriptions();
+    return s.str();
+}
+
+std::optional<Options> parse(const std::vector<std::string>& args, std::ostream& out)
+{
+    po::options_description all = option_descriptions();
+    all.add_options()("command", po::value<std::string>())(
+        "args", po::value<std::vector<std::string>>());
+    po::positional_options_description pos;
+    pos.add("command", 1).add("args", -1);
+    po::variables_map vm;
+    try {
+        po::store(po::command_line_parser(args).options(all).positional(pos).run(), vm);
+        po::notify(vm);
+    } catch (const po::error& e) {
+        throw UsageError(e.what());
+    }
+    if (vm.count("help")) {
+        out << usage();
+        return std::nullopt;
+    }
+    if (vm.count("version")) {
+        out << "meshdiff " << version() << "\n";
+        return std::nullopt;
+    }
+    Options o;
+    if (!vm.count("command")) {
+        throw UsageError("no command given");
+    }
+    o.command = vm["command"].as<std::string>();
+    if (vm.count("args")) {
+        o.args = vm["args"].as<std::vector<std::string>>();
+    }
+    if (vm.count("plugin-dir")) {
+        o.plugin_dirs = vm["plugin-dir"].as<std::vector<std::string>>();
+    }
+    if (vm.count("set")) {
+        for (const auto& kv : vm["set"].as<std::vector<std::string>>()) {
+            const auto eq = kv.find('=');
+            const auto dot = kv.find('.');
+            if (eq == std::string::npos || dot == std::string::npos || dot > eq) {
+                throw UsageError("--set expects ID.key=value, got '" + kv + "'");
+            }
+            o.overrides[kv.substr(0, eq)] = kv.substr(eq + 1);
+        }
+    }
+    o.json = vm["json"].as<bool>();
+    o.quiet = vm["quiet"].as<bool>();
+    if (vm.count("out")) {
+        o.out_dir = vm["out"].as<std::string>();
+    }
+    return o;
+}
+
+void expect_args(const Options& o, std::size_t n, const char* what)
+{
+    if (o.args.size() != n) {
+        throw UsageError(o.command + " expects " + what);
+    }
+}
+
+// Every --set key must name a loaded component and one of its parameters: a typo is an error,
+// not a silently ignored setting.
+void check_overrides(const Registry& reg, const ParamOverrides& overrides)
+{
+    for (const auto& [k, v] : overrides) {
+        const auto last = k.rfind('.');
+        const std::string id = k.substr(0, last);
+        const ComponentInfo* hit = nullptr;
+        for (const auto* c : reg.components()) {
+            if (c->id == id || (id.find('.') == std::string::npos && c->short_name() == id)) {
+                hit = c;
+                break;
+            }
+        }
+        if (!hit) {
+            throw ParamError("--set " + k + ": no component '" + id + "'");
+        }
+        Registry::params_for(*hit, {{k, v}});
+    }
+}
+
+json param_json(const ParamSpec& s)
+{
+    json j;
+    j["key"] = s.key;
+    j["label"] = s.label;
+    j["type"] = std::string(to_string(s.type));
+    std::visit([&](const auto& v) { j["default"] = v; }, s.default_value);
+    j["min"] = s.min ? json(*s.min) : json(nullptr);
+    j["max"] = s.max ? json(*s.max) : json(nullptr);
+    if (!s.choices.empty()) {
+        j["choices"] = s.choices;
+    }
+    j["unit"] = std::string(to_string(s.unit));
+    j["help"] = s.help;
+    j["advanced"] = s.advanced;
+    return j;
+}
+
+int cmd_plugins(Registry& reg, const Options& o, std::ostream& out)
+{
+    expect_args(o, 0, "no arguments");
+    if (o.json) {
+        json list = json::array();
+        for (const auto* c : reg.components()) {
+            json j;
+            j["id"] = c->id;
+            j["kind"] = std::string(to_string(c->kind));
+            j["name"] = c->display_name;
+            j["description"] = c->description;
+            j["version"] = c->version;
+            j["library"] = reg.origin(*c);
+            if (!c->extensions.empty()) {
+                j["extensions"] = c->extensions;
+            }
+            if (!c->schemes.empty()) {
+                j["schemes"] = c->schemes;
+            }
+            j["params"] = json::array();
+            for (const auto& p : c->params) {
+                j["params"].push_back(param_json(p));
+            }
+            list.push_back(j);
+        }
+        json errors = json::array();
+        for (const auto& e : reg.load_errors()) {
+            errors.push_back({{"path", e.path}, {"reason", e.reason}});
+        }
+        out << json{{"components", list}, {"load_errors", errors}}.dump(2) << "\n";
+        return Success;
+    }
+    std::optional<ComponentKind> kind;
+    for (const auto* c : reg.components()) {
+        if (kind != c->kind) {
+            kind = c->kind;
+            out << (out.tellp() > 0 ? "\n" : "") << to_string(c->kind) << "s:\n";
+        }
+        out << "  " << c->id << "  " << c->display_name << " (" << c->version << ")";
+        for (const auto& e : c->extensions) {
+            out << " " << e;
+        }
+        for (const auto& s : c->schemes) {
+            out << " " << s << ":";
+        }
+        out << "\n      " << c->description << "\n";
+        for (const auto& p : c->params) {
+            out << "      --set " << c->short_name() << "." << p.key << "=" << format_param(p.default_value)
+                << "  [" << to_string(p.type);
+            if (p.min || p.max) {
+                out << " " << (p.min ? format_param(*p.min) : "") << ".." << (p.max ? format_param(*p.max) : "");
+            }
+            for (std::size_t i = 0; i < p.choices.size(); ++i) {
+                out << (i ? "|" : " ") << p.choices[i];
+            }
+            if (p.unit != Unit::None) {
+                out << ", " << to_string(p.unit);
+            }
+            out << "]  " << p.help << "\n";
+        }
+    }
+    return Success;
+}
+
+int cmd_info(Registry& reg, const Options& o, std::ostream& out)
+{
+    expect_args(o, 1, "one MESH");
+    const TriangleMesh mesh = load_mesh(reg, o.args[0], o.overrides);
+    const json s = mesh_summary(mesh, o.args[0]);
+    out << (o.json ? s.dump(2) + "\n" : format_summary(s));
+    return Success;
+}
+
+int cmd_demo(Registry& reg, const Options& o, std::ostream& out)
+{
+    expect_args(o, 0, "no arguments");
+    out << "meshdiff demo: until the study command lands, the demo runs `meshdiff info` on the\n"
+           "built-in shapes (analytic sphere and torus, and the isosurface that stands in for the\n"
+           "paper's wind-tunnel case study).\n";
+    const std::vector<std::pair<std::string, std::string>> shapes = {
+        {"icosphere", "gen:icosphere?subdivisions=4"},
+        {"torus", "gen:torus?major=1&minor=0.3"},
+        {"isosurface", "gen:isosurface"}};
+    json all = json::object();
+    for (const auto& [name, uri] : shapes) {
+        const TriangleMesh mesh = load_mesh(reg, uri, o.overrides);
+        const json s = mesh_summary(mesh, uri);
+        out << "\n$ meshdiff info " << uri << "\n" << format_summary(s);
+        all[name] = s;
+        if (!o.out_dir.empty()) {
+            fs::create_directories(o.out_dir);
+            save_mesh(reg, mesh, fs::path(o.out_dir) / (name + ".ply"), o.overrides);
+        }
+    }
+    if (!o.out_dir.empty()) {
+        write_file_atomic(fs::path(o.out_dir) / "demo.json", all.dump(2) + "\n");
+        out << "\nwrote " << (fs::path(o.out_dir) / "demo.json").string() << " and one .ply per shape\n";
+    }
+    return Success;
+}
+
+} // namespace
+
+int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err)
+{
+    try {
+        const auto parsed = parse(args, out);
+        if (!parsed) {
+            return Success;
+        }
+        const Options& o = *parsed;
+        using Command = int (*)(Registry&, const Options&, std::ostream&);
+        const std::vector<std::pair<std::string, Command>> commands = {
+            {"plugins", cmd_plugins}, {"info", cmd_info}, {"demo", cmd_demo}};
+        Command cmd = nullptr;
+        for (const auto& [name, fn] : commands) {
+            if (name == o.command) {
+                cmd = fn;
+            }
+        }
+        if (!cmd) {
+            throw UsageError("unknown command '" + o.command + "'");
+        }
+        Registry reg;
+        std::vector<fs::path> extra(o.plugin_dirs.begin(), o.plugin_dirs.end());
+        for (const auto& dir : Registry::default_plugin_dirs(extra)) {
+            reg.load_directory(dir);
+        }
+        for (const auto& d : o.plugin_dirs) {
+            if (!fs::is_directory(d)) {
+                throw UsageError("--plugin-dir " + d + ": no such folder");
+            }
+        }
+        if (!o.quiet || o.command == "plugins") {
+            for (const auto& e : reg.load_errors()) {
+                err << "meshdiff: warning: plugin " << e.path << ": " << e.reason << "\n";
+            }
+        }
+        check_overrides(reg, o.overrides);
+        return cmd(reg, o, out);
+    } catch (const UsageError& e) {
+        err << "meshdiff: " << e.what() << " (see meshdiff --help)\n";
+        return Usage;
+    } catch (const Cancelled&) {
+        err << "meshdiff: cancelled\n";
+        return Failure;
+    } catch (const std::exception& e) {
+        err << "meshdiff: error: " << e.what() << "\n";
+        return Failure;
+    }
+}
+
+} // namespace meshdiff::cli

@@ -1,0 +1,19 @@
+// SPDX-License-Identifier: MIT
+// The `meshdiff` command line as a library, so tests can drive it without a process.
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace meshdiff::cli {
+
+//! Exit statuses of DESIGN §2.
+enum ExitCode : int { Success = 0, Failure = 1, Usage = 2 };
+
+//! \brief Runs one command line (without the program name).
+//! Errors go to `err` as one line "meshdiff: error: ..." and give Failure; bad usage prints the
+//! usage and gives Usage. Never throws.
+int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
+} // namespace meshdiff::cli

@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: MIT
+// What every component declares about itself: one descriptor, written next to its implementation.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "meshdiff/export.h"
+#include "meshdiff/params.h"
+
+namespace meshdiff {
+
+//! The plugin kinds. Writers come with the reader plugin of their format.
+enum class ComponentKind { Reader, Writer, Metric, Mapping, Simplifier };
+
+MESHDIFF_CORE_API std::string_view to_string(ComponentKind kind);
+//! The id prefix of a kind: "reader", "writer", "metric", "mapping", "simplifier".
+MESHDIFF_CORE_API std::string_view id_prefix(ComponentKind kind);
+
+//! \brief Self-description of one component.
+struct MESHDIFF_CORE_API ComponentInfo
+{
+    std::string id;           //!< dotted lower case, prefix = kind: "reader.ply", "metric.distance"
+    ComponentKind kind = ComponentKind::Reader;
+    std::string display_name; //!< "PLY (Stanford) reader"
+    std::string description;  //!< a paragraph; cites the paper or format spec
+    std::string version;      //!< "1.0"; echoed in every report for reproducibility
+    std::vector<ParamSpec> params;
+    //! Readers and writers: lower-case file extensions with the dot (".ply"); ".gz" is implied.
+    std::vector<std::string> extensions;
+    //! Readers only: URI schemes served instead of files ("gen" for "gen:torus?...").
+    std::vector<std::string> schemes;
+
+    //! The part after the dot: "ply" for "reader.ply".
+    std::string_view short_name() const;
+};
+
+//! \brief Checks a descriptor: id form and prefix, non-empty name, description and version,
+//! extensions of readers and writers, and every ParamSpec (validate_specs).
+//! \throw ParamError naming the id and what is wrong.
+MESHDIFF_CORE_API void validate_info(const ComponentInfo& info);
+
+} // namespace meshdiff

@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: MIT
+// Loading and saving meshes through the registry: files (gzip aware) and generator URIs.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+#include "meshdiff/export.h"
+#include "meshdiff/mesh.h"
+#include "meshdiff/progress.h"
+#include "meshdiff/registry.h"
+
+namespace meshdiff {
+
+//! Reads a whole file; a name ending in `.gz` is inflated.
+//! \throw IOError "PATH: cannot open: No such file or directory", "PATH: corrupt gzip data".
+MESHDIFF_CORE_API std::string read_file(const std::filesystem::path& path);
+
+//! Inflates gzip (or zlib) data. Output is capped at what deflate can reach (1032:1) so a
+//! corrupt stream cannot exhaust memory. \throw IOError naming `source`.
+MESHDIFF_CORE_API std::string gunzip(std::string_view data, std::string_view source);
+//! Deflates into gzip format.
+MESHDIFF_CORE_API std::string gzip(std::string_view data);
+
+//! \brief Writes a file whole or not at all: the bytes go to a temporary file in the same folder,
+//! which is then renamed over `path`. A `.gz` name is gzipped. \throw IOError.
+MESHDIFF_CORE_API void write_file_atomic(const std::filesystem::path& path, std::string_view bytes);
+
+//! True for "scheme:..." URIs such as "gen:torus" (a one-letter scheme is a drive, not a URI).
+MESHDIFF_CORE_API bool is_uri(std::string_view path_or_uri);
+
+//! \brief Loads a mesh from a file path or URI with the matching reader.
+//! URI query values ("gen:torus?minor=0.2") override the reader's parameters after `overrides`.
+//! The result passes check_mesh. \throw IOError, InvalidInputError, ParamError, Cancelled; each
+//! message names the file and, where there is one, the line or element.
+MESHDIFF_CORE_API TriangleMesh load_mesh(Registry& registry, std::string_view path_or_uri,
+                                         const ParamOverrides& overrides = {},
+                                         Progress& progress = Progress::none());
+
+//! Saves a mesh with the writer for the extension of `path`, atomically. \throw IOError.
+MESHDIFF_CORE_API void save_mesh(Registry& registry, const TriangleMesh& mesh,
+                                 const std::filesystem::path& path,
+                                 const ParamOverrides& overrides = {});
+
+} // namespace meshdiff

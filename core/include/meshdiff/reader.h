@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: MIT
+// The Reader and Writer interfaces (one reader plugin per format; its writer comes with it).
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "meshdiff/export.h"
+#include "meshdiff/mesh.h"
+#include "meshdiff/params.h"
+#include "meshdiff/progress.h"
+
+namespace meshdiff {
+
+//! What a reader parses. Core has already read the file and inflated `.gz`.
+struct ReadInput
+{
+    std::string source;     //!< the path or URI as the user gave it: name it in every message
+    std::string_view bytes; //!< the whole (decompressed) file; empty for URI schemes
+};
+
+//! \brief Parses one file format into a TriangleMesh.
+//!
+//! Contract for every reader (tested for each one by the bad-input corpus and fuzzers):
+//! - polygons are triangulated as fans; `source_polygons` counts the polygons of the file;
+//! - vertex order and unreferenced vertices are kept;
+//! - a syntax error throws IOError "SOURCE:LINE: what" (binary: "SOURCE: element N: what");
+//! - a semantic error (index out of range, non-finite coordinate, face with < 3 corners, no
+//!   triangles) throws InvalidInputError with the same kind of position;
+//! - nothing is allocated beyond what the bytes can hold, whatever a header claims;
+//! - a reader is stateless and const: it may run on several threads at once.
+class MESHDIFF_CORE_API Reader
+{
+public:
+    virtual ~Reader();
+    //! \throw IOError, InvalidInputError, ParamError, Cancelled
+    virtual TriangleMesh read(const ReadInput& input, const ParamSet& params,
+                              Progress& progress) const = 0;
+};
+
+//! \brief Serialises a TriangleMesh into the bytes of one file format.
+//! Core writes the bytes atomically (temporary file, then rename) and gzips for `.gz`.
+class MESHDIFF_CORE_API Writer
+{
+public:
+    virtual ~Writer();
+    //! \pre check_mesh(mesh) passes. \throw InvalidInputError when the format cannot hold the mesh.
+    virtual std::string write(const TriangleMesh& mesh, const ParamSet& params) const = 0;
+};
+
+} // namespace meshdiff

@@ -1,0 +1,16 @@
+// SPDX-License-Identifier: MIT
+// Version numbers of the tool and of the plugin interface.
+#pragma once
+
+#include <string_view>
+
+#define MESHDIFF_VERSION_STRING "0.1.0"
+
+//! Bump on ANY change to a core interface header (mesh.h, params.h, component.h, the four kind
+//! headers, plugin.h, registry.h): a plugin built against another value is refused at load time.
+#define MESHDIFF_API_VERSION 1u
+
+namespace meshdiff {
+//! \return the tool version, "X.Y.Z", written into every report.
+inline constexpr std::string_view version() { return MESHDIFF_VERSION_STRING; }
+} // namespace meshdiff

@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: MIT
+// Adapter: registers reader.off and writer.off.
+#include "meshdiff/plugin.h"
+#include "off_reader.h"
+
+namespace {
+
+using namespace meshdiff;
+
+class OffReader final : public Reader
+{
+public:
+    TriangleMesh read(const ReadInput& input, const ParamSet&, Progress&) const override
+    {
+        return off::read_off(input);
+    }
+};
+
+class OffWriter final : public Writer
+{
+public:
+    std::string write(const TriangleMesh& mesh, const ParamSet&) const override
+    {
+        return off::write_off(mesh);
+    }
+};
+
+void register_components(Registrar& r)
+{
+    r.add_reader({.id = "reader.off",
+                  .display_name = "OFF reader",
+                  .description = "Object File Format (Geomview): OFF, COFF, NOFF headers, any "
+                                 "line ends; the edge count is ignored; polygons become fans.",
+                  .version = "1.0",
+                  .extensions = {".off"}},
+                 [] { return std::unique_ptr<Reader>(new OffReader); });
+    r.add_writer({.id = "writer.off",
+                  .display_name = "OFF writer",
+                  .description = "Writes ascii OFF with 17 significant digits; COFF when the mesh "
+                                 "has vertex colours.",
+                  .version = "1.0",
+                  .extensions = {".off"}},
+                 [] { return std::unique_ptr<Writer>(new OffWriter); });
+}
+
+} // namespace
+
+MESHDIFF_PLUGIN(register_components)

@@ -1,0 +1,50 @@
+# SPDX-License-Identifier: MIT
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(meshdiff_test_support STATIC support/test_support.cpp)
+target_include_directories(meshdiff_test_support PUBLIC support)
+target_link_libraries(meshdiff_test_support PUBLIC meshdiff_core GTest::gtest)
+target_compile_definitions(meshdiff_test_support PUBLIC
+  MESHDIFF_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  MESHDIFF_TEST_PLUGIN_DIR="${MESHDIFF_PLUGIN_OUTPUT_DIR}"
+  MESHDIFF_TEST_FIXTURE_DIR="${CMAKE_BINARY_DIR}/tests/fixtures/plugins"
+  MESHDIFF_TEST_CLI="${CMAKE_BINARY_DIR}/bin/meshdiff")
+
+# meshdiff_add_test(NAME SOURCES ... [LIBS ...]): one executable, every TEST a CTest test.
+function(meshdiff_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE meshdiff_test_support GTest::gtest_main ${T_LIBS})
+  # Integration tests load the real plugins and run the CLI: build them first.
+  add_dependencies(${name} meshdiff ${MESHDIFF_ALL_PLUGINS} meshdiff_fixture_plugins)
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 30
+    PROPERTIES ENVIRONMENT "MESHDIFF_PLUGIN_PATH=")
+endfunction()
+
+add_subdirectory(fixtures)
+
+file(GLOB core_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp)
+meshdiff_add_test(core_tests SOURCES ${core_tests})
+
+file(GLOB app_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/*_test.cpp)
+meshdiff_add_test(app_tests SOURCES ${app_tests} LIBS meshdiff_cli_lib)
+
+# tests/plugins/<kind>s/<name>_test.cpp tests the algorithm library <kind>_<name>_algo directly;
+# files whose name matches no plugin (real_data_test.cpp, ...) go into one integration runner.
+foreach(kind reader metric mapping simplifier)
+  file(GLOB files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plugins/${kind}s/*_test.cpp)
+  set(integration "")
+  foreach(f ${files})
+    get_filename_component(stem ${f} NAME_WE)
+    string(REGEX REPLACE "_test$" "" name ${stem})
+    if(TARGET ${kind}_${name}_algo)
+      meshdiff_add_test(${kind}_${name}_test SOURCES ${f} LIBS ${kind}_${name}_algo)
+    else()
+      list(APPEND integration ${f})
+    endif()
+  endforeach()
+  if(integration)
+    meshdiff_add_test(${kind}_integration_tests SOURCES ${integration})
+  endif()
+endforeach()

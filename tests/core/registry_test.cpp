@@ -1,0 +1,139 @@
+// SPDX-License-Identifier: MIT
+#include "meshdiff/registry.h"
+
+#include <algorithm>
+
+#include <gtest/gtest.h>
+
+#include "meshdiff/mesh_io.h"
+#include "test_support.h"
+
+using namespace meshdiff;
+
+namespace {
+
+bool has_error(const Registry& reg, const std::string& file_part, const std::string& reason_part)
+{
+    return std::any_of(reg.load_errors().begin(), reg.load_errors().end(), [&](const LoadError& e) {
+        return e.path.find(file_part) != std::string::npos &&
+               e.reason.find(reason_part) != std::string::npos;
+    });
+}
+
+struct LoadedRegistry : ::testing::Test
+{
+    void SetUp() override
+    {
+        reg.load_directory(test::plugin_dir());
+        ASSERT_TRUE(reg.load_errors().empty()) << reg.load_errors()[0].path << ": "
+                                               << reg.load_errors()[0].reason;
+        ASSERT_NE(reg.try_find(ComponentKind::Reader, "off"), nullptr);
+        reg.load_directory(test::fixture_dir());
+    }
+    Registry reg;
+};
+
+} // namespace
+
+TEST_F(LoadedRegistry, NotALibraryIsReportedWithItsPath)
+{
+    EXPECT_TRUE(has_error(reg, "fixture.not_a_library.so", "not a loadable library"));
+}
+
+TEST_F(LoadedRegistry, MissingEntrySymbolIsReported)
+{
+    EXPECT_TRUE(has_error(reg, "fixture.no_entry.so", "no entry point"));
+}
+
+TEST_F(LoadedRegistry, WrongAbiVersionIsRefusedBeforeRegistering)
+{
+    EXPECT_TRUE(has_error(reg, "fixture.bad_abi.so", "wrong ABI"));
+    EXPECT_EQ(reg.try_find(ComponentKind::Reader, "fixture_any"), nullptr);
+}
+
+TEST_F(LoadedRegistry, ThrowingRegisterRejectsTheWholeLibrary)
+{
+    EXPECT_TRUE(has_error(reg, "fixture.throwing.so", "fixture refuses to register"));
+    EXPECT_EQ(reg.try_find(ComponentKind::Reader, "fixture_partial"), nullptr);
+}
+
+TEST_F(LoadedRegistry, DuplicateIdIsRejectedAndTheRestOfTheLibraryLoads)
+{
+    EXPECT_TRUE(has_error(reg, "fixture.duplicate.so", "reader.off: duplicate id"));
+    EXPECT_NE(reg.try_find(ComponentKind::Reader, "fixture_unique"), nullptr);
+    // The first reader.off (the real one) is still the one in use.
+    EXPECT_NE(reg.origin(reg.find(ComponentKind::Reader, "off")).find("reader.off.so"),
+              std::string::npos);
+}
+
+TEST_F(LoadedRegistry, BadMetadataIsRejectedPerComponent)
+{
+    EXPECT_TRUE(has_error(reg, "fixture.bad_metadata.so", "reader.fixture_range: parameter alpha: bad default"));
+    EXPECT_TRUE(has_error(reg, "fixture.bad_metadata.so", "reader.fixture_help: parameter alpha: empty help"));
+    EXPECT_TRUE(has_error(reg, "fixture.bad_metadata.so", "reader.fixture_keys: parameter alpha: duplicate key"));
+    EXPECT_EQ(reg.try_find(ComponentKind::Reader, "fixture_range"), nullptr);
+    EXPECT_NE(reg.try_find(ComponentKind::Reader, "fixture_good"), nullptr);
+}
+
+TEST_F(LoadedRegistry, EveryFixtureFailureIsOneEntryAndGoodPluginsStillWork)
+{
+    // not_a_library, no_entry, bad_abi, throwing, duplicate, 3 x bad metadata.
+    EXPECT_EQ(reg.load_errors().size(), 8u);
+    const auto mesh = load_mesh(reg, (test::test_data_dir() / "tetrahedron.off").string());
+    EXPECT_EQ(mesh.n_faces(), 4u);
+}
+
+TEST(Registry, FindAcceptsFullIdAndShortName)
+{
+    Registry reg;
+    reg.load_directory(test::plugin_dir());
+    EXPECT_EQ(&reg.find(ComponentKind::Reader, "reader.off"), &reg.find(ComponentKind::Reader, "off"));
+    EXPECT_THROW(reg.find(ComponentKind::Metric, "off"), Error);
+    try {
+        reg.find(ComponentKind::Reader, "nosuch");
+        FAIL();
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("known:"), std::string::npos);
+    }
+}
+
+TEST(Registry, ReaderForLooksThroughGzAndCase)
+{
+    Registry reg;
+    reg.load_directory(test::plugin_dir());
+    EXPECT_EQ(reg.reader_for("a/b/Cow.OFF.gz").id, "reader.off");
+    EXPECT_THROW(reg.reader_for("x.xyz"), IOError);
+}
+
+TEST(Registry, InvokeTagsExceptionsWithTheComponentId)
+{
+    ComponentInfo info{.id = "metric.demo"};
+    try {
+        Registry::invoke(info, []() -> int { throw IOError("bad.off:3: broken"); });
+        FAIL();
+    } catch (const IOError& e) {
+        EXPECT_STREQ(e.what(), "metric.demo: bad.off:3: broken");
+    }
+    try {
+        Registry::invoke(info, []() -> int { throw std::runtime_error("plain"); });
+        FAIL();
+    } catch (const Error& e) {
+        EXPECT_STREQ(e.what(), "metric.demo: plain");
+    }
+    EXPECT_THROW(Registry::invoke(info, []() -> int { throw Cancelled(); }), Cancelled);
+}
+
+TEST(Registry, ParamsForAppliesOnlyThisComponentsOverrides)
+{
+    ComponentInfo info{.id = "metric.demo",
+                       .kind = ComponentKind::Metric,
+                       .params = {{.key = "samples", .label = "Samples", .help = "h",
+                                   .type = ParamType::Int, .default_value = std::int64_t{10},
+                                   .min = 1.0}}};
+    auto set = Registry::params_for(info, {{"demo.samples", "20"}, {"other.samples", "5"}});
+    EXPECT_EQ(set.get<std::int64_t>("samples"), 20);
+    set = Registry::params_for(info, {{"metric.demo.samples", "30"}});
+    EXPECT_EQ(set.get<std::int64_t>("samples"), 30);
+    EXPECT_THROW(Registry::params_for(info, {{"demo.samples", "0"}}), ParamError);
+    EXPECT_THROW(Registry::params_for(info, {{"demo.nokey", "1"}}), ParamError);
+}
