@@ -205,7 +205,7 @@ int cmd_plugins(Registry& reg, const Options& o, std::ostream& out)
     for (const auto* c : reg.components()) {
         if (kind != c->kind) {
             kind = c->kind;
-            out << (out.tellp() > 0 ? "\n" : "") << to_string(c->kind) << "s:\n";
+            out << (c == reg.components().front() ? "" : "\n") << to_string(c->kind) << "s:\n";
         }
         out << "  " << c->id << "  " << c->display_name << " (" << c->version << ")";
         for (const auto& e : c->extensions) {

@@ -114,11 +114,13 @@ std::string gunzip(std::string_view data, std::string_view source)
         if (rc != Z_OK && rc != Z_BUF_ERROR) {
             const std::string why = zs.msg ? zs.msg : "corrupt data";
             inflateEnd(&zs);
-            throw IOError(std::string(source) + ": corrupt gzip data (" + why + ")");
+            throw IOError(std::string(source) + ": corrupt gzip data at byte " +
+                          std::to_string(data.size() - in_left) + " (" + why + ")");
         }
         if (rc == Z_BUF_ERROR && in_left == 0 && zs.avail_out != 0) {
             inflateEnd(&zs);
-            throw IOError(std::string(source) + ": truncated gzip data");
+            throw IOError(std::string(source) + ": truncated gzip data: ends at byte " +
+                          std::to_string(data.size()));
         }
     }
     inflateEnd(&zs);

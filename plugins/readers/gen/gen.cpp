@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: MIT
+#include "gen.h"
+
+#include <string>
+
+#include "isosurface.h"
+#include "meshdiff/errors.h"
+#include "meshdiff/shapes.h"
+
+namespace meshdiff::gen {
+
+std::vector<ParamSpec> generator_params()
+{
+    auto real = [](std::string key, std::string label, std::string help, double def, double lo,
+                   double hi) {
+        return ParamSpec{.key = std::move(key), .label = std::move(label), .help = std::move(help),
+                         .type = ParamType::Double, .default_value = def, .min = lo, .max = hi,
+                         .unit = Unit::Length};
+    };
+    auto count = [](std::string key, std::string label, std::string help, std::int64_t def,
+                    double lo, double hi) {
+        return ParamSpec{.key = std::move(key), .label = std::move(label), .help = std::move(help),
+                         .type = ParamType::Int, .default_value = def, .min = lo, .max = hi,
+                         .unit = Unit::Count};
+    };
+    return {
+        real("radius", "Radius", "Sphere and icosphere radius.", 1.0, 1e-9, 1e9),
+        count("subdivisions", "Subdivisions",
+              "Icosphere: times the icosahedron is split (20*4^k faces).", 3, 0, 9),
+        count("slices", "Slices", "UV sphere: segments around the axis.", 32, 3, 100000),
+        count("stacks", "Stacks", "UV sphere: segments from pole to pole.", 16, 2, 100000),
+        real("major", "Major radius", "Torus: distance from the axis to the tube centre.", 1.0,
+             1e-9, 1e9),
+        real("minor", "Minor radius", "Torus: tube radius (less than the major radius).", 0.3,
+             1e-9, 1e9),
+        count("n_major", "Segments around the axis", "Torus: segments around the z axis.", 48, 3,
+              100000),
+        count("n_minor", "Segments around the tube", "Torus: segments around the tube.", 24, 3,
+              100000),
+        real("size", "Edge length", "Cube edge length and plane side length.", 1.0, 1e-9, 1e9),
+        count("n", "Grid cells", "Cube and plane: grid cells along each edge.", 10, 1, 4096),
+        count("resolution", "Grid resolution",
+              "Isosurface: cells along each axis of the sampling grid over [-1.5, 1.5]^3; "
+              "the default 80 gives 40,760 triangles in 3 closed components, one of genus 1.",
+              80, 2, 1024),
+    };
+}
+
+TriangleMesh generate(std::string_view uri, const ParamSet& p)
+{
+    std::string_view name = uri.substr(uri.find(':') + 1);
+    name = name.substr(0, name.find('?'));
+    auto i = [&](const char* k) { return static_cast<int>(p.get<std::int64_t>(k)); };
+    auto d = [&](const char* k) { return p.get<double>(k); };
+    try {
+        if (name == "sphere") {
+            return shapes::uv_sphere(d("radius"), i("slices"), i("stacks"));
+        }
+        if (name == "icosphere") {
+            return shapes::icosphere(d("radius"), i("subdivisions"));
+        }
+        if (name == "torus") {
+            return shapes::torus(d("major"), d("minor"), i("n_major"), i("n_minor"));
+        }
+        if (name == "cube") {
+            return shapes::cube(d("size"), i("n"));
+        }
+        if (name == "plane") {
+            return shapes::plane_grid(i("n"), i("n"), d("size"));
+        }
+        if (name == "isosurface") {
+            return marching_tetrahedra(demo_field, 0.5, -1.5, 1.5, i("resolution"));
+        }
+    } catch (const InvalidInputError& e) {
+        throw InvalidInputError(std::string(uri) + ": " + e.what());
+    }
+    throw InvalidInputError(std::string(uri) + ": unknown shape '" + std::string(name) +
+                            "' (known: sphere, icosphere, torus, cube, plane, isosurface)");
+}
+
+} // namespace meshdiff::gen

@@ -1,0 +1,142 @@
+// SPDX-License-Identifier: MIT
+#include "isosurface.h"
+
+#include <cmath>
+#include <unordered_map>
+#include <vector>
+
+#include "meshdiff/errors.h"
+
+namespace meshdiff::gen {
+
+double demo_field(const Vec3& p)
+{
+    struct Blob
+    {
+        Vec3 c;
+        double r;
+    };
+    // Two overlapping blobs (a neck with a saddle between them) and two separate ones.
+    static const Blob blobs[] = {{{-0.55, 0.1, 0.05}, 0.42},
+                                 {{0.05, 0.2, -0.05}, 0.36},
+                                 {{0.6, -0.55, 0.3}, 0.3},
+                                 {{-0.3, -0.7, -0.45}, 0.26}};
+    double f = 0;
+    for (const Blob& b : blobs) {
+        f += std::exp(-squared_norm(p - b.c) / (b.r * b.r));
+    }
+    // A ring around z, tilted, far enough from the blobs to stay its own handle.
+    const Vec3 q{p.x - 0.35, p.y - 0.1, p.z - 0.65};
+    const double rho = std::hypot(q.x, q.y + 0.3 * q.z);
+    const double ring = (rho - 0.45) * (rho - 0.45) + q.z * q.z;
+    f += 0.9 * std::exp(-ring / (0.16 * 0.16));
+    return f;
+}
+
+TriangleMesh marching_tetrahedra(const ScalarFunction& f, double iso, double lo, double hi,
+                                 int resolution)
+{
+    if (resolution < 2 || resolution > 1024 || !(lo < hi)) {
+        throw InvalidInputError("isosurface: resolution must be in [2, 1024] and lo < hi");
+    }
+    const int n = resolution;
+    const int m = n + 1; // samples per axis
+    const double h = (hi - lo) / n;
+    auto grid_index = [m](int i, int j, int k) {
+        return (static_cast<std::int64_t>(k) * m + j) * m + i;
+    };
+    auto grid_point = [&](std::int64_t g) {
+        const auto i = static_cast<int>(g % m), j = static_cast<int>((g / m) % m),
+                   k = static_cast<int>(g / (static_cast<std::int64_t>(m) * m));
+        return Vec3{lo + i * h, lo + j * h, lo + k * h};
+    };
+    // Sample once; values exactly at the iso level are nudged outside so that no surface vertex
+    // sits on a grid point (which would create zero-length edges and pinched vertices).
+    std::vector<double> value(static_cast<std::size_t>(m) * m * m);
+    for (int k = 0; k < m; ++k) {
+        for (int j = 0; j < m; ++j) {
+            for (int i = 0; i < m; ++i) {
+                double v = f(Vec3{lo + i * h, lo + j * h, lo + k * h}) - iso;
+                if (v == 0 || !std::isfinite(v)) {
+                    v = -1e-12;
+                }
+                value[static_cast<std::size_t>(grid_index(i, j, k))] = v;
+            }
+        }
+    }
+
+    TriangleMesh mesh;
+    std::unordered_map<std::uint64_t, std::uint32_t> edge_vertex;
+    auto vertex_on = [&](std::int64_t a, std::int64_t b) {
+        if (a > b) {
+            std::swap(a, b);
+        }
+        const std::uint64_t key = static_cast<std::uint64_t>(a) * (static_cast<std::uint64_t>(m) * m * m) +
+                                  static_cast<std::uint64_t>(b);
+        auto [it, fresh] = edge_vertex.try_emplace(key, static_cast<std::uint32_t>(mesh.positions.size()));
+        if (fresh) {
+            const double va = value[static_cast<std::size_t>(a)], vb = value[static_cast<std::size_t>(b)];
+            const double t = va / (va - vb);
+            mesh.positions.push_back(grid_point(a) + t * (grid_point(b) - grid_point(a)));
+        }
+        return it->second;
+    };
+    // Emits a triangle oriented so that its normal points from `inside` to `outside`.
+    auto emit = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, const Vec3& towards_out) {
+        const Vec3 nrm = cross(mesh.positions[b] - mesh.positions[a], mesh.positions[c] - mesh.positions[a]);
+        if (dot(nrm, towards_out) < 0) {
+            std::swap(b, c);
+        }
+        mesh.faces.push_back({a, b, c});
+    };
+
+    // Freudenthal split: the six tetrahedra (0, e_p0, e_p0+e_p1, 1) for the permutations of
+    // the axes; every cube is split the same way, so faces match between neighbours.
+    static const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+    for (int k = 0; k < n; ++k) {
+        for (int j = 0; j < n; ++j) {
+            for (int i = 0; i < n; ++i) {
+                for (const auto& p : perms) {
+                    int c[3] = {i, j, k};
+                    std::int64_t t[4];
+                    t[0] = grid_index(c[0], c[1], c[2]);
+                    for (int s = 0; s < 3; ++s) {
+                        ++c[p[s]];
+                        t[s + 1] = grid_index(c[0], c[1], c[2]);
+                    }
+                    std::int64_t in[4], out[4];
+                    int ni = 0, no = 0;
+                    for (auto g : t) {
+                        (value[static_cast<std::size_t>(g)] > 0 ? in[ni++] : out[no++]) = g;
+                    }
+                    if (ni == 0 || no == 0) {
+                        continue;
+                    }
+                    Vec3 ci{}, co{};
+                    for (int s = 0; s < ni; ++s) {
+                        ci += grid_point(in[s]) / ni;
+                    }
+                    for (int s = 0; s < no; ++s) {
+                        co += grid_point(out[s]) / no;
+                    }
+                    const Vec3 dir = co - ci;
+                    if (ni == 1 || no == 1) {
+                        const std::int64_t apex = ni == 1 ? in[0] : out[0];
+                        const std::int64_t* rest = ni == 1 ? out : in;
+                        emit(vertex_on(apex, rest[0]), vertex_on(apex, rest[1]),
+                             vertex_on(apex, rest[2]), dir);
+                    } else {
+                        // Two inside, two outside: the cut is a quad a-b-c-d around the tet.
+                        const auto a = vertex_on(in[0], out[0]), b = vertex_on(in[0], out[1]),
+                                   c2 = vertex_on(in[1], out[1]), d = vertex_on(in[1], out[0]);
+                        emit(a, b, c2, dir);
+                        emit(a, c2, d, dir);
+                    }
+                }
+            }
+        }
+    }
+    return mesh;
+}
+
+} // namespace meshdiff::gen

@@ -1,0 +1,97 @@
+// SPDX-License-Identifier: MIT
+#include "meshdiff/mesh_io.h"
+
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "meshdiff/errors.h"
+#include "meshdiff/shapes.h"
+#include "test_support.h"
+
+using namespace meshdiff;
+namespace fs = std::filesystem;
+
+TEST(Gzip, RoundTripAndCorruption)
+{
+    std::string text;
+    for (int i = 0; i < 100000; ++i) {
+        text += std::to_string(i) + " ";
+    }
+    const std::string z = gzip(text);
+    EXPECT_LT(z.size(), text.size());
+    EXPECT_EQ(gunzip(z, "x.gz"), text);
+    EXPECT_THROW(gunzip(z.substr(0, z.size() / 2), "half.gz"), IOError);
+    std::string bad = z;
+    bad[z.size() / 2] ^= 0x55;
+    EXPECT_THROW(gunzip(bad, "bad.gz"), IOError);
+    EXPECT_THROW(gunzip("not gzip at all", "plain.gz"), IOError);
+}
+
+TEST(AtomicWrite, ReplacesWholeAndLeavesNoTemporary)
+{
+    const fs::path dir = test::temp_dir();
+    const fs::path p = dir / "out.txt";
+    write_file_atomic(p, "first");
+    write_file_atomic(p, "second");
+    EXPECT_EQ(test::read_bytes(p), "second");
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
+    EXPECT_THROW(write_file_atomic(dir / "no" / "such" / "dir.txt", "x"), IOError);
+    write_file_atomic(dir / "c.txt.gz", "compressed");
+    EXPECT_EQ(read_file(dir / "c.txt.gz"), "compressed");
+}
+
+TEST(LoadMesh, FilesUrisAndGzThroughTheRegistry)
+{
+    Registry reg;
+    reg.load_directory(test::plugin_dir());
+    const fs::path dir = test::temp_dir();
+    const TriangleMesh cube = shapes::cube(1.0, 2);
+    save_mesh(reg, cube, dir / "cube.off.gz");
+    const TriangleMesh back = load_mesh(reg, (dir / "cube.off.gz").string());
+    EXPECT_EQ(back.positions, cube.positions);
+    EXPECT_EQ(back.faces, cube.faces);
+
+    const TriangleMesh ico = load_mesh(reg, "gen:icosphere?subdivisions=2&radius=3");
+    EXPECT_EQ(ico.n_faces(), 320u);
+    EXPECT_NEAR(norm(ico.positions[5]), 3.0, 1e-12);
+    EXPECT_THROW(load_mesh(reg, "gen:icosphere?subdivisions=99"), ParamError);
+    EXPECT_THROW(load_mesh(reg, "gen:icosphere?nosuch=1"), ParamError);
+    EXPECT_THROW(load_mesh(reg, "gen:icosphere?radius"), ParamError);
+    EXPECT_THROW(load_mesh(reg, "gen:blob"), InvalidInputError);
+    EXPECT_THROW(load_mesh(reg, (dir / "missing.off").string()), IOError);
+    EXPECT_THROW(load_mesh(reg, dir.string()), IOError);
+}
+
+TEST(CheckMesh, NamesTheBadElement)
+{
+    TriangleMesh m = shapes::cube();
+    EXPECT_NO_THROW(check_mesh(m, "c"));
+    m.faces[3][1] = 99;
+    try {
+        check_mesh(m, "c.off");
+        FAIL();
+    } catch (const InvalidInputError& e) {
+        EXPECT_STREQ(e.what(), "c.off: face 3 uses vertex 99, but there are 8 vertices");
+    }
+    m = shapes::cube();
+    m.positions[2].y = std::nan("");
+    EXPECT_THROW(check_mesh(m, "c"), InvalidInputError);
+    EXPECT_THROW(check_mesh(TriangleMesh{}, "empty"), InvalidInputError);
+    m = shapes::cube();
+    m.normals.resize(3);
+    EXPECT_THROW(check_mesh(m, "c"), InvalidInputError);
+}
+
+TEST(MeshFields, SizesAreChecked)
+{
+    TriangleMesh m = shapes::cube();
+    m.set_vertex_field("a", std::vector<double>(8, 1.0));
+    m.set_vertex_field("a", std::vector<double>(8, 2.0)); // replaces
+    ASSERT_NE(m.vertex_field("a"), nullptr);
+    EXPECT_EQ(m.vertex_field("a")->values[0], 2.0);
+    EXPECT_EQ(m.vertex_fields.size(), 1u);
+    EXPECT_THROW(m.set_vertex_field("b", std::vector<double>(7)), InvalidInputError);
+    EXPECT_THROW(m.set_face_field("c", std::vector<double>(8)), InvalidInputError);
+    EXPECT_EQ(m.vertex_field("zzz"), nullptr);
+}

@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: MIT
+#include "gen.h"
+
+#include <map>
+
+#include <gtest/gtest.h>
+
+#include "isosurface.h"
+#include "meshdiff/errors.h"
+#include "meshdiff/shapes.h"
+
+using namespace meshdiff;
+
+namespace {
+
+// Every edge used exactly twice, once in each direction.
+bool closed_and_oriented(const TriangleMesh& m)
+{
+    std::map<std::pair<std::uint32_t, std::uint32_t>, int> half;
+    for (const Face& f : m.faces) {
+        for (int i = 0; i < 3; ++i) {
+            if (++half[{f[i], f[(i + 1) % 3]}] > 1) {
+                return false;
+            }
+        }
+    }
+    for (const auto& [e, n] : half) {
+        if (!half.count({e.second, e.first})) {
+            return false;
+        }
+    }
+    return true;
+}
+
+double volume(const TriangleMesh& m)
+{
+    double v = 0;
+    for (const Face& f : m.faces) {
+        v += dot(m.positions[f[0]], cross(m.positions[f[1]], m.positions[f[2]])) / 6;
+    }
+    return v;
+}
+
+} // namespace
+
+TEST(Isosurface, SphereFieldGivesAClosedSphereOfTheRightVolume)
+{
+    const auto sphere = [](const Vec3& p) { return 1.0 - norm(p); }; // inside r < 1
+    double previous = 1e9;
+    for (int res : {16, 32, 64}) {
+        const auto m = gen::marching_tetrahedra(sphere, 0.0, -1.3, 1.3, res);
+        EXPECT_TRUE(closed_and_oriented(m));
+        EXPECT_EQ(static_cast<long>(m.n_vertices()) - static_cast<long>(m.n_faces()) / 2, 2);
+        const double err = std::abs(volume(m) - shapes::sphere_volume(1.0));
+        EXPECT_LT(err, previous);
+        previous = err;
+        // Linear interpolation of the distance field along a grid edge of length <= sqrt(3) h
+        // is off by at most the edge's sagitta, (sqrt(3) h)^2 / 8 for a unit sphere.
+        const double h = 2.6 / res;
+        for (const Vec3& p : m.positions) {
+            EXPECT_NEAR(norm(p), 1.0, 3 * h * h / 8);
+        }
+    }
+    EXPECT_LT(previous / shapes::sphere_volume(1.0), 5e-3);
+}
+
+TEST(Isosurface, DemoFieldIsAClosedManifoldOfAbout40kTriangles)
+{
+    ParamSet p(gen::generator_params());
+    const auto m = gen::generate("gen:isosurface", p);
+    EXPECT_TRUE(closed_and_oriented(m));
+    EXPECT_GT(m.n_faces(), 35000u);
+    EXPECT_LT(m.n_faces(), 45000u);
+    EXPECT_GT(volume(m), 0); // outward normals
+    // Three closed components, one a handle: chi = 2 + 2 + 0.
+    EXPECT_EQ(static_cast<long>(m.n_vertices()) - static_cast<long>(m.n_faces()) / 2, 4);
+}
+
+TEST(Generator, EveryShapeAndUnknownName)
+{
+    ParamSet p(gen::generator_params());
+    for (const char* name : {"sphere", "icosphere", "torus", "cube", "plane"}) {
+        EXPECT_GT(gen::generate(std::string("gen:") + name, p).n_faces(), 0u) << name;
+    }
+    p.set("subdivisions", std::int64_t{1});
+    EXPECT_EQ(gen::generate("gen:icosphere?subdivisions=1", p).n_faces(), 80u);
+    EXPECT_THROW(gen::generate("gen:teapot", p), InvalidInputError);
+    p.set("minor", 2.0);
+    EXPECT_THROW(gen::generate("gen:torus", p), InvalidInputError);
+}
