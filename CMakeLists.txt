@@ -35,6 +35,8 @@ find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(nlohmann_json REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
+find_package(TBB REQUIRED)
+find_package(nanoflann REQUIRED)
 
 # Recorded in every ABI stamp: a plugin from another build kind is refused at load time.
 set(MESHDIFF_BUILD_KIND "${CMAKE_BUILD_TYPE}")

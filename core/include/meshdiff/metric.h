@@ -2,43 +2,47 @@
 // The Metric interface: per-vertex fields plus scalars, computed between BASE and OTHER.
 #pragma once
 
-#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "meshdiff/comparison.h"
 #include "meshdiff/export.h"
 #include "meshdiff/field.h"
-#include "meshdiff/mesh.h"
 #include "meshdiff/params.h"
 #include "meshdiff/progress.h"
 
 namespace meshdiff {
 
-//! The pair under comparison (DESIGN §3: BASE is S, OTHER is S'), plus run-wide settings.
-struct MetricInput
+//! \brief One per-vertex field of BASE that a metric produced, and where it goes in the report.
+struct MetricField
 {
-    const TriangleMesh& base;
-    const TriangleMesh& other;
-    std::uint64_t seed = 0; //!< every sampling draws from this seed: same seed, same numbers
-    int threads = 0;        //!< 0 = all cores; results never depend on it
+    ScalarField field; //!< field.name is the CSV / fields-PLY column ("gaussian_curvature_base")
+    //! The key under the metric's report object where its Stats go ("field", "signed", "base",
+    //! "other", "difference"; DESIGN §4).
+    std::string report_key;
 };
 
-//! What a metric returns. Core derives the statistics of each field (one implementation).
+//! \brief What a metric returns. Core derives the Stats of each field (one implementation) and
+//! builds the report object of the metric from `fields` and `scalars`.
 struct MetricResult
 {
-    std::vector<ScalarField> fields;
-    std::vector<std::pair<std::string, double>> scalars; //!< e.g. {"normals_opposite", 3}
-    std::vector<std::string> warnings;                    //!< non-fatal; plugins never print
+    std::vector<MetricField> fields;
+    //! Numbers placed in the report by dotted path: {"normals_opposite", 3},
+    //! {"base_to_other.lower", 0.1}, {"area.change_pct", -0.5}.
+    std::vector<std::pair<std::string, double>> scalars;
+    std::vector<std::string> warnings; //!< non-fatal; plugins never print
 };
 
 //! \brief A comparison metric. Stateless and const, so the host may call it from any thread.
+//! Fields are per BASE vertex (size base().n_vertices()); a value the metric cannot define
+//! (zero-area neighbourhood, ...) is +inf or NaN and is counted by the Stats, never averaged.
 class MESHDIFF_CORE_API Metric
 {
 public:
     virtual ~Metric();
-    //! \pre both meshes pass check_mesh. \throw InvalidInputError, ParamError, Cancelled
-    virtual MetricResult compute(const MetricInput& input, const ParamSet& params,
+    //! \throw InvalidInputError, ParamError, Cancelled
+    virtual MetricResult compute(const Comparison& comparison, const ParamSet& params,
                                  Progress& progress) const = 0;
 };
 

@@ -1,0 +1,50 @@
+// SPDX-License-Identifier: MIT
+// Comparison point pairs and attribute transfer (paper §3.4, DESIGN §3).
+#pragma once
+
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+#include "meshdiff/export.h"
+#include "meshdiff/mesh.h"
+#include "meshdiff/progress.h"
+#include "meshdiff/spatial.h"
+
+namespace meshdiff {
+
+//! How comparison pairs treat normals. `Count` takes the closest point and counts pairs that face
+//! opposite ways; `Reject` takes the closest point whose face normal agrees with the base vertex
+//! normal (n·n' >= 0), for thin sheets where the nearest surface is the other side.
+enum class NormalCheck { Count, Reject };
+
+//! \brief For every vertex p of `base`, its comparison pair on the mesh of `other_index`: the
+//! closest surface point q (face, barycentric coordinates, point, distance |p − q|).
+//! With Reject, a vertex whose every candidate faces away falls back to the plain closest point.
+//! \param base_normals vertex normals of base (vertex_normals), used by Reject only.
+//! \param other_face_normals face normals of the other mesh, used by Reject only.
+//! \throw Cancelled
+MESHDIFF_CORE_API std::vector<ClosestPoint>
+comparison_pairs(const TriangleMesh& base, const TriangleBvh& other_index,
+                 const std::vector<Vec3>& base_normals, const std::vector<Vec3>& other_face_normals,
+                 NormalCheck check, int threads, Progress& progress = Progress::none());
+
+//! Number of pairs with n(p) · n'(q) < 0 (base vertex normal against the face normal at q).
+MESHDIFF_CORE_API std::size_t count_normals_opposite(const std::vector<ClosestPoint>& pairs,
+                                                     const std::vector<Vec3>& base_normals,
+                                                     const std::vector<Vec3>& other_face_normals);
+
+//! How a per-vertex field of the other mesh is read at q.
+enum class Transfer { Influence, Barycentric };
+
+//! \brief Reads the per-vertex `values` of `other` at each pair's point q (DESIGN §3):
+//! Barycentric mixes the corner values of q's face; Influence (the paper's rule) gives weight 0
+//! to corners farther than `influence_radius` from q, renormalises the rest, and uses the nearest
+//! corner's value when no corner is inside.
+//! \pre values.size() == other.n_vertices(); every pair has a face.
+MESHDIFF_CORE_API std::vector<double> transfer(const std::vector<double>& values,
+                                               const TriangleMesh& other,
+                                               const std::vector<ClosestPoint>& pairs,
+                                               Transfer mode, double influence_radius);
+
+} // namespace meshdiff

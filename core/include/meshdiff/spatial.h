@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: MIT
+// Spatial queries: exact closest points on a triangle mesh (BVH) and point-set kd-trees.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "meshdiff/export.h"
+#include "meshdiff/mesh.h"
+#include "meshdiff/progress.h"
+
+namespace meshdiff {
+
+constexpr std::uint32_t no_face = std::numeric_limits<std::uint32_t>::max();
+
+//! \brief The closest point of a triangle mesh to a query point.
+struct ClosestPoint
+{
+    Vec3 point;                           //!< on the surface
+    double distance = std::numeric_limits<double>::infinity(); //!< |query - point|, mesh units
+    std::uint32_t face = no_face;         //!< face the point lies on (no_face: none found)
+    std::array<double, 3> bary{1, 0, 0};  //!< point = Σ bary[i] · corner i of `face`
+};
+
+//! \brief Exact closest point of triangle (a, b, c) to p (Ericson, Real-Time Collision Detection,
+//! §5.1.5), with barycentric coordinates. Zero-area and needle triangles are handled by falling
+//! back to the closest of the three edges, so the answer is never NaN.
+MESHDIFF_CORE_API ClosestPoint closest_point_on_triangle(const Vec3& p, const Vec3& a,
+                                                         const Vec3& b, const Vec3& c);
+
+//! \brief Bounding volume hierarchy over the triangles of a mesh for exact closest-point queries.
+//!
+//! Built once (binned surface-area heuristic over triangle centroids, leaves of up to 4
+//! triangles). A query visits the nearer child first and prunes boxes farther than the best
+//! distance so far, so its answer is exact and depends only on the mesh and the query point —
+//! never on the thread that runs it. Ties between faces at the same distance go to the face
+//! found first in the fixed traversal order.
+//! \pre the mesh outlives the index and passes check_mesh.
+class MESHDIFF_CORE_API TriangleBvh
+{
+public:
+    explicit TriangleBvh(const TriangleMesh& mesh);
+    ~TriangleBvh();
+    TriangleBvh(TriangleBvh&&) noexcept;
+    TriangleBvh& operator=(TriangleBvh&&) noexcept;
+
+    //! Closest point of the whole mesh; `face == no_face` if nothing is within max_distance.
+    ClosestPoint closest(const Vec3& p,
+                         double max_distance = std::numeric_limits<double>::infinity()) const;
+    //! Closest point among the faces for which `accept(face)` is true.
+    ClosestPoint closest_if(const Vec3& p, const std::function<bool(std::uint32_t)>& accept,
+                            double max_distance = std::numeric_limits<double>::infinity()) const;
+    //! Closest points of many queries, in parallel (0 threads = all cores).
+    //! \throw Cancelled when progress asks for it.
+    std::vector<ClosestPoint> closest_all(const std::vector<Vec3>& points, int threads,
+                                          Progress& progress = Progress::none()) const;
+
+    const TriangleMesh& mesh() const { return *mesh_; }
+    //! Bytes held by the index itself (not the mesh).
+    std::size_t memory_bytes() const;
+
+private:
+    struct Node;
+    template <class Accept>
+    ClosestPoint query(const Vec3& p, double max_distance, const Accept& accept) const;
+    const TriangleMesh* mesh_;
+    std::vector<Node> nodes_;
+    std::vector<std::uint32_t> order_; // faces in leaf order
+};
+
+//! \brief k-d tree over a point set (nanoflann) for nearest and radius queries.
+//! \pre the points outlive the tree.
+class MESHDIFF_CORE_API PointKdTree
+{
+public:
+    explicit PointKdTree(const std::vector<Vec3>& points);
+    ~PointKdTree();
+    PointKdTree(PointKdTree&&) noexcept;
+    //! Index of the nearest point (deterministic for a given point set). \pre at least one point.
+    std::uint32_t nearest(const Vec3& p) const;
+    //! Indices of the points within `radius` of p (inclusive), ascending.
+    std::vector<std::uint32_t> within(const Vec3& p, double radius) const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+} // namespace meshdiff

@@ -1,0 +1,120 @@
+// SPDX-License-Identifier: MIT
+#include "meshdiff/comparison.h"
+
+#include <mutex>
+
+#include "meshdiff/geometry.h"
+
+namespace meshdiff {
+
+namespace {
+
+// One lazily computed value.
+template <class T> struct Lazy
+{
+    std::once_flag once;
+    T value;
+    template <class F> const T& get(F&& make)
+    {
+        std::call_once(once, [&] { value = make(); });
+        return value;
+    }
+};
+
+// Everything about one mesh of the pair.
+struct Side
+{
+    const TriangleMesh* mesh;
+    std::once_flag index_once;
+    std::unique_ptr<TriangleBvh> index;
+    Lazy<std::vector<Vec3>> vertex_normals, face_normals;
+    Lazy<std::vector<double>> vertex_areas;
+    // Pairs of this side's vertices on the other side, per NormalCheck.
+    Lazy<std::vector<ClosestPoint>> pairs[2];
+};
+
+} // namespace
+
+struct Comparison::Shared
+{
+    Side sides[2]; // 0 = base of the unflipped comparison, 1 = other
+};
+
+Comparison::Comparison(const TriangleMesh& base, const TriangleMesh& other, std::uint64_t seed,
+                       int threads)
+    : Comparison(std::make_shared<Shared>(), false, seed, threads)
+{
+    shared_->sides[0].mesh = &base;
+    shared_->sides[1].mesh = &other;
+    base_ = &base;
+    other_ = &other;
+    diagonal_ = bounding_box(base).diagonal();
+}
+
+Comparison::Comparison(std::shared_ptr<Shared> shared, bool flipped, std::uint64_t seed, int threads)
+    : shared_(std::move(shared)), flipped_(flipped), seed_(seed), threads_(threads)
+{
+    base_ = shared_->sides[flipped ? 1 : 0].mesh;
+    other_ = shared_->sides[flipped ? 0 : 1].mesh;
+    diagonal_ = base_ ? bounding_box(*base_).diagonal() : 0;
+}
+
+Comparison::~Comparison() = default;
+
+const Comparison& Comparison::reversed() const
+{
+    std::call_once(reversed_once_, [&] {
+        reversed_.reset(new Comparison(shared_, !flipped_, seed_, threads_));
+    });
+    return *reversed_;
+}
+
+namespace {
+
+const TriangleBvh& index_of(Side& s)
+{
+    std::call_once(s.index_once, [&] { s.index = std::make_unique<TriangleBvh>(*s.mesh); });
+    return *s.index;
+}
+
+} // namespace
+
+const TriangleBvh& Comparison::other_index() const { return index_of(shared_->sides[flipped_ ? 0 : 1]); }
+const TriangleBvh& Comparison::base_index() const { return index_of(shared_->sides[flipped_ ? 1 : 0]); }
+
+const std::vector<Vec3>& Comparison::base_vertex_normals() const
+{
+    Side& s = shared_->sides[flipped_ ? 1 : 0];
+    return s.vertex_normals.get([&] { return vertex_normals(*s.mesh); });
+}
+const std::vector<Vec3>& Comparison::base_face_normals() const
+{
+    Side& s = shared_->sides[flipped_ ? 1 : 0];
+    return s.face_normals.get([&] { return face_normals(*s.mesh); });
+}
+const std::vector<Vec3>& Comparison::other_vertex_normals() const
+{
+    Side& s = shared_->sides[flipped_ ? 0 : 1];
+    return s.vertex_normals.get([&] { return vertex_normals(*s.mesh); });
+}
+const std::vector<Vec3>& Comparison::other_face_normals() const
+{
+    Side& s = shared_->sides[flipped_ ? 0 : 1];
+    return s.face_normals.get([&] { return face_normals(*s.mesh); });
+}
+const std::vector<double>& Comparison::base_vertex_areas() const
+{
+    Side& s = shared_->sides[flipped_ ? 1 : 0];
+    return s.vertex_areas.get([&] { return vertex_areas(*s.mesh); });
+}
+
+const std::vector<ClosestPoint>& Comparison::pairs(NormalCheck check, Progress& progress) const
+{
+    Side& s = shared_->sides[flipped_ ? 1 : 0];
+    return s.pairs[check == NormalCheck::Count ? 0 : 1].get([&] {
+        return comparison_pairs(*base_, other_index(), base_vertex_normals(), other_face_normals(),
+                                check, threads_, progress);
+    });
+}
+
+} // namespace meshdiff

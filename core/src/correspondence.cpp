@@ -1,0 +1,110 @@
+// SPDX-License-Identifier: MIT
+#include "meshdiff/correspondence.h"
+
+#include <atomic>
+
+#include "meshdiff/errors.h"
+#include "meshdiff/parallel.h"
+
+namespace meshdiff {
+
+std::vector<ClosestPoint> comparison_pairs(const TriangleMesh& base, const TriangleBvh& other_index,
+                                           const std::vector<Vec3>& base_normals,
+                                           const std::vector<Vec3>& other_face_normals,
+                                           NormalCheck check, int threads, Progress& progress)
+{
+    if (check == NormalCheck::Count) {
+        return other_index.closest_all(base.positions, threads, progress);
+    }
+    if (base_normals.size() != base.n_vertices() ||
+        other_face_normals.size() != other_index.mesh().n_faces()) {
+        throw InvalidInputError("comparison pairs: normals do not match the meshes");
+    }
+    std::vector<ClosestPoint> out(base.n_vertices());
+    std::atomic<bool> stop{false};
+    parallel_for(base.n_vertices(), threads, [&](std::size_t b, std::size_t e) {
+        for (std::size_t v = b; v < e && !stop; ++v) {
+            const Vec3& n = base_normals[v];
+            out[v] = other_index.closest_if(base.positions[v], [&](std::uint32_t f) {
+                return dot(n, other_face_normals[f]) >= 0;
+            });
+            // Every face faces away (or the vertex has no normal): the plain closest point.
+            if (out[v].face == no_face) {
+                out[v] = other_index.closest(base.positions[v]);
+            }
+        }
+        if (progress.cancelled()) {
+            stop = true;
+        }
+    });
+    progress.check(1.0, "comparison pairs");
+    return out;
+}
+
+std::size_t count_normals_opposite(const std::vector<ClosestPoint>& pairs,
+                                   const std::vector<Vec3>& base_normals,
+                                   const std::vector<Vec3>& other_face_normals)
+{
+    std::size_t n = 0;
+    for (std::size_t v = 0; v < pairs.size(); ++v) {
+        if (pairs[v].face != no_face && dot(base_normals[v], other_face_normals[pairs[v].face]) < 0) {
+            ++n;
+        }
+    }
+    return n;
+}
+
+std::vector<double> transfer(const std::vector<double>& values, const TriangleMesh& other,
+                             const std::vector<ClosestPoint>& pairs, Transfer mode,
+                             double influence_radius)
+{
+    if (values.size() != other.n_vertices()) {
+        throw InvalidInputError("transfer: the field does not have one value per vertex");
+    }
+    std::vector<double> out(pairs.size());
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+        const ClosestPoint& q = pairs[i];
+        if (q.face == no_face) {
+            throw InvalidInputError("transfer: pair " + std::to_string(i) + " has no face");
+        }
+        const Face& f = other.faces[q.face];
+        double w[3] = {q.bary[0], q.bary[1], q.bary[2]};
+        if (mode == Transfer::Influence) {
+            // The paper's sphere of influence: corners outside it do not contribute.
+            double sum = 0;
+            int nearest = 0;
+            double nearest_d = HUGE_VAL;
+            for (int k = 0; k < 3; ++k) {
+                const double d = norm(other.positions[f[k]] - q.point);
+                if (d < nearest_d) {
+                    nearest_d = d;
+                    nearest = k;
+                }
+                if (d > influence_radius) {
+                    w[k] = 0;
+                }
+                sum += w[k];
+            }
+            if (sum > 0) {
+                for (double& x : w) {
+                    x /= sum;
+                }
+            } else {
+                w[0] = w[1] = w[2] = 0;
+                w[nearest] = 1;
+            }
+        }
+        // note: a corner of weight 0 is skipped, so an infinite value at a far corner does not
+        // turn 0 * inf into NaN.
+        double v = 0;
+        for (int k = 0; k < 3; ++k) {
+            if (w[k] != 0) {
+                v += w[k] * values[f[k]];
+            }
+        }
+        out[i] = v;
+    }
+    return out;
+}
+
+} // namespace meshdiff

@@ -1,0 +1,441 @@
+// SPDX-License-Identifier: MIT
+#include "meshdiff/spatial.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <nanoflann.hpp>
+
+#include "meshdiff/errors.h"
+#include "meshdiff/parallel.h"
+
+namespace meshdiff {
+
+namespace {
+
+ClosestPoint on_segment(const Vec3& p, const Vec3& a, const Vec3& b)
+{
+    const Vec3 ab = b - a;
+    const double len2 = squared_norm(ab);
+    const double t = len2 > 0 ? std::clamp(dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+    ClosestPoint c;
+    c.point = a + t * ab;
+    c.distance = norm(p - c.point);
+    c.bary = {1 - t, t, 0};
+    return c;
+}
+
+// Zero-area triangles (collinear or coincident corners): the closest of the three edges.
+ClosestPoint degenerate_closest(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c)
+{
+    ClosestPoint best = on_segment(p, a, b);
+    ClosestPoint bc = on_segment(p, b, c);
+    if (bc.distance < best.distance) {
+        best = bc;
+        best.bary = {0, bc.bary[0], bc.bary[1]};
+    }
+    ClosestPoint ca = on_segment(p, c, a);
+    if (ca.distance < best.distance) {
+        best = ca;
+        best.bary = {ca.bary[1], 0, ca.bary[0]};
+    }
+    return best;
+}
+
+ClosestPoint vertex_result(const Vec3& p, const Vec3& q, double u, double v, double w)
+{
+    ClosestPoint c;
+    c.point = q;
+    c.distance = norm(p - q);
+    c.bary = {u, v, w};
+    return c;
+}
+
+} // namespace
+
+ClosestPoint closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c)
+{
+    // Ericson, Real-Time Collision Detection, §5.1.5: classify p against the Voronoi regions of
+    // the corners, then the edges, then the face.
+    const Vec3 ab = b - a, ac = c - a, ap = p - a;
+    const double cross2 = squared_norm(cross(ab, ac));
+    if (!(cross2 > 0)) {
+        return degenerate_closest(p, a, b, c);
+    }
+    const double d1 = dot(ab, ap), d2 = dot(ac, ap);
+    if (d1 <= 0 && d2 <= 0) {
+        return vertex_result(p, a, 1, 0, 0);
+    }
+    const Vec3 bp = p - b;
+    const double d3 = dot(ab, bp), d4 = dot(ac, bp);
+    if (d3 >= 0 && d4 <= d3) {
+        return vertex_result(p, b, 0, 1, 0);
+    }
+    const double vc = d1 * d4 - d3 * d2;
+    if (vc <= 0 && d1 >= 0 && d3 <= 0) {
+        const double v = d1 / (d1 - d3);
+        return vertex_result(p, a + v * ab, 1 - v, v, 0);
+    }
+    const Vec3 cp = p - c;
+    const double d5 = dot(ab, cp), d6 = dot(ac, cp);
+    if (d6 >= 0 && d5 <= d6) {
+        return vertex_result(p, c, 0, 0, 1);
+    }
+    const double vb = d5 * d2 - d1 * d6;
+    if (vb <= 0 && d2 >= 0 && d6 <= 0) {
+        const double w = d2 / (d2 - d6);
+        return vertex_result(p, a + w * ac, 1 - w, 0, w);
+    }
+    const double va = d3 * d6 - d5 * d4;
+    if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
+        const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+        return vertex_result(p, b + w * (c - b), 0, 1 - w, w);
+    }
+    const double denom = va + vb + vc;
+    if (!(denom > 0) || !std::isfinite(denom)) {
+        return degenerate_closest(p, a, b, c);
+    }
+    const double v = vb / denom, w = vc / denom;
+    return vertex_result(p, a + v * ab + w * ac, 1 - v - w, v, w);
+}
+
+// ---------------------------------------------------------------------------------------------
+// BVH
+
+struct TriangleBvh::Node
+{
+    Vec3 lo, hi;
+    std::uint32_t first = 0; // internal: index of the left child (right = first + 1)
+    std::uint32_t count = 0; // leaf: number of faces in order_[first, first + count); 0: internal
+};
+
+namespace {
+
+constexpr std::uint32_t leaf_size = 4;
+constexpr int sah_bins = 12;
+
+struct Box
+{
+    Vec3 lo{HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+    void grow(const Vec3& p)
+    {
+        for (int i = 0; i < 3; ++i) {
+            lo[i] = std::min(lo[i], p[i]);
+            hi[i] = std::max(hi[i], p[i]);
+        }
+    }
+    void grow(const Box& b)
+    {
+        grow(b.lo);
+        grow(b.hi);
+    }
+    double half_area() const
+    {
+        const Vec3 d = hi - lo;
+        return d.x < 0 ? 0 : d.x * d.y + d.y * d.z + d.z * d.x;
+    }
+};
+
+double box_distance2(const Vec3& p, const Vec3& lo, const Vec3& hi)
+{
+    double d2 = 0;
+    for (int i = 0; i < 3; ++i) {
+        const double d = std::max({lo[i] - p[i], 0.0, p[i] - hi[i]});
+        d2 += d * d;
+    }
+    return d2;
+}
+
+} // namespace
+
+TriangleBvh::TriangleBvh(const TriangleMesh& mesh) : mesh_(&mesh)
+{
+    const std::size_t nf = mesh.n_faces();
+    if (nf == 0) {
+        throw InvalidInputError("spatial index: the mesh has no faces");
+    }
+    if (nf >= no_face) {
+        throw InvalidInputError("spatial index: too many faces");
+    }
+    std::vector<Box> boxes(nf);
+    std::vector<Vec3> centroids(nf);
+    for (std::size_t f = 0; f < nf; ++f) {
+        for (std::uint32_t v : mesh.faces[f]) {
+            boxes[f].grow(mesh.positions[v]);
+        }
+        centroids[f] = (boxes[f].lo + boxes[f].hi) * 0.5;
+    }
+    order_.resize(nf);
+    for (std::size_t f = 0; f < nf; ++f) {
+        order_[f] = static_cast<std::uint32_t>(f);
+    }
+    nodes_.reserve(2 * nf / leaf_size + 2);
+    nodes_.emplace_back();
+
+    struct Task
+    {
+        std::uint32_t node, begin, end, depth;
+    };
+    std::vector<Task> stack{{0, 0, static_cast<std::uint32_t>(nf), 0}};
+    while (!stack.empty()) {
+        const Task t = stack.back();
+        stack.pop_back();
+        Box box, cbox;
+        for (std::uint32_t i = t.begin; i < t.end; ++i) {
+            box.grow(boxes[order_[i]]);
+            cbox.grow(centroids[order_[i]]);
+        }
+        nodes_[t.node].lo = box.lo;
+        nodes_[t.node].hi = box.hi;
+        const std::uint32_t n = t.end - t.begin;
+        if (n <= leaf_size) {
+            nodes_[t.node].first = t.begin;
+            nodes_[t.node].count = n;
+            continue;
+        }
+        // Binned SAH over the centroid box's widest axis.
+        int axis = 0;
+        const Vec3 extent = cbox.hi - cbox.lo;
+        if (extent.y > extent[axis]) {
+            axis = 1;
+        }
+        if (extent.z > extent[axis]) {
+            axis = 2;
+        }
+        std::uint32_t mid = t.begin + n / 2;
+        bool median = false;
+        // Past depth 48 splits are medians, so the tree stays under ~90 levels whatever the
+        // input (the query stack holds 128).
+        if (extent[axis] > 0 && t.depth < 48) {
+            Box bin_box[sah_bins];
+            std::uint32_t bin_count[sah_bins] = {};
+            const double scale = sah_bins / extent[axis];
+            auto bin_of = [&](std::uint32_t f) {
+                return std::min(sah_bins - 1,
+                                static_cast<int>((centroids[f][axis] - cbox.lo[axis]) * scale));
+            };
+            for (std::uint32_t i = t.begin; i < t.end; ++i) {
+                const int b = bin_of(order_[i]);
+                bin_box[b].grow(boxes[order_[i]]);
+                ++bin_count[b];
+            }
+            double right_area[sah_bins];
+            std::uint32_t right_count[sah_bins];
+            Box acc;
+            std::uint32_t cnt = 0;
+            for (int b = sah_bins - 1; b > 0; --b) {
+                acc.grow(bin_box[b]);
+                cnt += bin_count[b];
+                right_area[b] = acc.half_area();
+                right_count[b] = cnt;
+            }
+            Box left;
+            std::uint32_t lcount = 0;
+            double best = HUGE_VAL;
+            int best_split = -1;
+            for (int b = 1; b < sah_bins; ++b) {
+                left.grow(bin_box[b - 1]);
+                lcount += bin_count[b - 1];
+                if (lcount == 0 || right_count[b] == 0) {
+                    continue;
+                }
+                const double cost = left.half_area() * lcount + right_area[b] * right_count[b];
+                if (cost < best) {
+                    best = cost;
+                    best_split = b;
+                }
+            }
+            if (best_split > 0 && best < HUGE_VAL) {
+                auto it = std::partition(order_.begin() + t.begin, order_.begin() + t.end,
+                                         [&](std::uint32_t f) { return bin_of(f) < best_split; });
+                mid = static_cast<std::uint32_t>(it - order_.begin());
+            } else {
+                median = true;
+            }
+        } else {
+            median = true;
+        }
+        if (median) {
+            std::nth_element(order_.begin() + t.begin, order_.begin() + mid, order_.begin() + t.end,
+                             [&](std::uint32_t a, std::uint32_t b) {
+                                 return centroids[a][axis] < centroids[b][axis] ||
+                                        (centroids[a][axis] == centroids[b][axis] && a < b);
+                             });
+        }
+        const auto left_index = static_cast<std::uint32_t>(nodes_.size());
+        nodes_.emplace_back();
+        nodes_.emplace_back();
+        nodes_[t.node].first = left_index;
+        nodes_[t.node].count = 0;
+        stack.push_back({left_index + 1, mid, t.end, t.depth + 1});
+        stack.push_back({left_index, t.begin, mid, t.depth + 1});
+    }
+}
+
+TriangleBvh::~TriangleBvh() = default;
+TriangleBvh::TriangleBvh(TriangleBvh&&) noexcept = default;
+TriangleBvh& TriangleBvh::operator=(TriangleBvh&&) noexcept = default;
+
+std::size_t TriangleBvh::memory_bytes() const
+{
+    return nodes_.capacity() * sizeof(Node) + order_.capacity() * sizeof(std::uint32_t);
+}
+
+template <class Accept>
+ClosestPoint TriangleBvh::query(const Vec3& p, double max_distance, const Accept& accept) const
+{
+    ClosestPoint best;
+    double best2 = max_distance < HUGE_VAL ? max_distance * max_distance : HUGE_VAL;
+    const auto& pos = mesh_->positions;
+    struct Entry
+    {
+        std::uint32_t node;
+        double d2;
+    };
+    Entry stack[128];
+    int top = 0;
+    stack[top++] = {0, box_distance2(p, nodes_[0].lo, nodes_[0].hi)};
+    while (top > 0) {
+        const Entry e = stack[--top];
+        if (e.d2 > best2) {
+            continue;
+        }
+        const Node& node = nodes_[e.node];
+        if (node.count > 0) {
+            for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
+                const std::uint32_t f = order_[i];
+                if (!accept(f)) {
+                    continue;
+                }
+                const Face& t = mesh_->faces[f];
+                ClosestPoint c = closest_point_on_triangle(p, pos[t[0]], pos[t[1]], pos[t[2]]);
+                const double d2 = c.distance * c.distance;
+                if (d2 < best2 || (d2 == best2 && f < best.face)) {
+                    best2 = d2;
+                    best = c;
+                    best.face = f;
+                }
+            }
+            continue;
+        }
+        const std::uint32_t l = node.first, r = node.first + 1;
+        const double dl = box_distance2(p, nodes_[l].lo, nodes_[l].hi);
+        const double dr = box_distance2(p, nodes_[r].lo, nodes_[r].hi);
+        // Push the farther child first so the nearer one is visited first.
+        if (top + 2 > 128) {
+            throw Error("spatial index: tree too deep");
+        }
+        if (dl <= dr) {
+            if (dr <= best2) stack[top++] = {r, dr};
+            if (dl <= best2) stack[top++] = {l, dl};
+        } else {
+            if (dl <= best2) stack[top++] = {l, dl};
+            if (dr <= best2) stack[top++] = {r, dr};
+        }
+    }
+    return best;
+}
+
+ClosestPoint TriangleBvh::closest(const Vec3& p, double max_distance) const
+{
+    return query(p, max_distance, [](std::uint32_t) { return true; });
+}
+
+ClosestPoint TriangleBvh::closest_if(const Vec3& p, const std::function<bool(std::uint32_t)>& accept,
+                                     double max_distance) const
+{
+    return query(p, max_distance, accept);
+}
+
+std::vector<ClosestPoint> TriangleBvh::closest_all(const std::vector<Vec3>& points, int threads,
+                                                   Progress& progress) const
+{
+    std::vector<ClosestPoint> out(points.size());
+    // Chunks of 4096 queries: coarse enough to keep progress and cancellation cheap.
+    const std::size_t chunk = 4096;
+    const std::size_t chunks = (points.size() + chunk - 1) / chunk;
+    std::atomic<std::size_t> done{0};
+    parallel_for(
+        chunks, threads,
+        [&](std::size_t cb, std::size_t ce) {
+            for (std::size_t c = cb; c < ce; ++c) {
+                if (progress.cancelled()) {
+                    return;
+                }
+                const std::size_t end = std::min(points.size(), (c + 1) * chunk);
+                for (std::size_t i = c * chunk; i < end; ++i) {
+                    out[i] = closest(points[i]);
+                }
+                ++done;
+            }
+        },
+        1);
+    progress.check(static_cast<double>(done) / static_cast<double>(std::max<std::size_t>(chunks, 1)),
+                   "closest points");
+    return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+// kd-tree
+
+namespace {
+
+struct PointAdaptor
+{
+    const std::vector<Vec3>* pts;
+    std::size_t kdtree_get_point_count() const { return pts->size(); }
+    double kdtree_get_pt(std::size_t i, std::size_t dim) const { return (*pts)[i][static_cast<int>(dim)]; }
+    template <class B> bool kdtree_get_bbox(B&) const { return false; }
+};
+
+using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointAdaptor>,
+                                                   PointAdaptor, 3, std::uint32_t>;
+
+} // namespace
+
+struct PointKdTree::Impl
+{
+    explicit Impl(const std::vector<Vec3>& p)
+        : adaptor{&p}, tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10))
+    {
+        tree.buildIndex();
+    }
+    PointAdaptor adaptor;
+    KdTree tree;
+};
+
+PointKdTree::PointKdTree(const std::vector<Vec3>& points)
+{
+    if (points.empty()) {
+        throw InvalidInputError("kd-tree: no points");
+    }
+    impl_ = std::make_unique<Impl>(points);
+}
+
+PointKdTree::~PointKdTree() = default;
+PointKdTree::PointKdTree(PointKdTree&&) noexcept = default;
+
+std::uint32_t PointKdTree::nearest(const Vec3& p) const
+{
+    std::uint32_t index = 0;
+    double d2 = 0;
+    const double q[3] = {p.x, p.y, p.z};
+    impl_->tree.knnSearch(q, 1, &index, &d2);
+    return index;
+}
+
+std::vector<std::uint32_t> PointKdTree::within(const Vec3& p, double radius) const
+{
+    std::vector<std::pair<std::uint32_t, double>> matches;
+    const double q[3] = {p.x, p.y, p.z};
+    impl_->tree.radiusSearch(q, radius * radius, matches, nanoflann::SearchParams(32, 0, false));
+    std::vector<std::uint32_t> out;
+    out.reserve(matches.size());
+    for (const auto& m : matches) {
+        out.push_back(m.first);
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+} // namespace meshdiff

@@ -1,0 +1,88 @@
+// SPDX-License-Identifier: MIT
+#include "meshdiff/stats.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "meshdiff/errors.h"
+
+namespace meshdiff {
+
+double quantile_sorted(const std::vector<double>& sorted, double q)
+{
+    const double pos = q * static_cast<double>(sorted.size() - 1);
+    const auto lo = static_cast<std::size_t>(std::floor(pos));
+    const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
+    return sorted[lo] + (pos - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
+}
+
+Stats summarize(const std::vector<double>& values, const std::vector<double>& weights,
+                double overflow_threshold, int bins)
+{
+    if (!weights.empty() && weights.size() != values.size()) {
+        throw InvalidInputError("summarize: " + std::to_string(weights.size()) + " weights for " +
+                                std::to_string(values.size()) + " values");
+    }
+    if (bins < 1) {
+        throw InvalidInputError("summarize: bins must be >= 1");
+    }
+    Stats s;
+    std::vector<double> kept;
+    kept.reserve(values.size());
+    // Kahan-free but stable enough: sums in long double keep 1e-15 relative on millions of values.
+    long double sum = 0, sum_sq = 0, wsum = 0, wvsum = 0;
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        const double v = values[i];
+        if (!std::isfinite(v)) {
+            ++s.nonfinite;
+            continue;
+        }
+        if (std::abs(v) > overflow_threshold) {
+            ++s.overflow;
+            continue;
+        }
+        kept.push_back(v);
+        sum += v;
+        sum_sq += static_cast<long double>(v) * v;
+        const double w = weights.empty() ? 1.0 : weights[i];
+        wsum += w;
+        wvsum += static_cast<long double>(w) * v;
+    }
+    s.count = kept.size();
+    if (kept.empty()) {
+        s.histogram.edges = {0.0, 0.0};
+        s.histogram.counts = {0};
+        return s;
+    }
+    const auto n = static_cast<long double>(kept.size());
+    s.mean = static_cast<double>(sum / n);
+    s.rms = static_cast<double>(std::sqrt(sum_sq / n));
+    long double var = 0;
+    for (double v : kept) {
+        var += (v - static_cast<long double>(s.mean)) * (v - static_cast<long double>(s.mean));
+    }
+    s.stddev = static_cast<double>(std::sqrt(var / n)); // population standard deviation
+    s.area_weighted_mean = wsum > 0 ? static_cast<double>(wvsum / wsum) : s.mean;
+    std::sort(kept.begin(), kept.end());
+    s.min = kept.front();
+    s.max = kept.back();
+    s.median = quantile_sorted(kept, 0.5);
+    s.p95 = quantile_sorted(kept, 0.95);
+    s.p99 = quantile_sorted(kept, 0.99);
+
+    s.histogram.edges.resize(static_cast<std::size_t>(bins) + 1);
+    for (int b = 0; b <= bins; ++b) {
+        s.histogram.edges[static_cast<std::size_t>(b)] = s.min + (s.max - s.min) * b / bins;
+    }
+    s.histogram.edges.back() = s.max;
+    s.histogram.counts.assign(static_cast<std::size_t>(bins), 0);
+    const double width = (s.max - s.min) / bins;
+    for (double v : kept) {
+        std::size_t b = width > 0 ? static_cast<std::size_t>((v - s.min) / width) : 0;
+        b = std::min(b, static_cast<std::size_t>(bins - 1));
+        ++s.histogram.counts[b];
+    }
+    return s;
+}
+
+} // namespace meshdiff

@@ -1,0 +1,185 @@
+// SPDX-License-Identifier: MIT
+#include "meshdiff/spatial.h"
+
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "meshdiff/shapes.h"
+
+using namespace meshdiff;
+
+namespace {
+
+// Independent closest point: project onto the plane, keep it if inside (barycentric signs),
+// otherwise the closest of the three edges (each by clamped projection).
+double brute_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c)
+{
+    auto seg = [&](const Vec3& s, const Vec3& t) {
+        const Vec3 d = t - s;
+        const double l2 = dot(d, d);
+        const double u = l2 > 0 ? std::clamp(dot(p - s, d) / l2, 0.0, 1.0) : 0.0;
+        return norm(p - (s + u * d));
+    };
+    double best = std::min({seg(a, b), seg(b, c), seg(c, a)});
+    const Vec3 n = cross(b - a, c - a);
+    const double n2 = dot(n, n);
+    if (n2 > 0) {
+        const Vec3 q = p - (dot(p - a, n) / n2) * n;
+        const double u = dot(cross(c - b, q - b), n), v = dot(cross(a - c, q - c), n),
+                     w = dot(cross(b - a, q - a), n);
+        if (u >= 0 && v >= 0 && w >= 0) {
+            best = std::min(best, norm(p - q));
+        }
+    }
+    return best;
+}
+
+double brute_mesh(const TriangleMesh& m, const Vec3& p)
+{
+    double best = HUGE_VAL;
+    for (const Face& f : m.faces) {
+        best = std::min(best, brute_triangle(p, m.positions[f[0]], m.positions[f[1]], m.positions[f[2]]));
+    }
+    return best;
+}
+
+void expect_rel(double got, double want)
+{
+    EXPECT_LE(std::abs(got - want), 1e-12 * std::max(1.0, std::abs(want))) << got << " vs " << want;
+}
+
+} // namespace
+
+TEST(ClosestPointOnTriangle, RegionsAndBarycentrics)
+{
+    const Vec3 a{0, 0, 0}, b{1, 0, 0}, c{0, 1, 0};
+    auto r = closest_point_on_triangle({0.25, 0.25, 2}, a, b, c);
+    EXPECT_DOUBLE_EQ(r.distance, 2);
+    EXPECT_DOUBLE_EQ(r.bary[1], 0.25);
+    EXPECT_DOUBLE_EQ(r.bary[2], 0.25);
+    r = closest_point_on_triangle({-1, -1, 0}, a, b, c);
+    EXPECT_EQ(r.point, a);
+    r = closest_point_on_triangle({0.5, -3, 4}, a, b, c);
+    EXPECT_DOUBLE_EQ(r.distance, 5);
+    EXPECT_DOUBLE_EQ(r.bary[1], 0.5);
+    r = closest_point_on_triangle({1, 1, 0}, a, b, c);
+    EXPECT_NEAR(r.distance, std::sqrt(0.5), 1e-15);
+    // Barycentrics reproduce the point.
+    const Vec3 q = r.bary[0] * a + r.bary[1] * b + r.bary[2] * c;
+    EXPECT_NEAR(norm(q - r.point), 0, 1e-15);
+}
+
+TEST(ClosestPointOnTriangle, DegenerateTrianglesAreNeverNaN)
+{
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> u(-2, 2);
+    const Vec3 a{0, 0, 0}, b{1, 1, 1};
+    for (int i = 0; i < 2000; ++i) {
+        const Vec3 p{u(rng), u(rng), u(rng)};
+        // Zero area: collinear, and all three corners equal.
+        const auto col = closest_point_on_triangle(p, a, b, 0.5 * b);
+        expect_rel(col.distance, brute_triangle(p, a, b, 0.5 * b));
+        const auto pt = closest_point_on_triangle(p, a, a, a);
+        expect_rel(pt.distance, norm(p));
+        // A needle: 1e-9 wide.
+        const Vec3 c{0.5, 0.5, 0.5 + 1e-9};
+        expect_rel(closest_point_on_triangle(p, a, b, c).distance, brute_triangle(p, a, b, c));
+    }
+}
+
+TEST(TriangleBvh, AgreesWithBruteForceOnRandomQueries)
+{
+    TriangleMesh m = shapes::torus(1.0, 0.35, 40, 20);
+    // Add a zero-area and a needle triangle so the index handles them too.
+    const auto n = static_cast<std::uint32_t>(m.positions.size());
+    m.positions.push_back({3, 0, 0});
+    m.positions.push_back({3, 1, 0});
+    m.positions.push_back({3, 0.5, 0});
+    m.positions.push_back({3, 0.5, 1e-10});
+    m.faces.push_back({n, n + 1, n + 2});
+    m.faces.push_back({n, n + 1, n + 3});
+    const TriangleBvh bvh(m);
+    std::mt19937_64 rng(42);
+    std::uniform_real_distribution<double> u(-4, 4);
+    for (int i = 0; i < 3000; ++i) {
+        const Vec3 p{u(rng), u(rng), u(rng) * 0.5};
+        const auto r = bvh.closest(p);
+        expect_rel(r.distance, brute_mesh(m, p));
+        ASSERT_NE(r.face, no_face);
+        const Face& f = m.faces[r.face];
+        const Vec3 q = r.bary[0] * m.positions[f[0]] + r.bary[1] * m.positions[f[1]] +
+                       r.bary[2] * m.positions[f[2]];
+        EXPECT_NEAR(norm(q - r.point), 0, 1e-12);
+    }
+    // Far away and exactly on vertices.
+    expect_rel(bvh.closest({1000, 0, 0}).distance, brute_mesh(m, {1000, 0, 0}));
+    for (std::size_t v = 0; v < m.n_vertices(); v += 17) {
+        EXPECT_EQ(bvh.closest(m.positions[v]).distance, 0.0);
+    }
+}
+
+TEST(TriangleBvh, PointsOnEdgesHaveZeroDistance)
+{
+    const TriangleMesh m = shapes::icosphere(1.0, 3);
+    const TriangleBvh bvh(m);
+    for (std::size_t f = 0; f < m.n_faces(); f += 7) {
+        const Vec3 mid = 0.5 * (m.positions[m.faces[f][0]] + m.positions[m.faces[f][1]]);
+        EXPECT_LT(bvh.closest(mid).distance, 1e-15);
+    }
+}
+
+TEST(TriangleBvh, SameAnswersAtAnyThreadCount)
+{
+    const TriangleMesh m = shapes::icosphere(1.0, 4);
+    std::vector<Vec3> q;
+    std::mt19937_64 rng(1);
+    std::uniform_real_distribution<double> u(-1.5, 1.5);
+    for (int i = 0; i < 20000; ++i) {
+        q.push_back({u(rng), u(rng), u(rng)});
+    }
+    const TriangleBvh bvh(m);
+    const auto one = bvh.closest_all(q, 1);
+    const auto two = bvh.closest_all(q, 2);
+    const auto all = bvh.closest_all(q, 0);
+    for (std::size_t i = 0; i < q.size(); ++i) {
+        ASSERT_EQ(one[i].distance, two[i].distance);
+        ASSERT_EQ(one[i].face, two[i].face);
+        ASSERT_EQ(one[i].face, all[i].face);
+    }
+}
+
+TEST(TriangleBvh, FilteredQueryAndMaxDistance)
+{
+    const TriangleMesh m = shapes::plane_grid(4, 4, 1.0);
+    const TriangleBvh bvh(m);
+    EXPECT_EQ(bvh.closest({0.5, 0.5, 3}, 2.0).face, no_face);
+    const auto r = bvh.closest_if({0.1, 0.1, 0}, [](std::uint32_t f) { return f == 31; });
+    EXPECT_EQ(r.face, 31u);
+}
+
+TEST(PointKdTree, NearestAndRadiusMatchBruteForce)
+{
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> u(0, 1);
+    std::vector<Vec3> pts(5000);
+    for (auto& p : pts) {
+        p = {u(rng), u(rng), u(rng)};
+    }
+    const PointKdTree tree(pts);
+    for (int i = 0; i < 200; ++i) {
+        const Vec3 q{u(rng), u(rng), u(rng)};
+        std::uint32_t best = 0;
+        std::vector<std::uint32_t> inside;
+        for (std::uint32_t k = 0; k < pts.size(); ++k) {
+            if (norm(pts[k] - q) < norm(pts[best] - q)) {
+                best = k;
+            }
+            if (norm(pts[k] - q) <= 0.1) {
+                inside.push_back(k);
+            }
+        }
+        EXPECT_EQ(tree.nearest(q), best);
+        EXPECT_EQ(tree.within(q, 0.1), inside);
+    }
+}

@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: MIT
+#include "meshdiff/stats.h"
+
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include "meshdiff/errors.h"
+
+using namespace meshdiff;
+
+TEST(Stats, KnownSmallSample)
+{
+    const auto s = summarize({4, 1, 3, 2, 5});
+    EXPECT_EQ(s.count, 5u);
+    EXPECT_EQ(s.min, 1);
+    EXPECT_EQ(s.max, 5);
+    EXPECT_DOUBLE_EQ(s.mean, 3);
+    EXPECT_DOUBLE_EQ(s.rms, std::sqrt(11.0));
+    EXPECT_DOUBLE_EQ(s.stddev, std::sqrt(2.0));
+    EXPECT_DOUBLE_EQ(s.median, 3);
+    EXPECT_DOUBLE_EQ(s.p95, 4.8); // type 7: 1 + 0.95 * 4 = 4.8
+    EXPECT_DOUBLE_EQ(s.area_weighted_mean, 3);
+}
+
+TEST(Stats, OverflowAndNonFiniteAreCountedAndExcluded)
+{
+    const double inf = std::numeric_limits<double>::infinity();
+    const auto s = summarize({1, 2, 3, 5e10, -4e10, inf, std::nan("")});
+    EXPECT_EQ(s.count, 3u);
+    EXPECT_EQ(s.overflow, 2u);
+    EXPECT_EQ(s.nonfinite, 2u);
+    EXPECT_DOUBLE_EQ(s.mean, 2);
+    EXPECT_EQ(s.max, 3);
+}
+
+TEST(Stats, AreaWeightedMean)
+{
+    const auto s = summarize({1, 3}, {3, 1});
+    EXPECT_DOUBLE_EQ(s.area_weighted_mean, 1.5);
+    EXPECT_DOUBLE_EQ(s.mean, 2);
+    EXPECT_THROW(summarize({1, 2}, {1}), InvalidInputError);
+}
+
+TEST(Stats, HistogramCoversEveryValueOnce)
+{
+    std::vector<double> v;
+    for (int i = 0; i <= 1000; ++i) {
+        v.push_back(i / 1000.0);
+    }
+    const auto s = summarize(v, {}, default_overflow_threshold, 10);
+    ASSERT_EQ(s.histogram.edges.size(), 11u);
+    EXPECT_EQ(s.histogram.edges.front(), 0.0);
+    EXPECT_EQ(s.histogram.edges.back(), 1.0);
+    std::size_t total = 0;
+    for (auto c : s.histogram.counts) {
+        total += c;
+    }
+    EXPECT_EQ(total, v.size());
+    EXPECT_EQ(s.histogram.counts.back(), 101u); // [0.9, 1.0] closed on the right
+}
+
+TEST(Stats, EmptyAndConstant)
+{
+    EXPECT_EQ(summarize({}).count, 0u);
+    const auto c = summarize({2, 2, 2});
+    EXPECT_EQ(c.stddev, 0);
+    EXPECT_EQ(c.histogram.counts[0], 3u);
+}
