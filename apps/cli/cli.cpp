@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "cli.h"
 
+#include <unistd.h>
+
+#include <cstdio>
 #include <filesystem>
 #include <optional>
 #include <sstream>
@@ -12,6 +15,7 @@
 #include "meshdiff/mesh_io.h"
 #include "meshdiff/registry.h"
 #include "meshdiff/version.h"
+#include "compare.h"
 #include "summary.h"
 
 namespace meshdiff::cli {
@@ -31,7 +35,10 @@ constexpr const char* usage_text = R"(usage: meshdiff COMMAND [options]
 
 commands:
   plugins [--json]          every loaded component: kind, id, description, parameters
-  info MESH [--json]        counts and bounding box of one mesh (file or gen: URI)
+  info MESH [--json]        counts, topology, area and volume of one mesh (file or gen: URI)
+  compare BASE OTHER        the paper's comparison; BASE is the pivot mesh
+          [--metrics a,b] [--both-directions] [--report R.json] [--csv R.csv]
+          [--fields R.ply] [--seed N] [--threads N] [--bins N]
   demo [--out DIR]          the main job on built-in data
 
 MESH is a file (.off .obj .ply .stl .wrl .iv, optionally .gz) or a generator URI such as
@@ -49,6 +56,12 @@ struct Options
     bool json = false;
     bool quiet = false;
     std::string out_dir;
+    std::vector<std::string> metrics;
+    bool both_directions = false;
+    std::string report, csv, fields;
+    std::uint64_t seed = 0;
+    int threads = 0;
+    int bins = 64;
 };
 
 po::options_description option_descriptions()
@@ -60,8 +73,17 @@ po::options_description option_descriptions()
         "also load plugins from DIR (repeatable); MESHDIFF_PLUGIN_PATH is read too")(
         "set", po::value<std::vector<std::string>>()->composing(),
         "ID.key=value: set a component parameter, e.g. --set reader.stl.weld=false")(
-        "out", po::value<std::string>(), "output folder (demo)")("quiet,q", po::bool_switch(),
-                                                                 "no progress or warnings");
+        "out", po::value<std::string>(), "output folder (demo)")(
+        "quiet,q", po::bool_switch(), "no progress or warnings")(
+        "metrics", po::value<std::string>(), "compare: comma-separated metric ids or short names "
+                                             "(default: every metric plugin)")(
+        "both-directions", po::bool_switch(), "compare: also OTHER as base, under \"reverse\"")(
+        "report", po::value<std::string>(), "compare: write the JSON report to FILE")(
+        "csv", po::value<std::string>(), "compare: write one row per BASE vertex to FILE")(
+        "fields", po::value<std::string>(), "compare: write BASE with every field as PLY to FILE")(
+        "seed", po::value<std::uint64_t>()->default_value(0), "seed of every random sampling")(
+        "threads", po::value<int>()->default_value(0), "threads (0 = all cores)")(
+        "bins", po::value<int>()->default_value(64), "histogram bins in the report");
     return d;
 }
 
@@ -119,6 +141,36 @@ std::optional<Options> parse(const std::vector<std::string>& args, std::ostream&
     o.quiet = vm["quiet"].as<bool>();
     if (vm.count("out")) {
         o.out_dir = vm["out"].as<std::string>();
+    }
+    if (vm.count("metrics")) {
+        std::string list = vm["metrics"].as<std::string>();
+        std::size_t start = 0;
+        while (start <= list.size()) {
+            const auto comma = list.find(',', start);
+            const std::string name = list.substr(start, comma == std::string::npos ? comma : comma - start);
+            if (!name.empty()) {
+                o.metrics.push_back(name);
+            }
+            if (comma == std::string::npos) {
+                break;
+            }
+            start = comma + 1;
+        }
+        if (o.metrics.empty()) {
+            throw UsageError("--metrics needs at least one metric");
+        }
+    }
+    o.both_directions = vm["both-directions"].as<bool>();
+    for (auto [key, dest] : {std::pair{"report", &o.report}, {"csv", &o.csv}, {"fields", &o.fields}}) {
+        if (vm.count(key)) {
+            *dest = vm[key].as<std::string>();
+        }
+    }
+    o.seed = vm["seed"].as<std::uint64_t>();
+    o.threads = vm["threads"].as<int>();
+    o.bins = vm["bins"].as<int>();
+    if (o.threads < 0 || o.bins < 1 || o.bins > 100000) {
+        throw UsageError("--threads must be >= 0 and --bins in [1, 100000]");
     }
     return o;
 }
@@ -237,8 +289,67 @@ int cmd_info(Registry& reg, const Options& o, std::ostream& out)
 {
     expect_args(o, 1, "one MESH");
     const TriangleMesh mesh = load_mesh(reg, o.args[0], o.overrides);
-    const json s = mesh_summary(mesh, o.args[0]);
+    const json s = mesh_summary(reg, mesh, o.args[0]);
     out << (o.json ? s.dump(2) + "\n" : format_summary(s));
+    return Success;
+}
+
+// Progress on stderr, only when it is a terminal and --quiet is not given.
+Progress make_progress(const Options& o)
+{
+    if (o.quiet || !isatty(STDERR_FILENO)) {
+        return Progress();
+    }
+    return Progress([last = std::string()](double f, std::string_view stage) mutable {
+        const std::string line = std::string(stage) + " " + std::to_string(int(f * 100)) + "%";
+        if (line != last) {
+            std::fprintf(stderr, "\r\033[Kmeshdiff: %s", line.c_str());
+            if (f >= 1) {
+                std::fprintf(stderr, "\r\033[K");
+            }
+            last = line;
+        }
+        return true;
+    });
+}
+
+int cmd_compare(Registry& reg, const Options& o, std::ostream& out)
+{
+    expect_args(o, 2, "BASE and OTHER");
+    CompareSettings s;
+    s.base = o.args[0];
+    s.other = o.args[1];
+    s.metrics = o.metrics;
+    s.overrides = o.overrides;
+    s.both_directions = o.both_directions;
+    s.seed = o.seed;
+    s.threads = o.threads;
+    s.bins = o.bins;
+    Progress progress = make_progress(o);
+    const CompareOutput r = run_compare(reg, s, progress);
+    if (!o.report.empty()) {
+        write_file_atomic(o.report, r.report.dump(2) + "\n");
+    }
+    if (!o.csv.empty()) {
+        write_file_atomic(o.csv, fields_csv(r.base, r.vertex_fields));
+    }
+    if (!o.fields.empty()) {
+        TriangleMesh m = r.base;
+        for (const auto& f : r.vertex_fields) {
+            m.set_vertex_field(f.name, f.values);
+        }
+        for (const auto& f : r.face_fields) {
+            m.set_face_field(f.name, f.values);
+        }
+        save_mesh(reg, m, o.fields, o.overrides);
+    }
+    if (!o.quiet) {
+        out << "base:  " << s.base << " (" << r.report["inputs"]["base"]["vertices"] << " vertices, "
+            << r.report["inputs"]["base"]["faces"] << " faces)\n"
+            << "other: " << s.other << " (" << r.report["inputs"]["other"]["vertices"]
+            << " vertices, " << r.report["inputs"]["other"]["faces"] << " faces)\n"
+            << format_report(r.report);
+    }
     return Success;
 }
 
@@ -255,7 +366,7 @@ int cmd_demo(Registry& reg, const Options& o, std::ostream& out)
     json all = json::object();
     for (const auto& [name, uri] : shapes) {
         const TriangleMesh mesh = load_mesh(reg, uri, o.overrides);
-        const json s = mesh_summary(mesh, uri);
+        const json s = mesh_summary(reg, mesh, uri);
         out << "\n$ meshdiff info " << uri << "\n" << format_summary(s);
         all[name] = s;
         if (!o.out_dir.empty()) {
@@ -282,7 +393,8 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
         const Options& o = *parsed;
         using Command = int (*)(Registry&, const Options&, std::ostream&);
         const std::vector<std::pair<std::string, Command>> commands = {
-            {"plugins", cmd_plugins}, {"info", cmd_info}, {"demo", cmd_demo}};
+            {"plugins", cmd_plugins}, {"info", cmd_info}, {"compare", cmd_compare},
+            {"demo", cmd_demo}};
         Command cmd = nullptr;
         for (const auto& [name, fn] : commands) {
             if (name == o.command) {

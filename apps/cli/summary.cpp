@@ -1,22 +1,84 @@
 // SPDX-License-Identifier: MIT
 #include "summary.h"
 
+#include <cmath>
 #include <cstdio>
+
+#include "meshdiff/comparison.h"
 
 namespace meshdiff::cli {
 
-nlohmann::ordered_json mesh_summary(const TriangleMesh& mesh, const std::string& path)
+using json = nlohmann::ordered_json;
+
+json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+void set_path(json& j, const std::string& path, const json& v)
+{
+    json* at = &j;
+    std::size_t start = 0;
+    while (true) {
+        const auto dot = path.find('.', start);
+        const std::string key = path.substr(start, dot == std::string::npos ? dot : dot - start);
+        if (dot == std::string::npos) {
+            (*at)[key] = v;
+            return;
+        }
+        at = &(*at)[key];
+        start = dot + 1;
+    }
+}
+
+namespace {
+
+// Runs a metric plugin on the mesh against itself and returns its "base.*" numbers.
+std::vector<std::pair<std::string, double>> self_scalars(Registry& reg, const char* id,
+                                                         const TriangleMesh& mesh)
+{
+    const ComponentInfo* info = reg.try_find(ComponentKind::Metric, id);
+    if (!info) {
+        return {};
+    }
+    const Comparison cmp(mesh, mesh);
+    const ParamSet params(info->params);
+    const MetricResult r = Registry::invoke(
+        *info, [&] { return reg.metric(*info).compute(cmp, params, Progress::none()); });
+    std::vector<std::pair<std::string, double>> out;
+    for (const auto& [k, v] : r.scalars) {
+        if (k.rfind("base.", 0) == 0) {
+            out.emplace_back(k.substr(5), v);
+        } else if (k.size() > 5 && k.compare(k.size() - 5, 5, ".base") == 0) {
+            out.emplace_back(k.substr(0, k.size() - 5), v);
+        }
+    }
+    return out;
+}
+
+} // namespace
+
+json mesh_summary(Registry& reg, const TriangleMesh& mesh, const std::string& path)
 {
     const Aabb box = bounding_box(mesh);
-    nlohmann::ordered_json j;
+    json j;
     j["path"] = path;
     j["vertices"] = mesh.n_vertices();
     j["faces"] = mesh.n_faces();
-    j["source_polygons"] = mesh.source_polygons ? mesh.source_polygons : mesh.n_faces();
+    for (const auto& [k, v] : self_scalars(reg, "metric.topology", mesh)) {
+        if (k == "edges" || k == "components" || k == "boundary_loops" ||
+            k == "euler_characteristic" || k == "genus" || k == "non_manifold_edges" ||
+            k == "non_manifold_vertices" || k == "degenerate_faces" ||
+            k == "unreferenced_vertices" || k == "boundary_edges" || k == "closed_components" ||
+            k == "inconsistent_edges") {
+            j[k] = static_cast<long long>(v);
+        }
+    }
+    for (const auto& [k, v] : self_scalars(reg, "metric.area_volume", mesh)) {
+        j[k] = number(v);
+    }
     j["bbox_min"] = {box.min.x, box.min.y, box.min.z};
     j["bbox_max"] = {box.max.x, box.max.y, box.max.z};
     j["bbox_diagonal"] = box.diagonal();
-    auto names = nlohmann::ordered_json::array();
+    j["source_polygons"] = mesh.source_polygons ? mesh.source_polygons : mesh.n_faces();
+    auto names = json::array();
     for (const auto& f : mesh.vertex_fields) {
         names.push_back(f.name);
     }
@@ -26,11 +88,11 @@ nlohmann::ordered_json mesh_summary(const TriangleMesh& mesh, const std::string&
     return j;
 }
 
-std::string format_summary(const nlohmann::ordered_json& s)
+std::string format_summary(const json& s)
 {
     std::string out;
     char buf[256];
-    auto vec = [&](const nlohmann::ordered_json& v) {
+    auto vec = [&](const json& v) {
         std::snprintf(buf, sizeof buf, "(%.9g, %.9g, %.9g)", v[0].get<double>(), v[1].get<double>(),
                       v[2].get<double>());
         return std::string(buf);

@@ -7,14 +7,23 @@
 #include <nlohmann/json.hpp>
 
 #include "meshdiff/mesh.h"
+#include "meshdiff/registry.h"
 
 namespace meshdiff::cli {
 
-//! \brief The MeshSummary of DESIGN §4 as far as core can compute it without metric plugins:
-//! path, vertices, faces, source polygons, bounding box and its diagonal.
-nlohmann::ordered_json mesh_summary(const TriangleMesh& mesh, const std::string& path);
+//! \brief The MeshSummary of DESIGN §4. Topology, area and volume come from the metric.topology
+//! and metric.area_volume plugins when they are loaded (and are left out when not); counts,
+//! bounding box and diagonal always come from core.
+nlohmann::ordered_json mesh_summary(Registry& registry, const TriangleMesh& mesh,
+                                    const std::string& path);
 
 //! Human-readable form of a summary, one "key: value" per line.
 std::string format_summary(const nlohmann::ordered_json& summary);
+
+//! Sets `j` at a dotted path ("base_to_other.lower"), creating objects on the way.
+void set_path(nlohmann::ordered_json& j, const std::string& path, const nlohmann::ordered_json& v);
+
+//! A double as JSON: null for NaN and infinities (JSON has no such numbers).
+nlohmann::ordered_json number(double v);
 
 } // namespace meshdiff::cli

@@ -2,7 +2,9 @@
 #include "meshdiff/correspondence.h"
 
 #include <atomic>
+#include <cmath>
 
+#include "meshdiff/comparison.h"
 #include "meshdiff/errors.h"
 #include "meshdiff/parallel.h"
 
@@ -103,6 +105,72 @@ std::vector<double> transfer(const std::vector<double>& values, const TriangleMe
             }
         }
         out[i] = v;
+    }
+    return out;
+}
+
+std::vector<ParamSpec> pair_param_specs()
+{
+    return {
+        {.key = "normal_check",
+         .label = "Normal check",
+         .help = "count: take the closest point and count pairs whose normals face opposite "
+                 "ways; reject: take the closest point whose face normal agrees with the vertex "
+                 "normal (thin sheets).",
+         .type = ParamType::Choice,
+         .default_value = std::string("count"),
+         .choices = {"count", "reject"}},
+        {.key = "transfer",
+         .label = "Attribute transfer",
+         .help = "How OTHER's per-vertex values are read at the comparison point: influence (the "
+                 "paper's rule: corners outside the influence radius are ignored) or barycentric.",
+         .type = ParamType::Choice,
+         .default_value = std::string("influence"),
+         .choices = {"influence", "barycentric"}},
+        {.key = "influence_radius",
+         .label = "Influence radius",
+         .help = "Radius of the sphere of influence around the comparison point, as a fraction "
+                 "of BASE's bounding-box diagonal.",
+         .type = ParamType::Double,
+         .default_value = 0.001,
+         .min = 0.0,
+         .max = 10.0,
+         .unit = Unit::RelativeToDiagonal},
+        {.key = "difference",
+         .label = "Difference",
+         .help = "absolute: |f(p) - f'(q)|; signed: f(p) - f'(q).",
+         .type = ParamType::Choice,
+         .default_value = std::string("absolute"),
+         .choices = {"absolute", "signed"}},
+    };
+}
+
+NormalCheck normal_check_from(const ParamSet& params)
+{
+    return params.get<std::string>("normal_check") == "reject" ? NormalCheck::Reject
+                                                                : NormalCheck::Count;
+}
+
+PairedValues pair_values(const Comparison& cmp, const std::vector<double>& base_values,
+                         const std::vector<double>& other_values, const ParamSet& params,
+                         Progress& progress)
+{
+    if (base_values.size() != cmp.base().n_vertices()) {
+        throw InvalidInputError("pair_values: base field has the wrong size");
+    }
+    const auto& pairs = cmp.pairs(normal_check_from(params), progress);
+    const Transfer mode = params.get<std::string>("transfer") == "barycentric"
+                              ? Transfer::Barycentric
+                              : Transfer::Influence;
+    const double radius = params.get<double>("influence_radius") * cmp.diagonal();
+    PairedValues out;
+    out.base = base_values;
+    out.other = transfer(other_values, cmp.other(), pairs, mode, radius);
+    const bool absolute = params.get<std::string>("difference") == "absolute";
+    out.difference.resize(out.base.size());
+    for (std::size_t i = 0; i < out.base.size(); ++i) {
+        const double d = out.base[i] - out.other[i];
+        out.difference[i] = absolute ? std::abs(d) : d;
     }
     return out;
 }

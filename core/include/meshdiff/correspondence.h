@@ -8,6 +8,7 @@
 
 #include "meshdiff/export.h"
 #include "meshdiff/mesh.h"
+#include "meshdiff/params.h"
 #include "meshdiff/progress.h"
 #include "meshdiff/spatial.h"
 
@@ -46,5 +47,35 @@ MESHDIFF_CORE_API std::vector<double> transfer(const std::vector<double>& values
                                                const TriangleMesh& other,
                                                const std::vector<ClosestPoint>& pairs,
                                                Transfer mode, double influence_radius);
+
+//! \brief The parameters every metric that compares per-vertex values through comparison pairs
+//! declares (so they are declared once): `normal_check` (count|reject), `transfer`
+//! (influence|barycentric), `influence_radius` (fraction of the BASE diagonal, default 0.001) and
+//! `difference` (absolute|signed).
+MESHDIFF_CORE_API std::vector<ParamSpec> pair_param_specs();
+
+//! A per-vertex quantity of both meshes, seen at every BASE vertex.
+struct PairedValues
+{
+    std::vector<double> base;       //!< f(p), as given
+    std::vector<double> other;      //!< f'(q): the other mesh's values transferred to the pairs
+    std::vector<double> difference; //!< f(p) − f'(q), or its absolute value
+};
+
+class Comparison;
+
+//! \brief Transfers `other_values` to the comparison pairs of `cmp` and forms the difference
+//! field, as the pair_param_specs() in `params` say (DESIGN §3, paper §3.4). A difference
+//! involving a non-finite value is non-finite (and counted, never averaged, by the Stats).
+//! \pre base_values.size() == cmp.base().n_vertices(), other_values.size() == cmp.other().n_vertices()
+//! \throw InvalidInputError, ParamError, Cancelled
+MESHDIFF_CORE_API PairedValues pair_values(const Comparison& cmp,
+                                           const std::vector<double>& base_values,
+                                           const std::vector<double>& other_values,
+                                           const ParamSet& params,
+                                           Progress& progress = Progress::none());
+
+//! NormalCheck named by a `normal_check` parameter value ("count" or "reject").
+MESHDIFF_CORE_API NormalCheck normal_check_from(const ParamSet& params);
 
 } // namespace meshdiff

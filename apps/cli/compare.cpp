@@ -1,0 +1,241 @@
+// SPDX-License-Identifier: MIT
+#include "compare.h"
+
+#include <chrono>
+#include <cstdio>
+
+#include "meshdiff/errors.h"
+#include "meshdiff/mesh_io.h"
+#include "meshdiff/stats.h"
+#include "meshdiff/version.h"
+#include "summary.h"
+
+namespace meshdiff::cli {
+
+using json = nlohmann::ordered_json;
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0)
+{
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+json stats_json(const Stats& s)
+{
+    json j;
+    j["count"] = s.count;
+    j["min"] = number(s.min);
+    j["max"] = number(s.max);
+    j["mean"] = number(s.mean);
+    j["rms"] = number(s.rms);
+    j["stddev"] = number(s.stddev);
+    j["median"] = number(s.median);
+    j["p95"] = number(s.p95);
+    j["p99"] = number(s.p99);
+    j["area_weighted_mean"] = number(s.area_weighted_mean);
+    j["overflow"] = s.overflow;
+    j["nonfinite"] = s.nonfinite;
+    json edges = json::array();
+    for (double e : s.histogram.edges) {
+        edges.push_back(number(e));
+    }
+    j["histogram"] = {{"edges", edges}, {"counts", s.histogram.counts}};
+    return j;
+}
+
+std::vector<const ComponentInfo*> selected_metrics(const Registry& reg,
+                                                   const std::vector<std::string>& names)
+{
+    std::vector<const ComponentInfo*> out;
+    if (names.empty()) {
+        out = reg.components(ComponentKind::Metric);
+        if (out.empty()) {
+            throw Error("no metric plugin is loaded");
+        }
+        return out;
+    }
+    for (const auto& n : names) {
+        const ComponentInfo* info = &reg.find(ComponentKind::Metric, n);
+        if (std::find(out.begin(), out.end(), info) == out.end()) {
+            out.push_back(info);
+        }
+    }
+    return out;
+}
+
+// Runs every metric on one direction; appends the fields of the forward direction to `out`.
+json run_metrics(Registry& reg, const Comparison& cmp,
+                 const std::vector<const ComponentInfo*>& metrics, const CompareSettings& s,
+                 Progress& progress, json& timings, const std::string& timing_prefix,
+                 CompareOutput* out)
+{
+    json result = json::object();
+    for (const ComponentInfo* info : metrics) {
+        const ParamSet params = Registry::params_for(*info, s.overrides);
+        const auto t0 = std::chrono::steady_clock::now();
+        MetricResult r = Registry::invoke(
+            *info, [&] { return reg.metric(*info).compute(cmp, params, progress); });
+        timings[timing_prefix + std::string(info->short_name())] = seconds_since(t0);
+        json obj = json::object();
+        for (auto& f : r.fields) {
+            const std::size_t expected = f.field.location == Location::Vertex
+                                             ? cmp.base().n_vertices()
+                                             : cmp.base().n_faces();
+            if (f.field.values.size() != expected) {
+                throw Error(info->id + ": field '" + f.field.name + "' has " +
+                            std::to_string(f.field.values.size()) + " values for " +
+                            std::to_string(expected) + " elements");
+            }
+            if (!f.report_key.empty()) {
+                const std::vector<double> no_weights;
+                const auto& w = f.field.location == Location::Vertex ? cmp.base_vertex_areas()
+                                                                      : no_weights;
+                obj[f.report_key] =
+                    stats_json(summarize(f.field.values, w, default_overflow_threshold, s.bins));
+            }
+            if (out) {
+                (f.field.location == Location::Vertex ? out->vertex_fields : out->face_fields)
+                    .push_back(std::move(f.field));
+            }
+        }
+        for (const auto& [path, value] : r.scalars) {
+            set_path(obj, path, number(value));
+        }
+        if (!r.warnings.empty()) {
+            obj["warnings"] = r.warnings;
+        }
+        result[std::string(info->short_name())] = obj;
+    }
+    return result;
+}
+
+} // namespace
+
+CompareOutput run_compare(Registry& reg, const CompareSettings& s, Progress& progress)
+{
+    const auto metrics = selected_metrics(reg, s.metrics);
+    CompareOutput out;
+    json timings = json::object();
+    auto t0 = std::chrono::steady_clock::now();
+    out.base = load_mesh(reg, s.base, s.overrides, progress);
+    const TriangleMesh other = load_mesh(reg, s.other, s.overrides, progress);
+    timings["load"] = seconds_since(t0);
+
+    const Comparison cmp(out.base, other, s.seed, s.threads);
+    // The shared work, done once and timed on its own: both indices and the comparison pairs.
+    t0 = std::chrono::steady_clock::now();
+    cmp.pairs(NormalCheck::Count, progress);
+    if (s.both_directions) {
+        cmp.reversed().pairs(NormalCheck::Count, progress);
+    }
+    timings["index"] = seconds_since(t0);
+
+    json report;
+    report["tool"] = {{"name", "meshdiff"}, {"version", std::string(version())}};
+    report["inputs"] = {{"base", mesh_summary(reg, out.base, s.base)},
+                        {"other", mesh_summary(reg, other, s.other)}};
+    json settings;
+    settings["seed"] = s.seed;
+    settings["threads"] = s.threads;
+    settings["bins"] = s.bins;
+    json ids = json::array();
+    json params = json::object();
+    json versions = json::object();
+    for (const ComponentInfo* info : metrics) {
+        ids.push_back(info->id);
+        versions[info->id] = info->version;
+        for (const auto& [k, v] : Registry::params_for(*info, s.overrides).values()) {
+            std::visit([&](const auto& x) { params[info->id + "." + k] = x; }, v);
+        }
+    }
+    settings["metrics"] = ids;
+    settings["versions"] = versions;
+    settings["params"] = params;
+    report["settings"] = settings;
+    report["metrics"] = run_metrics(reg, cmp, metrics, s, progress, timings, "", &out);
+    if (s.both_directions) {
+        report["metrics"]["reverse"] =
+            run_metrics(reg, cmp.reversed(), metrics, s, progress, timings, "reverse.", nullptr);
+    }
+    report["timings_s"] = timings;
+    out.report = std::move(report);
+    return out;
+}
+
+std::string fields_csv(const TriangleMesh& base, const std::vector<ScalarField>& fields)
+{
+    std::string csv = "vertex,x,y,z";
+    for (const auto& f : fields) {
+        csv += "," + f.name;
+    }
+    csv += "\n";
+    csv.reserve(base.n_vertices() * (4 + fields.size()) * 24);
+    char buf[64];
+    auto put = [&](double v) {
+        const int n = std::snprintf(buf, sizeof buf, ",%.17g", v);
+        csv.append(buf, static_cast<std::size_t>(n));
+    };
+    for (std::size_t v = 0; v < base.n_vertices(); ++v) {
+        csv += std::to_string(v);
+        put(base.positions[v].x);
+        put(base.positions[v].y);
+        put(base.positions[v].z);
+        for (const auto& f : fields) {
+            put(f.values[v]);
+        }
+        csv += "\n";
+    }
+    return csv;
+}
+
+namespace {
+
+void flatten(const json& j, const std::string& prefix, std::string& out)
+{
+    char buf[64];
+    auto num = [&](const json& v) {
+        if (v.is_null()) {
+            return std::string("n/a");
+        }
+        if (v.is_number_integer() || v.is_number_unsigned()) {
+            return v.dump();
+        }
+        std::snprintf(buf, sizeof buf, "%.6g", v.get<double>());
+        return std::string(buf);
+    };
+    if (j.is_object() && j.contains("histogram")) {
+        out += prefix + ": mean " + num(j["mean"]) + "  rms " + num(j["rms"]) + "  max " +
+               num(j["max"]) + "  p95 " + num(j["p95"]) + "  (n " + num(j["count"]);
+        if (j["overflow"].get<std::size_t>() > 0) {
+            out += ", overflow " + num(j["overflow"]);
+        }
+        if (j["nonfinite"].get<std::size_t>() > 0) {
+            out += ", undefined " + num(j["nonfinite"]);
+        }
+        out += ")\n";
+        return;
+    }
+    if (j.is_object()) {
+        for (const auto& [k, v] : j.items()) {
+            flatten(v, prefix.empty() ? k : prefix + "." + k, out);
+        }
+        return;
+    }
+    if (j.is_array()) {
+        out += prefix + ": " + j.dump() + "\n";
+        return;
+    }
+    out += prefix + ": " + (j.is_string() ? j.get<std::string>() : num(j)) + "\n";
+}
+
+} // namespace
+
+std::string format_report(const json& report)
+{
+    std::string out;
+    flatten(report["metrics"], "", out);
+    return out;
+}
+
+} // namespace meshdiff::cli

@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: MIT
+// The comparison engine behind `meshdiff compare`: runs the selected metric plugins over one
+// shared Comparison and builds the report of DESIGN §4, the CSV and the fields PLY.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "meshdiff/metric.h"
+#include "meshdiff/registry.h"
+
+namespace meshdiff::cli {
+
+struct CompareSettings
+{
+    std::string base, other;          //!< paths or URIs
+    std::vector<std::string> metrics; //!< ids or short names; empty = every metric plugin
+    ParamOverrides overrides;
+    bool both_directions = false;
+    std::uint64_t seed = 0;
+    int threads = 0;
+    int bins = 64;
+};
+
+//! Everything one run produced: the report and the per-vertex fields of BASE, in column order.
+struct CompareOutput
+{
+    nlohmann::ordered_json report;
+    TriangleMesh base;                    //!< BASE as loaded
+    std::vector<ScalarField> vertex_fields; //!< every per-vertex field, CSV column order
+    std::vector<ScalarField> face_fields;
+};
+
+//! \brief Loads both meshes, runs the metrics and builds the report.
+//! \throw IOError, InvalidInputError, ParamError, Error (unknown metric), Cancelled
+CompareOutput run_compare(Registry& registry, const CompareSettings& settings,
+                          Progress& progress = Progress::none());
+
+//! The CSV of DESIGN §4: `vertex,x,y,z,` then one column per field, 17 significant digits.
+std::string fields_csv(const TriangleMesh& base, const std::vector<ScalarField>& fields);
+
+//! A flat, human-readable digest of a report's metrics (one line per statistic or number).
+std::string format_report(const nlohmann::ordered_json& report);
+
+} // namespace meshdiff::cli

@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: MIT
+// Adapter: registers metric.area_volume.
+#include "area_volume.h"
+#include "meshdiff/plugin.h"
+
+namespace {
+
+using namespace meshdiff;
+
+class AreaVolumeMetric final : public Metric
+{
+public:
+    MetricResult compute(const Comparison& cmp, const ParamSet&, Progress&) const override
+    {
+        const auto b = area_volume::measure(cmp.base());
+        const auto o = area_volume::measure(cmp.other());
+        MetricResult r;
+        auto change = [&](const std::string& key, double x, double y) {
+            r.scalars.emplace_back(key + ".base", x);
+            r.scalars.emplace_back(key + ".other", y);
+            r.scalars.emplace_back(key + ".change_pct", area_volume::change_pct(x, y));
+        };
+        change("area", b.area, o.area);
+        change("volume", b.volume, o.volume);
+        change("volume_paper", b.volume_paper, o.volume_paper);
+        return r;
+    }
+};
+
+void register_components(Registrar& r)
+{
+    r.add_metric({.id = "metric.area_volume",
+                  .display_name = "Area and volume",
+                  .description =
+                      "Surface area, signed volume by the divergence theorem (exact for closed "
+                      "meshes) and the paper's volume estimate (§3.3, eq. 6, about the mean of "
+                      "the vertices) of both meshes, with the change in percent (Table 2).",
+                  .version = "1.0"},
+                 [] { return std::unique_ptr<Metric>(new AreaVolumeMetric); });
+}
+
+} // namespace
+
+MESHDIFF_PLUGIN(register_components)

@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: MIT
+// Adapter: registers metric.topology.
+#include "meshdiff/plugin.h"
+#include "topology.h"
+
+namespace {
+
+using namespace meshdiff;
+
+void add_counts(MetricResult& r, const std::string& side, const topology::TopologyCounts& t)
+{
+    const std::pair<const char*, double> rows[] = {
+        {"vertices", double(t.vertices)},
+        {"faces", double(t.faces)},
+        {"edges", double(t.edges)},
+        {"components", double(t.components)},
+        {"boundary_edges", double(t.boundary_edges)},
+        {"boundary_loops", double(t.boundary_loops)},
+        {"euler_characteristic", double(t.euler_characteristic)},
+        {"genus", double(t.genus)},
+        {"closed_components", double(t.closed_components)},
+        {"non_manifold_edges", double(t.non_manifold_edges)},
+        {"non_manifold_vertices", double(t.non_manifold_vertices)},
+        {"degenerate_faces", double(t.degenerate_faces)},
+        {"unreferenced_vertices", double(t.unreferenced_vertices)},
+        {"inconsistent_edges", double(t.inconsistent_edges)},
+    };
+    for (const auto& [k, v] : rows) {
+        r.scalars.emplace_back(side + "." + k, v);
+    }
+}
+
+class TopologyMetric final : public Metric
+{
+public:
+    MetricResult compute(const Comparison& cmp, const ParamSet&, Progress&) const override
+    {
+        MetricResult r;
+        add_counts(r, "base", topology::count_topology(cmp.base()));
+        add_counts(r, "other", topology::count_topology(cmp.other()));
+        return r;
+    }
+};
+
+void register_components(Registrar& r)
+{
+    r.add_metric({.id = "metric.topology",
+                  .display_name = "Topology",
+                  .description =
+                      "Counts of both meshes: vertices, faces, edges, connected components, "
+                      "boundary loops, Euler characteristic, genus of the closed components, "
+                      "non-manifold edges and vertices, degenerate faces, unreferenced vertices.",
+                  .version = "1.0"},
+                 [] { return std::unique_ptr<Metric>(new TopologyMetric); });
+}
+
+} // namespace
+
+MESHDIFF_PLUGIN(register_components)
