@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Speed of the hot paths against CGAL 5.5 on the same machine, same run, same files.
+#   bench/run.sh [RESOLUTION] [TARGET_FACES]
+# Builds build-bench/ (Release, -DMESHDIFF_BENCH=ON), makes a fine gen:isosurface pair and its
+# meshoptimizer simplification, then times whole processes with /usr/bin/time (wall, max RSS).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+res="${1:-400}"
+target="${2:-100000}"
+apt_needed=()
+for p in libcgal-dev libmeshoptimizer-dev libgmp-dev libmpfr-dev time; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || apt_needed+=("$p")
+done
+if [ ${#apt_needed[@]} -gt 0 ]; then
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${apt_needed[@]}"
+fi
+cmake -S . -B build-bench -G Ninja -DCMAKE_BUILD_TYPE=Release -DMESHDIFF_BENCH=ON -DMESHDIFF_TESTS=OFF >/dev/null
+cmake --build build-bench -j "${MESHDIFF_JOBS:-2}" --target meshdiff bench_make_pair bench_cgal >/dev/null
+dir=build-bench/data
+mkdir -p "$dir"
+fine="$dir/fine_$res.ply"
+coarse="$dir/coarse_${res}_$target.ply"
+[ -f "$coarse" ] || ./build-bench/bin/bench_make_pair "$res" "$target" "$fine" "$coarse"
+md=./build-bench/bin/meshdiff
+timed() { # label, command...: prints "label wall_s rss_mb"
+  local label=$1; shift
+  /usr/bin/time -f "%e %M" -o /tmp/meshdiff_bench_time "$@" >/dev/null
+  read -r wall rss </tmp/meshdiff_bench_time
+  printf "%-44s %8.2f s %8.0f MB\n" "$label" "$wall" "$((rss / 1024))"
+  echo "$wall" >/tmp/meshdiff_bench_last
+}
+ratio() { python3 -c "print(f'  ratio meshdiff/CGAL: {$1/$2:.3f}')"; }
+diag=$($md info "$fine" --json --quiet | python3 -c "import json,sys; print(json.load(sys.stdin)['bbox_diagonal'])")
+tol=$(python3 -c "print(1e-4 * $diag)")
+echo "pair: $fine / $coarse, diag $diag"
+for dirn in "fine coarse" "coarse fine"; do
+  set -- $dirn
+  a="$dir/${1}_$res.ply"; [ "$1" = coarse ] && a="$coarse"
+  b="$dir/${2}_$res.ply"; [ "$2" = coarse ] && b="$coarse"
+  timed "CGAL exact distance $1->$2" ./build-bench/bin/bench_cgal distance "$a" "$b"; c=$(cat /tmp/meshdiff_bench_last)
+  timed "meshdiff exact distance $1->$2 (2 threads)" $md compare "$a" "$b" --metrics distance --threads 2 --quiet; m=$(cat /tmp/meshdiff_bench_last)
+  ratio "$m" "$c"
+  timed "meshdiff exact distance $1->$2 (1 thread)" $md compare "$a" "$b" --metrics distance --threads 1 --quiet; m=$(cat /tmp/meshdiff_bench_last)
+  ratio "$m" "$c"
+done
+timed "CGAL bounded symmetric Hausdorff 1e-4 diag" ./build-bench/bin/bench_cgal hausdorff "$fine" "$coarse" "$tol"; c=$(cat /tmp/meshdiff_bench_last)
+timed "meshdiff bounded symmetric Hausdorff 1e-4" $md compare "$fine" "$coarse" --metrics hausdorff --threads 2 --quiet; m=$(cat /tmp/meshdiff_bench_last)
+ratio "$m" "$c"
+timed "meshdiff bounded symmetric Hausdorff 1e-6" $md compare "$fine" "$coarse" --metrics hausdorff --set hausdorff.tolerance=1e-6 --threads 2 --quiet
+timed "meshdiff full default compare" $md compare "$fine" "$coarse" --threads 2 --quiet
