@@ -356,27 +356,44 @@ int cmd_compare(Registry& reg, const Options& o, std::ostream& out)
 int cmd_demo(Registry& reg, const Options& o, std::ostream& out)
 {
     expect_args(o, 0, "no arguments");
-    out << "meshdiff demo: until the study command lands, the demo runs `meshdiff info` on the\n"
-           "built-in shapes (analytic sphere and torus, and the isosurface that stands in for the\n"
-           "paper's wind-tunnel case study).\n";
+    out << "meshdiff demo: until the study command lands, the demo shows `info` on the built-in\n"
+           "shapes and compares the built-in isosurface (the stand-in for the paper's wind-tunnel\n"
+           "case study, 40k triangles) with a coarse extraction of the same field.\n";
     const std::vector<std::pair<std::string, std::string>> shapes = {
         {"icosphere", "gen:icosphere?subdivisions=4"},
         {"torus", "gen:torus?major=1&minor=0.3"},
         {"isosurface", "gen:isosurface"}};
     json all = json::object();
+    const fs::path dir = o.out_dir;
+    if (!o.out_dir.empty()) {
+        fs::create_directories(dir);
+    }
     for (const auto& [name, uri] : shapes) {
         const TriangleMesh mesh = load_mesh(reg, uri, o.overrides);
         const json s = mesh_summary(reg, mesh, uri);
         out << "\n$ meshdiff info " << uri << "\n" << format_summary(s);
         all[name] = s;
         if (!o.out_dir.empty()) {
-            fs::create_directories(o.out_dir);
-            save_mesh(reg, mesh, fs::path(o.out_dir) / (name + ".ply"), o.overrides);
+            save_mesh(reg, mesh, dir / (name + ".ply"), o.overrides);
         }
     }
+    CompareSettings cs;
+    cs.base = "gen:isosurface";
+    cs.other = "gen:isosurface?resolution=30";
+    cs.overrides = o.overrides;
+    cs.seed = o.seed;
+    cs.threads = o.threads;
+    cs.both_directions = true;
+    out << "\n$ meshdiff compare " << cs.base << " " << cs.other << " --both-directions\n";
+    Progress progress = make_progress(o);
+    const CompareOutput r = run_compare(reg, cs, progress);
+    out << format_report(r.report);
     if (!o.out_dir.empty()) {
-        write_file_atomic(fs::path(o.out_dir) / "demo.json", all.dump(2) + "\n");
-        out << "\nwrote " << (fs::path(o.out_dir) / "demo.json").string() << " and one .ply per shape\n";
+        write_file_atomic(dir / "shapes.json", all.dump(2) + "\n");
+        write_file_atomic(dir / "report.json", r.report.dump(2) + "\n");
+        write_file_atomic(dir / "fields.csv", fields_csv(r.base, r.vertex_fields));
+        out << "\nwrote " << (dir / "report.json").string() << ", fields.csv, shapes.json and one "
+            << ".ply per shape to " << dir.string() << "\n";
     }
     return Success;
 }
