@@ -8,14 +8,14 @@ cd "$(dirname "$0")/.."
 res="${1:-400}"
 target="${2:-100000}"
 apt_needed=()
-for p in libcgal-dev libmeshoptimizer-dev libgmp-dev libmpfr-dev time; do
+for p in libcgal-dev libmeshoptimizer-dev libgmp-dev libmpfr-dev libembree-dev time; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || apt_needed+=("$p")
 done
 if [ ${#apt_needed[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${apt_needed[@]}"
 fi
 cmake -S . -B build-bench -G Ninja -DCMAKE_BUILD_TYPE=Release -DMESHDIFF_BENCH=ON -DMESHDIFF_TESTS=OFF >/dev/null
-cmake --build build-bench -j "${MESHDIFF_JOBS:-2}" --target meshdiff bench_make_pair bench_cgal >/dev/null
+cmake --build build-bench -j "${MESHDIFF_JOBS:-2}" --target meshdiff bench_make_pair bench_cgal bench_embree >/dev/null
 dir=build-bench/data
 mkdir -p "$dir"
 fine="$dir/fine_$res.ply"
@@ -48,3 +48,5 @@ timed "meshdiff bounded symmetric Hausdorff 1e-4" $md compare "$fine" "$coarse" 
 ratio "$m" "$c"
 timed "meshdiff bounded symmetric Hausdorff 1e-6" $md compare "$fine" "$coarse" --metrics hausdorff --set hausdorff.tolerance=1e-6 --threads 2 --quiet
 timed "meshdiff full default compare" $md compare "$fine" "$coarse" --threads 2 --quiet
+echo "closest-point index, same queries (fine vertices onto the coarse mesh):"
+./build-bench/bin/bench_embree "$coarse" "$fine"

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
-#include <regex>
 
 #include <gtest/gtest.h>
 
@@ -20,21 +19,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::vector<fs::path> bad_files()
-{
-    std::vector<fs::path> files;
-    for (const auto& e : fs::recursive_directory_iterator(test::test_data_dir() / "bad")) {
-        if (e.is_regular_file() && e.path().filename() != "README.md") {
-            files.push_back(e.path());
-        }
-    }
-    std::sort(files.begin(), files.end());
-    return files;
-}
-
-// ":12:" (a line) or "vertex 3", "face 7", "element 2", "triangle 9", "facet 1", "byte 80".
-const std::regex location(R"(:[0-9]+:|\b(vertex|face|element|triangle|facet|byte|polygon|strip|index) [0-9]+)");
-
 class BadInput : public ::testing::TestWithParam<fs::path>
 {
 };
@@ -47,22 +31,7 @@ TEST_P(BadInput, ReaderThrowsOneClearError)
     static bool loaded = (reg.load_directory(test::plugin_dir()), true);
     ASSERT_TRUE(loaded);
     const std::string path = GetParam().string();
-    try {
-        load_mesh(reg, path);
-        ADD_FAILURE() << path << ": loaded without an error";
-    } catch (const IOError& e) {
-        const std::string what = e.what();
-        EXPECT_NE(what.find(path), std::string::npos) << what;
-        EXPECT_TRUE(std::regex_search(what, location)) << what;
-        EXPECT_EQ(what.find('\n'), std::string::npos) << what;
-    } catch (const InvalidInputError& e) {
-        const std::string what = e.what();
-        EXPECT_NE(what.find(path), std::string::npos) << what;
-        EXPECT_TRUE(std::regex_search(what, location)) << what;
-        EXPECT_EQ(what.find('\n'), std::string::npos) << what;
-    } catch (const std::exception& e) {
-        ADD_FAILURE() << path << ": wrong exception type: " << e.what();
-    }
+    test::expect_located_error([&] { load_mesh(reg, path); }, path);
 }
 
 TEST_P(BadInput, CliExitsOneWithOneLine)
@@ -79,14 +48,8 @@ TEST_P(BadInput, CliExitsOneWithOneLine)
     EXPECT_TRUE(test::read_bytes(dir / "out").empty());
 }
 
-INSTANTIATE_TEST_SUITE_P(Corpus, BadInput, ::testing::ValuesIn(bad_files()),
+INSTANTIATE_TEST_SUITE_P(Corpus, BadInput, ::testing::ValuesIn(test::bad_files()),
                          [](const ::testing::TestParamInfo<fs::path>& info) {
-                             std::string name = info.param.parent_path().filename().string() +
-                                                "_" + info.param.filename().string();
-                             for (auto& c : name) {
-                                 if (!std::isalnum(static_cast<unsigned char>(c))) {
-                                     c = '_';
-                                 }
-                             }
-                             return name;
+                             return test::param_name(info.param.parent_path().filename().string() +
+                                                     "_" + info.param.filename().string());
                          });

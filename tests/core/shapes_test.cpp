@@ -1,61 +1,15 @@
 // SPDX-License-Identifier: MIT
 #include "meshdiff/shapes.h"
 
-#include <map>
-
 #include <gtest/gtest.h>
+
+#include "mesh_checks.h"
 
 #include "meshdiff/errors.h"
 
 using namespace meshdiff;
 
-namespace {
-
-double area(const TriangleMesh& m)
-{
-    double a = 0;
-    for (std::size_t f = 0; f < m.n_faces(); ++f) {
-        a += face_area(m, f);
-    }
-    return a;
-}
-
-// Divergence-theorem volume: exact for a closed, consistently oriented mesh.
-double volume(const TriangleMesh& m)
-{
-    double v = 0;
-    for (const Face& f : m.faces) {
-        v += dot(m.positions[f[0]], cross(m.positions[f[1]], m.positions[f[2]])) / 6;
-    }
-    return v;
-}
-
-// Every edge used exactly twice, once in each direction: closed and consistently oriented.
-bool closed_and_oriented(const TriangleMesh& m)
-{
-    std::map<std::pair<std::uint32_t, std::uint32_t>, int> half;
-    for (const Face& f : m.faces) {
-        for (int i = 0; i < 3; ++i) {
-            if (++half[{f[i], f[(i + 1) % 3]}] > 1) {
-                return false;
-            }
-        }
-    }
-    for (const auto& [e, n] : half) {
-        if (!half.count({e.second, e.first})) {
-            return false;
-        }
-    }
-    return true;
-}
-
-int euler(const TriangleMesh& m)
-{
-    return static_cast<int>(m.n_vertices()) - static_cast<int>(m.n_faces() * 3 / 2) +
-           static_cast<int>(m.n_faces());
-}
-
-} // namespace
+using test::closed_and_oriented;
 
 TEST(Shapes, IcosphereCountsAndConvergingArea)
 {
@@ -65,16 +19,16 @@ TEST(Shapes, IcosphereCountsAndConvergingArea)
         EXPECT_EQ(m.n_faces(), 20u << (2 * k));
         EXPECT_EQ(m.n_vertices(), 10u * (1u << (2 * k)) + 2);
         EXPECT_TRUE(closed_and_oriented(m));
-        EXPECT_EQ(euler(m), 2);
+        EXPECT_EQ(test::closed_euler_characteristic(m), 2);
         for (const Vec3& p : m.positions) {
             EXPECT_NEAR(norm(p), 2.0, 1e-12);
         }
         // An inscribed polyhedron: area and volume approach the sphere's from below.
-        const double err = shapes::sphere_area(2.0) - area(m);
+        const double err = shapes::sphere_area(2.0) - test::total_area(m);
         EXPECT_GT(err, 0);
         EXPECT_LT(err, previous_error);
         previous_error = err;
-        EXPECT_LT(volume(m), shapes::sphere_volume(2.0));
+        EXPECT_LT(test::enclosed_volume(m), shapes::sphere_volume(2.0));
     }
     EXPECT_LT(previous_error / shapes::sphere_area(2.0), 2e-3);
 }
@@ -84,18 +38,18 @@ TEST(Shapes, UvSphereIsClosedWithOutwardNormals)
     const auto m = shapes::uv_sphere(1.5, 24, 12);
     EXPECT_EQ(m.n_faces(), 2u * 24 * 11);
     EXPECT_TRUE(closed_and_oriented(m));
-    EXPECT_EQ(euler(m), 2);
-    EXPECT_GT(volume(m), 0.95 * shapes::sphere_volume(1.5));
-    EXPECT_LT(volume(m), shapes::sphere_volume(1.5));
+    EXPECT_EQ(test::closed_euler_characteristic(m), 2);
+    EXPECT_GT(test::enclosed_volume(m), 0.95 * shapes::sphere_volume(1.5));
+    EXPECT_LT(test::enclosed_volume(m), shapes::sphere_volume(1.5));
 }
 
 TEST(Shapes, TorusGenusOneAndConvergingAreaVolume)
 {
     const auto m = shapes::torus(2.0, 0.5, 200, 100);
     EXPECT_TRUE(closed_and_oriented(m));
-    EXPECT_EQ(euler(m), 0);
-    EXPECT_NEAR(area(m), shapes::torus_area(2.0, 0.5), 1e-3 * shapes::torus_area(2.0, 0.5));
-    EXPECT_NEAR(volume(m), shapes::torus_volume(2.0, 0.5), 1e-3 * shapes::torus_volume(2.0, 0.5));
+    EXPECT_EQ(test::closed_euler_characteristic(m), 0);
+    EXPECT_NEAR(test::total_area(m), shapes::torus_area(2.0, 0.5), 1e-3 * shapes::torus_area(2.0, 0.5));
+    EXPECT_NEAR(test::enclosed_volume(m), shapes::torus_volume(2.0, 0.5), 1e-3 * shapes::torus_volume(2.0, 0.5));
 }
 
 TEST(Shapes, TorusCurvatureFormulas)
@@ -115,8 +69,8 @@ TEST(Shapes, CubeExactAreaAndVolume)
         EXPECT_EQ(m.n_faces(), 12u * n * n);
         EXPECT_EQ(m.n_vertices(), 6u * n * n + 2);
         EXPECT_TRUE(closed_and_oriented(m));
-        EXPECT_NEAR(area(m), 24.0, 1e-12);
-        EXPECT_NEAR(volume(m), 8.0, 1e-12);
+        EXPECT_NEAR(test::total_area(m), 24.0, 1e-12);
+        EXPECT_NEAR(test::enclosed_volume(m), 8.0, 1e-12);
     }
 }
 
@@ -125,7 +79,7 @@ TEST(Shapes, PlaneGridUnitAreaUpNormals)
     const auto m = shapes::plane_grid(7, 5, 1.0);
     EXPECT_EQ(m.n_faces(), 70u);
     EXPECT_EQ(m.n_vertices(), 48u);
-    EXPECT_NEAR(area(m), 1.0, 1e-14);
+    EXPECT_NEAR(test::total_area(m), 1.0, 1e-14);
     for (const Face& f : m.faces) {
         const Vec3 n = cross(m.positions[f[1]] - m.positions[f[0]], m.positions[f[2]] - m.positions[f[0]]);
         EXPECT_GT(n.z, 0);

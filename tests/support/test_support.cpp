@@ -1,12 +1,16 @@
 // SPDX-License-Identifier: MIT
 #include "test_support.h"
 
+#include "meshdiff/errors.h"
+
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cctype>
 #include <cstdlib>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <stdexcept>
 
@@ -55,6 +59,46 @@ std::string read_bytes(const fs::path& path)
     std::ostringstream ss;
     ss << in.rdbuf();
     return ss.str();
+}
+
+std::vector<fs::path> bad_files(const std::string& format)
+{
+    std::vector<fs::path> files;
+    const fs::path root = test_data_dir() / "bad" / format;
+    for (const auto& e : fs::recursive_directory_iterator(root)) {
+        if (e.is_regular_file() && e.path().filename() != "README.md") {
+            files.push_back(e.path());
+        }
+    }
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+void expect_located_error(const std::function<void()>& load, const std::string& path)
+{
+    static const std::regex location(
+        R"(:[0-9]+:|\b(vertex|face|element|triangle|facet|byte|polygon|strip|index) [0-9]+)");
+    try {
+        load();
+        ADD_FAILURE() << path << ": loaded without an error";
+    } catch (const std::exception& e) {
+        const std::string what = e.what();
+        EXPECT_TRUE(dynamic_cast<const IOError*>(&e) || dynamic_cast<const InvalidInputError*>(&e))
+            << path << ": wrong exception type: " << what;
+        EXPECT_NE(what.find(path), std::string::npos) << what;
+        EXPECT_TRUE(std::regex_search(what, location)) << what;
+        EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+    }
+}
+
+std::string param_name(std::string text)
+{
+    for (auto& c : text) {
+        if (!std::isalnum(static_cast<unsigned char>(c))) {
+            c = '_';
+        }
+    }
+    return text;
 }
 
 } // namespace meshdiff::test

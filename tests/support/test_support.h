@@ -3,7 +3,9 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -23,6 +25,17 @@ std::filesystem::path cli_path();
 std::filesystem::path temp_dir();
 //! Whole file as bytes. \throw std::runtime_error.
 std::string read_bytes(const std::filesystem::path& path);
+
+//! Every file under tests/data/bad (or its sub-folder `format`), sorted; READMEs left out.
+std::vector<std::filesystem::path> bad_files(const std::string& format = "");
+
+//! \brief Runs `load`, which must throw IOError or InvalidInputError whose one-line message
+//! names `path` and a position (":LINE:" or "vertex N", "face N", "byte N", ...). Adds a
+//! GoogleTest failure otherwise.
+void expect_located_error(const std::function<void()>& load, const std::string& path);
+
+//! A GoogleTest parameter name made of the letters and digits of `text` ('_' for the rest).
+std::string param_name(std::string text);
 
 } // namespace meshdiff::test
 

@@ -146,13 +146,7 @@ TEST_P(RealTopology, MatchesSources)
 
 INSTANTIATE_TEST_SUITE_P(Sources, RealTopology, ::testing::ValuesIn(sources),
                          [](const ::testing::TestParamInfo<Expected>& info) {
-                             std::string name = info.param.file;
-                             for (auto& c : name) {
-                                 if (!std::isalnum(static_cast<unsigned char>(c))) {
-                                     c = '_';
-                                 }
-                             }
-                             return name;
+                             return test::param_name(info.param.file);
                          });
 
 TEST(Topology, SpiderDegenerateAndFlippedCounts)

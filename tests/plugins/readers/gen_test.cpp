@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "gen.h"
 
-#include <map>
-
 #include <gtest/gtest.h>
+
+#include "mesh_checks.h"
 
 #include "isosurface.h"
 #include "meshdiff/errors.h"
@@ -11,37 +11,7 @@
 
 using namespace meshdiff;
 
-namespace {
-
-// Every edge used exactly twice, once in each direction.
-bool closed_and_oriented(const TriangleMesh& m)
-{
-    std::map<std::pair<std::uint32_t, std::uint32_t>, int> half;
-    for (const Face& f : m.faces) {
-        for (int i = 0; i < 3; ++i) {
-            if (++half[{f[i], f[(i + 1) % 3]}] > 1) {
-                return false;
-            }
-        }
-    }
-    for (const auto& [e, n] : half) {
-        if (!half.count({e.second, e.first})) {
-            return false;
-        }
-    }
-    return true;
-}
-
-double volume(const TriangleMesh& m)
-{
-    double v = 0;
-    for (const Face& f : m.faces) {
-        v += dot(m.positions[f[0]], cross(m.positions[f[1]], m.positions[f[2]])) / 6;
-    }
-    return v;
-}
-
-} // namespace
+using test::closed_and_oriented;
 
 TEST(Isosurface, SphereFieldGivesAClosedSphereOfTheRightVolume)
 {
@@ -51,7 +21,7 @@ TEST(Isosurface, SphereFieldGivesAClosedSphereOfTheRightVolume)
         const auto m = gen::marching_tetrahedra(sphere, 0.0, -1.3, 1.3, res);
         EXPECT_TRUE(closed_and_oriented(m));
         EXPECT_EQ(static_cast<long>(m.n_vertices()) - static_cast<long>(m.n_faces()) / 2, 2);
-        const double err = std::abs(volume(m) - shapes::sphere_volume(1.0));
+        const double err = std::abs(test::enclosed_volume(m) - shapes::sphere_volume(1.0));
         EXPECT_LT(err, previous);
         previous = err;
         // Linear interpolation of the distance field along a grid edge of length <= sqrt(3) h
@@ -71,7 +41,7 @@ TEST(Isosurface, DemoFieldIsAClosedManifoldOfAbout40kTriangles)
     EXPECT_TRUE(closed_and_oriented(m));
     EXPECT_GT(m.n_faces(), 35000u);
     EXPECT_LT(m.n_faces(), 45000u);
-    EXPECT_GT(volume(m), 0); // outward normals
+    EXPECT_GT(test::enclosed_volume(m), 0); // outward normals
     // Three closed components, one a handle: chi = 2 + 2 + 0.
     EXPECT_EQ(static_cast<long>(m.n_vertices()) - static_cast<long>(m.n_faces()) / 2, 4);
 }

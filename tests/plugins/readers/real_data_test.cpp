@@ -70,11 +70,5 @@ TEST(RealDataGz, CompressedCopyLoadsTheSame)
 
 INSTANTIATE_TEST_SUITE_P(Sources, RealData, ::testing::ValuesIn(sources),
                          [](const ::testing::TestParamInfo<Expected>& info) {
-                             std::string name = info.param.file;
-                             for (auto& c : name) {
-                                 if (!std::isalnum(static_cast<unsigned char>(c))) {
-                                     c = '_';
-                                 }
-                             }
-                             return name;
+                             return test::param_name(info.param.file);
                          });

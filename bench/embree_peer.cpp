@@ -1,0 +1,131 @@
+// SPDX-License-Identifier: MIT
+// Closest-point queries: meshdiff's own BVH against Embree 3's rtcPointQuery, single thread,
+// same mesh, same queries, same closest-point-on-triangle routine (so only the trees differ).
+//   bench_embree MESH QUERIES   (queries: the vertices of the second mesh)
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include <embree3/rtcore.h>
+
+#include "meshdiff/mesh_io.h"
+#include "meshdiff/registry.h"
+#include "meshdiff/spatial.h"
+
+using namespace meshdiff;
+
+namespace {
+
+struct QueryState
+{
+    const TriangleMesh* mesh;
+    Vec3 p;
+    double best = HUGE_VAL;
+};
+
+bool point_query(RTCPointQueryFunctionArguments* args)
+{
+    auto* s = static_cast<QueryState*>(args->userPtr);
+    const Face& f = s->mesh->faces[args->primID];
+    const auto c = closest_point_on_triangle(s->p, s->mesh->positions[f[0]],
+                                             s->mesh->positions[f[1]], s->mesh->positions[f[2]]);
+    if (c.distance < s->best) {
+        s->best = c.distance;
+        // Embree culls in float: keep the radius a little above the double answer.
+        args->query->radius = static_cast<float>(c.distance * (1 + 1e-6)) + 1e-30f;
+        return true;
+    }
+    return false;
+}
+
+double seconds(std::chrono::steady_clock::time_point t0)
+{
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    if (argc != 3) {
+        std::fprintf(stderr, "usage: bench_embree MESH QUERIES\n");
+        return 2;
+    }
+    Registry reg;
+    for (const auto& d : Registry::default_plugin_dirs()) {
+        reg.load_directory(d);
+    }
+    const TriangleMesh mesh = load_mesh(reg, argv[1]);
+    const TriangleMesh queries = load_mesh(reg, argv[2]);
+
+    auto t0 = std::chrono::steady_clock::now();
+    const TriangleBvh bvh(mesh);
+    const double build_own = seconds(t0);
+    t0 = std::chrono::steady_clock::now();
+    double sum_own = 0;
+    for (const Vec3& p : queries.positions) {
+        sum_own += bvh.closest(p).distance;
+    }
+    const double query_own = seconds(t0);
+
+    t0 = std::chrono::steady_clock::now();
+    RTCDevice device = rtcNewDevice("threads=1");
+    RTCScene scene = rtcNewScene(device);
+    RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0,
+                                                          RTC_FORMAT_FLOAT3, 3 * sizeof(float),
+                                                          mesh.n_vertices()));
+    for (std::size_t i = 0; i < mesh.n_vertices(); ++i) {
+        v[3 * i] = float(mesh.positions[i].x);
+        v[3 * i + 1] = float(mesh.positions[i].y);
+        v[3 * i + 2] = float(mesh.positions[i].z);
+    }
+    auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+        geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), mesh.n_faces()));
+    for (std::size_t f = 0; f < mesh.n_faces(); ++f) {
+        for (int k = 0; k < 3; ++k) {
+            idx[3 * f + k] = mesh.faces[f][k];
+        }
+    }
+    rtcCommitGeometry(geom);
+    rtcAttachGeometry(scene, geom);
+    rtcReleaseGeometry(geom);
+    rtcCommitScene(scene);
+    const double build_embree = seconds(t0);
+
+    t0 = std::chrono::steady_clock::now();
+    double sum_embree = 0;
+    std::size_t mismatches = 0;
+    for (const Vec3& p : queries.positions) {
+        QueryState s{&mesh, p};
+        RTCPointQuery q;
+        q.x = float(p.x);
+        q.y = float(p.y);
+        q.z = float(p.z);
+        q.radius = INFINITY;
+        q.time = 0;
+        RTCPointQueryContext ctx;
+        rtcInitPointQueryContext(&ctx);
+        rtcPointQuery(scene, &q, &ctx, point_query, &s);
+        sum_embree += s.best;
+    }
+    const double query_embree = seconds(t0);
+    for (std::size_t i = 0; i < std::min<std::size_t>(queries.n_vertices(), 2000); ++i) {
+        const Vec3& p = queries.positions[i];
+        QueryState s{&mesh, p};
+        RTCPointQuery q{float(p.x), float(p.y), float(p.z), 0, INFINITY};
+        RTCPointQueryContext ctx;
+        rtcInitPointQueryContext(&ctx);
+        rtcPointQuery(scene, &q, &ctx, point_query, &s);
+        mismatches += s.best != bvh.closest(p).distance;
+    }
+    rtcReleaseScene(scene);
+    rtcReleaseDevice(device);
+    const double n = static_cast<double>(queries.n_vertices());
+    std::printf("%zu faces, %zu queries (1 thread)\n", mesh.n_faces(), queries.n_vertices());
+    std::printf("own BVH : build %.3f s, %.0f ns/query (sum %.9g)\n", build_own, query_own / n * 1e9, sum_own);
+    std::printf("Embree 3: build %.3f s, %.0f ns/query (sum %.9g)\n", build_embree,
+                query_embree / n * 1e9, sum_embree);
+    std::printf("mismatching distances in the first 2000 queries: %zu\n", mismatches);
+    return 0;
+}

@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: MIT
+// Adapter: registers metric.mean_curvature.
+#include <cmath>
+
+#include "curvature_result.h"
+#include "mean_curvature.h"
+#include "meshdiff/correspondence.h"
+#include "meshdiff/plugin.h"
+
+namespace {
+
+using namespace meshdiff;
+
+std::vector<double> absolute(std::vector<double> v)
+{
+    for (double& x : v) {
+        x = std::abs(x);
+    }
+    return v;
+}
+
+class MeanCurvatureMetric final : public Metric
+{
+public:
+    MetricResult compute(const Comparison& cmp, const ParamSet& params,
+                         Progress& progress) const override
+    {
+        check_mesh(cmp.base(), "BASE");
+        check_mesh(cmp.other(), "OTHER");
+        const auto normalization =
+            curvature::normalization_from(params.get<std::string>("normalization"));
+        curvature::CurvatureFlags base_flags, other_flags;
+        // The comparison's cached vertex normals: the same ones every metric of the run uses.
+        const auto base = curvature::mean_curvature(cmp.base(), normalization, &base_flags,
+                                                    &cmp.base_vertex_normals());
+        progress.check(0.2, "mean curvature of BASE");
+        const auto other = curvature::mean_curvature(cmp.other(), normalization, &other_flags,
+                                                     &cmp.other_vertex_normals());
+        progress.check(0.4, "mean curvature of OTHER");
+        const curvature::FieldNaming naming{"mean_curvature", "Mean curvature", "1/length", true};
+        MetricResult r;
+        curvature::append_paired_fields(r, cmp, params, progress, naming, base, other);
+        // The unsigned view (the magnitude of eq. 4's mean curvature normal), compared the same
+        // way: |H| is transferred, not |transferred H|.
+        curvature::FieldNaming unsigned_naming = naming;
+        unsigned_naming.title = "Absolute mean curvature";
+        unsigned_naming.signed_values = false;
+        curvature::append_paired_fields(r, cmp, params, progress, unsigned_naming, absolute(base),
+                                        absolute(other), "_abs");
+        curvature::append_flags(r, naming, base_flags, other_flags);
+        return r;
+    }
+};
+
+std::vector<ParamSpec> params()
+{
+    std::vector<ParamSpec> p = {
+        {.key = "normalization",
+         .label = "Normalization",
+         .help = "standard: divide the cotangent sum of eq. 4 by 4 A/3 (A the incident triangle "
+                 "area), so a sphere of radius r gives 1/r; paper: divide by 4 A as eq. 4 is "
+                 "written, which gives a third of that.",
+         .type = ParamType::Choice,
+         .default_value = std::string("standard"),
+         .choices = {"standard", "paper"}},
+    };
+    for (auto& s : pair_param_specs()) {
+        p.push_back(std::move(s));
+    }
+    return p;
+}
+
+void register_components(Registrar& r)
+{
+    r.add_metric({.id = "metric.mean_curvature",
+                  .display_name = "Mean curvature",
+                  .description =
+                      "Per vertex of both meshes: the cotangent formula of the mean curvature "
+                      "normal (paper §3.2, eq. 4, after Desbrun et al.), |sum of (cot a + cot b)"
+                      "(p_i - p_j)| / (4 A/3) with A the incident triangle area (normalization="
+                      "standard: 1/r on a sphere of radius r; paper: / 4A, a third of it), signed "
+                      "by the vertex normal. OTHER's values are read at the comparison pairs "
+                      "(paper §3.4) and differenced; the report has the signed values and, under "
+                      "*_abs, the absolute ones. Degenerate and unreferenced vertices are NaN and "
+                      "counted under flagged.*.",
+                  .version = "1.0",
+                  .params = params()},
+                 [] { return std::unique_ptr<Metric>(new MeanCurvatureMetric); });
+}
+
+} // namespace
+
+MESHDIFF_PLUGIN(register_components)

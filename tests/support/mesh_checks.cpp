@@ -1,0 +1,50 @@
+// SPDX-License-Identifier: MIT
+#include "mesh_checks.h"
+
+#include <map>
+
+namespace meshdiff::test {
+
+bool closed_and_oriented(const TriangleMesh& m)
+{
+    std::map<std::pair<std::uint32_t, std::uint32_t>, int> half;
+    for (const Face& f : m.faces) {
+        for (int i = 0; i < 3; ++i) {
+            if (++half[{f[i], f[(i + 1) % 3]}] > 1) {
+                return false;
+            }
+        }
+    }
+    for (const auto& [e, n] : half) {
+        if (!half.count({e.second, e.first})) {
+            return false;
+        }
+    }
+    return true;
+}
+
+long closed_euler_characteristic(const TriangleMesh& m)
+{
+    return static_cast<long>(m.n_vertices()) - static_cast<long>(m.n_faces() * 3 / 2) +
+           static_cast<long>(m.n_faces());
+}
+
+double enclosed_volume(const TriangleMesh& m)
+{
+    double v = 0;
+    for (const Face& f : m.faces) {
+        v += dot(m.positions[f[0]], cross(m.positions[f[1]], m.positions[f[2]])) / 6;
+    }
+    return v;
+}
+
+double total_area(const TriangleMesh& m)
+{
+    double a = 0;
+    for (std::size_t f = 0; f < m.n_faces(); ++f) {
+        a += face_area(m, f);
+    }
+    return a;
+}
+
+} // namespace meshdiff::test

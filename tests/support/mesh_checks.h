@@ -1,0 +1,18 @@
+// SPDX-License-Identifier: MIT
+// Independent checks of mesh properties for tests (brute force, no plugin code).
+#pragma once
+
+#include "meshdiff/mesh.h"
+
+namespace meshdiff::test {
+
+//! Every edge used exactly twice, once in each direction: closed and consistently oriented.
+bool closed_and_oriented(const TriangleMesh& m);
+//! V − E + F with E = 3F/2 (valid for closed meshes).
+long closed_euler_characteristic(const TriangleMesh& m);
+//! Σ v0·(v1×v2)/6: the enclosed volume of a closed, outward-oriented mesh.
+double enclosed_volume(const TriangleMesh& m);
+//! Σ triangle areas.
+double total_area(const TriangleMesh& m);
+
+} // namespace meshdiff::test
