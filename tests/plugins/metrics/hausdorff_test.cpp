@@ -294,7 +294,7 @@ TEST(Hausdorff, RejectsMismatchedPairs)
     const TriangleMesh a = shapes::icosphere(1.0, 1);
     const TriangleBvh index(a);
     const std::vector<ClosestPoint> too_few(3);
-    EXPECT_THROW(hausdorff::one_sided(a, index, too_few, {.tolerance = 1e-3}), InvalidInputError);
+    EXPECT_THROW(hausdorff::one_sided(a, index, &too_few, {.tolerance = 1e-3}), InvalidInputError);
     const Comparison cmp(a, a);
     EXPECT_THROW(hausdorff::compute(cmp, -1.0), InvalidInputError);
     EXPECT_THROW(hausdorff::compute(cmp, std::nan("")), InvalidInputError);

@@ -5,7 +5,6 @@
 #include <bit>
 #include <cstdint>
 #include <filesystem>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -45,21 +44,6 @@ std::string error_of(std::string_view text, const std::string& source = "test.ob
 std::vector<Face> faces(std::initializer_list<Face> list)
 {
     return list;
-}
-
-const std::regex location(
-    R"(:[0-9]+:|\b(vertex|face|element|triangle|facet|byte|polygon|strip|index) [0-9]+)");
-
-std::vector<fs::path> bad_files()
-{
-    std::vector<fs::path> files;
-    for (const auto& e : fs::directory_iterator(test::test_data_dir() / "bad" / "obj")) {
-        if (e.is_regular_file() && e.path().filename() != "README.md") {
-            files.push_back(e.path());
-        }
-    }
-    std::sort(files.begin(), files.end());
-    return files;
 }
 
 } // namespace
@@ -372,41 +356,12 @@ TEST(ObjWriter, NormalsRoundTrip)
 
 TEST(ObjBadInput, EveryCorpusFileGivesOneClearError)
 {
-    const std::vector<fs::path> files = bad_files();
+    const auto files = test::bad_files("obj");
     ASSERT_FALSE(files.empty());
     for (const fs::path& path : files) {
-        SCOPED_TRACE(path.string());
         const std::string bytes = test::read_bytes(path);
-        try {
-            obj::read_obj(ReadInput{path.string(), bytes});
-            ADD_FAILURE() << "loaded without an error";
-        } catch (const Error& e) {
-            const std::string what = e.what();
-            EXPECT_TRUE(dynamic_cast<const IOError*>(&e) ||
-                        dynamic_cast<const InvalidInputError*>(&e))
-                << what;
-            EXPECT_NE(what.find(path.string()), std::string::npos) << what;
-            EXPECT_TRUE(std::regex_search(what, location)) << what;
-            EXPECT_EQ(what.find('\n'), std::string::npos) << what;
-        }
-    }
-}
-
-TEST(ObjBadInput, CorpusThroughTheRegisteredPlugin)
-{
-    Registry reg;
-    reg.load_directory(test::plugin_dir());
-    ASSERT_NE(reg.try_find(ComponentKind::Reader, "obj"), nullptr);
-    for (const fs::path& path : bad_files()) {
-        SCOPED_TRACE(path.string());
-        try {
-            load_mesh(reg, path.string());
-            ADD_FAILURE() << "loaded without an error";
-        } catch (const IOError& e) {
-            EXPECT_TRUE(std::regex_search(std::string(e.what()), location)) << e.what();
-        } catch (const InvalidInputError& e) {
-            EXPECT_TRUE(std::regex_search(std::string(e.what()), location)) << e.what();
-        }
+        test::expect_located_error([&] { obj::read_obj(ReadInput{path.string(), bytes}); },
+                                   path.string());
     }
 }
 

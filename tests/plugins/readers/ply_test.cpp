@@ -644,31 +644,12 @@ TEST(PlyErrors, HugeClaimsFailWithoutAllocating)
 
 TEST(PlyBadCorpus, EveryFileFailsWithNameAndPosition)
 {
-    const fs::path dir = test::test_data_dir() / "bad" / "ply";
-    ASSERT_TRUE(fs::is_directory(dir)) << dir;
-    const std::regex position(R"(:\d+: |(vertex|face|element|byte) \d+)");
-    std::size_t files = 0;
-    for (const auto& entry : fs::directory_iterator(dir)) {
-        if (!entry.is_regular_file()) {
-            continue;
-        }
-        ++files;
-        const std::string source = entry.path().string();
-        const std::string name = entry.path().filename().string();
-        std::string what;
-        try {
-            ply::read_ply({source, test::read_bytes(entry.path())});
-            ADD_FAILURE() << name << " was accepted";
-            continue;
-        } catch (const IOError& e) {
-            what = e.what();
-        } catch (const InvalidInputError& e) {
-            what = e.what();
-        }
-        EXPECT_NE(what.find(name), std::string::npos) << what;
-        EXPECT_TRUE(std::regex_search(what, position)) << what;
+    const auto files = test::bad_files("ply");
+    EXPECT_GE(files.size(), 12u);
+    for (const fs::path& path : files) {
+        const std::string bytes = test::read_bytes(path);
+        test::expect_located_error([&] { ply::read_ply({path.string(), bytes}); }, path.string());
     }
-    EXPECT_GE(files, 12u);
 }
 
 }  // namespace

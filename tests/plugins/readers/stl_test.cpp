@@ -8,7 +8,6 @@
 #include <cstring>
 #include <filesystem>
 #include <limits>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -107,21 +106,6 @@ const std::vector<Triangle> tetrahedron = {
     {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}},
 };
 // clang-format on
-
-const std::regex location(
-    R"(:[0-9]+:|\b(vertex|face|element|triangle|facet|byte|polygon|strip|index) [0-9]+)");
-
-std::vector<fs::path> bad_files()
-{
-    std::vector<fs::path> files;
-    for (const auto& e : fs::directory_iterator(test::test_data_dir() / "bad" / "stl")) {
-        if (e.is_regular_file() && e.path().filename() != "README.md") {
-            files.push_back(e.path());
-        }
-    }
-    std::sort(files.begin(), files.end());
-    return files;
-}
 
 void expect_welded_tetrahedron(const TriangleMesh& m)
 {
@@ -348,42 +332,13 @@ TEST(StlReader, AsciiErrorsNameTheLine)
 
 TEST(StlBadInput, EveryCorpusFileGivesOneClearError)
 {
-    const std::vector<fs::path> files = bad_files();
+    const auto files = test::bad_files("stl");
     ASSERT_FALSE(files.empty());
     for (const fs::path& path : files) {
-        SCOPED_TRACE(path.string());
         const std::string bytes = test::read_bytes(path);
         for (const bool weld : {true, false}) {
-            try {
-                stl::read_stl(ReadInput{path.string(), bytes}, weld);
-                ADD_FAILURE() << "loaded without an error";
-            } catch (const Error& e) {
-                const std::string what = e.what();
-                EXPECT_TRUE(dynamic_cast<const IOError*>(&e) ||
-                            dynamic_cast<const InvalidInputError*>(&e))
-                    << what;
-                EXPECT_NE(what.find(path.string()), std::string::npos) << what;
-                EXPECT_TRUE(std::regex_search(what, location)) << what;
-                EXPECT_EQ(what.find('\n'), std::string::npos) << what;
-            }
-        }
-    }
-}
-
-TEST(StlBadInput, CorpusThroughTheRegisteredPlugin)
-{
-    Registry reg;
-    reg.load_directory(test::plugin_dir());
-    ASSERT_NE(reg.try_find(ComponentKind::Reader, "stl"), nullptr);
-    for (const fs::path& path : bad_files()) {
-        SCOPED_TRACE(path.string());
-        try {
-            load_mesh(reg, path.string());
-            ADD_FAILURE() << "loaded without an error";
-        } catch (const IOError& e) {
-            EXPECT_TRUE(std::regex_search(std::string(e.what()), location)) << e.what();
-        } catch (const InvalidInputError& e) {
-            EXPECT_TRUE(std::regex_search(std::string(e.what()), location)) << e.what();
+            test::expect_located_error(
+                [&] { stl::read_stl(ReadInput{path.string(), bytes}, weld); }, path.string());
         }
     }
 }

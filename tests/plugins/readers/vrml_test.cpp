@@ -339,26 +339,18 @@ TEST(VrmlReader, ExponentialUseIsBounded)
 
 TEST(VrmlReader, BadCorpusGivesOneLocatedError)
 {
-    const fs::path dir = test::test_data_dir() / "bad" / "vrml";
-    ASSERT_TRUE(fs::is_directory(dir));
-    const std::regex location(R"(:[0-9]+: )");
-    int files = 0;
-    for (const auto& entry : fs::directory_iterator(dir)) {
-        const std::string path = entry.path().string();
-        const std::string bytes = test::read_bytes(entry.path());
-        ++files;
+    // Scene-graph errors always name a line, stricter than the corpus-wide rule.
+    const auto files = test::bad_files("vrml");
+    EXPECT_GE(files.size(), 20u);
+    for (const fs::path& path : files) {
+        const std::string bytes = test::read_bytes(path);
+        test::expect_located_error([&] { vrml::read_vrml(ReadInput{path.string(), bytes}); }, path.string());
         try {
-            vrml::read_vrml(ReadInput{path, bytes});
-            ADD_FAILURE() << path << ": no error";
+            vrml::read_vrml(ReadInput{path.string(), bytes});
         } catch (const Error& e) {
-            const std::string what = e.what();
-            EXPECT_TRUE(dynamic_cast<const IOError*>(&e) ||
-                        dynamic_cast<const InvalidInputError*>(&e))
-                << what;
-            EXPECT_EQ(what.rfind(path + ":", 0), 0u) << what;
-            EXPECT_TRUE(std::regex_search(what, location)) << what;
-            EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+            EXPECT_EQ(std::string(e.what()).rfind(path.string() + ":", 0), 0u) << e.what();
+            EXPECT_TRUE(std::regex_search(std::string(e.what()), std::regex(":[0-9]+: ")))
+                << e.what();
         }
     }
-    EXPECT_GE(files, 20);
 }
