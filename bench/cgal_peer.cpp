@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The peer for bench/run.sh: CGAL 5.5 on the same files, whole process.
-//   bench_cgal distance BASE.ply OTHER.ply     exact distance of BASE's vertices to OTHER (AABB tree)
-//   bench_cgal hausdorff A.ply B.ply ERROR     bounded-error symmetric Hausdorff, absolute bound
+//   bench_cgal distance BASE.ply OTHER.ply     exact distance of BASE's vertices to OTHER (AABB
+//   tree) bench_cgal hausdorff A.ply B.ply ERROR     bounded-error symmetric Hausdorff, absolute
+//   bound
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -46,8 +47,8 @@ int main(int argc, char** argv)
             sum += d;
             mx = std::max(mx, d);
         }
-        std::printf("cgal distance: mean %.9g max %.9g over %zu vertices\n",
-                    sum / num_vertices(a), mx, num_vertices(a));
+        std::printf("cgal distance: mean %.9g max %.9g over %zu vertices\n", sum / num_vertices(a),
+                    mx, num_vertices(a));
     } else {
         const double err = std::atof(argv[4]);
         const double h = CGAL::Polygon_mesh_processing::bounded_error_symmetric_Hausdorff_distance<

@@ -43,7 +43,7 @@ double seconds(std::chrono::steady_clock::time_point t0)
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char** argv)
 {
@@ -72,9 +72,8 @@ int main(int argc, char** argv)
     RTCDevice device = rtcNewDevice("threads=1");
     RTCScene scene = rtcNewScene(device);
     RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0,
-                                                          RTC_FORMAT_FLOAT3, 3 * sizeof(float),
-                                                          mesh.n_vertices()));
+    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
+        geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.n_vertices()));
     for (std::size_t i = 0; i < mesh.n_vertices(); ++i) {
         v[3 * i] = float(mesh.positions[i].x);
         v[3 * i + 1] = float(mesh.positions[i].y);
@@ -123,7 +122,8 @@ int main(int argc, char** argv)
     rtcReleaseDevice(device);
     const double n = static_cast<double>(queries.n_vertices());
     std::printf("%zu faces, %zu queries (1 thread)\n", mesh.n_faces(), queries.n_vertices());
-    std::printf("own BVH : build %.3f s, %.0f ns/query (sum %.9g)\n", build_own, query_own / n * 1e9, sum_own);
+    std::printf("own BVH : build %.3f s, %.0f ns/query (sum %.9g)\n", build_own,
+                query_own / n * 1e9, sum_own);
     std::printf("Embree 3: build %.3f s, %.0f ns/query (sum %.9g)\n", build_embree,
                 query_embree / n * 1e9, sum_embree);
     std::printf("mismatching distances in the first 2000 queries: %zu\n", mismatches);

@@ -22,8 +22,7 @@ int main(int argc, char** argv)
     for (const auto& d : Registry::default_plugin_dirs()) {
         reg.load_directory(d);
     }
-    const TriangleMesh fine =
-        load_mesh(reg, std::string("gen:isosurface?resolution=") + argv[1]);
+    const TriangleMesh fine = load_mesh(reg, std::string("gen:isosurface?resolution=") + argv[1]);
     const std::size_t target = std::strtoull(argv[2], nullptr, 10);
     std::vector<float> pos;
     for (const Vec3& p : fine.positions) {
@@ -35,9 +34,9 @@ int main(int argc, char** argv)
     }
     std::vector<unsigned> out(idx.size());
     float err = 0;
-    const std::size_t n = meshopt_simplify(out.data(), idx.data(), idx.size(), pos.data(),
-                                           fine.n_vertices(), sizeof(float) * 3, target * 3, 1.0f,
-                                           0, &err);
+    const std::size_t n =
+        meshopt_simplify(out.data(), idx.data(), idx.size(), pos.data(), fine.n_vertices(),
+                         sizeof(float) * 3, target * 3, 1.0f, 0, &err);
     TriangleMesh coarse;
     coarse.positions = fine.positions;
     for (std::size_t i = 0; i + 2 < n; i += 3) {

@@ -73,11 +73,12 @@ po::options_description option_descriptions()
         "also load plugins from DIR (repeatable); MESHDIFF_PLUGIN_PATH is read too")(
         "set", po::value<std::vector<std::string>>()->composing(),
         "ID.key=value: set a component parameter, e.g. --set reader.stl.weld=false")(
-        "out", po::value<std::string>(), "output folder (demo)")(
-        "quiet,q", po::bool_switch(), "no progress or warnings")(
-        "metrics", po::value<std::string>(), "compare: comma-separated metric ids or short names "
-                                             "(default: every metric plugin)")(
-        "both-directions", po::bool_switch(), "compare: also OTHER as base, under \"reverse\"")(
+        "out", po::value<std::string>(), "output folder (demo)")("quiet,q", po::bool_switch(),
+                                                                 "no progress or warnings")(
+        "metrics", po::value<std::string>(),
+        "compare: comma-separated metric ids or short names "
+        "(default: every metric plugin)")("both-directions", po::bool_switch(),
+                                          "compare: also OTHER as base, under \"reverse\"")(
         "report", po::value<std::string>(), "compare: write the JSON report to FILE")(
         "csv", po::value<std::string>(), "compare: write one row per BASE vertex to FILE")(
         "fields", po::value<std::string>(), "compare: write BASE with every field as PLY to FILE")(
@@ -97,8 +98,8 @@ std::string usage()
 std::optional<Options> parse(const std::vector<std::string>& args, std::ostream& out)
 {
     po::options_description all = option_descriptions();
-    all.add_options()("command", po::value<std::string>())(
-        "args", po::value<std::vector<std::string>>());
+    all.add_options()("command", po::value<std::string>())("args",
+                                                           po::value<std::vector<std::string>>());
     po::positional_options_description pos;
     pos.add("command", 1).add("args", -1);
     po::variables_map vm;
@@ -147,7 +148,8 @@ std::optional<Options> parse(const std::vector<std::string>& args, std::ostream&
         std::size_t start = 0;
         while (start <= list.size()) {
             const auto comma = list.find(',', start);
-            const std::string name = list.substr(start, comma == std::string::npos ? comma : comma - start);
+            const std::string name =
+                list.substr(start, comma == std::string::npos ? comma : comma - start);
             if (!name.empty()) {
                 o.metrics.push_back(name);
             }
@@ -161,7 +163,8 @@ std::optional<Options> parse(const std::vector<std::string>& args, std::ostream&
         }
     }
     o.both_directions = vm["both-directions"].as<bool>();
-    for (auto [key, dest] : {std::pair{"report", &o.report}, {"csv", &o.csv}, {"fields", &o.fields}}) {
+    for (auto [key, dest] :
+         {std::pair{"report", &o.report}, {"csv", &o.csv}, {"fields", &o.fields}}) {
         if (vm.count(key)) {
             *dest = vm[key].as<std::string>();
         }
@@ -268,10 +271,11 @@ int cmd_plugins(Registry& reg, const Options& o, std::ostream& out)
         }
         out << "\n      " << c->description << "\n";
         for (const auto& p : c->params) {
-            out << "      --set " << c->short_name() << "." << p.key << "=" << format_param(p.default_value)
-                << "  [" << to_string(p.type);
+            out << "      --set " << c->short_name() << "." << p.key << "="
+                << format_param(p.default_value) << "  [" << to_string(p.type);
             if (p.min || p.max) {
-                out << " " << (p.min ? format_param(*p.min) : "") << ".." << (p.max ? format_param(*p.max) : "");
+                out << " " << (p.min ? format_param(*p.min) : "") << ".."
+                    << (p.max ? format_param(*p.max) : "");
             }
             for (std::size_t i = 0; i < p.choices.size(); ++i) {
                 out << (i ? "|" : " ") << p.choices[i];
@@ -344,8 +348,8 @@ int cmd_compare(Registry& reg, const Options& o, std::ostream& out)
         save_mesh(reg, m, o.fields, o.overrides);
     }
     if (!o.quiet) {
-        out << "base:  " << s.base << " (" << r.report["inputs"]["base"]["vertices"] << " vertices, "
-            << r.report["inputs"]["base"]["faces"] << " faces)\n"
+        out << "base:  " << s.base << " (" << r.report["inputs"]["base"]["vertices"]
+            << " vertices, " << r.report["inputs"]["base"]["faces"] << " faces)\n"
             << "other: " << s.other << " (" << r.report["inputs"]["other"]["vertices"]
             << " vertices, " << r.report["inputs"]["other"]["faces"] << " faces)\n"
             << format_report(r.report);
@@ -398,7 +402,7 @@ int cmd_demo(Registry& reg, const Options& o, std::ostream& out)
     return Success;
 }
 
-} // namespace
+}  // namespace
 
 int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err)
 {
@@ -409,9 +413,10 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
         }
         const Options& o = *parsed;
         using Command = int (*)(Registry&, const Options&, std::ostream&);
-        const std::vector<std::pair<std::string, Command>> commands = {
-            {"plugins", cmd_plugins}, {"info", cmd_info}, {"compare", cmd_compare},
-            {"demo", cmd_demo}};
+        const std::vector<std::pair<std::string, Command>> commands = {{"plugins", cmd_plugins},
+                                                                       {"info", cmd_info},
+                                                                       {"compare", cmd_compare},
+                                                                       {"demo", cmd_demo}};
         Command cmd = nullptr;
         for (const auto& [name, fn] : commands) {
             if (name == o.command) {
@@ -450,4 +455,4 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     }
 }
 
-} // namespace meshdiff::cli
+}  // namespace meshdiff::cli

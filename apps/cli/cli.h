@@ -16,4 +16,4 @@ enum ExitCode : int { Success = 0, Failure = 1, Usage = 2 };
 //! usage and gives Usage. Never throws.
 int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
-} // namespace meshdiff::cli
+}  // namespace meshdiff::cli

@@ -89,8 +89,8 @@ json run_metrics(Registry& reg, const Comparison& cmp,
             }
             if (!f.report_key.empty()) {
                 const std::vector<double> no_weights;
-                const auto& w = f.field.location == Location::Vertex ? cmp.base_vertex_areas()
-                                                                      : no_weights;
+                const auto& w =
+                    f.field.location == Location::Vertex ? cmp.base_vertex_areas() : no_weights;
                 obj[f.report_key] =
                     stats_json(summarize(f.field.values, w, default_overflow_threshold, s.bins));
             }
@@ -110,7 +110,7 @@ json run_metrics(Registry& reg, const Comparison& cmp,
     return result;
 }
 
-} // namespace
+}  // namespace
 
 CompareOutput run_compare(Registry& reg, const CompareSettings& s, Progress& progress)
 {
@@ -229,7 +229,7 @@ void flatten(const json& j, const std::string& prefix, std::string& out)
     out += prefix + ": " + (j.is_string() ? j.get<std::string>() : num(j)) + "\n";
 }
 
-} // namespace
+}  // namespace
 
 std::string format_report(const json& report)
 {
@@ -238,4 +238,4 @@ std::string format_report(const json& report)
     return out;
 }
 
-} // namespace meshdiff::cli
+}  // namespace meshdiff::cli

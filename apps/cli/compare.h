@@ -16,8 +16,8 @@ namespace meshdiff::cli {
 
 struct CompareSettings
 {
-    std::string base, other;          //!< paths or URIs
-    std::vector<std::string> metrics; //!< ids or short names; empty = every metric plugin
+    std::string base, other;           //!< paths or URIs
+    std::vector<std::string> metrics;  //!< ids or short names; empty = every metric plugin
     ParamOverrides overrides;
     bool both_directions = false;
     std::uint64_t seed = 0;
@@ -29,8 +29,8 @@ struct CompareSettings
 struct CompareOutput
 {
     nlohmann::ordered_json report;
-    TriangleMesh base;                    //!< BASE as loaded
-    std::vector<ScalarField> vertex_fields; //!< every per-vertex field, CSV column order
+    TriangleMesh base;                       //!< BASE as loaded
+    std::vector<ScalarField> vertex_fields;  //!< every per-vertex field, CSV column order
     std::vector<ScalarField> face_fields;
 };
 
@@ -45,4 +45,4 @@ std::string fields_csv(const TriangleMesh& base, const std::vector<ScalarField>&
 //! A flat, human-readable digest of a report's metrics (one line per statistic or number).
 std::string format_report(const nlohmann::ordered_json& report);
 
-} // namespace meshdiff::cli
+}  // namespace meshdiff::cli

@@ -6,5 +6,6 @@
 int main(int argc, char** argv)
 {
     std::ios::sync_with_stdio(false);
-    return meshdiff::cli::run(std::vector<std::string>(argv + 1, argv + argc), std::cout, std::cerr);
+    return meshdiff::cli::run(std::vector<std::string>(argv + 1, argv + argc), std::cout,
+                              std::cerr);
 }

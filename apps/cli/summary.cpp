@@ -10,7 +10,10 @@ namespace meshdiff::cli {
 
 using json = nlohmann::ordered_json;
 
-json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+json number(double v)
+{
+    return std::isfinite(v) ? json(v) : json(nullptr);
+}
 
 void set_path(json& j, const std::string& path, const json& v)
 {
@@ -53,7 +56,7 @@ std::vector<std::pair<std::string, double>> self_scalars(Registry& reg, const ch
     return out;
 }
 
-} // namespace
+}  // namespace
 
 json mesh_summary(Registry& reg, const TriangleMesh& mesh, const std::string& path)
 {
@@ -108,7 +111,8 @@ std::string format_summary(const json& s)
             text = value.get<std::string>();
         } else if (value.is_array()) {
             for (const auto& e : value) {
-                text += (text.empty() ? "" : ", ") + (e.is_string() ? e.get<std::string>() : e.dump());
+                text +=
+                    (text.empty() ? "" : ", ") + (e.is_string() ? e.get<std::string>() : e.dump());
             }
             text = text.empty() ? "none" : text;
         } else {
@@ -119,4 +123,4 @@ std::string format_summary(const json& s)
     return out;
 }
 
-} // namespace meshdiff::cli
+}  // namespace meshdiff::cli

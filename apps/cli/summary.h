@@ -26,4 +26,4 @@ void set_path(nlohmann::ordered_json& j, const std::string& path, const nlohmann
 //! A double as JSON: null for NaN and infinities (JSON has no such numbers).
 nlohmann::ordered_json number(double v);
 
-} // namespace meshdiff::cli
+}  // namespace meshdiff::cli

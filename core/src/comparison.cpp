@@ -10,11 +10,13 @@ namespace meshdiff {
 namespace {
 
 // One lazily computed value.
-template <class T> struct Lazy
+template <class T>
+struct Lazy
 {
     std::once_flag once;
     T value;
-    template <class F> const T& get(F&& make)
+    template <class F>
+    const T& get(F&& make)
     {
         std::call_once(once, [&] { value = make(); });
         return value;
@@ -33,11 +35,11 @@ struct Side
     Lazy<std::vector<ClosestPoint>> pairs[2];
 };
 
-} // namespace
+}  // namespace
 
 struct Comparison::Shared
 {
-    Side sides[2]; // 0 = base of the unflipped comparison, 1 = other
+    Side sides[2];  // 0 = base of the unflipped comparison, 1 = other
 };
 
 Comparison::Comparison(const TriangleMesh& base, const TriangleMesh& other, std::uint64_t seed,
@@ -51,7 +53,8 @@ Comparison::Comparison(const TriangleMesh& base, const TriangleMesh& other, std:
     diagonal_ = bounding_box(base).diagonal();
 }
 
-Comparison::Comparison(std::shared_ptr<Shared> shared, bool flipped, std::uint64_t seed, int threads)
+Comparison::Comparison(std::shared_ptr<Shared> shared, bool flipped, std::uint64_t seed,
+                       int threads)
     : shared_(std::move(shared)), flipped_(flipped), seed_(seed), threads_(threads)
 {
     base_ = shared_->sides[flipped ? 1 : 0].mesh;
@@ -63,9 +66,8 @@ Comparison::~Comparison() = default;
 
 const Comparison& Comparison::reversed() const
 {
-    std::call_once(reversed_once_, [&] {
-        reversed_.reset(new Comparison(shared_, !flipped_, seed_, threads_));
-    });
+    std::call_once(reversed_once_,
+                   [&] { reversed_.reset(new Comparison(shared_, !flipped_, seed_, threads_)); });
     return *reversed_;
 }
 
@@ -77,10 +79,16 @@ const TriangleBvh& index_of(Side& s)
     return *s.index;
 }
 
-} // namespace
+}  // namespace
 
-const TriangleBvh& Comparison::other_index() const { return index_of(shared_->sides[flipped_ ? 0 : 1]); }
-const TriangleBvh& Comparison::base_index() const { return index_of(shared_->sides[flipped_ ? 1 : 0]); }
+const TriangleBvh& Comparison::other_index() const
+{
+    return index_of(shared_->sides[flipped_ ? 0 : 1]);
+}
+const TriangleBvh& Comparison::base_index() const
+{
+    return index_of(shared_->sides[flipped_ ? 1 : 0]);
+}
 
 const std::vector<Vec3>& Comparison::base_vertex_normals() const
 {
@@ -117,4 +125,4 @@ const std::vector<ClosestPoint>& Comparison::pairs(NormalCheck check, Progress& 
     });
 }
 
-} // namespace meshdiff
+}  // namespace meshdiff

@@ -10,16 +10,24 @@ namespace meshdiff {
 std::string_view to_string(ComponentKind kind)
 {
     switch (kind) {
-    case ComponentKind::Reader: return "reader";
-    case ComponentKind::Writer: return "writer";
-    case ComponentKind::Metric: return "metric";
-    case ComponentKind::Mapping: return "mapping";
-    case ComponentKind::Simplifier: return "simplifier";
+        case ComponentKind::Reader:
+            return "reader";
+        case ComponentKind::Writer:
+            return "writer";
+        case ComponentKind::Metric:
+            return "metric";
+        case ComponentKind::Mapping:
+            return "mapping";
+        case ComponentKind::Simplifier:
+            return "simplifier";
     }
     return "?";
 }
 
-std::string_view id_prefix(ComponentKind kind) { return to_string(kind); }
+std::string_view id_prefix(ComponentKind kind)
+{
+    return to_string(kind);
+}
 
 std::string_view ComponentInfo::short_name() const
 {
@@ -69,4 +77,4 @@ void validate_info(const ComponentInfo& info)
     }
 }
 
-} // namespace meshdiff
+}  // namespace meshdiff

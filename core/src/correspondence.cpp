@@ -49,7 +49,8 @@ std::size_t count_normals_opposite(const std::vector<ClosestPoint>& pairs,
 {
     std::size_t n = 0;
     for (std::size_t v = 0; v < pairs.size(); ++v) {
-        if (pairs[v].face != no_face && dot(base_normals[v], other_face_normals[pairs[v].face]) < 0) {
+        if (pairs[v].face != no_face &&
+            dot(base_normals[v], other_face_normals[pairs[v].face]) < 0) {
             ++n;
         }
     }
@@ -148,7 +149,7 @@ std::vector<ParamSpec> pair_param_specs()
 NormalCheck normal_check_from(const ParamSet& params)
 {
     return params.get<std::string>("normal_check") == "reject" ? NormalCheck::Reject
-                                                                : NormalCheck::Count;
+                                                               : NormalCheck::Count;
 }
 
 PairedValues pair_values(const Comparison& cmp, const std::vector<double>& base_values,
@@ -175,4 +176,4 @@ PairedValues pair_values(const Comparison& cmp, const std::vector<double>& base_
     return out;
 }
 
-} // namespace meshdiff
+}  // namespace meshdiff

@@ -16,4 +16,4 @@ PluginLoadError::~PluginLoadError() = default;
 Cancelled::Cancelled(const std::string& message) : Error(message) {}
 Cancelled::~Cancelled() = default;
 
-} // namespace meshdiff
+}  // namespace meshdiff

@@ -52,4 +52,4 @@ double surface_area(const TriangleMesh& mesh)
     return sum;
 }
 
-} // namespace meshdiff
+}  // namespace meshdiff

@@ -40,4 +40,4 @@ Progress& Progress::none()
     return quiet;
 }
 
-} // namespace meshdiff
+}  // namespace meshdiff

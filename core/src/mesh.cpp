@@ -32,7 +32,7 @@ void put_field(std::vector<NamedField>& fields, std::string name, std::vector<do
     fields.push_back({std::move(name), std::move(values)});
 }
 
-} // namespace
+}  // namespace
 
 const NamedField* TriangleMesh::vertex_field(std::string_view name) const
 {
@@ -120,4 +120,4 @@ double face_area(const TriangleMesh& mesh, std::size_t f)
     return 0.5 * norm(cross(mesh.positions[t[1]] - a, mesh.positions[t[2]] - a));
 }
 
-} // namespace meshdiff
+}  // namespace meshdiff

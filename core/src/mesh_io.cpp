@@ -33,7 +33,8 @@ std::string percent_decode(std::string_view s)
 {
     std::string out;
     for (std::size_t i = 0; i < s.size(); ++i) {
-        if (s[i] == '%' && i + 2 < s.size() && std::isxdigit(static_cast<unsigned char>(s[i + 1])) &&
+        if (s[i] == '%' && i + 2 < s.size() &&
+            std::isxdigit(static_cast<unsigned char>(s[i + 1])) &&
             std::isxdigit(static_cast<unsigned char>(s[i + 2]))) {
             out += static_cast<char>(std::stoi(std::string(s.substr(i + 1, 2)), nullptr, 16));
             i += 2;
@@ -44,7 +45,7 @@ std::string percent_decode(std::string_view s)
     return out;
 }
 
-} // namespace
+}  // namespace
 
 std::string read_file(const fs::path& path)
 {
@@ -97,7 +98,8 @@ std::string gunzip(std::string_view data, std::string_view source)
             out.resize(std::min(cap, out.size() * 2));
         }
         const auto in_chunk = static_cast<uInt>(std::min<std::size_t>(in_left, 1u << 30));
-        const auto out_chunk = static_cast<uInt>(std::min<std::size_t>(out.size() - produced, 1u << 30));
+        const auto out_chunk =
+            static_cast<uInt>(std::min<std::size_t>(out.size() - produced, 1u << 30));
         zs.avail_in = in_chunk;
         zs.next_out = reinterpret_cast<Bytef*>(out.data() + produced);
         zs.avail_out = out_chunk;
@@ -131,7 +133,8 @@ std::string gunzip(std::string_view data, std::string_view source)
 std::string gzip(std::string_view data)
 {
     z_stream zs{};
-    if (deflateInit2(&zs, Z_DEFAULT_COMPRESSION, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY) != Z_OK) {
+    if (deflateInit2(&zs, Z_DEFAULT_COMPRESSION, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY) !=
+        Z_OK) {
         throw IOError("cannot initialise zlib");
     }
     std::string out(deflateBound(&zs, static_cast<uLong>(data.size())), '\0');
@@ -239,4 +242,4 @@ void save_mesh(Registry& registry, const TriangleMesh& mesh, const fs::path& pat
     write_file_atomic(path, bytes);
 }
 
-} // namespace meshdiff
+}  // namespace meshdiff

@@ -8,7 +8,10 @@
 
 namespace meshdiff {
 
-int hardware_threads() { return tbb::info::default_concurrency(); }
+int hardware_threads()
+{
+    return tbb::info::default_concurrency();
+}
 
 void parallel_for(std::size_t n, int threads,
                   const std::function<void(std::size_t, std::size_t)>& body, std::size_t grain)
@@ -23,9 +26,10 @@ void parallel_for(std::size_t n, int threads,
     }
     tbb::task_arena arena(t);
     arena.execute([&] {
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain),
-                          [&](const tbb::blocked_range<std::size_t>& r) { body(r.begin(), r.end()); });
+        tbb::parallel_for(
+            tbb::blocked_range<std::size_t>(0, n, grain),
+            [&](const tbb::blocked_range<std::size_t>& r) { body(r.begin(), r.end()); });
     });
 }
 
-} // namespace meshdiff
+}  // namespace meshdiff

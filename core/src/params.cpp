@@ -33,11 +33,15 @@ bool is_snake_case(std::string_view key)
 bool holds_type(ParamType type, const ParamValue& v)
 {
     switch (type) {
-    case ParamType::Bool: return std::holds_alternative<bool>(v);
-    case ParamType::Int: return std::holds_alternative<std::int64_t>(v);
-    case ParamType::Double: return std::holds_alternative<double>(v);
-    case ParamType::String:
-    case ParamType::Choice: return std::holds_alternative<std::string>(v);
+        case ParamType::Bool:
+            return std::holds_alternative<bool>(v);
+        case ParamType::Int:
+            return std::holds_alternative<std::int64_t>(v);
+        case ParamType::Double:
+            return std::holds_alternative<double>(v);
+        case ParamType::String:
+        case ParamType::Choice:
+            return std::holds_alternative<std::string>(v);
     }
     return false;
 }
@@ -49,16 +53,21 @@ std::string format_number(double v)
     return ec == std::errc{} ? std::string(buf, end) : std::to_string(v);
 }
 
-} // namespace
+}  // namespace
 
 std::string_view to_string(ParamType type)
 {
     switch (type) {
-    case ParamType::Bool: return "bool";
-    case ParamType::Int: return "int";
-    case ParamType::Double: return "double";
-    case ParamType::String: return "string";
-    case ParamType::Choice: return "choice";
+        case ParamType::Bool:
+            return "bool";
+        case ParamType::Int:
+            return "int";
+        case ParamType::Double:
+            return "double";
+        case ParamType::String:
+            return "string";
+        case ParamType::Choice:
+            return "choice";
     }
     return "?";
 }
@@ -66,13 +75,20 @@ std::string_view to_string(ParamType type)
 std::string_view to_string(Unit unit)
 {
     switch (unit) {
-    case Unit::None: return "";
-    case Unit::Length: return "mesh units";
-    case Unit::RelativeToDiagonal: return "fraction of bbox diagonal";
-    case Unit::Degrees: return "degrees";
-    case Unit::Count: return "count";
-    case Unit::Seconds: return "seconds";
-    case Unit::Bytes: return "bytes";
+        case Unit::None:
+            return "";
+        case Unit::Length:
+            return "mesh units";
+        case Unit::RelativeToDiagonal:
+            return "fraction of bbox diagonal";
+        case Unit::Degrees:
+            return "degrees";
+        case Unit::Count:
+            return "count";
+        case Unit::Seconds:
+            return "seconds";
+        case Unit::Bytes:
+            return "bytes";
     }
     return "";
 }
@@ -134,33 +150,35 @@ ParamValue check_param(const ParamSpec& spec, const ParamValue& in)
 ParamValue parse_param(const ParamSpec& spec, std::string_view text)
 {
     switch (spec.type) {
-    case ParamType::Bool: {
-        std::string t(text);
-        std::transform(t.begin(), t.end(), t.begin(), [](unsigned char c) { return std::tolower(c); });
-        if (t == "true" || t == "1" || t == "yes" || t == "on") {
-            return true;
+        case ParamType::Bool: {
+            std::string t(text);
+            std::transform(t.begin(), t.end(), t.begin(),
+                           [](unsigned char c) { return std::tolower(c); });
+            if (t == "true" || t == "1" || t == "yes" || t == "on") {
+                return true;
+            }
+            if (t == "false" || t == "0" || t == "no" || t == "off") {
+                return false;
+            }
+            param_fail(spec.key, "'" + std::string(text) + "' is not true or false");
         }
-        if (t == "false" || t == "0" || t == "no" || t == "off") {
-            return false;
+        case ParamType::Int: {
+            std::int64_t v = 0;
+            if (!parse_int(text, v)) {
+                param_fail(spec.key, "'" + std::string(text) + "' is not an integer");
+            }
+            return check_param(spec, v);
         }
-        param_fail(spec.key, "'" + std::string(text) + "' is not true or false");
-    }
-    case ParamType::Int: {
-        std::int64_t v = 0;
-        if (!parse_int(text, v)) {
-            param_fail(spec.key, "'" + std::string(text) + "' is not an integer");
+        case ParamType::Double: {
+            double v = 0;
+            if (!parse_double(text, v)) {
+                param_fail(spec.key, "'" + std::string(text) + "' is not a number");
+            }
+            return check_param(spec, v);
         }
-        return check_param(spec, v);
-    }
-    case ParamType::Double: {
-        double v = 0;
-        if (!parse_double(text, v)) {
-            param_fail(spec.key, "'" + std::string(text) + "' is not a number");
-        }
-        return check_param(spec, v);
-    }
-    case ParamType::String:
-    case ParamType::Choice: return check_param(spec, std::string(text));
+        case ParamType::String:
+        case ParamType::Choice:
+            return check_param(spec, std::string(text));
     }
     param_fail(spec.key, "unknown type");
 }
@@ -183,8 +201,8 @@ void validate_spec(const ParamSpec& spec)
         param_fail(spec.key, "a choice needs choices");
     }
     if (!holds_type(spec.type, spec.default_value)) {
-        param_fail(spec.key, "default does not have the declared type " +
-                                 std::string(to_string(spec.type)));
+        param_fail(spec.key,
+                   "default does not have the declared type " + std::string(to_string(spec.type)));
     }
     try {
         check_param(spec, spec.default_value);
@@ -222,11 +240,14 @@ const ParamSpec& ParamSet::spec(std::string_view key) const
     for (const auto& s : specs_) {
         known += (known.empty() ? "" : ", ") + s.key;
     }
-    throw ParamError(std::string(key) + ": unknown parameter (known: " +
-                     (known.empty() ? "none" : known) + ")");
+    throw ParamError(std::string(key) +
+                     ": unknown parameter (known: " + (known.empty() ? "none" : known) + ")");
 }
 
-bool ParamSet::has(std::string_view key) const { return values_.find(key) != values_.end(); }
+bool ParamSet::has(std::string_view key) const
+{
+    return values_.find(key) != values_.end();
+}
 
 void ParamSet::set(std::string_view key, const ParamValue& value)
 {
@@ -249,11 +270,12 @@ std::vector<std::pair<std::string, ParamValue>> ParamSet::values() const
     return out;
 }
 
-template <class T> T ParamSet::get(std::string_view key) const
+template <class T>
+T ParamSet::get(std::string_view key) const
 {
     auto it = values_.find(key);
     if (it == values_.end()) {
-        spec(key); // throws the "unknown parameter" message
+        spec(key);  // throws the "unknown parameter" message
     }
     if (const T* v = std::get_if<T>(&it->second)) {
         return *v;
@@ -267,4 +289,4 @@ template std::int64_t ParamSet::get<std::int64_t>(std::string_view) const;
 template double ParamSet::get<double>(std::string_view) const;
 template std::string ParamSet::get<std::string>(std::string_view) const;
 
-} // namespace meshdiff
+}  // namespace meshdiff

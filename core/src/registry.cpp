@@ -210,8 +210,8 @@ void Registry::add_entries(const std::vector<Registrar::Entry>& entries, const s
         auto dup = std::find_if(slots_.begin(), slots_.end(),
                                 [&](const auto& s) { return s->entry.info.id == e.info.id; });
         if (dup != slots_.end()) {
-            load_errors_.push_back(
-                {origin, e.info.id + ": duplicate id (already loaded from " + (*dup)->origin + ")"});
+            load_errors_.push_back({origin, e.info.id + ": duplicate id (already loaded from " +
+                                                (*dup)->origin + ")"});
             continue;
         }
         auto slot = std::make_unique<Slot>();
@@ -288,7 +288,7 @@ std::string format_extension(std::string_view path)
     return ext;
 }
 
-} // namespace
+}  // namespace
 
 const ComponentInfo& Registry::reader_for(std::string_view path_or_uri) const
 {
@@ -366,7 +366,7 @@ const T& instance(std::once_flag& once, std::unique_ptr<T>& ptr, F factory,
     return *ptr;
 }
 
-} // namespace
+}  // namespace
 
 const Reader& Registry::reader(const ComponentInfo& info)
 {
@@ -443,4 +443,4 @@ void rethrow_tagged(std::string_view id)
     }
 }
 
-} // namespace meshdiff
+}  // namespace meshdiff

@@ -26,7 +26,8 @@ TriangleMesh weld(const TriangleMesh& in)
     std::vector<std::uint32_t> remap(in.positions.size());
     for (std::size_t i = 0; i < in.positions.size(); ++i) {
         const Vec3& p = in.positions[i];
-        auto [it, fresh] = index.try_emplace({p.x, p.y, p.z}, static_cast<std::uint32_t>(out.positions.size()));
+        auto [it, fresh] =
+            index.try_emplace({p.x, p.y, p.z}, static_cast<std::uint32_t>(out.positions.size()));
         if (fresh) {
             out.positions.push_back(p);
         }
@@ -38,7 +39,7 @@ TriangleMesh weld(const TriangleMesh& in)
     return out;
 }
 
-} // namespace
+}  // namespace
 
 TriangleMesh icosphere(double radius, int subdivisions)
 {
@@ -46,11 +47,11 @@ TriangleMesh icosphere(double radius, int subdivisions)
     require(subdivisions >= 0 && subdivisions <= 10, "icosphere subdivisions must be in [0, 10]");
     const double t = (1.0 + std::sqrt(5.0)) / 2.0;
     TriangleMesh m;
-    m.positions = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                   {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-    m.faces = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+    m.positions = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
+                   {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
+    m.faces = {{0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
                {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
-               {3, 8, 9},  {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+               {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
     for (auto& p : m.positions) {
         p = normalized(p);
     }
@@ -96,7 +97,8 @@ TriangleMesh uv_sphere(double radius, int slices, int stacks)
         for (int j = 0; j < slices; ++j) {
             const double phi = 2 * pi * j / slices;
             m.positions.push_back({radius * std::sin(theta) * std::cos(phi),
-                                   radius * std::sin(theta) * std::sin(phi), radius * std::cos(theta)});
+                                   radius * std::sin(theta) * std::sin(phi),
+                                   radius * std::cos(theta)});
         }
     }
     m.positions.push_back({0, 0, -radius});
@@ -167,7 +169,9 @@ TriangleMesh cube(double size, int n)
                     raw.positions.push_back(p);
                 }
             }
-            auto id = [&](int i, int j) { return base + static_cast<std::uint32_t>(i * (n + 1) + j); };
+            auto id = [&](int i, int j) {
+                return base + static_cast<std::uint32_t>(i * (n + 1) + j);
+            };
             for (int i = 0; i < n; ++i) {
                 for (int j = 0; j < n; ++j) {
                     // (a, b, axis) is right-handed, so a x b = +axis: flip for the - side.
@@ -222,4 +226,4 @@ double torus_tube_angle(double major, const Vec3& p)
     return std::atan2(p.z, rho - major);
 }
 
-} // namespace meshdiff::shapes
+}  // namespace meshdiff::shapes

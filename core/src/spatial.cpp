@@ -51,7 +51,7 @@ ClosestPoint vertex_result(const Vec3& p, const Vec3& q, double u, double v, dou
     return c;
 }
 
-} // namespace
+}  // namespace
 
 ClosestPoint closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c)
 {
@@ -105,8 +105,8 @@ ClosestPoint closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3&
 struct TriangleBvh::Node
 {
     Vec3 lo, hi;
-    std::uint32_t first = 0; // internal: index of the left child (right = first + 1)
-    std::uint32_t count = 0; // leaf: number of faces in order_[first, first + count); 0: internal
+    std::uint32_t first = 0;  // internal: index of the left child (right = first + 1)
+    std::uint32_t count = 0;  // leaf: number of faces in order_[first, first + count); 0: internal
 };
 
 namespace {
@@ -146,7 +146,7 @@ double box_distance2(const Vec3& p, const Vec3& lo, const Vec3& hi)
     return d2;
 }
 
-} // namespace
+}  // namespace
 
 TriangleBvh::TriangleBvh(const TriangleMesh& mesh) : mesh_(&mesh)
 {
@@ -326,11 +326,15 @@ ClosestPoint TriangleBvh::query(const Vec3& p, double max_distance, const Accept
             throw Error("spatial index: tree too deep");
         }
         if (dl <= dr) {
-            if (dr <= best2) stack[top++] = {r, dr};
-            if (dl <= best2) stack[top++] = {l, dl};
+            if (dr <= best2)
+                stack[top++] = {r, dr};
+            if (dl <= best2)
+                stack[top++] = {l, dl};
         } else {
-            if (dl <= best2) stack[top++] = {l, dl};
-            if (dr <= best2) stack[top++] = {r, dr};
+            if (dl <= best2)
+                stack[top++] = {l, dl};
+            if (dr <= best2)
+                stack[top++] = {r, dr};
         }
     }
     return best;
@@ -341,7 +345,8 @@ ClosestPoint TriangleBvh::closest(const Vec3& p, double max_distance) const
     return query(p, max_distance, [](std::uint32_t) { return true; });
 }
 
-ClosestPoint TriangleBvh::closest_if(const Vec3& p, const std::function<bool(std::uint32_t)>& accept,
+ClosestPoint TriangleBvh::closest_if(const Vec3& p,
+                                     const std::function<bool(std::uint32_t)>& accept,
                                      double max_distance) const
 {
     return query(p, max_distance, accept);
@@ -370,8 +375,9 @@ std::vector<ClosestPoint> TriangleBvh::closest_all(const std::vector<Vec3>& poin
             }
         },
         1);
-    progress.check(static_cast<double>(done) / static_cast<double>(std::max<std::size_t>(chunks, 1)),
-                   "closest points");
+    progress.check(
+        static_cast<double>(done) / static_cast<double>(std::max<std::size_t>(chunks, 1)),
+        "closest points");
     return out;
 }
 
@@ -384,14 +390,22 @@ struct PointAdaptor
 {
     const std::vector<Vec3>* pts;
     std::size_t kdtree_get_point_count() const { return pts->size(); }
-    double kdtree_get_pt(std::size_t i, std::size_t dim) const { return (*pts)[i][static_cast<int>(dim)]; }
-    template <class B> bool kdtree_get_bbox(B&) const { return false; }
+    double kdtree_get_pt(std::size_t i, std::size_t dim) const
+    {
+        return (*pts)[i][static_cast<int>(dim)];
+    }
+    template <class B>
+    bool kdtree_get_bbox(B&) const
+    {
+        return false;
+    }
 };
 
-using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointAdaptor>,
-                                                   PointAdaptor, 3, std::uint32_t>;
+using KdTree =
+    nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointAdaptor>,
+                                        PointAdaptor, 3, std::uint32_t>;
 
-} // namespace
+}  // namespace
 
 struct PointKdTree::Impl
 {
@@ -438,4 +452,4 @@ std::vector<std::uint32_t> PointKdTree::within(const Vec3& p, double radius) con
     return out;
 }
 
-} // namespace meshdiff
+}  // namespace meshdiff

@@ -61,7 +61,7 @@ Stats summarize(const std::vector<double>& values, const std::vector<double>& we
     for (double v : kept) {
         var += (v - static_cast<long double>(s.mean)) * (v - static_cast<long double>(s.mean));
     }
-    s.stddev = static_cast<double>(std::sqrt(var / n)); // population standard deviation
+    s.stddev = static_cast<double>(std::sqrt(var / n));  // population standard deviation
     s.area_weighted_mean = wsum > 0 ? static_cast<double>(wvsum / wsum) : s.mean;
     std::sort(kept.begin(), kept.end());
     s.min = kept.front();
@@ -85,4 +85,4 @@ Stats summarize(const std::vector<double>& values, const std::vector<double>& we
     return s;
 }
 
-} // namespace meshdiff
+}  // namespace meshdiff

@@ -11,7 +11,10 @@
 namespace meshdiff {
 namespace {
 
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
+bool is_space(char c)
+{
+    return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
+}
 
 std::string shown(std::string_view tok)
 {
@@ -25,7 +28,7 @@ std::string shown(std::string_view tok)
     return s + (tok.size() > 32 ? "...'" : "'");
 }
 
-} // namespace
+}  // namespace
 
 bool parse_double(std::string_view tok, double& out)
 {
@@ -187,13 +190,19 @@ std::int64_t TextScanner::integer(std::string_view what, char comment)
     return v;
 }
 
-std::string TextScanner::where() const { return source_ + ":" + std::to_string(line_) + ": "; }
+std::string TextScanner::where() const
+{
+    return source_ + ":" + std::to_string(line_) + ": ";
+}
 
-void TextScanner::fail(std::string_view message) const { throw IOError(where() + std::string(message)); }
+void TextScanner::fail(std::string_view message) const
+{
+    throw IOError(where() + std::string(message));
+}
 
 void TextScanner::invalid(std::string_view message) const
 {
     throw InvalidInputError(where() + std::string(message));
 }
 
-} // namespace meshdiff
+}  // namespace meshdiff

@@ -23,7 +23,7 @@ class BadInput : public ::testing::TestWithParam<fs::path>
 {
 };
 
-} // namespace
+}  // namespace
 
 TEST_P(BadInput, ReaderThrowsOneClearError)
 {
@@ -37,8 +37,14 @@ TEST_P(BadInput, ReaderThrowsOneClearError)
 TEST_P(BadInput, CliExitsOneWithOneLine)
 {
     const fs::path dir = test::temp_dir();
-    const std::string cmd = "'" + test::cli_path().string() + "' info '" + GetParam().string() +
-                            "' >'" + (dir / "out").string() + "' 2>'" + (dir / "err").string() + "'";
+    // note: appended piece by piece; GCC 12 warns falsely (-Wrestrict) on "'" + std::string.
+    std::string cmd;
+    for (const std::string& part :
+         {std::string("'"), test::cli_path().string(), std::string("' info '"), GetParam().string(),
+          std::string("' >'"), (dir / "out").string(), std::string("' 2>'"), (dir / "err").string(),
+          std::string("'")}) {
+        cmd += part;
+    }
     const int rc = std::system(cmd.c_str());
     ASSERT_TRUE(WIFEXITED(rc));
     EXPECT_EQ(WEXITSTATUS(rc), 1);

@@ -28,7 +28,7 @@ Run run(std::vector<std::string> args)
     return {status, out.str(), err.str()};
 }
 
-} // namespace
+}  // namespace
 
 TEST(Cli, InfoPrintsCounts)
 {

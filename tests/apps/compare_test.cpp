@@ -31,8 +31,9 @@ Run run(std::vector<std::string> args)
     return {status, out.str(), err.str()};
 }
 
-const char* stats_keys[] = {"count", "min", "max", "mean", "rms", "stddev", "median", "p95",
-                            "p99", "area_weighted_mean", "overflow", "nonfinite", "histogram"};
+const char* stats_keys[] = {"count",    "min",       "max",      "mean", "rms",
+                            "stddev",   "median",    "p95",      "p99",  "area_weighted_mean",
+                            "overflow", "nonfinite", "histogram"};
 
 void expect_stats(const json& s, const std::string& where)
 {
@@ -46,27 +47,27 @@ void expect_stats(const json& s, const std::string& where)
 json compare_json(const std::vector<std::string>& extra)
 {
     const auto dir = test::temp_dir();
-    std::vector<std::string> args = {"compare", "gen:icosphere?subdivisions=3",
-                                     "gen:icosphere?subdivisions=2&radius=1.02", "--report",
-                                     (dir / "r.json").string(), "--quiet"};
+    std::vector<std::string> args = {
+        "compare",  "gen:icosphere?subdivisions=3", "gen:icosphere?subdivisions=2&radius=1.02",
+        "--report", (dir / "r.json").string(),      "--quiet"};
     args.insert(args.end(), extra.begin(), extra.end());
     const auto r = run(args);
     EXPECT_EQ(r.status, 0) << r.err;
     return json::parse(test::read_bytes(dir / "r.json"));
 }
 
-} // namespace
+}  // namespace
 
 TEST(Compare, ReportHasTheKeysOfDesign)
 {
     const json j = compare_json({"--seed", "11"});
     EXPECT_EQ(j["tool"]["name"], "meshdiff");
     for (const char* side : {"base", "other"}) {
-        for (const char* k : {"path", "vertices", "faces", "edges", "components", "boundary_loops",
-                              "euler_characteristic", "genus", "non_manifold_edges",
-                              "non_manifold_vertices", "degenerate_faces", "unreferenced_vertices",
-                              "area", "volume", "volume_paper", "bbox_min", "bbox_max",
-                              "bbox_diagonal"}) {
+        for (const char* k :
+             {"path", "vertices", "faces", "edges", "components", "boundary_loops",
+              "euler_characteristic", "genus", "non_manifold_edges", "non_manifold_vertices",
+              "degenerate_faces", "unreferenced_vertices", "area", "volume", "volume_paper",
+              "bbox_min", "bbox_max", "bbox_diagonal"}) {
             EXPECT_TRUE(j["inputs"][side].contains(k)) << side << " lacks " << k;
         }
     }
@@ -77,7 +78,8 @@ TEST(Compare, ReportHasTheKeysOfDesign)
     expect_stats(m["distance"]["signed"], "distance.signed");
     EXPECT_TRUE(m["distance"]["normals_opposite"].is_number());
     for (const char* dir : {"base_to_other", "other_to_base", "symmetric"}) {
-        EXPECT_LE(m["hausdorff"][dir]["lower"].get<double>(), m["hausdorff"][dir]["upper"].get<double>());
+        EXPECT_LE(m["hausdorff"][dir]["lower"].get<double>(),
+                  m["hausdorff"][dir]["upper"].get<double>());
     }
     for (const char* c : {"gaussian_curvature", "mean_curvature", "edge_curvature"}) {
         for (const char* k : {"base", "other", "difference"}) {
@@ -97,8 +99,8 @@ TEST(Compare, ReportHasTheKeysOfDesign)
 TEST(Compare, MeshAgainstItselfIsZeroEverywhere)
 {
     const auto dir = test::temp_dir();
-    const auto r = run({"compare", "gen:torus", "gen:torus", "--report", (dir / "r.json").string(),
-                        "--quiet"});
+    const auto r = run(
+        {"compare", "gen:torus", "gen:torus", "--report", (dir / "r.json").string(), "--quiet"});
     ASSERT_EQ(r.status, 0) << r.err;
     const json m = json::parse(test::read_bytes(dir / "r.json"))["metrics"];
     EXPECT_EQ(m["distance"]["field"]["max"], 0.0);
@@ -159,8 +161,9 @@ TEST(Compare, ErrorsAreOneLineWithStatusOne)
 
 TEST(Compare, SeedMakesMonteCarloReproducible)
 {
-    const std::vector<std::string> mc = {"--metrics", "distance", "--set",
-                                         "distance.mode=montecarlo", "--set", "distance.samples=2000"};
+    const std::vector<std::string> mc = {"--metrics", "distance",
+                                         "--set",     "distance.mode=montecarlo",
+                                         "--set",     "distance.samples=2000"};
     auto with = [&](const char* seed) {
         auto args = mc;
         args.push_back("--seed");

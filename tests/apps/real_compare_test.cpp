@@ -59,7 +59,7 @@ class RealCompare : public ::testing::TestWithParam<const char*>
 {
 };
 
-} // namespace
+}  // namespace
 
 TEST_P(RealCompare, AgainstASimplifiedSelf)
 {
@@ -102,15 +102,12 @@ TEST_P(RealCompare, AgainstASimplifiedSelf)
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Sources, RealCompare,
-                         ::testing::Values("cow.off", "cow.ply", "cow_burkardt.ply",
-                                           "bun_zipper.ply", "bun_zipper_res2.ply",
-                                           "bun_zipper_res3.ply", "bun_zipper_res4.ply",
-                                           "fandisk.off", "armadillo.obj", "fertility.off",
-                                           "rocker-arm.off", "torus.off", "camelhead.off",
-                                           "beetle.off", "horse.ply", "igea.ply", "footbones.ply",
-                                           "Wuson.wrl", "Spider_binary.stl", "indexedFaceSet.iv",
-                                           "tet.iv", "bird.iv"),
-                         [](const ::testing::TestParamInfo<const char*>& info) {
-                             return test::param_name(info.param);
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Sources, RealCompare,
+    ::testing::Values("cow.off", "cow.ply", "cow_burkardt.ply", "bun_zipper.ply",
+                      "bun_zipper_res2.ply", "bun_zipper_res3.ply", "bun_zipper_res4.ply",
+                      "fandisk.off", "armadillo.obj", "fertility.off", "rocker-arm.off",
+                      "torus.off", "camelhead.off", "beetle.off", "horse.ply", "igea.ply",
+                      "footbones.ply", "Wuson.wrl", "Spider_binary.stl", "indexedFaceSet.iv",
+                      "tet.iv", "bird.iv"),
+    [](const ::testing::TestParamInfo<const char*>& info) { return test::param_name(info.param); });

@@ -29,7 +29,7 @@ ClosestPoint pair_at(double u, double v)
     return c;
 }
 
-} // namespace
+}  // namespace
 
 TEST(Transfer, BarycentricMixesTheCorners)
 {
@@ -46,14 +46,16 @@ TEST(Transfer, InfluenceDropsFarCornersAndRenormalises)
     const auto out = transfer({1, 2, 4}, m, {q}, Transfer::Influence, 0.95);
     EXPECT_DOUBLE_EQ(out[0], 0.9 * 1 + 0.1 * 2);
     // A radius smaller than every corner distance: the nearest corner's value.
-    EXPECT_DOUBLE_EQ(transfer({1, 2, 4}, m, {pair_at(0.3, 0.3)}, Transfer::Influence, 0.01)[0], 1.0);
+    EXPECT_DOUBLE_EQ(transfer({1, 2, 4}, m, {pair_at(0.3, 0.3)}, Transfer::Influence, 0.01)[0],
+                     1.0);
 }
 
 TEST(Transfer, InfiniteValueAtAnIgnoredCornerDoesNotLeak)
 {
     const auto m = one_triangle();
     const double inf = HUGE_VAL;
-    EXPECT_DOUBLE_EQ(transfer({1, 2, inf}, m, {pair_at(0.1, 0.0)}, Transfer::Influence, 0.95)[0], 1.1);
+    EXPECT_DOUBLE_EQ(transfer({1, 2, inf}, m, {pair_at(0.1, 0.0)}, Transfer::Influence, 0.95)[0],
+                     1.1);
 }
 
 TEST(PairValues, IdentityGivesZeroDifference)

@@ -87,7 +87,7 @@ TEST(MeshFields, SizesAreChecked)
 {
     TriangleMesh m = shapes::cube();
     m.set_vertex_field("a", std::vector<double>(8, 1.0));
-    m.set_vertex_field("a", std::vector<double>(8, 2.0)); // replaces
+    m.set_vertex_field("a", std::vector<double>(8, 2.0));  // replaces
     ASSERT_NE(m.vertex_field("a"), nullptr);
     EXPECT_EQ(m.vertex_field("a")->values[0], 2.0);
     EXPECT_EQ(m.vertex_fields.size(), 1u);

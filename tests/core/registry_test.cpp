@@ -25,15 +25,15 @@ struct LoadedRegistry : ::testing::Test
     void SetUp() override
     {
         reg.load_directory(test::plugin_dir());
-        ASSERT_TRUE(reg.load_errors().empty()) << reg.load_errors()[0].path << ": "
-                                               << reg.load_errors()[0].reason;
+        ASSERT_TRUE(reg.load_errors().empty())
+            << reg.load_errors()[0].path << ": " << reg.load_errors()[0].reason;
         ASSERT_NE(reg.try_find(ComponentKind::Reader, "off"), nullptr);
         reg.load_directory(test::fixture_dir());
     }
     Registry reg;
 };
 
-} // namespace
+}  // namespace
 
 TEST_F(LoadedRegistry, NotALibraryIsReportedWithItsPath)
 {
@@ -68,9 +68,12 @@ TEST_F(LoadedRegistry, DuplicateIdIsRejectedAndTheRestOfTheLibraryLoads)
 
 TEST_F(LoadedRegistry, BadMetadataIsRejectedPerComponent)
 {
-    EXPECT_TRUE(has_error(reg, "fixture.bad_metadata.so", "reader.fixture_range: parameter alpha: bad default"));
-    EXPECT_TRUE(has_error(reg, "fixture.bad_metadata.so", "reader.fixture_help: parameter alpha: empty help"));
-    EXPECT_TRUE(has_error(reg, "fixture.bad_metadata.so", "reader.fixture_keys: parameter alpha: duplicate key"));
+    EXPECT_TRUE(has_error(reg, "fixture.bad_metadata.so",
+                          "reader.fixture_range: parameter alpha: bad default"));
+    EXPECT_TRUE(has_error(reg, "fixture.bad_metadata.so",
+                          "reader.fixture_help: parameter alpha: empty help"));
+    EXPECT_TRUE(has_error(reg, "fixture.bad_metadata.so",
+                          "reader.fixture_keys: parameter alpha: duplicate key"));
     EXPECT_EQ(reg.try_find(ComponentKind::Reader, "fixture_range"), nullptr);
     EXPECT_NE(reg.try_find(ComponentKind::Reader, "fixture_good"), nullptr);
 }
@@ -87,7 +90,8 @@ TEST(Registry, FindAcceptsFullIdAndShortName)
 {
     Registry reg;
     reg.load_directory(test::plugin_dir());
-    EXPECT_EQ(&reg.find(ComponentKind::Reader, "reader.off"), &reg.find(ComponentKind::Reader, "off"));
+    EXPECT_EQ(&reg.find(ComponentKind::Reader, "reader.off"),
+              &reg.find(ComponentKind::Reader, "off"));
     EXPECT_THROW(reg.find(ComponentKind::Metric, "off"), Error);
     try {
         reg.find(ComponentKind::Reader, "nosuch");
@@ -127,8 +131,11 @@ TEST(Registry, ParamsForAppliesOnlyThisComponentsOverrides)
 {
     ComponentInfo info{.id = "metric.demo",
                        .kind = ComponentKind::Metric,
-                       .params = {{.key = "samples", .label = "Samples", .help = "h",
-                                   .type = ParamType::Int, .default_value = std::int64_t{10},
+                       .params = {{.key = "samples",
+                                   .label = "Samples",
+                                   .help = "h",
+                                   .type = ParamType::Int,
+                                   .default_value = std::int64_t{10},
                                    .min = 1.0}}};
     auto set = Registry::params_for(info, {{"demo.samples", "20"}, {"other.samples", "5"}});
     EXPECT_EQ(set.get<std::int64_t>("samples"), 20);

@@ -48,8 +48,10 @@ TEST(Shapes, TorusGenusOneAndConvergingAreaVolume)
     const auto m = shapes::torus(2.0, 0.5, 200, 100);
     EXPECT_TRUE(closed_and_oriented(m));
     EXPECT_EQ(test::closed_euler_characteristic(m), 0);
-    EXPECT_NEAR(test::total_area(m), shapes::torus_area(2.0, 0.5), 1e-3 * shapes::torus_area(2.0, 0.5));
-    EXPECT_NEAR(test::enclosed_volume(m), shapes::torus_volume(2.0, 0.5), 1e-3 * shapes::torus_volume(2.0, 0.5));
+    EXPECT_NEAR(test::total_area(m), shapes::torus_area(2.0, 0.5),
+                1e-3 * shapes::torus_area(2.0, 0.5));
+    EXPECT_NEAR(test::enclosed_volume(m), shapes::torus_volume(2.0, 0.5),
+                1e-3 * shapes::torus_volume(2.0, 0.5));
 }
 
 TEST(Shapes, TorusCurvatureFormulas)
@@ -81,7 +83,8 @@ TEST(Shapes, PlaneGridUnitAreaUpNormals)
     EXPECT_EQ(m.n_vertices(), 48u);
     EXPECT_NEAR(test::total_area(m), 1.0, 1e-14);
     for (const Face& f : m.faces) {
-        const Vec3 n = cross(m.positions[f[1]] - m.positions[f[0]], m.positions[f[2]] - m.positions[f[0]]);
+        const Vec3 n =
+            cross(m.positions[f[1]] - m.positions[f[0]], m.positions[f[2]] - m.positions[f[0]]);
         EXPECT_GT(n.z, 0);
     }
 }

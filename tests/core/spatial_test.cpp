@@ -39,7 +39,8 @@ double brute_mesh(const TriangleMesh& m, const Vec3& p)
 {
     double best = HUGE_VAL;
     for (const Face& f : m.faces) {
-        best = std::min(best, brute_triangle(p, m.positions[f[0]], m.positions[f[1]], m.positions[f[2]]));
+        best = std::min(best,
+                        brute_triangle(p, m.positions[f[0]], m.positions[f[1]], m.positions[f[2]]));
     }
     return best;
 }
@@ -49,7 +50,7 @@ void expect_rel(double got, double want)
     EXPECT_LE(std::abs(got - want), 1e-12 * std::max(1.0, std::abs(want))) << got << " vs " << want;
 }
 
-} // namespace
+}  // namespace
 
 TEST(ClosestPointOnTriangle, RegionsAndBarycentrics)
 {

@@ -20,7 +20,7 @@ TEST(Stats, KnownSmallSample)
     EXPECT_DOUBLE_EQ(s.rms, std::sqrt(11.0));
     EXPECT_DOUBLE_EQ(s.stddev, std::sqrt(2.0));
     EXPECT_DOUBLE_EQ(s.median, 3);
-    EXPECT_DOUBLE_EQ(s.p95, 4.8); // type 7: 1 + 0.95 * 4 = 4.8
+    EXPECT_DOUBLE_EQ(s.p95, 4.8);  // type 7: 1 + 0.95 * 4 = 4.8
     EXPECT_DOUBLE_EQ(s.area_weighted_mean, 3);
 }
 
@@ -58,7 +58,7 @@ TEST(Stats, HistogramCoversEveryValueOnce)
         total += c;
     }
     EXPECT_EQ(total, v.size());
-    EXPECT_EQ(s.histogram.counts.back(), 101u); // [0.9, 1.0] closed on the right
+    EXPECT_EQ(s.histogram.counts.back(), 101u);  // [0.9, 1.0] closed on the right
 }
 
 TEST(Stats, EmptyAndConstant)

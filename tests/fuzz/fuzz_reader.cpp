@@ -10,12 +10,12 @@
 #include "meshdiff/errors.h"
 #include "meshdiff/registry.h"
 
-extern "C" const void* meshdiff_register_v1; // from BOOST_DLL_ALIAS in plugin.cpp
+extern "C" const void* meshdiff_register_v1;  // from BOOST_DLL_ALIAS in plugin.cpp
 
 namespace {
 meshdiff::Registry* registry = nullptr;
 const meshdiff::ComponentInfo* reader = nullptr;
-} // namespace
+}  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int*, char***)
 {
@@ -32,8 +32,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string_view bytes(reinterpret_cast<const char*>(data), size);
     try {
         const meshdiff::ParamSet params(reader->params);
-        const auto mesh = registry->reader(*reader).read({"fuzz", bytes}, params,
-                                                         meshdiff::Progress::none());
+        const auto mesh =
+            registry->reader(*reader).read({"fuzz", bytes}, params, meshdiff::Progress::none());
         meshdiff::check_mesh(mesh, "fuzz");
     } catch (const meshdiff::Error&) {
         // Rejected input: the expected outcome for most fuzz inputs.

@@ -47,4 +47,4 @@ double total_area(const TriangleMesh& m)
     return a;
 }
 
-} // namespace meshdiff::test
+}  // namespace meshdiff::test

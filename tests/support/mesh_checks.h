@@ -15,4 +15,4 @@ double enclosed_volume(const TriangleMesh& m);
 //! Σ triangle areas.
 double total_area(const TriangleMesh& m);
 
-} // namespace meshdiff::test
+}  // namespace meshdiff::test

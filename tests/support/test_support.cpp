@@ -27,10 +27,22 @@ fs::path shared_data_dir()
     return fs::is_directory(p) ? fs::canonical(p) : fs::path();
 }
 
-fs::path plugin_dir() { return MESHDIFF_TEST_PLUGIN_DIR; }
-fs::path test_data_dir() { return fs::path(MESHDIFF_TEST_SOURCE_DIR) / "tests" / "data"; }
-fs::path fixture_dir() { return MESHDIFF_TEST_FIXTURE_DIR; }
-fs::path cli_path() { return MESHDIFF_TEST_CLI; }
+fs::path plugin_dir()
+{
+    return MESHDIFF_TEST_PLUGIN_DIR;
+}
+fs::path test_data_dir()
+{
+    return fs::path(MESHDIFF_TEST_SOURCE_DIR) / "tests" / "data";
+}
+fs::path fixture_dir()
+{
+    return MESHDIFF_TEST_FIXTURE_DIR;
+}
+fs::path cli_path()
+{
+    return MESHDIFF_TEST_CLI;
+}
 
 fs::path temp_dir()
 {
@@ -42,9 +54,8 @@ fs::path temp_dir()
             c = '_';
         }
     }
-    const fs::path p = fs::temp_directory_path() /
-                       ("meshdiff_test_" + std::to_string(::getpid()) + "_" + name + "_" +
-                        std::to_string(counter++));
+    const fs::path p = fs::temp_directory_path() / ("meshdiff_test_" + std::to_string(::getpid()) +
+                                                    "_" + name + "_" + std::to_string(counter++));
     fs::remove_all(p);
     fs::create_directories(p);
     return p;
@@ -101,4 +112,4 @@ std::string param_name(std::string text)
     return text;
 }
 
-} // namespace meshdiff::test
+}  // namespace meshdiff::test

@@ -37,11 +37,11 @@ void expect_located_error(const std::function<void()>& load, const std::string& 
 //! A GoogleTest parameter name made of the letters and digits of `text` ('_' for the rest).
 std::string param_name(std::string text);
 
-} // namespace meshdiff::test
+}  // namespace meshdiff::test
 
 //! Skips the test with a message when a file of ../shared/data is absent.
-#define MESHDIFF_REQUIRE_DATA(name)                                                              \
-    const std::filesystem::path data_path_ = ::meshdiff::test::shared_data_dir() / (name);       \
-    if (::meshdiff::test::shared_data_dir().empty() || !std::filesystem::exists(data_path_)) {   \
-        GTEST_SKIP() << "real mesh " << (name) << " not found (set MESHDIFF_DATA)";              \
+#define MESHDIFF_REQUIRE_DATA(name)                                                            \
+    const std::filesystem::path data_path_ = ::meshdiff::test::shared_data_dir() / (name);     \
+    if (::meshdiff::test::shared_data_dir().empty() || !std::filesystem::exists(data_path_)) { \
+        GTEST_SKIP() << "real mesh " << (name) << " not found (set MESHDIFF_DATA)";            \
     }

@@ -18,13 +18,13 @@ namespace meshdiff {
 class ByteReader
 {
 public:
-    ByteReader(std::string_view data, std::string source)
-        : data_(data), source_(std::move(source))
+    ByteReader(std::string_view data, std::string source) : data_(data), source_(std::move(source))
     {
     }
 
     //! Reads one arithmetic value stored in `little_endian` order (false: big endian).
-    template <class T> T read(bool little_endian, std::string_view what)
+    template <class T>
+    T read(bool little_endian, std::string_view what)
     {
         static_assert(std::is_arithmetic_v<T>);
         need(sizeof(T), what);
@@ -64,4 +64,4 @@ private:
     std::size_t pos_ = 0;
 };
 
-} // namespace meshdiff
+}  // namespace meshdiff

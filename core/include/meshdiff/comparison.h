@@ -61,4 +61,4 @@ private:
     mutable std::once_flag reversed_once_;
 };
 
-} // namespace meshdiff
+}  // namespace meshdiff

@@ -21,11 +21,11 @@ MESHDIFF_CORE_API std::string_view id_prefix(ComponentKind kind);
 //! \brief Self-description of one component.
 struct MESHDIFF_CORE_API ComponentInfo
 {
-    std::string id;           //!< dotted lower case, prefix = kind: "reader.ply", "metric.distance"
+    std::string id;  //!< dotted lower case, prefix = kind: "reader.ply", "metric.distance"
     ComponentKind kind = ComponentKind::Reader;
-    std::string display_name; //!< "PLY (Stanford) reader"
-    std::string description;  //!< a paragraph; cites the paper or format spec
-    std::string version;      //!< "1.0"; echoed in every report for reproducibility
+    std::string display_name;  //!< "PLY (Stanford) reader"
+    std::string description;   //!< a paragraph; cites the paper or format spec
+    std::string version;       //!< "1.0"; echoed in every report for reproducibility
     std::vector<ParamSpec> params;
     //! Readers and writers: lower-case file extensions with the dot (".ply"); ".gz" is implied.
     std::vector<std::string> extensions;
@@ -41,4 +41,4 @@ struct MESHDIFF_CORE_API ComponentInfo
 //! \throw ParamError naming the id and what is wrong.
 MESHDIFF_CORE_API void validate_info(const ComponentInfo& info);
 
-} // namespace meshdiff
+}  // namespace meshdiff

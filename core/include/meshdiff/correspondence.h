@@ -25,10 +25,10 @@ enum class NormalCheck { Count, Reject };
 //! \param base_normals vertex normals of base (vertex_normals), used by Reject only.
 //! \param other_face_normals face normals of the other mesh, used by Reject only.
 //! \throw Cancelled
-MESHDIFF_CORE_API std::vector<ClosestPoint>
-comparison_pairs(const TriangleMesh& base, const TriangleBvh& other_index,
-                 const std::vector<Vec3>& base_normals, const std::vector<Vec3>& other_face_normals,
-                 NormalCheck check, int threads, Progress& progress = Progress::none());
+MESHDIFF_CORE_API std::vector<ClosestPoint> comparison_pairs(
+    const TriangleMesh& base, const TriangleBvh& other_index, const std::vector<Vec3>& base_normals,
+    const std::vector<Vec3>& other_face_normals, NormalCheck check, int threads,
+    Progress& progress = Progress::none());
 
 //! Number of pairs with n(p) · n'(q) < 0 (base vertex normal against the face normal at q).
 MESHDIFF_CORE_API std::size_t count_normals_opposite(const std::vector<ClosestPoint>& pairs,
@@ -57,9 +57,9 @@ MESHDIFF_CORE_API std::vector<ParamSpec> pair_param_specs();
 //! A per-vertex quantity of both meshes, seen at every BASE vertex.
 struct PairedValues
 {
-    std::vector<double> base;       //!< f(p), as given
-    std::vector<double> other;      //!< f'(q): the other mesh's values transferred to the pairs
-    std::vector<double> difference; //!< f(p) − f'(q), or its absolute value
+    std::vector<double> base;        //!< f(p), as given
+    std::vector<double> other;       //!< f'(q): the other mesh's values transferred to the pairs
+    std::vector<double> difference;  //!< f(p) − f'(q), or its absolute value
 };
 
 class Comparison;
@@ -67,8 +67,8 @@ class Comparison;
 //! \brief Transfers `other_values` to the comparison pairs of `cmp` and forms the difference
 //! field, as the pair_param_specs() in `params` say (DESIGN §3, paper §3.4). A difference
 //! involving a non-finite value is non-finite (and counted, never averaged, by the Stats).
-//! \pre base_values.size() == cmp.base().n_vertices(), other_values.size() == cmp.other().n_vertices()
-//! \throw InvalidInputError, ParamError, Cancelled
+//! \pre base_values.size() == cmp.base().n_vertices(), other_values.size() ==
+//! cmp.other().n_vertices() \throw InvalidInputError, ParamError, Cancelled
 MESHDIFF_CORE_API PairedValues pair_values(const Comparison& cmp,
                                            const std::vector<double>& base_values,
                                            const std::vector<double>& other_values,
@@ -78,4 +78,4 @@ MESHDIFF_CORE_API PairedValues pair_values(const Comparison& cmp,
 //! NormalCheck named by a `normal_check` parameter value ("count" or "reject").
 MESHDIFF_CORE_API NormalCheck normal_check_from(const ParamSet& params);
 
-} // namespace meshdiff
+}  // namespace meshdiff

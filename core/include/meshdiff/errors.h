@@ -60,4 +60,4 @@ public:
     ~Cancelled() override;
 };
 
-} // namespace meshdiff
+}  // namespace meshdiff

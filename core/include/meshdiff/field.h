@@ -16,13 +16,13 @@ enum class Side { Base, Other };
 //! \brief One value per vertex (or face) of the mesh on `side`.
 struct ScalarField
 {
-    std::string name;  //!< report / CSV name: "distance", "gaussian_curvature_base"
-    std::string label; //!< "Distance to OTHER"
+    std::string name;   //!< report / CSV name: "distance", "gaussian_curvature_base"
+    std::string label;  //!< "Distance to OTHER"
     Location location = Location::Vertex;
     Side side = Side::Base;
     FieldKind kind = FieldKind::Magnitude;
-    std::string unit; //!< "length", "1/length^2", "" (dimensionless)
+    std::string unit;  //!< "length", "1/length^2", "" (dimensionless)
     std::vector<double> values;
 };
 
-} // namespace meshdiff
+}  // namespace meshdiff

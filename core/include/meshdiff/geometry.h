@@ -19,4 +19,4 @@ MESHDIFF_CORE_API std::vector<double> vertex_areas(const TriangleMesh& mesh);
 //! Sum of triangle areas.
 MESHDIFF_CORE_API double surface_area(const TriangleMesh& mesh);
 
-} // namespace meshdiff
+}  // namespace meshdiff

@@ -19,7 +19,7 @@ struct MapRange
 
 struct MappingInput
 {
-    const TriangleMesh& mesh; //!< the mesh the field lives on (glyphs need normals)
+    const TriangleMesh& mesh;  //!< the mesh the field lives on (glyphs need normals)
     const ScalarField& field;
     MapRange range;
 };
@@ -29,7 +29,7 @@ struct MappingOutput
 {
     std::vector<Rgba> colors;  //!< empty or one per vertex
     TriangleMesh geometry;     //!< extra triangles to draw (glyphs); colours in geometry.colors
-    std::vector<std::string> legend; //!< "grey: overflow (> 3.4e10)" lines for the colour bar
+    std::vector<std::string> legend;  //!< "grey: overflow (> 3.4e10)" lines for the colour bar
 };
 
 //! \brief A visual mapping. Stateless and const.
@@ -41,4 +41,4 @@ public:
     virtual MappingOutput map(const MappingInput& input, const ParamSet& params) const = 0;
 };
 
-} // namespace meshdiff
+}  // namespace meshdiff

@@ -42,10 +42,10 @@ struct MESHDIFF_CORE_API TriangleMesh
 {
     std::vector<Vec3> positions;
     std::vector<Face> faces;
-    std::vector<Vec3> normals;            //!< empty, or one per vertex (as read; not renormalised)
-    std::vector<Rgba> colors;             //!< empty, or one per vertex
-    std::vector<NamedField> vertex_fields; //!< extra per-vertex properties (PLY `confidence`, ...)
-    std::vector<NamedField> face_fields;   //!< extra per-face properties
+    std::vector<Vec3> normals;  //!< empty, or one per vertex (as read; not renormalised)
+    std::vector<Rgba> colors;   //!< empty, or one per vertex
+    std::vector<NamedField> vertex_fields;  //!< extra per-vertex properties (PLY `confidence`, ...)
+    std::vector<NamedField> face_fields;    //!< extra per-face properties
     //! Polygons in the source before triangulation (0 when the source had only triangles or the
     //! mesh was generated). A quad file of 12 faces has 12 here and 24 triangles in `faces`.
     std::size_t source_polygons = 0;
@@ -85,4 +85,4 @@ MESHDIFF_CORE_API void check_mesh(const TriangleMesh& mesh, std::string_view sou
 //! Area of triangle f (mesh units squared).
 MESHDIFF_CORE_API double face_area(const TriangleMesh& mesh, std::size_t f);
 
-} // namespace meshdiff
+}  // namespace meshdiff

@@ -43,4 +43,4 @@ MESHDIFF_CORE_API void save_mesh(Registry& registry, const TriangleMesh& mesh,
                                  const std::filesystem::path& path,
                                  const ParamOverrides& overrides = {});
 
-} // namespace meshdiff
+}  // namespace meshdiff

@@ -17,7 +17,7 @@ namespace meshdiff {
 //! \brief One per-vertex field of BASE that a metric produced, and where it goes in the report.
 struct MetricField
 {
-    ScalarField field; //!< field.name is the CSV / fields-PLY column ("gaussian_curvature_base")
+    ScalarField field;  //!< field.name is the CSV / fields-PLY column ("gaussian_curvature_base")
     //! The key under the metric's report object where its Stats go ("field", "signed", "base",
     //! "other", "difference"; DESIGN §4).
     std::string report_key;
@@ -31,7 +31,7 @@ struct MetricResult
     //! Numbers placed in the report by dotted path: {"normals_opposite", 3},
     //! {"base_to_other.lower", 0.1}, {"area.change_pct", -0.5}.
     std::vector<std::pair<std::string, double>> scalars;
-    std::vector<std::string> warnings; //!< non-fatal; plugins never print
+    std::vector<std::string> warnings;  //!< non-fatal; plugins never print
 };
 
 //! \brief A comparison metric. Stateless and const, so the host may call it from any thread.
@@ -46,4 +46,4 @@ public:
                                  Progress& progress) const = 0;
 };
 
-} // namespace meshdiff
+}  // namespace meshdiff

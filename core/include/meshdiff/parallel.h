@@ -19,4 +19,4 @@ MESHDIFF_CORE_API void parallel_for(std::size_t n, int threads,
 //! Number of threads a `threads` argument of 0 means on this machine.
 MESHDIFF_CORE_API int hardware_threads();
 
-} // namespace meshdiff
+}  // namespace meshdiff

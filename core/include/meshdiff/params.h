@@ -26,15 +26,15 @@ using ParamValue = std::variant<bool, std::int64_t, double, std::string>;
 //! \brief Declaration of one parameter of a component.
 struct ParamSpec
 {
-    std::string key;   //!< snake_case; `--set ID.key=value`, JSON key and GUI persistence key
-    std::string label; //!< short human name, "Sample count"
-    std::string help;  //!< one or two plain sentences: what it does, which units; never empty
+    std::string key;    //!< snake_case; `--set ID.key=value`, JSON key and GUI persistence key
+    std::string label;  //!< short human name, "Sample count"
+    std::string help;   //!< one or two plain sentences: what it does, which units; never empty
     ParamType type = ParamType::Double;
     ParamValue default_value;
-    std::optional<double> min, max;   //!< inclusive range for Int and Double
-    std::vector<std::string> choices; //!< the allowed values of a Choice
+    std::optional<double> min, max;    //!< inclusive range for Int and Double
+    std::vector<std::string> choices;  //!< the allowed values of a Choice
     Unit unit = Unit::None;
-    bool advanced = false; //!< shown in a collapsed section of the GUI
+    bool advanced = false;  //!< shown in a collapsed section of the GUI
 };
 
 //! \brief Checks one declaration: key is snake_case, label and help are not empty, the default has
@@ -74,7 +74,8 @@ public:
 
     //! Typed getter. T is bool, std::int64_t, double or std::string (also for Choice).
     //! \throw ParamError when the key is unknown or has another type.
-    template <class T> T get(std::string_view key) const;
+    template <class T>
+    T get(std::string_view key) const;
 
     bool has(std::string_view key) const;
     const std::vector<ParamSpec>& specs() const { return specs_; }
@@ -92,4 +93,4 @@ extern template MESHDIFF_CORE_API std::int64_t ParamSet::get<std::int64_t>(std::
 extern template MESHDIFF_CORE_API double ParamSet::get<double>(std::string_view) const;
 extern template MESHDIFF_CORE_API std::string ParamSet::get<std::string>(std::string_view) const;
 
-} // namespace meshdiff
+}  // namespace meshdiff

@@ -40,10 +40,10 @@ namespace meshdiff {
 //! build because it holds only fixed-size PODs.
 struct AbiStamp
 {
-    std::uint32_t api_version;  //!< MESHDIFF_API_VERSION
-    std::uint32_t scalar_bytes; //!< sizeof(double)
-    char compiler[64];          //!< "GCC 12.2.0"
-    char build_type[24];        //!< "Release", "Debug+asan"
+    std::uint32_t api_version;   //!< MESHDIFF_API_VERSION
+    std::uint32_t scalar_bytes;  //!< sizeof(double)
+    char compiler[64];           //!< "GCC 12.2.0"
+    char build_type[24];         //!< "Release", "Debug+asan"
 };
 
 //! The stamp of core itself, to compare a plugin's with.
@@ -86,16 +86,16 @@ private:
 
 using RegisterFunction = void(Registrar&);
 
-} // namespace meshdiff
+}  // namespace meshdiff
 
-#define MESHDIFF_ABI_STAMP_INIT                                                                   \
-    {                                                                                             \
-        MESHDIFF_API_VERSION, static_cast<std::uint32_t>(sizeof(double)), MESHDIFF_COMPILER_ID,   \
-            MESHDIFF_BUILD_KIND                                                                   \
+#define MESHDIFF_ABI_STAMP_INIT                                                                 \
+    {                                                                                           \
+        MESHDIFF_API_VERSION, static_cast<std::uint32_t>(sizeof(double)), MESHDIFF_COMPILER_ID, \
+            MESHDIFF_BUILD_KIND                                                                 \
     }
 
 //! Declares a plugin's entry point. Use once per plugin library, at namespace scope.
-#define MESHDIFF_PLUGIN(register_fn)                                                              \
-    extern "C" BOOST_SYMBOL_EXPORT const ::meshdiff::AbiStamp meshdiff_abi_v1;                    \
-    extern "C" const ::meshdiff::AbiStamp meshdiff_abi_v1 = MESHDIFF_ABI_STAMP_INIT;              \
+#define MESHDIFF_PLUGIN(register_fn)                                                 \
+    extern "C" BOOST_SYMBOL_EXPORT const ::meshdiff::AbiStamp meshdiff_abi_v1;       \
+    extern "C" const ::meshdiff::AbiStamp meshdiff_abi_v1 = MESHDIFF_ABI_STAMP_INIT; \
     BOOST_DLL_ALIAS(register_fn, meshdiff_register_v1)

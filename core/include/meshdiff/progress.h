@@ -38,4 +38,4 @@ private:
     std::atomic<bool> cancelled_{false};
 };
 
-} // namespace meshdiff
+}  // namespace meshdiff

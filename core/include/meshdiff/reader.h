@@ -15,8 +15,8 @@ namespace meshdiff {
 //! What a reader parses. Core has already read the file and inflated `.gz`.
 struct ReadInput
 {
-    std::string source;     //!< the path or URI as the user gave it: name it in every message
-    std::string_view bytes; //!< the whole (decompressed) file; empty for URI schemes
+    std::string source;      //!< the path or URI as the user gave it: name it in every message
+    std::string_view bytes;  //!< the whole (decompressed) file; empty for URI schemes
 };
 
 //! \brief Parses one file format into a TriangleMesh.
@@ -48,4 +48,4 @@ public:
     virtual std::string write(const TriangleMesh& mesh, const ParamSet& params) const = 0;
 };
 
-} // namespace meshdiff
+}  // namespace meshdiff

@@ -28,8 +28,8 @@ using ParamOverrides = std::map<std::string, std::string, std::less<>>;
 //! One library (or one component of it) that could not be used, and why.
 struct LoadError
 {
-    std::string path;   //!< the library file
-    std::string reason; //!< "wrong ABI: plugin API 7, core API 1", "reader.off: duplicate id"
+    std::string path;    //!< the library file
+    std::string reason;  //!< "wrong ABI: plugin API 7, core API 1", "reader.off: duplicate id"
 };
 
 //! \brief Loads plugins and hands out their components.
@@ -50,8 +50,8 @@ public:
 
     //! The folders of DESIGN §1: `<exe>/../lib/meshdiff/plugins`, then every folder of
     //! MESHDIFF_PLUGIN_PATH (':'-separated), then `extra`.
-    static std::vector<std::filesystem::path>
-    default_plugin_dirs(const std::vector<std::filesystem::path>& extra = {});
+    static std::vector<std::filesystem::path> default_plugin_dirs(
+        const std::vector<std::filesystem::path>& extra = {});
 
     //! Loads every `*.so` of `dir` in name order. A missing folder is not an error.
     void load_directory(const std::filesystem::path& dir);
@@ -91,14 +91,15 @@ public:
 
     //! \brief Calls `fn` and tags every exception with the component id: a meshdiff error keeps
     //! its type with "ID: " before its message; any other exception becomes Error.
-    template <class F> static auto invoke(const ComponentInfo& info, F&& fn) -> decltype(fn());
+    template <class F>
+    static auto invoke(const ComponentInfo& info, F&& fn) -> decltype(fn());
 
 private:
     struct Slot;
     void add_entries(const std::vector<Registrar::Entry>& entries, const std::string& origin);
     Slot& slot(const ComponentInfo& info);
 
-    std::vector<std::shared_ptr<boost::dll::shared_library>> libraries_; // first: destroyed last
+    std::vector<std::shared_ptr<boost::dll::shared_library>> libraries_;  // first: destroyed last
     std::vector<std::unique_ptr<Slot>> slots_;
     std::vector<LoadError> load_errors_;
     std::set<std::string> loaded_paths_;
@@ -107,7 +108,8 @@ private:
 //! Rethrows the exception in flight tagged with `id` (see Registry::invoke).
 [[noreturn]] MESHDIFF_CORE_API void rethrow_tagged(std::string_view id);
 
-template <class F> auto Registry::invoke(const ComponentInfo& info, F&& fn) -> decltype(fn())
+template <class F>
+auto Registry::invoke(const ComponentInfo& info, F&& fn) -> decltype(fn())
 {
     try {
         return fn();
@@ -116,4 +118,4 @@ template <class F> auto Registry::invoke(const ComponentInfo& info, F&& fn) -> d
     }
 }
 
-} // namespace meshdiff
+}  // namespace meshdiff

@@ -31,9 +31,18 @@ MESHDIFF_CORE_API TriangleMesh plane_grid(int nx = 10, int ny = 10, double size 
 
 //! Analytic truths. Torus angle v is measured around the tube, v = 0 on the outer equator.
 constexpr double pi = 3.14159265358979323846;
-constexpr double sphere_area(double r) { return 4 * pi * r * r; }
-constexpr double sphere_volume(double r) { return 4.0 / 3.0 * pi * r * r * r; }
-constexpr double torus_area(double major, double minor) { return 4 * pi * pi * major * minor; }
+constexpr double sphere_area(double r)
+{
+    return 4 * pi * r * r;
+}
+constexpr double sphere_volume(double r)
+{
+    return 4.0 / 3.0 * pi * r * r * r;
+}
+constexpr double torus_area(double major, double minor)
+{
+    return 4 * pi * pi * major * minor;
+}
 constexpr double torus_volume(double major, double minor)
 {
     return 2 * pi * pi * major * minor * minor;
@@ -45,4 +54,4 @@ MESHDIFF_CORE_API double torus_mean_curvature(double major, double minor, double
 //! Tube angle v of a point near the torus surface.
 MESHDIFF_CORE_API double torus_tube_angle(double major, const Vec3& p);
 
-} // namespace meshdiff::shapes
+}  // namespace meshdiff::shapes

@@ -24,10 +24,10 @@ struct SimplifyTarget
 struct SimplifyResult
 {
     TriangleMesh mesh;
-    double reported_error = 0;               //!< the method's own estimate, mesh units
-    std::vector<std::uint32_t> vertex_origin; //!< input vertex each output vertex came from
-    std::vector<std::string> warnings;        //!< "target 1000 not reached: 1210 faces"
-    std::uint64_t compressed_bytes = 0;       //!< lossy coders only (0 = not applicable)
+    double reported_error = 0;                 //!< the method's own estimate, mesh units
+    std::vector<std::uint32_t> vertex_origin;  //!< input vertex each output vertex came from
+    std::vector<std::string> warnings;         //!< "target 1000 not reached: 1210 faces"
+    std::uint64_t compressed_bytes = 0;        //!< lossy coders only (0 = not applicable)
 };
 
 //! \brief A mesh simplifier. Warns rather than fails when it cannot reach the target.
@@ -40,4 +40,4 @@ public:
                                     const ParamSet& params, Progress& progress) const = 0;
 };
 
-} // namespace meshdiff
+}  // namespace meshdiff

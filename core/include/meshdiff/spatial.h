@@ -20,8 +20,8 @@ constexpr std::uint32_t no_face = std::numeric_limits<std::uint32_t>::max();
 //! \brief The closest point of a triangle mesh to a query point.
 struct ClosestPoint
 {
-    Vec3 point;                           //!< on the surface
-    double distance = std::numeric_limits<double>::infinity(); //!< |query - point|, mesh units
+    Vec3 point;                                                 //!< on the surface
+    double distance = std::numeric_limits<double>::infinity();  //!< |query - point|, mesh units
     std::uint32_t face = no_face;         //!< face the point lies on (no_face: none found)
     std::array<double, 3> bary{1, 0, 0};  //!< point = Σ bary[i] · corner i of `face`
 };
@@ -69,7 +69,7 @@ private:
     ClosestPoint query(const Vec3& p, double max_distance, const Accept& accept) const;
     const TriangleMesh* mesh_;
     std::vector<Node> nodes_;
-    std::vector<std::uint32_t> order_; // faces in leaf order
+    std::vector<std::uint32_t> order_;  // faces in leaf order
 };
 
 //! \brief k-d tree over a point set (nanoflann) for nearest and radius queries.
@@ -90,4 +90,4 @@ private:
     std::unique_ptr<Impl> impl_;
 };
 
-} // namespace meshdiff
+}  // namespace meshdiff

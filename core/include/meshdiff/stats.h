@@ -15,8 +15,8 @@ constexpr double default_overflow_threshold = 3.4e10;
 
 struct Histogram
 {
-    std::vector<double> edges;       //!< bins + 1 increasing edges from min to max
-    std::vector<std::size_t> counts; //!< values per bin; the last bin includes max
+    std::vector<double> edges;        //!< bins + 1 increasing edges from min to max
+    std::vector<std::size_t> counts;  //!< values per bin; the last bin includes max
 };
 
 //! \brief Summary of one field. Values that are not finite are counted in `nonfinite`, values
@@ -26,8 +26,8 @@ struct Stats
 {
     std::size_t count = 0;
     double min = 0, max = 0, mean = 0, rms = 0, stddev = 0;
-    double median = 0, p95 = 0, p99 = 0; //!< linear interpolation between order statistics
-    double area_weighted_mean = 0;       //!< Σ w v / Σ w; equals mean without weights
+    double median = 0, p95 = 0, p99 = 0;  //!< linear interpolation between order statistics
+    double area_weighted_mean = 0;        //!< Σ w v / Σ w; equals mean without weights
     std::size_t overflow = 0, nonfinite = 0;
     Histogram histogram;
 };
@@ -45,4 +45,4 @@ MESHDIFF_CORE_API Stats summarize(const std::vector<double>& values,
 //! (the "type 7" rule of R and numpy). \pre sorted is non-empty and ascending.
 MESHDIFF_CORE_API double quantile_sorted(const std::vector<double>& sorted, double q);
 
-} // namespace meshdiff
+}  // namespace meshdiff

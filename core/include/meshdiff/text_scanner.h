@@ -81,4 +81,4 @@ constexpr std::size_t safe_reserve(std::uint64_t claimed, std::size_t min_bytes_
     return static_cast<std::size_t>(claimed < fit ? claimed : fit);
 }
 
-} // namespace meshdiff
+}  // namespace meshdiff

@@ -12,5 +12,8 @@
 
 namespace meshdiff {
 //! \return the tool version, "X.Y.Z", written into every report.
-inline constexpr std::string_view version() { return MESHDIFF_VERSION_STRING; }
-} // namespace meshdiff
+inline constexpr std::string_view version()
+{
+    return MESHDIFF_VERSION_STRING;
+}
+}  // namespace meshdiff

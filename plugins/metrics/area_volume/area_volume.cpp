@@ -18,7 +18,7 @@ Measures measure(const TriangleMesh& mesh)
     long double area = 0, volume = 0, paper = 0;
     for (const Face& f : mesh.faces) {
         const Vec3 &a = mesh.positions[f[0]], &b = mesh.positions[f[1]], &d = mesh.positions[f[2]];
-        const Vec3 n2 = cross(b - a, d - a); // twice the area times the unit normal
+        const Vec3 n2 = cross(b - a, d - a);  // twice the area times the unit normal
         const double twice_area = norm(n2);
         area += 0.5 * twice_area;
         volume += dot(a, cross(b, d)) / 6.0;
@@ -40,4 +40,4 @@ double change_pct(double base, double other)
     return (other - base) / std::abs(base) * 100.0;
 }
 
-} // namespace meshdiff::area_volume
+}  // namespace meshdiff::area_volume

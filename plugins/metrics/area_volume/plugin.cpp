@@ -29,16 +29,16 @@ public:
 
 void register_components(Registrar& r)
 {
-    r.add_metric({.id = "metric.area_volume",
-                  .display_name = "Area and volume",
-                  .description =
-                      "Surface area, signed volume by the divergence theorem (exact for closed "
-                      "meshes) and the paper's volume estimate (§3.3, eq. 6, about the mean of "
-                      "the vertices) of both meshes, with the change in percent (Table 2).",
-                  .version = "1.0"},
-                 [] { return std::unique_ptr<Metric>(new AreaVolumeMetric); });
+    r.add_metric(
+        {.id = "metric.area_volume",
+         .display_name = "Area and volume",
+         .description = "Surface area, signed volume by the divergence theorem (exact for closed "
+                        "meshes) and the paper's volume estimate (§3.3, eq. 6, about the mean of "
+                        "the vertices) of both meshes, with the change in percent (Table 2).",
+         .version = "1.0"},
+        [] { return std::unique_ptr<Metric>(new AreaVolumeMetric); });
 }
 
-} // namespace
+}  // namespace
 
 MESHDIFF_PLUGIN(register_components)

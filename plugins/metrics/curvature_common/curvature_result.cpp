@@ -57,7 +57,7 @@ void add_warning(MetricResult& result, const std::string& mesh, const FieldNamin
     result.warnings.push_back(text + "); they are NaN and counted as nonfinite");
 }
 
-} // namespace
+}  // namespace
 
 void append_paired_fields(MetricResult& result, const Comparison& cmp, const ParamSet& params,
                           Progress& progress, const FieldNaming& naming,
@@ -100,4 +100,4 @@ void append_flags(MetricResult& result, const FieldNaming& naming, const Curvatu
     add_warning(result, "OTHER", naming, other);
 }
 
-} // namespace meshdiff::curvature
+}  // namespace meshdiff::curvature

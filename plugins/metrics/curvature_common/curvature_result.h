@@ -47,4 +47,4 @@ void append_paired_fields(MetricResult& result, const Comparison& cmp, const Par
 void append_flags(MetricResult& result, const FieldNaming& naming, const CurvatureFlags& base,
                   const CurvatureFlags& other, bool with_no_two_face_edge = false);
 
-} // namespace meshdiff::curvature
+}  // namespace meshdiff::curvature

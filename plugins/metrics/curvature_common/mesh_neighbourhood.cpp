@@ -45,7 +45,7 @@ std::uint32_t corner(const TriangleMesh& mesh, std::uint32_t f, std::uint32_t v)
     return 3 * f + (t[0] == v ? 0u : (t[1] == v ? 1u : 2u));
 }
 
-} // namespace
+}  // namespace
 
 CurvatureFlags CurvatureFlags::from_bits(std::vector<std::uint8_t> bits)
 {
@@ -212,4 +212,4 @@ MeshNeighbourhood::MeshNeighbourhood(const TriangleMesh& mesh) : mesh_(&mesh)
     }
 }
 
-} // namespace meshdiff::curvature
+}  // namespace meshdiff::curvature

@@ -131,4 +131,4 @@ private:
     std::vector<std::uint8_t> face_degenerate_;  // 0 good, 1 zero area, collapsed_ repeated index
 };
 
-} // namespace meshdiff::curvature
+}  // namespace meshdiff::curvature

@@ -13,13 +13,19 @@ namespace meshdiff::distance {
 
 namespace {
 
-double sign_of(const Vec3& p, const Vec3& q, const Vec3& n) { return dot(p - q, n) < 0 ? -1.0 : 1.0; }
+double sign_of(const Vec3& p, const Vec3& q, const Vec3& n)
+{
+    return dot(p - q, n) < 0 ? -1.0 : 1.0;
+}
 
 // A double in [0, 1) from the top 53 bits: the same on every platform, unlike
 // std::uniform_real_distribution whose algorithm the standard leaves open.
-double unit(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+double unit(std::mt19937_64& rng)
+{
+    return static_cast<double>(rng() >> 11) * 0x1.0p-53;
+}
 
-} // namespace
+}  // namespace
 
 DistanceFields exact_distance(const Comparison& cmp, NormalCheck check, Progress& progress)
 {
@@ -58,7 +64,8 @@ SurfaceSamples sample_surface(const TriangleMesh& mesh, std::int64_t samples, st
     s.faces.reserve(static_cast<std::size_t>(samples));
     for (std::int64_t i = 0; i < samples; ++i) {
         const double r = unit(rng) * total;
-        auto f = static_cast<std::size_t>(std::upper_bound(cdf.begin(), cdf.end(), r) - cdf.begin());
+        auto f =
+            static_cast<std::size_t>(std::upper_bound(cdf.begin(), cdf.end(), r) - cdf.begin());
         f = std::min(f, mesh.n_faces() - 1);
         // Uniform point in a triangle: reflect (u, v) into the lower half of the unit square.
         double u = unit(rng), v = unit(rng);
@@ -97,9 +104,10 @@ DistanceFields montecarlo_distance(const Comparison& cmp, std::int64_t samples, 
             opposite[v] = dot(bn[v], n) < 0;
         }
     });
-    out.normals_opposite = static_cast<std::size_t>(std::count(opposite.begin(), opposite.end(), 1));
+    out.normals_opposite =
+        static_cast<std::size_t>(std::count(opposite.begin(), opposite.end(), 1));
     progress.check(1.0, "monte carlo distance");
     return out;
 }
 
-} // namespace meshdiff::distance
+}  // namespace meshdiff::distance

@@ -16,7 +16,7 @@ struct DistanceFields
 {
     std::vector<double> unsigned_distance;
     std::vector<double> signed_distance;
-    std::size_t normals_opposite = 0; //!< pairs with n(p)·n'(q) < 0
+    std::size_t normals_opposite = 0;  //!< pairs with n(p)·n'(q) < 0
 };
 
 //! \brief Exact distance: q is the exact closest point on the triangles of S' (the comparison
@@ -39,4 +39,4 @@ struct SurfaceSamples
 };
 SurfaceSamples sample_surface(const TriangleMesh& mesh, std::int64_t samples, std::uint64_t seed);
 
-} // namespace meshdiff::distance
+}  // namespace meshdiff::distance

@@ -11,8 +11,13 @@ using namespace meshdiff;
 
 ScalarField field(std::string name, std::string label, FieldKind kind, std::vector<double> v)
 {
-    return {.name = std::move(name), .label = std::move(label), .location = Location::Vertex,
-            .side = Side::Base, .kind = kind, .unit = "length", .values = std::move(v)};
+    return {.name = std::move(name),
+            .label = std::move(label),
+            .location = Location::Vertex,
+            .side = Side::Base,
+            .kind = kind,
+            .unit = "length",
+            .values = std::move(v)};
 }
 
 class DistanceMetric final : public Metric
@@ -35,7 +40,8 @@ public:
                             "signed"});
         r.scalars.emplace_back("normals_opposite", static_cast<double>(d.normals_opposite));
         if (mc) {
-            r.scalars.emplace_back("samples", static_cast<double>(params.get<std::int64_t>("samples")));
+            r.scalars.emplace_back("samples",
+                                   static_cast<double>(params.get<std::int64_t>("samples")));
             r.scalars.emplace_back("seed", static_cast<double>(cmp.seed()));
         }
         return r;
@@ -73,17 +79,17 @@ std::vector<ParamSpec> params()
 
 void register_components(Registrar& r)
 {
-    r.add_metric({.id = "metric.distance",
-                  .display_name = "Minimum distance",
-                  .description =
-                      "Per BASE vertex p: e(p, S') = min over q of OTHER of |p - q| (paper §3.1, "
-                      "eq. 1), the comparison pair (p, q), and the signed distance (sign of "
-                      "(p - q) . n'(q)). Counts pairs whose normals face opposite ways.",
-                  .version = "1.0",
-                  .params = params()},
-                 [] { return std::unique_ptr<Metric>(new DistanceMetric); });
+    r.add_metric(
+        {.id = "metric.distance",
+         .display_name = "Minimum distance",
+         .description = "Per BASE vertex p: e(p, S') = min over q of OTHER of |p - q| (paper §3.1, "
+                        "eq. 1), the comparison pair (p, q), and the signed distance (sign of "
+                        "(p - q) . n'(q)). Counts pairs whose normals face opposite ways.",
+         .version = "1.0",
+         .params = params()},
+        [] { return std::unique_ptr<Metric>(new DistanceMetric); });
 }
 
-} // namespace
+}  // namespace
 
 MESHDIFF_PLUGIN(register_components)

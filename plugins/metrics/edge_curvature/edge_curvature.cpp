@@ -65,4 +65,4 @@ std::vector<double> edge_curvature(const TriangleMesh& mesh, double eta, Curvatu
     return edge_curvature(nb, eta, meshdiff::face_normals(mesh), out);
 }
 
-} // namespace meshdiff::curvature
+}  // namespace meshdiff::curvature

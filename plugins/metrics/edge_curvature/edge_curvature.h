@@ -42,4 +42,4 @@ std::vector<double> edge_curvature(const TriangleMesh& mesh, double eta = 0.5,
                                    CurvatureFlags* flags = nullptr,
                                    const std::vector<Vec3>* face_normals = nullptr);
 
-} // namespace meshdiff::curvature
+}  // namespace meshdiff::curvature

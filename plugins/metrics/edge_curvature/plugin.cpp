@@ -68,6 +68,6 @@ void register_components(Registrar& r)
         [] { return std::unique_ptr<Metric>(new EdgeCurvatureMetric); });
 }
 
-} // namespace
+}  // namespace
 
 MESHDIFF_PLUGIN(register_components)

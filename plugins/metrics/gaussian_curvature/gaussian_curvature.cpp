@@ -55,4 +55,4 @@ std::vector<double> gaussian_curvature(const TriangleMesh& mesh, CurvatureFlags*
     return gaussian_curvature(nb);
 }
 
-} // namespace meshdiff::curvature
+}  // namespace meshdiff::curvature

@@ -33,4 +33,4 @@ std::vector<double> gaussian_curvature(const MeshNeighbourhood& neighbourhood);
 //! \throw InvalidInputError for an index out of range or a non-finite coordinate.
 std::vector<double> gaussian_curvature(const TriangleMesh& mesh, CurvatureFlags* flags = nullptr);
 
-} // namespace meshdiff::curvature
+}  // namespace meshdiff::curvature

@@ -47,6 +47,6 @@ void register_components(Registrar& r)
         [] { return std::unique_ptr<Metric>(new GaussianCurvatureMetric); });
 }
 
-} // namespace
+}  // namespace
 
 MESHDIFF_PLUGIN(register_components)

@@ -86,4 +86,4 @@ std::vector<double> mean_curvature(const TriangleMesh& mesh, Normalization norma
     return mean_curvature(nb, normalization, meshdiff::vertex_normals(mesh));
 }
 
-} // namespace meshdiff::curvature
+}  // namespace meshdiff::curvature

@@ -54,4 +54,4 @@ std::vector<double> mean_curvature(const TriangleMesh& mesh,
                                    CurvatureFlags* flags = nullptr,
                                    const std::vector<Vec3>* vertex_normals = nullptr);
 
-} // namespace meshdiff::curvature
+}  // namespace meshdiff::curvature

@@ -88,6 +88,6 @@ void register_components(Registrar& r)
                  [] { return std::unique_ptr<Metric>(new MeanCurvatureMetric); });
 }
 
-} // namespace
+}  // namespace
 
 MESHDIFF_PLUGIN(register_components)

@@ -44,16 +44,16 @@ public:
 
 void register_components(Registrar& r)
 {
-    r.add_metric({.id = "metric.topology",
-                  .display_name = "Topology",
-                  .description =
-                      "Counts of both meshes: vertices, faces, edges, connected components, "
-                      "boundary loops, Euler characteristic, genus of the closed components, "
-                      "non-manifold edges and vertices, degenerate faces, unreferenced vertices.",
-                  .version = "1.0"},
-                 [] { return std::unique_ptr<Metric>(new TopologyMetric); });
+    r.add_metric(
+        {.id = "metric.topology",
+         .display_name = "Topology",
+         .description = "Counts of both meshes: vertices, faces, edges, connected components, "
+                        "boundary loops, Euler characteristic, genus of the closed components, "
+                        "non-manifold edges and vertices, degenerate faces, unreferenced vertices.",
+         .version = "1.0"},
+        [] { return std::unique_ptr<Metric>(new TopologyMetric); });
 }
 
-} // namespace
+}  // namespace
 
 MESHDIFF_PLUGIN(register_components)

@@ -31,12 +31,13 @@ bool degenerate(const TriangleMesh& m, const Face& f)
         return true;
     }
     const Vec3 &a = m.positions[f[0]], &b = m.positions[f[1]], &c = m.positions[f[2]];
-    const double longest2 = std::max({squared_norm(b - a), squared_norm(c - b), squared_norm(a - c)});
+    const double longest2 =
+        std::max({squared_norm(b - a), squared_norm(c - b), squared_norm(a - c)});
     // Zero area up to rounding: |ab x ac| below 1e-12 of the longest edge squared.
     return norm(cross(b - a, c - a)) <= 1e-12 * longest2;
 }
 
-} // namespace
+}  // namespace
 
 TopologyCounts count_topology(const TriangleMesh& m)
 {
@@ -81,9 +82,9 @@ TopologyCounts count_topology(const TriangleMesh& m)
     UnionFind pieces(m.n_faces());
     UnionFind boundary(nv);
     std::vector<char> on_boundary(nv, 0), on_nm_edge(nv, 0);
-    std::vector<char> face_open(m.n_faces(), 0); // touches a boundary or non-manifold edge
+    std::vector<char> face_open(m.n_faces(), 0);  // touches a boundary or non-manifold edge
     // Per vertex: its incident face-corners, joined into fans through the edges around it.
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> fan_links; // (face, face) around an edge
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> fan_links;  // (face, face) around an edge
     for (std::size_t i = 0; i < half.size();) {
         std::size_t j = i;
         while (j < half.size() && half[j].a == half[i].a && half[j].b == half[i].b) {
@@ -211,4 +212,4 @@ TopologyCounts count_topology(const TriangleMesh& m)
     return t;
 }
 
-} // namespace meshdiff::topology
+}  // namespace meshdiff::topology

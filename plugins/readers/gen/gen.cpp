@@ -13,14 +13,24 @@ std::vector<ParamSpec> generator_params()
 {
     auto real = [](std::string key, std::string label, std::string help, double def, double lo,
                    double hi) {
-        return ParamSpec{.key = std::move(key), .label = std::move(label), .help = std::move(help),
-                         .type = ParamType::Double, .default_value = def, .min = lo, .max = hi,
+        return ParamSpec{.key = std::move(key),
+                         .label = std::move(label),
+                         .help = std::move(help),
+                         .type = ParamType::Double,
+                         .default_value = def,
+                         .min = lo,
+                         .max = hi,
                          .unit = Unit::Length};
     };
     auto count = [](std::string key, std::string label, std::string help, std::int64_t def,
                     double lo, double hi) {
-        return ParamSpec{.key = std::move(key), .label = std::move(label), .help = std::move(help),
-                         .type = ParamType::Int, .default_value = def, .min = lo, .max = hi,
+        return ParamSpec{.key = std::move(key),
+                         .label = std::move(label),
+                         .help = std::move(help),
+                         .type = ParamType::Int,
+                         .default_value = def,
+                         .min = lo,
+                         .max = hi,
                          .unit = Unit::Count};
     };
     return {
@@ -31,8 +41,8 @@ std::vector<ParamSpec> generator_params()
         count("stacks", "Stacks", "UV sphere: segments from pole to pole.", 16, 2, 100000),
         real("major", "Major radius", "Torus: distance from the axis to the tube centre.", 1.0,
              1e-9, 1e9),
-        real("minor", "Minor radius", "Torus: tube radius (less than the major radius).", 0.3,
-             1e-9, 1e9),
+        real("minor", "Minor radius", "Torus: tube radius (less than the major radius).", 0.3, 1e-9,
+             1e9),
         count("n_major", "Segments around the axis", "Torus: segments around the z axis.", 48, 3,
               100000),
         count("n_minor", "Segments around the tube", "Torus: segments around the tube.", 24, 3,
@@ -78,4 +88,4 @@ TriangleMesh generate(std::string_view uri, const ParamSet& p)
                             "' (known: sphere, icosphere, torus, cube, plane, isosurface)");
 }
 
-} // namespace meshdiff::gen
+}  // namespace meshdiff::gen

@@ -18,4 +18,4 @@ std::vector<ParamSpec> generator_params();
 //! isosurface. \throw InvalidInputError "gen:foo: unknown shape (known: ...)".
 TriangleMesh generate(std::string_view uri, const ParamSet& params);
 
-} // namespace meshdiff::gen
+}  // namespace meshdiff::gen

@@ -40,7 +40,7 @@ TriangleMesh marching_tetrahedra(const ScalarFunction& f, double iso, double lo,
         throw InvalidInputError("isosurface: resolution must be in [2, 1024] and lo < hi");
     }
     const int n = resolution;
-    const int m = n + 1; // samples per axis
+    const int m = n + 1;  // samples per axis
     const double h = (hi - lo) / n;
     auto grid_index = [m](int i, int j, int k) {
         return (static_cast<std::int64_t>(k) * m + j) * m + i;
@@ -71,11 +71,14 @@ TriangleMesh marching_tetrahedra(const ScalarFunction& f, double iso, double lo,
         if (a > b) {
             std::swap(a, b);
         }
-        const std::uint64_t key = static_cast<std::uint64_t>(a) * (static_cast<std::uint64_t>(m) * m * m) +
-                                  static_cast<std::uint64_t>(b);
-        auto [it, fresh] = edge_vertex.try_emplace(key, static_cast<std::uint32_t>(mesh.positions.size()));
+        const std::uint64_t key =
+            static_cast<std::uint64_t>(a) * (static_cast<std::uint64_t>(m) * m * m) +
+            static_cast<std::uint64_t>(b);
+        auto [it, fresh] =
+            edge_vertex.try_emplace(key, static_cast<std::uint32_t>(mesh.positions.size()));
         if (fresh) {
-            const double va = value[static_cast<std::size_t>(a)], vb = value[static_cast<std::size_t>(b)];
+            const double va = value[static_cast<std::size_t>(a)],
+                         vb = value[static_cast<std::size_t>(b)];
             const double t = va / (va - vb);
             mesh.positions.push_back(grid_point(a) + t * (grid_point(b) - grid_point(a)));
         }
@@ -83,7 +86,8 @@ TriangleMesh marching_tetrahedra(const ScalarFunction& f, double iso, double lo,
     };
     // Emits a triangle oriented so that its normal points from `inside` to `outside`.
     auto emit = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, const Vec3& towards_out) {
-        const Vec3 nrm = cross(mesh.positions[b] - mesh.positions[a], mesh.positions[c] - mesh.positions[a]);
+        const Vec3 nrm =
+            cross(mesh.positions[b] - mesh.positions[a], mesh.positions[c] - mesh.positions[a]);
         if (dot(nrm, towards_out) < 0) {
             std::swap(b, c);
         }
@@ -92,7 +96,8 @@ TriangleMesh marching_tetrahedra(const ScalarFunction& f, double iso, double lo,
 
     // Freudenthal split: the six tetrahedra (0, e_p0, e_p0+e_p1, 1) for the permutations of
     // the axes; every cube is split the same way, so faces match between neighbours.
-    static const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+    static const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2},
+                                    {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
     for (int k = 0; k < n; ++k) {
         for (int j = 0; j < n; ++j) {
             for (int i = 0; i < n; ++i) {
@@ -139,4 +144,4 @@ TriangleMesh marching_tetrahedra(const ScalarFunction& f, double iso, double lo,
     return mesh;
 }
 
-} // namespace meshdiff::gen
+}  // namespace meshdiff::gen

@@ -28,4 +28,4 @@ double demo_field(const Vec3& p);
 TriangleMesh marching_tetrahedra(const ScalarFunction& f, double iso, double lo, double hi,
                                  int resolution);
 
-} // namespace meshdiff::gen
+}  // namespace meshdiff::gen

@@ -18,19 +18,19 @@ public:
 
 void register_components(Registrar& r)
 {
-    r.add_reader({.id = "reader.gen",
-                  .display_name = "Analytic shape generator",
-                  .description =
-                      "gen:NAME?key=value&... URIs: sphere (UV), icosphere, torus, cube, plane, "
-                      "and isosurface (marching tetrahedra of a built-in field of blobs with a "
-                      "saddle neck and a ring, standing in for the paper's wind-tunnel "
-                      "isosurface). Shapes have known area, volume and curvature.",
-                  .version = "1.0",
-                  .params = gen::generator_params(),
-                  .schemes = {"gen"}},
-                 [] { return std::unique_ptr<Reader>(new GenReader); });
+    r.add_reader(
+        {.id = "reader.gen",
+         .display_name = "Analytic shape generator",
+         .description = "gen:NAME?key=value&... URIs: sphere (UV), icosphere, torus, cube, plane, "
+                        "and isosurface (marching tetrahedra of a built-in field of blobs with a "
+                        "saddle neck and a ring, standing in for the paper's wind-tunnel "
+                        "isosurface). Shapes have known area, volume and curvature.",
+         .version = "1.0",
+         .params = gen::generator_params(),
+         .schemes = {"gen"}},
+        [] { return std::unique_ptr<Reader>(new GenReader); });
 }
 
-} // namespace
+}  // namespace
 
 MESHDIFF_PLUGIN(register_components)

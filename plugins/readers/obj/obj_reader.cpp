@@ -424,7 +424,7 @@ private:
     std::vector<std::int64_t> normal_of_;  // per vertex: its `vn` (0-based), -1 while unseen
 };
 
-} // namespace
+}  // namespace
 
 TriangleMesh read_obj(const ReadInput& input, Progress& progress)
 {
@@ -468,4 +468,4 @@ std::string write_obj(const TriangleMesh& mesh)
     return out;
 }
 
-} // namespace meshdiff::obj
+}  // namespace meshdiff::obj

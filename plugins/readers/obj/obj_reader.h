@@ -48,4 +48,4 @@ TriangleMesh read_obj(const ReadInput& input, Progress& progress = Progress::non
 //! \pre check_mesh(mesh) passes.
 std::string write_obj(const TriangleMesh& mesh);
 
-} // namespace meshdiff::obj
+}  // namespace meshdiff::obj

@@ -46,6 +46,6 @@ void register_components(Registrar& r)
                  [] { return std::unique_ptr<Writer>(new ObjWriter); });
 }
 
-} // namespace
+}  // namespace
 
 MESHDIFF_PLUGIN(register_components)

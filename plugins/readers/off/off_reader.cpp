@@ -19,7 +19,8 @@ TriangleMesh read_off(const ReadInput& input)
     // Header keyword: [ST][C][N][4][n]OFF; we read the 3-D forms.
     if (head.size() >= 3 && head.substr(head.size() - 3) == "OFF") {
         const std::string_view flags = head.substr(0, head.size() - 3);
-        if (flags.find('4') != std::string_view::npos || flags.find('n') != std::string_view::npos) {
+        if (flags.find('4') != std::string_view::npos ||
+            flags.find('n') != std::string_view::npos) {
             in.fail("'" + std::string(head) + "': only 3-D OFF is supported");
         }
         if (flags.find("ST") != std::string_view::npos) {
@@ -49,7 +50,8 @@ TriangleMesh read_off(const ReadInput& input)
     const int per_vertex = 3 + (normals ? 3 : 0);
     for (std::int64_t v = 0; v < nv; ++v) {
         if (in.at_end('#')) {
-            in.fail("file ends after " + std::to_string(v) + " of " + std::to_string(nv) + " vertices");
+            in.fail("file ends after " + std::to_string(v) + " of " + std::to_string(nv) +
+                    " vertices");
         }
         double c[6];
         for (int k = 0; k < per_vertex; ++k) {
@@ -85,7 +87,8 @@ TriangleMesh read_off(const ReadInput& input)
     bool any_polygon = false;
     for (std::int64_t f = 0; f < nf; ++f) {
         if (in.at_end('#')) {
-            in.fail("file ends after " + std::to_string(f) + " of " + std::to_string(nf) + " faces");
+            in.fail("file ends after " + std::to_string(f) + " of " + std::to_string(nf) +
+                    " faces");
         }
         const std::int64_t n = in.integer("the corner count of a face", '#');
         if (n < 3) {
@@ -105,7 +108,7 @@ TriangleMesh read_off(const ReadInput& input)
             }
             poly.push_back(static_cast<std::uint32_t>(i));
         }
-        in.line_rest(); // optional face colour
+        in.line_rest();  // optional face colour
         any_polygon = any_polygon || n > 3;
         ++polygons;
         for (std::size_t k = 1; k + 1 < poly.size(); ++k) {
@@ -147,4 +150,4 @@ std::string write_off(const TriangleMesh& mesh)
     return out;
 }
 
-} // namespace meshdiff::off
+}  // namespace meshdiff::off

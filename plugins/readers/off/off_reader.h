@@ -20,4 +20,4 @@ TriangleMesh read_off(const ReadInput& input);
 //! \brief Writes OFF (ascii, `%.17g`): colours as `COFF` when present.
 std::string write_off(const TriangleMesh& mesh);
 
-} // namespace meshdiff::off
+}  // namespace meshdiff::off

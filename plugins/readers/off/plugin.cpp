@@ -43,6 +43,6 @@ void register_components(Registrar& r)
                  [] { return std::unique_ptr<Writer>(new OffWriter); });
 }
 
-} // namespace
+}  // namespace
 
 MESHDIFF_PLUGIN(register_components)

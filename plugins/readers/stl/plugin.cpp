@@ -36,6 +36,6 @@ void register_components(Registrar& r)
                  [] { return std::unique_ptr<Reader>(new StlReader); });
 }
 
-} // namespace
+}  // namespace
 
 MESHDIFF_PLUGIN(register_components)

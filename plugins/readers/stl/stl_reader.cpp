@@ -336,7 +336,7 @@ TriangleMesh read_ascii(const ReadInput& input, bool weld, Progress& progress, s
     return mesh;
 }
 
-} // namespace
+}  // namespace
 
 TriangleMesh read_stl(const ReadInput& input, bool weld, Progress& progress)
 {
@@ -364,4 +364,4 @@ TriangleMesh read_stl(const ReadInput& input, bool weld, Progress& progress)
     return read_binary(input, weld, progress);
 }
 
-} // namespace meshdiff::stl
+}  // namespace meshdiff::stl

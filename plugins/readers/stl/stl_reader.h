@@ -39,4 +39,4 @@ namespace meshdiff::stl {
 //! \return a mesh that passes check_mesh(); normals and colours are left empty.
 TriangleMesh read_stl(const ReadInput& input, bool weld, Progress& progress = Progress::none());
 
-} // namespace meshdiff::stl
+}  // namespace meshdiff::stl

@@ -40,7 +40,7 @@ double brute(const TriangleMesh& m, const Vec3& p)
     return best;
 }
 
-} // namespace
+}  // namespace
 
 TEST(Distance, MeshAgainstItselfIsZero)
 {
@@ -61,7 +61,7 @@ TEST(Distance, ShiftedPlaneGivesTheShiftEverywhere)
     const auto d = distance::exact_distance(cmp, NormalCheck::Count);
     for (std::size_t v = 0; v < a.n_vertices(); ++v) {
         EXPECT_NEAR(d.unsigned_distance[v], 0.125, 1e-15);
-        EXPECT_NEAR(d.signed_distance[v], -0.125, 1e-15); // below OTHER's up-facing normal
+        EXPECT_NEAR(d.signed_distance[v], -0.125, 1e-15);  // below OTHER's up-facing normal
     }
 }
 
@@ -74,7 +74,7 @@ TEST(Distance, ConcentricSpheresMatchBruteForce)
     for (std::size_t v = 0; v < a.n_vertices(); ++v) {
         const double want = brute(b, a.positions[v]);
         EXPECT_LE(std::abs(d.unsigned_distance[v] - want), 1e-12 * want);
-        EXPECT_LT(d.signed_distance[v], 0); // inside OTHER
+        EXPECT_LT(d.signed_distance[v], 0);  // inside OTHER
     }
 }
 
@@ -118,7 +118,7 @@ TEST(Distance, NormalCheckCountsAndRejectsAFlippedSheet)
     const auto upper = translated(shapes::plane_grid(6, 6), {0, 0, 0.01});
     const auto n = static_cast<std::uint32_t>(other.positions.size());
     for (auto& f : other.faces) {
-        std::swap(f[1], f[2]); // the lower sheet faces down
+        std::swap(f[1], f[2]);  // the lower sheet faces down
     }
     for (const Vec3& p : upper.positions) {
         other.positions.push_back(p);
@@ -139,7 +139,8 @@ TEST(Distance, RigidMotionAndScaling)
 {
     const auto a = shapes::icosphere(1.0, 3);
     const auto b = shapes::torus(0.9, 0.3, 24, 12);
-    const auto d0 = distance::exact_distance(Comparison(a, b), NormalCheck::Count).unsigned_distance;
+    const auto d0 =
+        distance::exact_distance(Comparison(a, b), NormalCheck::Count).unsigned_distance;
     // Rotate 90 degrees about z and translate both; scale both by 2.5.
     auto move = [](TriangleMesh m, double s) {
         for (auto& p : m.positions) {
@@ -148,8 +149,10 @@ TEST(Distance, RigidMotionAndScaling)
         return m;
     };
     const auto a1 = move(a, 1), b1 = move(b, 1), a2 = move(a, 2.5), b2 = move(b, 2.5);
-    const auto d1 = distance::exact_distance(Comparison(a1, b1), NormalCheck::Count).unsigned_distance;
-    const auto d2 = distance::exact_distance(Comparison(a2, b2), NormalCheck::Count).unsigned_distance;
+    const auto d1 =
+        distance::exact_distance(Comparison(a1, b1), NormalCheck::Count).unsigned_distance;
+    const auto d2 =
+        distance::exact_distance(Comparison(a2, b2), NormalCheck::Count).unsigned_distance;
     for (std::size_t v = 0; v < d0.size(); ++v) {
         EXPECT_NEAR(d1[v], d0[v], 1e-12);
         EXPECT_NEAR(d2[v], 2.5 * d0[v], 1e-12);

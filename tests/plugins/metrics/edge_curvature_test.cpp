@@ -75,7 +75,7 @@ double scalar_of(const MetricResult& r, const std::string& key)
     return -1;
 }
 
-} // namespace
+}  // namespace
 
 TEST(EdgeCurvature, FlatInteriorVertexIsOneOverPiPlusEta)
 {

@@ -84,7 +84,7 @@ bool is_flagged(const CurvatureFlags& f, std::size_t v, VertexFlag flag)
     return has(f.bits[v], flag);
 }
 
-} // namespace
+}  // namespace
 
 TEST(GaussianCurvature, IcosphereGivesInverseRadiusSquared)
 {

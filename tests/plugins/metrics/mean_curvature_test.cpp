@@ -75,7 +75,7 @@ const MetricField* field_of(const MetricResult& r, const std::string& key)
     return nullptr;
 }
 
-} // namespace
+}  // namespace
 
 TEST(MeanCurvature, IcosphereGivesInverseRadius)
 {

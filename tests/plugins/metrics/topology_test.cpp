@@ -31,9 +31,9 @@ TEST(Topology, AnalyticShapes)
 TEST(Topology, DefectsAreCounted)
 {
     TriangleMesh m = shapes::plane_grid(2, 2);
-    m.positions.push_back({5, 5, 5});                 // unreferenced
-    m.faces.push_back({0, 1, 1});                      // repeated corner
-    m.faces.push_back({0, 1, 3});                      // edge 0-1 now has three faces
+    m.positions.push_back({5, 5, 5});  // unreferenced
+    m.faces.push_back({0, 1, 1});      // repeated corner
+    m.faces.push_back({0, 1, 3});      // edge 0-1 now has three faces
     // A second square touching the grid in one vertex only (a pinch).
     const auto n = static_cast<std::uint32_t>(m.positions.size());
     m.positions.push_back({-1, -1, 0});
@@ -123,7 +123,7 @@ class RealTopology : public ::testing::TestWithParam<Expected>
 {
 };
 
-} // namespace
+}  // namespace
 
 TEST_P(RealTopology, MatchesSources)
 {

@@ -15,7 +15,7 @@ using test::closed_and_oriented;
 
 TEST(Isosurface, SphereFieldGivesAClosedSphereOfTheRightVolume)
 {
-    const auto sphere = [](const Vec3& p) { return 1.0 - norm(p); }; // inside r < 1
+    const auto sphere = [](const Vec3& p) { return 1.0 - norm(p); };  // inside r < 1
     double previous = 1e9;
     for (int res : {16, 32, 64}) {
         const auto m = gen::marching_tetrahedra(sphere, 0.0, -1.3, 1.3, res);
@@ -41,7 +41,7 @@ TEST(Isosurface, DemoFieldIsAClosedManifoldOfAbout40kTriangles)
     EXPECT_TRUE(closed_and_oriented(m));
     EXPECT_GT(m.n_faces(), 35000u);
     EXPECT_LT(m.n_faces(), 45000u);
-    EXPECT_GT(test::enclosed_volume(m), 0); // outward normals
+    EXPECT_GT(test::enclosed_volume(m), 0);  // outward normals
     // Three closed components, one a handle: chi = 2 + 2 + 0.
     EXPECT_EQ(static_cast<long>(m.n_vertices()) - static_cast<long>(m.n_faces()) / 2, 4);
 }

@@ -243,7 +243,11 @@ TEST(InventorReader, BadCorpusGivesOneLocatedError)
     EXPECT_GE(files.size(), 20u);
     for (const fs::path& path : files) {
         const std::string bytes = test::read_bytes(path);
-        test::expect_located_error([&] { inventor::read_inventor(ReadInput{path.string(), bytes}); }, path.string());
+        test::expect_located_error(
+            [&] {
+                inventor::read_inventor(ReadInput{path.string(), bytes});
+            },
+            path.string());
         try {
             inventor::read_inventor(ReadInput{path.string(), bytes});
         } catch (const Error& e) {

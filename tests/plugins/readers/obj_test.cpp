@@ -46,7 +46,7 @@ std::vector<Face> faces(std::initializer_list<Face> list)
     return list;
 }
 
-} // namespace
+}  // namespace
 
 TEST(ObjReader, ArmadilloHasTheDocumentedCounts)
 {
@@ -360,8 +360,11 @@ TEST(ObjBadInput, EveryCorpusFileGivesOneClearError)
     ASSERT_FALSE(files.empty());
     for (const fs::path& path : files) {
         const std::string bytes = test::read_bytes(path);
-        test::expect_located_error([&] { obj::read_obj(ReadInput{path.string(), bytes}); },
-                                   path.string());
+        test::expect_located_error(
+            [&] {
+                obj::read_obj(ReadInput{path.string(), bytes});
+            },
+            path.string());
     }
 }
 

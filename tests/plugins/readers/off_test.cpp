@@ -10,12 +10,16 @@
 using namespace meshdiff;
 
 namespace {
-TriangleMesh read(const std::string& text) { return off::read_off({"t.off", text}); }
-} // namespace
+TriangleMesh read(const std::string& text)
+{
+    return off::read_off({"t.off", text});
+}
+}  // namespace
 
 TEST(OffReader, HeaderWithEdgeCountAndCrlf)
 {
-    const auto m = read("OFF\r\n# comment\r\n4 2 5\r\n0 0 0\r\n1 0 0\r\n1 1 0\r\n0 1 0\r\n3 0 1 2\r\n3 0 2 3\r\n");
+    const auto m = read(
+        "OFF\r\n# comment\r\n4 2 5\r\n0 0 0\r\n1 0 0\r\n1 1 0\r\n0 1 0\r\n3 0 1 2\r\n3 0 2 3\r\n");
     EXPECT_EQ(m.n_vertices(), 4u);
     EXPECT_EQ(m.n_faces(), 2u);
     EXPECT_EQ(m.source_polygons, 0u);
@@ -23,8 +27,9 @@ TEST(OffReader, HeaderWithEdgeCountAndCrlf)
 
 TEST(OffReader, PolygonsBecomeFansAndColoursAreKept)
 {
-    const auto m = read("COFF\n5 1 0\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n1 1 0 0 0 255 255\n"
-                        "0.5 1.5 0 0 0 0 255\n0 1 0 1 1 1 255\n5 0 1 2 3 4\n");
+    const auto m = read(
+        "COFF\n5 1 0\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n1 1 0 0 0 255 255\n"
+        "0.5 1.5 0 0 0 0 255\n0 1 0 1 1 1 255\n5 0 1 2 3 4\n");
     EXPECT_EQ(m.n_faces(), 3u);
     EXPECT_EQ(m.source_polygons, 1u);
     ASSERT_EQ(m.colors.size(), 5u);

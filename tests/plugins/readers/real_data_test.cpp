@@ -42,7 +42,7 @@ class RealData : public ::testing::TestWithParam<Expected>
 {
 };
 
-} // namespace
+}  // namespace
 
 TEST_P(RealData, LoadsWithTheCountsOfSources)
 {

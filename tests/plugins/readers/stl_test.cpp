@@ -121,7 +121,7 @@ void expect_welded_tetrahedron(const TriangleMesh& m)
     EXPECT_TRUE(m.normals.empty());
 }
 
-} // namespace
+}  // namespace
 
 TEST(StlReader, SpiderHasTheDocumentedCountsAfterWelding)
 {
@@ -338,7 +338,10 @@ TEST(StlBadInput, EveryCorpusFileGivesOneClearError)
         const std::string bytes = test::read_bytes(path);
         for (const bool weld : {true, false}) {
             test::expect_located_error(
-                [&] { stl::read_stl(ReadInput{path.string(), bytes}, weld); }, path.string());
+                [&] {
+                    stl::read_stl(ReadInput{path.string(), bytes}, weld);
+                },
+                path.string());
         }
     }
 }

@@ -344,7 +344,11 @@ TEST(VrmlReader, BadCorpusGivesOneLocatedError)
     EXPECT_GE(files.size(), 20u);
     for (const fs::path& path : files) {
         const std::string bytes = test::read_bytes(path);
-        test::expect_located_error([&] { vrml::read_vrml(ReadInput{path.string(), bytes}); }, path.string());
+        test::expect_located_error(
+            [&] {
+                vrml::read_vrml(ReadInput{path.string(), bytes});
+            },
+            path.string());
         try {
             vrml::read_vrml(ReadInput{path.string(), bytes});
         } catch (const Error& e) {
