@@ -113,7 +113,7 @@ MeshBuilder::MeshBuilder(std::string source, std::size_t input_bytes)
       budget_(std::max<std::size_t>(input_bytes > std::numeric_limits<std::size_t>::max() / 64
                                         ? std::numeric_limits<std::size_t>::max()
                                         : input_bytes * 64,
-                                    std::size_t{1} << 22))
+                                    std::size_t{1} << 20))
 {
 }
 

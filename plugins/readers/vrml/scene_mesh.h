@@ -55,7 +55,7 @@ Matrix4 rotation_field(const std::string& source, const Node& node, std::string_
 //! Inventor Coordinate3 used after a further Transform) is emitted again, transformed.
 //!
 //! The builder also bounds the work a small file can ask for through USE: visited nodes plus
-//! emitted vertices plus triangles stay under max(64 x file bytes, 4M).
+//! emitted vertices plus triangles stay under max(64 x file bytes, 1M).
 class MeshBuilder
 {
 public:
