@@ -329,6 +329,7 @@ int cmd_compare(Registry& reg, const Options& o, std::ostream& out)
     s.seed = o.seed;
     s.threads = o.threads;
     s.bins = o.bins;
+    s.full_summaries = !o.report.empty();
     Progress progress = make_progress(o);
     const CompareOutput r = run_compare(reg, s, progress);
     if (!o.report.empty()) {

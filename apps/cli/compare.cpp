@@ -133,8 +133,8 @@ CompareOutput run_compare(Registry& reg, const CompareSettings& s, Progress& pro
 
     json report;
     report["tool"] = {{"name", "meshdiff"}, {"version", std::string(version())}};
-    report["inputs"] = {{"base", mesh_summary(reg, out.base, s.base)},
-                        {"other", mesh_summary(reg, other, s.other)}};
+    report["inputs"] = {{"base", mesh_summary(reg, out.base, s.base, s.full_summaries)},
+                        {"other", mesh_summary(reg, other, s.other, s.full_summaries)}};
     json settings;
     settings["seed"] = s.seed;
     settings["threads"] = s.threads;

@@ -23,6 +23,9 @@ struct CompareSettings
     std::uint64_t seed = 0;
     int threads = 0;
     int bins = 64;
+    //! Full MeshSummary of both inputs (topology, area, volume: two passes over each mesh); when
+    //! false the inputs carry only path, counts and bounding box (nothing is written to read it).
+    bool full_summaries = true;
 };
 
 //! Everything one run produced: the report and the per-vertex fields of BASE, in column order.

@@ -58,14 +58,15 @@ std::vector<std::pair<std::string, double>> self_scalars(Registry& reg, const ch
 
 }  // namespace
 
-json mesh_summary(Registry& reg, const TriangleMesh& mesh, const std::string& path)
+json mesh_summary(Registry& reg, const TriangleMesh& mesh, const std::string& path, bool full)
 {
     const Aabb box = bounding_box(mesh);
     json j;
     j["path"] = path;
     j["vertices"] = mesh.n_vertices();
     j["faces"] = mesh.n_faces();
-    for (const auto& [k, v] : self_scalars(reg, "metric.topology", mesh)) {
+    for (const auto& [k, v] : full ? self_scalars(reg, "metric.topology", mesh)
+                                   : std::vector<std::pair<std::string, double>>{}) {
         if (k == "edges" || k == "components" || k == "boundary_loops" ||
             k == "euler_characteristic" || k == "genus" || k == "non_manifold_edges" ||
             k == "non_manifold_vertices" || k == "degenerate_faces" ||
@@ -74,7 +75,8 @@ json mesh_summary(Registry& reg, const TriangleMesh& mesh, const std::string& pa
             j[k] = static_cast<long long>(v);
         }
     }
-    for (const auto& [k, v] : self_scalars(reg, "metric.area_volume", mesh)) {
+    for (const auto& [k, v] : full ? self_scalars(reg, "metric.area_volume", mesh)
+                                   : std::vector<std::pair<std::string, double>>{}) {
         j[k] = number(v);
     }
     j["bbox_min"] = {box.min.x, box.min.y, box.min.z};

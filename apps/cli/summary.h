@@ -14,8 +14,9 @@ namespace meshdiff::cli {
 //! \brief The MeshSummary of DESIGN §4. Topology, area and volume come from the metric.topology
 //! and metric.area_volume plugins when they are loaded (and are left out when not); counts,
 //! bounding box and diagonal always come from core.
+//! With `full` false only the core part is filled.
 nlohmann::ordered_json mesh_summary(Registry& registry, const TriangleMesh& mesh,
-                                    const std::string& path);
+                                    const std::string& path, bool full = true);
 
 //! Human-readable form of a summary, one "key: value" per line.
 std::string format_summary(const nlohmann::ordered_json& summary);

@@ -138,12 +138,11 @@ struct Box
 
 double box_distance2(const Vec3& p, const Vec3& lo, const Vec3& hi)
 {
-    double d2 = 0;
-    for (int i = 0; i < 3; ++i) {
-        const double d = std::max({lo[i] - p[i], 0.0, p[i] - hi[i]});
-        d2 += d * d;
-    }
-    return d2;
+    // Branch-free: the per-axis gap is positive on at most one side.
+    const double dx = std::fmax(std::fmax(lo.x - p.x, p.x - hi.x), 0.0);
+    const double dy = std::fmax(std::fmax(lo.y - p.y, p.y - hi.y), 0.0);
+    const double dz = std::fmax(std::fmax(lo.z - p.z, p.z - hi.z), 0.0);
+    return dx * dx + dy * dy + dz * dz;
 }
 
 }  // namespace
@@ -356,10 +355,14 @@ std::vector<ClosestPoint> TriangleBvh::closest_all(const std::vector<Vec3>& poin
                                                    Progress& progress) const
 {
     std::vector<ClosestPoint> out(points.size());
-    // Chunks of 4096 queries: coarse enough to keep progress and cancellation cheap.
+    // Chunks of 4096 queries, each run in order: a query starts from the distance to the face
+    // the previous query found, which neighbouring vertices (the usual file order) share, so the
+    // traversal prunes almost everything at once. Chunks do not depend on the thread count, so
+    // neither do the answers.
     const std::size_t chunk = 4096;
     const std::size_t chunks = (points.size() + chunk - 1) / chunk;
     std::atomic<std::size_t> done{0};
+    const auto& pos = mesh_->positions;
     parallel_for(
         chunks, threads,
         [&](std::size_t cb, std::size_t ce) {
@@ -368,16 +371,25 @@ std::vector<ClosestPoint> TriangleBvh::closest_all(const std::vector<Vec3>& poin
                     return;
                 }
                 const std::size_t end = std::min(points.size(), (c + 1) * chunk);
+                std::uint32_t hint = no_face;
                 for (std::size_t i = c * chunk; i < end; ++i) {
-                    out[i] = closest(points[i]);
+                    const Vec3& p = points[i];
+                    ClosestPoint seed;
+                    if (hint != no_face) {
+                        const Face& t = mesh_->faces[hint];
+                        seed = closest_point_on_triangle(p, pos[t[0]], pos[t[1]], pos[t[2]]);
+                        seed.face = hint;
+                    }
+                    ClosestPoint better = query(p, seed.distance, [](std::uint32_t) { return true; });
+                    out[i] = better.face != no_face ? better : seed;
+                    hint = out[i].face;
                 }
                 ++done;
             }
         },
         1);
-    progress.check(
-        static_cast<double>(done) / static_cast<double>(std::max<std::size_t>(chunks, 1)),
-        "closest points");
+    progress.check(static_cast<double>(done) / static_cast<double>(std::max<std::size_t>(chunks, 1)),
+                   "closest points");
     return out;
 }
 

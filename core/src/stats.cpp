@@ -16,6 +16,25 @@ double quantile_sorted(const std::vector<double>& sorted, double q)
     return sorted[lo] + (pos - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
 }
 
+namespace {
+
+// The q-quantile by selection instead of a full sort (linear time; same rule as
+// quantile_sorted): reorders `v`.
+double quantile_select(std::vector<double>& v, double q)
+{
+    const double pos = q * static_cast<double>(v.size() - 1);
+    const auto lo = static_cast<std::size_t>(std::floor(pos));
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(lo), v.end());
+    const double a = v[lo];
+    if (lo + 1 >= v.size()) {
+        return a;
+    }
+    const double b = *std::min_element(v.begin() + static_cast<std::ptrdiff_t>(lo) + 1, v.end());
+    return a + (pos - static_cast<double>(lo)) * (b - a);
+}
+
+} // namespace
+
 Stats summarize(const std::vector<double>& values, const std::vector<double>& weights,
                 double overflow_threshold, int bins)
 {
@@ -63,12 +82,12 @@ Stats summarize(const std::vector<double>& values, const std::vector<double>& we
     }
     s.stddev = static_cast<double>(std::sqrt(var / n));  // population standard deviation
     s.area_weighted_mean = wsum > 0 ? static_cast<double>(wvsum / wsum) : s.mean;
-    std::sort(kept.begin(), kept.end());
-    s.min = kept.front();
-    s.max = kept.back();
-    s.median = quantile_sorted(kept, 0.5);
-    s.p95 = quantile_sorted(kept, 0.95);
-    s.p99 = quantile_sorted(kept, 0.99);
+    const auto [lo, hi] = std::minmax_element(kept.begin(), kept.end());
+    s.min = *lo;
+    s.max = *hi;
+    s.median = quantile_select(kept, 0.5);
+    s.p95 = quantile_select(kept, 0.95);
+    s.p99 = quantile_select(kept, 0.99);
 
     s.histogram.edges.resize(static_cast<std::size_t>(bins) + 1);
     for (int b = 0; b <= bins; ++b) {

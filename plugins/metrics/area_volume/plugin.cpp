@@ -13,7 +13,7 @@ public:
     MetricResult compute(const Comparison& cmp, const ParamSet&, Progress&) const override
     {
         const auto b = area_volume::measure(cmp.base());
-        const auto o = area_volume::measure(cmp.other());
+        const auto o = &cmp.base() == &cmp.other() ? b : area_volume::measure(cmp.other());
         MetricResult r;
         auto change = [&](const std::string& key, double x, double y) {
             r.scalars.emplace_back(key + ".base", x);

@@ -36,8 +36,11 @@ public:
     MetricResult compute(const Comparison& cmp, const ParamSet&, Progress&) const override
     {
         MetricResult r;
-        add_counts(r, "base", topology::count_topology(cmp.base()));
-        add_counts(r, "other", topology::count_topology(cmp.other()));
+        const auto base = topology::count_topology(cmp.base());
+        add_counts(r, "base", base);
+        // A mesh against itself (`info`, summaries) is counted once.
+        add_counts(r, "other",
+                   &cmp.base() == &cmp.other() ? base : topology::count_topology(cmp.other()));
         return r;
     }
 };
