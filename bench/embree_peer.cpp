@@ -21,6 +21,7 @@ struct QueryState
     const TriangleMesh* mesh;
     Vec3 p;
     double best = HUGE_VAL;
+    std::uint32_t face = no_face;
 };
 
 bool point_query(RTCPointQueryFunctionArguments* args)
@@ -31,6 +32,7 @@ bool point_query(RTCPointQueryFunctionArguments* args)
                                              s->mesh->positions[f[1]], s->mesh->positions[f[2]]);
     if (c.distance < s->best) {
         s->best = c.distance;
+        s->face = args->primID;
         // Embree culls in float: keep the radius a little above the double answer.
         args->query->radius = static_cast<float>(c.distance * (1 + 1e-6)) + 1e-30f;
         return true;
@@ -67,6 +69,9 @@ int main(int argc, char** argv)
         sum_own += bvh.closest(p).distance;
     }
     const double query_own = seconds(t0);
+    t0 = std::chrono::steady_clock::now();
+    const auto seeded = bvh.closest_all(queries.positions, 1);
+    const double query_seeded = seconds(t0);
 
     t0 = std::chrono::steady_clock::now();
     RTCDevice device = rtcNewDevice("threads=1");
@@ -109,6 +114,29 @@ int main(int argc, char** argv)
         sum_embree += s.best;
     }
     const double query_embree = seconds(t0);
+    // Embree with the same seeding as closest_all: start from the previous query's face.
+    t0 = std::chrono::steady_clock::now();
+    double sum_embree_seeded = 0;
+    std::uint32_t hint = no_face;
+    for (const Vec3& p : queries.positions) {
+        QueryState s{&mesh, p};
+        float radius = INFINITY;
+        if (hint != no_face) {
+            const Face& f = mesh.faces[hint];
+            s.best = closest_point_on_triangle(p, mesh.positions[f[0]], mesh.positions[f[1]],
+                                               mesh.positions[f[2]])
+                         .distance;
+            radius = static_cast<float>(s.best * (1 + 1e-6)) + 1e-30f;
+        }
+        RTCPointQuery q{float(p.x), float(p.y), float(p.z), 0, radius};
+        RTCPointQueryContext ctx;
+        rtcInitPointQueryContext(&ctx);
+        s.face = hint;
+        rtcPointQuery(scene, &q, &ctx, point_query, &s);
+        hint = s.face;
+        sum_embree_seeded += s.best;
+    }
+    const double query_embree_seeded = seconds(t0);
     for (std::size_t i = 0; i < std::min<std::size_t>(queries.n_vertices(), 2000); ++i) {
         const Vec3& p = queries.positions[i];
         QueryState s{&mesh, p};
@@ -126,6 +154,14 @@ int main(int argc, char** argv)
                 query_own / n * 1e9, sum_own);
     std::printf("Embree 3: build %.3f s, %.0f ns/query (sum %.9g)\n", build_embree,
                 query_embree / n * 1e9, sum_embree);
+    double sum_seeded = 0;
+    for (const auto& c : seeded) {
+        sum_seeded += c.distance;
+    }
+    std::printf("own BVH, seeded by the previous query (closest_all): %.0f ns/query (sum %.9g)\n",
+                query_seeded / n * 1e9, sum_seeded);
+    std::printf("Embree 3, seeded the same way: %.0f ns/query (sum %.9g)\n",
+                query_embree_seeded / n * 1e9, sum_embree_seeded);
     std::printf("mismatching distances in the first 2000 queries: %zu\n", mismatches);
     return 0;
 }
