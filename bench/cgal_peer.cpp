@@ -59,7 +59,7 @@ Mesh to_mesh(Soup s)
     return m;
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char** argv)
 {
@@ -90,9 +90,10 @@ int main(int argc, char** argv)
             mx = std::max(mx, d);
         }
         const double t_query = since(t0);
-        std::printf("cgal distance: mean %.9g max %.9g over %zu vertices; read %.3f s, tree %.3f "
-                    "s, queries %.3f s\n",
-                    sum / a.points.size(), mx, a.points.size(), t_read, t_tree, t_query);
+        std::printf(
+            "cgal distance: mean %.9g max %.9g over %zu vertices; read %.3f s, tree %.3f "
+            "s, queries %.3f s\n",
+            sum / a.points.size(), mx, a.points.size(), t_read, t_tree, t_query);
     } else {
         t0 = std::chrono::steady_clock::now();
         const Mesh ma = to_mesh(a), mb = to_mesh(b);
@@ -101,9 +102,10 @@ int main(int argc, char** argv)
         const double err = std::atof(argv[4]);
         const double h = CGAL::Polygon_mesh_processing::bounded_error_symmetric_Hausdorff_distance<
             CGAL::Parallel_if_available_tag>(ma, mb, err);
-        std::printf("cgal bounded symmetric hausdorff: %.9g (error bound %.3g); read %.3f s, "
-                    "soup to mesh %.3f s, hausdorff %.3f s\n",
-                    h, err, t_read, t_convert, since(t0));
+        std::printf(
+            "cgal bounded symmetric hausdorff: %.9g (error bound %.3g); read %.3f s, "
+            "soup to mesh %.3f s, hausdorff %.3f s\n",
+            h, err, t_read, t_convert, since(t0));
     }
     return 0;
 }

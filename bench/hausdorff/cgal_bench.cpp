@@ -39,9 +39,12 @@ double seconds_since(clock_type::time_point t)
 }
 
 // CPU seconds of the whole process (all threads): fairer than wall time on a shared machine.
-double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+double cpu_seconds()
+{
+    return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
+}
 
-} // namespace
+}  // namespace
 
 int main(int argc, char** argv)
 {
@@ -49,10 +52,10 @@ int main(int argc, char** argv)
     const int base_res = argc > 1 ? std::atoi(argv[1]) : 100;
     const int other_res = argc > 2 ? std::atoi(argv[2]) : 300;
     const double rel_tol = argc > 3 ? std::atof(argv[3]) : 1e-4;
-    const auto base = meshdiff::gen::marching_tetrahedra(meshdiff::gen::demo_field, 0.5, -1.5, 1.5,
-                                                         base_res);
-    const auto other = meshdiff::gen::marching_tetrahedra(meshdiff::gen::demo_field, 0.5, -1.5,
-                                                          1.5, other_res);
+    const auto base =
+        meshdiff::gen::marching_tetrahedra(meshdiff::gen::demo_field, 0.5, -1.5, 1.5, base_res);
+    const auto other =
+        meshdiff::gen::marching_tetrahedra(meshdiff::gen::demo_field, 0.5, -1.5, 1.5, other_res);
     const Mesh a = to_cgal(base), b = to_cgal(other);
     const double tol = rel_tol * meshdiff::bounding_box(base).diagonal();
     std::printf("meshes         base %zu faces, other %zu faces, tolerance %.3g\n",

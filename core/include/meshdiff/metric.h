@@ -35,8 +35,9 @@ struct MetricResult
 };
 
 //! \brief A comparison metric. Stateless and const, so the host may call it from any thread.
-//! Fields are per BASE vertex (size base().n_vertices()); a value the metric cannot define
-//! (zero-area neighbourhood, ...) is +inf or NaN and is counted by the Stats, never averaged.
+//! Fields are per BASE vertex or, with location Face, per BASE face; a value the metric cannot
+//! define (zero-area neighbourhood, ...) is +inf or NaN and is counted by the Stats, never
+//! averaged.
 class MESHDIFF_CORE_API Metric
 {
 public:

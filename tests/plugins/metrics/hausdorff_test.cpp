@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "hausdorff.h"
 
-#include "projection_bound.h"
-
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -14,6 +12,8 @@
 #include "meshdiff/mesh.h"
 #include "meshdiff/shapes.h"
 #include "meshdiff/spatial.h"
+#include "morton_bvh.h"
+#include "projection_bound.h"
 #include "test_support.h"
 
 using namespace meshdiff;
@@ -43,10 +43,10 @@ double brute_force_hausdorff(const TriangleMesh& s, const TriangleMesh& other, i
                 const Vec3 p = a * (1 - u - v) + b * u + c * v;
                 double d = HUGE_VAL;
                 for (const Face& t : other.faces) {
-                    d = std::min(d, closest_point_on_triangle(p, other.positions[t[0]],
-                                                              other.positions[t[1]],
-                                                              other.positions[t[2]])
-                                        .distance);
+                    d = std::min(
+                        d, closest_point_on_triangle(p, other.positions[t[0]],
+                                                     other.positions[t[1]], other.positions[t[2]])
+                               .distance);
                 }
                 h = std::max(h, d);
                 if (per_face) {
@@ -99,7 +99,7 @@ void expect_bounds(const hausdorff::OneSided& h, double brute, double tol)
     EXPECT_GE(h.lower, brute - tol - eps);
 }
 
-} // namespace
+}  // namespace
 
 TEST(Hausdorff, MeshAgainstItselfIsZero)
 {
@@ -184,9 +184,11 @@ TEST(Hausdorff, RandomPairsAgreeWithBruteForce)
     };
     const Case cases[] = {
         {radial_noise(shapes::icosphere(1.0, 2), 0.03, 7), shapes::icosphere(1.0, 3)},
-        {radial_noise(shapes::icosphere(1.0, 1), 0.1, 8), radial_noise(shapes::icosphere(1.1, 2), 0.05, 9)},
+        {radial_noise(shapes::icosphere(1.0, 1), 0.1, 8),
+         radial_noise(shapes::icosphere(1.1, 2), 0.05, 9)},
         {shapes::torus(1.0, 0.3, 12, 8), shapes::torus(1.0, 0.3, 30, 14)},
-        {translated(shapes::torus(1.0, 0.3, 16, 10), {0.02, -0.03, 0.05}), shapes::torus(1.05, 0.25, 24, 12)},
+        {translated(shapes::torus(1.0, 0.3, 16, 10), {0.02, -0.03, 0.05}),
+         shapes::torus(1.05, 0.25, 24, 12)},
     };
     for (const Case& c : cases) {
         const Comparison cmp(c.a, c.b);
@@ -286,7 +288,51 @@ TEST(Hausdorff, DegenerateAndNonManifoldFacesAreUsedAsTheyAre)
     const hausdorff::Result r = hausdorff::compute(cmp, 1e-4);
     expect_bounds(r.base_to_other, brute_force_hausdorff(s, other, 40), r.tolerance);
     expect_bounds(r.other_to_base, brute_force_hausdorff(other, s, 12), r.tolerance);
-    EXPECT_LT(r.base_to_other.upper, 5.0); // the unreferenced vertex is 9+ away
+    EXPECT_LT(r.base_to_other.upper, 5.0);  // the unreferenced vertex is 9+ away
+}
+
+TEST(Hausdorff, LocatedVerticesAgreeWithExactPairs)
+{
+    // The vertex pass without pairs (descent + exact queries where needed) against all-exact
+    // pairs: both intervals are proven, so they overlap, and both meet the tolerance.
+    const TriangleMesh fine = radial_noise(shapes::icosphere(1.0, 4), 0.01, 21);
+    const TriangleMesh coarse = shapes::icosphere(1.02, 2);
+    const TriangleBvh index(coarse);
+    const std::vector<ClosestPoint> pairs = index.closest_all(fine.positions, 1);
+    const hausdorff::Settings s{.tolerance = 1e-5, .threads = 2};
+    const hausdorff::OneSided exact = hausdorff::one_sided(fine, index, &pairs, s);
+    const hausdorff::OneSided located = hausdorff::one_sided(fine, index, nullptr, s);
+    for (const auto* h : {&exact, &located}) {
+        EXPECT_TRUE(h->converged);
+        EXPECT_LE(h->upper - h->lower, s.tolerance + eps);
+    }
+    EXPECT_LE(exact.lower, located.upper + eps);
+    EXPECT_LE(located.lower, exact.upper + eps);
+    EXPECT_LT(located.exact_queries, fine.n_vertices() / 4);  // most vertices needed none
+    // Every vertex distance is below the proven upper bound.
+    double vertex_max = 0;
+    for (const ClosestPoint& c : pairs) {
+        vertex_max = std::max(vertex_max, c.distance);
+    }
+    EXPECT_LE(vertex_max, located.upper + eps);
+    EXPECT_GE(located.lower, vertex_max - s.tolerance - eps);
+}
+
+TEST(Hausdorff, PendingLimitStopsWithValidBounds)
+{
+    // A coarse sphere over a bumpy one with a tiny tolerance and room for 8 pending
+    // sub-triangles: refinement stops early, the interval is wider but still holds.
+    const TriangleMesh coarse = shapes::icosphere(1.0, 1);
+    const TriangleMesh bumpy = radial_noise(shapes::icosphere(1.0, 3), 0.05, 4);
+    const TriangleBvh index(bumpy);
+    const std::vector<ClosestPoint> pairs = index.closest_all(coarse.positions, 1);
+    hausdorff::Settings s{.tolerance = 1e-9, .threads = 1, .max_pending = 8};
+    const hausdorff::OneSided h = hausdorff::one_sided(coarse, index, &pairs, s);
+    EXPECT_FALSE(h.converged);
+    EXPECT_GT(h.upper - h.lower, s.tolerance);
+    const double brute = brute_force_hausdorff(coarse, bumpy, 12);
+    EXPECT_LE(brute, h.upper + eps);
+    EXPECT_LE(h.lower, brute + 1e-3);  // lower is a real distance: at most h (~ brute)
 }
 
 TEST(Hausdorff, RejectsMismatchedPairs)
@@ -297,6 +343,7 @@ TEST(Hausdorff, RejectsMismatchedPairs)
     EXPECT_THROW(hausdorff::one_sided(a, index, &too_few, {.tolerance = 1e-3}), InvalidInputError);
     const Comparison cmp(a, a);
     EXPECT_THROW(hausdorff::compute(cmp, -1.0), InvalidInputError);
+    EXPECT_THROW(hausdorff::compute(cmp, 0.0), InvalidInputError);
     EXPECT_THROW(hausdorff::compute(cmp, std::nan("")), InvalidInputError);
 }
 
@@ -316,16 +363,16 @@ TEST(ProjectionBound, TriangleOverFineParallelGridGivesItsHeight)
     hausdorff::ProjectionScratch scratch;
     // A face under (0.2, 0.2): the search starts there.
     const std::array<std::uint32_t, 3> seeds{2 * (3 * 16 + 3), no_face, no_face};
-    const double u = hausdorff::projection_bound(grid, adjacency, {0.2, 0.2, 0.05},
-                                                 {0.6, 0.3, 0.05}, {0.3, 0.7, 0.05}, seeds, 0,
-                                                 HUGE_VAL, scratch);
+    const double u =
+        hausdorff::projection_bound(grid, adjacency, {0.2, 0.2, 0.05}, {0.6, 0.3, 0.05},
+                                    {0.3, 0.7, 0.05}, seeds, 0, HUGE_VAL, scratch);
     EXPECT_NEAR(u, 0.05, eps);
     // Tilted: the bound is the largest height of the fine surface over the triangle's plane.
     // Tilted: the largest height of the grid over the triangle's plane, measured along its
     // normal n: corner b, 0.04 above the grid, gives 0.04 / cos(angle of n to z).
     const Vec3 a{0.2, 0.2, 0.0}, b{0.6, 0.3, 0.04}, c{0.3, 0.7, 0.0};
-    const double v = hausdorff::projection_bound(grid, adjacency, a, b, c, seeds, 0, HUGE_VAL,
-                                                 scratch);
+    const double v =
+        hausdorff::projection_bound(grid, adjacency, a, b, c, seeds, 0, HUGE_VAL, scratch);
     const Vec3 n = normalized(cross(b - a, c - a));
     EXPECT_NEAR(v, 0.04 / std::abs(n.z), eps);
 }
@@ -362,7 +409,7 @@ TEST(ProjectionBound, NeverBelowTheSampledMaximum)
     // Random triangles around a noisy torus: wherever the projection certifies a bound, it is
     // at least the brute-force maximum of the distance over a dense sample of the triangle.
     const TriangleMesh other = radial_noise(shapes::torus(1.0, 0.35, 40, 20), 0.02, 5);
-    TriangleMesh flipped = other; // half the faces the other way round: still valid
+    TriangleMesh flipped = other;  // half the faces the other way round: still valid
     for (std::size_t f = 0; f < flipped.faces.size(); f += 2) {
         std::swap(flipped.faces[f][1], flipped.faces[f][2]);
     }
@@ -404,4 +451,33 @@ TEST(ProjectionBound, NeverBelowTheSampledMaximum)
         }
         EXPECT_GT(certified, 100) << (mesh == &other ? "as generated" : "half flipped");
     }
+}
+
+TEST(MortonBvh, SameDistancesAsCoreBvh)
+{
+    // Exactness: the light index answers with core's distance, with and without a search
+    // radius, for points near and far, on a mesh with degenerate faces too.
+    TriangleMesh m = radial_noise(shapes::torus(1.0, 0.3, 30, 12), 0.05, 2);
+    m.faces.push_back({0, 0, 1});
+    m.faces.push_back({2, 3, 3});
+    const TriangleBvh core(m);
+    const hausdorff::MortonBvh light(m);
+    EXPECT_LT(light.memory_bytes(), core.memory_bytes());
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(-2, 2);
+    for (int i = 0; i < 2000; ++i) {
+        const Vec3 p{u(rng), u(rng), u(rng) * 0.4};
+        const ClosestPoint a = core.closest(p);
+        const ClosestPoint b = light.closest(p);
+        ASSERT_NE(b.face, no_face);
+        EXPECT_EQ(a.distance, b.distance);
+        // A radius at the distance finds it; a smaller one finds nothing.
+        EXPECT_EQ(light.closest(p, a.distance).distance, a.distance);
+        EXPECT_EQ(light.closest(p, a.distance * 0.999).face, no_face);
+    }
+    // One face: the whole tree is a single leaf.
+    TriangleMesh one;
+    one.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    one.faces = {{0, 1, 2}};
+    EXPECT_NEAR(hausdorff::MortonBvh(one).closest({0.2, 0.2, 0.5}).distance, 0.5, eps);
 }
