@@ -158,8 +158,8 @@ int main(int argc, char** argv)
     for (const auto& c : seeded) {
         sum_seeded += c.distance;
     }
-    std::printf("own BVH, seeded by the previous query (closest_all): %.0f ns/query (sum %.9g)\n",
-                query_seeded / n * 1e9, sum_seeded);
+    std::printf("own BVH through closest_all: %.0f ns/query (sum %.9g)\n", query_seeded / n * 1e9,
+                sum_seeded);
     std::printf("Embree 3, seeded the same way: %.0f ns/query (sum %.9g)\n",
                 query_embree_seeded / n * 1e9, sum_embree_seeded);
     std::printf("mismatching distances in the first 2000 queries: %zu\n", mismatches);

@@ -138,10 +138,14 @@ struct Box
 
 double box_distance2(const Vec3& p, const Vec3& lo, const Vec3& hi)
 {
-    // Branch-free: the per-axis gap is positive on at most one side.
-    const double dx = std::fmax(std::fmax(lo.x - p.x, p.x - hi.x), 0.0);
-    const double dy = std::fmax(std::fmax(lo.y - p.y, p.y - hi.y), 0.0);
-    const double dz = std::fmax(std::fmax(lo.z - p.z, p.z - hi.z), 0.0);
+    // The per-axis gap is positive on at most one side. Plain comparisons, not std::fmax: without
+    // -ffast-math GCC calls libm for fmax, which cost 7% of a distance run.
+    auto gap = [](double p, double lo, double hi) {
+        const double below = lo - p, above = p - hi;
+        const double g = below > above ? below : above;
+        return g > 0 ? g : 0.0;
+    };
+    const double dx = gap(p.x, lo.x, hi.x), dy = gap(p.y, lo.y, hi.y), dz = gap(p.z, lo.z, hi.z);
     return dx * dx + dy * dy + dz * dz;
 }
 
@@ -355,14 +359,12 @@ std::vector<ClosestPoint> TriangleBvh::closest_all(const std::vector<Vec3>& poin
                                                    Progress& progress) const
 {
     std::vector<ClosestPoint> out(points.size());
-    // Chunks of 4096 queries, each run in order: a query starts from the distance to the face
-    // the previous query found, which neighbouring vertices (the usual file order) share, so the
-    // traversal prunes almost everything at once. Chunks do not depend on the thread count, so
-    // neither do the answers.
+    // Chunks of 4096 queries: coarse enough to keep progress and cancellation cheap. (Starting
+    // each query from the previous query's face was measured: no gain, the nearest-first
+    // traversal finds the best leaf at once and the cost is the sibling boxes.)
     const std::size_t chunk = 4096;
     const std::size_t chunks = (points.size() + chunk - 1) / chunk;
     std::atomic<std::size_t> done{0};
-    const auto& pos = mesh_->positions;
     parallel_for(
         chunks, threads,
         [&](std::size_t cb, std::size_t ce) {
@@ -371,25 +373,16 @@ std::vector<ClosestPoint> TriangleBvh::closest_all(const std::vector<Vec3>& poin
                     return;
                 }
                 const std::size_t end = std::min(points.size(), (c + 1) * chunk);
-                std::uint32_t hint = no_face;
                 for (std::size_t i = c * chunk; i < end; ++i) {
-                    const Vec3& p = points[i];
-                    ClosestPoint seed;
-                    if (hint != no_face) {
-                        const Face& t = mesh_->faces[hint];
-                        seed = closest_point_on_triangle(p, pos[t[0]], pos[t[1]], pos[t[2]]);
-                        seed.face = hint;
-                    }
-                    ClosestPoint better = query(p, seed.distance, [](std::uint32_t) { return true; });
-                    out[i] = better.face != no_face ? better : seed;
-                    hint = out[i].face;
+                    out[i] = closest(points[i]);
                 }
                 ++done;
             }
         },
         1);
-    progress.check(static_cast<double>(done) / static_cast<double>(std::max<std::size_t>(chunks, 1)),
-                   "closest points");
+    progress.check(
+        static_cast<double>(done) / static_cast<double>(std::max<std::size_t>(chunks, 1)),
+        "closest points");
     return out;
 }
 
