@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "mesh_checks.h"
 
+#include <cmath>
 #include <map>
 
 namespace meshdiff::test {
@@ -45,6 +46,17 @@ double total_area(const TriangleMesh& m)
         a += face_area(m, f);
     }
     return a;
+}
+
+TriangleMesh rigidly_moved(TriangleMesh m)
+{
+    const Vec3 axis = normalized(Vec3{1, 2, 3});
+    const double c = std::cos(0.7), s = std::sin(0.7);
+    for (Vec3& p : m.positions) {
+        // Rodrigues' formula.
+        p = p * c + cross(axis, p) * s + axis * (dot(axis, p) * (1 - c)) + Vec3{3, -2, 5};
+    }
+    return m;
 }
 
 }  // namespace meshdiff::test

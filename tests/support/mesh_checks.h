@@ -15,4 +15,7 @@ double enclosed_volume(const TriangleMesh& m);
 //! Σ triangle areas.
 double total_area(const TriangleMesh& m);
 
+//! A rigid motion: rotation about the axis (1, 2, 3) by 0.7 rad, then translation (3, -2, 5).
+TriangleMesh rigidly_moved(TriangleMesh m);
+
 }  // namespace meshdiff::test

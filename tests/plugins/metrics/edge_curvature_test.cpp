@@ -15,6 +15,7 @@
 #include "meshdiff/errors.h"
 #include "meshdiff/registry.h"
 #include "meshdiff/shapes.h"
+#include "mesh_checks.h"
 #include "test_support.h"
 
 using namespace meshdiff;
@@ -22,18 +23,6 @@ using namespace meshdiff::curvature;
 using std::numbers::pi;
 
 namespace {
-
-// A rotation about the axis (1, 2, 3) by 0.7 rad, then a translation.
-TriangleMesh moved(TriangleMesh m)
-{
-    const Vec3 axis = normalized(Vec3{1, 2, 3});
-    const double c = std::cos(0.7), s = std::sin(0.7);
-    for (Vec3& p : m.positions) {
-        // Rodrigues' formula.
-        p = p * c + cross(axis, p) * s + axis * (dot(axis, p) * (1 - c)) + Vec3{3, -2, 5};
-    }
-    return m;
-}
 
 double max_deviation_from_flat(int subdivisions, double eta)
 {
@@ -236,7 +225,7 @@ TEST(EdgeCurvature, RigidMotionChangesNothing)
 {
     const TriangleMesh m = shapes::torus(1.0, 0.35, 40, 20);
     const auto a = edge_curvature(m, 0.5);
-    const auto b = edge_curvature(moved(m), 0.5);
+    const auto b = edge_curvature(test::rigidly_moved(m), 0.5);
     for (std::size_t v = 0; v < a.size(); ++v) {
         EXPECT_NEAR(a[v], b[v], 1e-9 * a[v]) << "vertex " << v;
     }

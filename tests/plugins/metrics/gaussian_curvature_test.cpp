@@ -13,6 +13,7 @@
 #include "meshdiff/geometry.h"
 #include "meshdiff/registry.h"
 #include "meshdiff/shapes.h"
+#include "mesh_checks.h"
 #include "test_support.h"
 
 using namespace meshdiff;
@@ -41,18 +42,6 @@ ErrorSummary torus_error(double major, double minor, int n_major, int n_minor)
     }
     e.rms = std::sqrt(e.rms / static_cast<double>(m.n_vertices()));
     return e;
-}
-
-// A rotation about the axis (1, 2, 3) by 0.7 rad, then a translation.
-TriangleMesh moved(TriangleMesh m)
-{
-    const Vec3 axis = normalized(Vec3{1, 2, 3});
-    const double c = std::cos(0.7), s = std::sin(0.7);
-    for (Vec3& p : m.positions) {
-        // Rodrigues' formula.
-        p = p * c + cross(axis, p) * s + axis * (dot(axis, p) * (1 - c)) + Vec3{3, -2, 5};
-    }
-    return m;
 }
 
 // Σ Δθ over the vertices with a value: K·A/3 summed.
@@ -299,7 +288,7 @@ TEST(GaussianCurvature, RigidMotionChangesNothing)
 {
     const TriangleMesh m = shapes::torus(1.0, 0.35, 40, 20);
     const auto a = gaussian_curvature(m);
-    const auto b = gaussian_curvature(moved(m));
+    const auto b = gaussian_curvature(test::rigidly_moved(m));
     const double scale = 1 / (0.35 * (1.0 - 0.35));
     for (std::size_t v = 0; v < a.size(); ++v) {
         EXPECT_NEAR(a[v], b[v], 1e-9 * scale) << "vertex " << v;

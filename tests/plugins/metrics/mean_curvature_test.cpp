@@ -12,6 +12,7 @@
 #include "meshdiff/errors.h"
 #include "meshdiff/registry.h"
 #include "meshdiff/shapes.h"
+#include "mesh_checks.h"
 #include "test_support.h"
 
 using namespace meshdiff;
@@ -39,18 +40,6 @@ ErrorSummary torus_error(double major, double minor, int n_major, int n_minor)
     }
     e.rms = std::sqrt(e.rms / static_cast<double>(m.n_vertices()));
     return e;
-}
-
-// A rotation about the axis (1, 2, 3) by 0.7 rad, then a translation.
-TriangleMesh moved(TriangleMesh m)
-{
-    const Vec3 axis = normalized(Vec3{1, 2, 3});
-    const double c = std::cos(0.7), s = std::sin(0.7);
-    for (Vec3& p : m.positions) {
-        // Rodrigues' formula.
-        p = p * c + cross(axis, p) * s + axis * (dot(axis, p) * (1 - c)) + Vec3{3, -2, 5};
-    }
-    return m;
 }
 
 // Number of faces at every vertex.
@@ -247,7 +236,7 @@ TEST(MeanCurvature, RigidMotionChangesNothing)
 {
     const TriangleMesh m = shapes::torus(1.0, 0.35, 40, 20);
     const auto a = mean_curvature(m);
-    const auto b = mean_curvature(moved(m));
+    const auto b = mean_curvature(test::rigidly_moved(m));
     const double scale = 1 / 0.35;
     for (std::size_t v = 0; v < a.size(); ++v) {
         EXPECT_NEAR(a[v], b[v], 1e-9 * scale) << "vertex " << v;
