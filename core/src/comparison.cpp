@@ -120,6 +120,10 @@ const std::vector<ClosestPoint>& Comparison::pairs(NormalCheck check, Progress& 
 {
     Side& s = shared_->sides[flipped_ ? 1 : 0];
     return s.pairs[check == NormalCheck::Count ? 0 : 1].get([&] {
+        // Only Reject reads the normals: Count must not pay for them.
+        if (check == NormalCheck::Count) {
+            return other_index().closest_all(base_->positions, threads_, progress);
+        }
         return comparison_pairs(*base_, other_index(), base_vertex_normals(), other_face_normals(),
                                 check, threads_, progress);
     });
