@@ -34,6 +34,23 @@ std::vector<std::filesystem::path> bad_files(const std::string& format = "");
 //! GoogleTest failure otherwise.
 void expect_located_error(const std::function<void()>& load, const std::string& path);
 
+//! \brief Runs `fn`, which must throw E, and returns the message; a GoogleTest failure (and an
+//! empty string) when it throws another type or nothing.
+template <class E, class F>
+std::string error_message(F&& fn)
+{
+    try {
+        fn();
+    } catch (const E& e) {
+        return e.what();
+    } catch (const std::exception& e) {
+        ADD_FAILURE() << "wrong exception type: " << e.what();
+        return {};
+    }
+    ADD_FAILURE() << "no exception";
+    return {};
+}
+
 //! A GoogleTest parameter name made of the letters and digits of `text` ('_' for the rest).
 std::string param_name(std::string text);
 

@@ -30,6 +30,30 @@ constexpr std::size_t size_of(Type t)
     return sizes[static_cast<int>(t)];
 }
 
+//! Calls f with a value of the C++ type that `t` names (the one switch over the PLY types).
+template <class F> auto with_type(Type t, F&& f)
+{
+    switch (t) {
+        case Type::Int8:
+            return f(std::int8_t{});
+        case Type::UInt8:
+            return f(std::uint8_t{});
+        case Type::Int16:
+            return f(std::int16_t{});
+        case Type::UInt16:
+            return f(std::uint16_t{});
+        case Type::Int32:
+            return f(std::int32_t{});
+        case Type::UInt32:
+            return f(std::uint32_t{});
+        case Type::Float32:
+            return f(float{});
+        case Type::Float64:
+            break;
+    }
+    return f(double{});
+}
+
 constexpr bool is_integer(Type t)
 {
     return t != Type::Float32 && t != Type::Float64;
@@ -336,51 +360,19 @@ public:
     }
     double scalar(Type t, std::string_view)
     {
-        switch (t) {
-            case Type::Int8:
-                return get<std::int8_t>();
-            case Type::UInt8:
-                return get<std::uint8_t>();
-            case Type::Int16:
-                return get<std::int16_t>();
-            case Type::UInt16:
-                return get<std::uint16_t>();
-            case Type::Int32:
-                return get<std::int32_t>();
-            case Type::UInt32:
-                return get<std::uint32_t>();
-            case Type::Float32:
-                return get<float>();
-            case Type::Float64:
-                return get<double>();
-        }
-        return 0;
+        return with_type(t, [&](auto v) { return static_cast<double>(get<decltype(v)>()); });
     }
     std::int64_t integer(Type t, std::string_view what)
     {
-        switch (t) {
-            case Type::Int8:
-                return get<std::int8_t>();
-            case Type::UInt8:
-                return get<std::uint8_t>();
-            case Type::Int16:
-                return get<std::int16_t>();
-            case Type::UInt16:
-                return get<std::uint16_t>();
-            case Type::Int32:
-                return get<std::int32_t>();
-            case Type::UInt32:
-                return get<std::uint32_t>();
-            case Type::Float32:
-            case Type::Float64:
-                break;
+        if (t == Type::Float32 || t == Type::Float64) {
+            // The header parser only lets integer types reach here; keep a float out of UB anyway.
+            const double v = scalar(t, what);
+            if (!(std::abs(v) < 9.0e18)) {
+                fail(std::string(what) + " is not a usable integer");
+            }
+            return static_cast<std::int64_t>(v);
         }
-        // The header parser only lets integer types reach here; keep a float out of UB anyway.
-        const double v = scalar(t, what);
-        if (!(std::abs(v) < 9.0e18)) {
-            fail(std::string(what) + " is not a usable integer");
-        }
-        return static_cast<std::int64_t>(v);
+        return with_type(t, [&](auto v) { return static_cast<std::int64_t>(get<decltype(v)>()); });
     }
     void skip(Type t, std::string_view)
     {

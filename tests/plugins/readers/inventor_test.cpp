@@ -27,16 +27,7 @@ TriangleMesh read(const std::string& text, bool apply_transforms = true)
 template <class E>
 std::string error_of(const std::string& text)
 {
-    try {
-        read(text);
-    } catch (const E& e) {
-        return e.what();
-    } catch (const std::exception& e) {
-        ADD_FAILURE() << "wrong exception type: " << e.what();
-        return {};
-    }
-    ADD_FAILURE() << "no exception for:\n" << text;
-    return {};
+    return test::error_message<E>([&] { read(text); });
 }
 
 void expect_near(const Vec3& a, const Vec3& b)

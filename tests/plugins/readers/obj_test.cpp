@@ -29,16 +29,7 @@ TriangleMesh read(std::string_view text, const std::string& source = "test.obj")
 template <class E>
 std::string error_of(std::string_view text, const std::string& source = "test.obj")
 {
-    try {
-        read(text, source);
-    } catch (const E& e) {
-        return e.what();
-    } catch (const std::exception& e) {
-        ADD_FAILURE() << "wrong exception type: " << e.what();
-        return {};
-    }
-    ADD_FAILURE() << "no exception for:\n" << text;
-    return {};
+    return test::error_message<E>([&] { read(text, source); });
 }
 
 std::vector<Face> faces(std::initializer_list<Face> list)

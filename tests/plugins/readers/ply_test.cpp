@@ -75,14 +75,7 @@ void expect_same(const TriangleMesh& a, const TriangleMesh& b)
 template <class E>
 std::string error_of(const std::string& bytes, const std::string& source = "t.ply")
 {
-    try {
-        read(bytes, source);
-    } catch (const E& e) {
-        return e.what();
-    } catch (const std::exception& e) {
-        return std::string("wrong exception type: ") + e.what();
-    }
-    return "no exception";
+    return test::error_message<E>([&] { read(bytes, source); });
 }
 
 // ---------------------------------------------------------------------------------------------

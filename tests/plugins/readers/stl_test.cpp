@@ -34,16 +34,7 @@ TriangleMesh read(std::string_view bytes, bool weld = true, const std::string& s
 template <class E>
 std::string error_of(std::string_view bytes, const std::string& source = "test.stl")
 {
-    try {
-        read(bytes, true, source);
-    } catch (const E& e) {
-        return e.what();
-    } catch (const std::exception& e) {
-        ADD_FAILURE() << "wrong exception type: " << e.what();
-        return {};
-    }
-    ADD_FAILURE() << "no exception";
-    return {};
+    return test::error_message<E>([&] { read(bytes, true, source); });
 }
 
 void put_u32(std::string& out, std::uint32_t v)
