@@ -16,11 +16,15 @@
 #include "meshdiff/registry.h"
 #include "meshdiff/shapes.h"
 #include "mesh_checks.h"
+#include "metric_checks.h"
 #include "test_support.h"
 
 using namespace meshdiff;
 using namespace meshdiff::curvature;
 using std::numbers::pi;
+
+using test::field_of;
+using test::scalar_of;
 
 namespace {
 
@@ -41,27 +45,6 @@ TriangleMesh hinge(double bend)
     m.positions = {{0, 0, 0}, {1, 0, 0}, {0.5, 1, 0}, {0.5, -std::cos(bend), std::sin(bend)}};
     m.faces = {{0, 1, 2}, {1, 0, 3}};
     return m;
-}
-
-const MetricField* field_of(const MetricResult& r, const std::string& key)
-{
-    for (const auto& f : r.fields) {
-        if (f.report_key == key) {
-            return &f;
-        }
-    }
-    return nullptr;
-}
-
-double scalar_of(const MetricResult& r, const std::string& key)
-{
-    for (const auto& [k, x] : r.scalars) {
-        if (k == key) {
-            return x;
-        }
-    }
-    ADD_FAILURE() << "no scalar " << key;
-    return -1;
 }
 
 }  // namespace

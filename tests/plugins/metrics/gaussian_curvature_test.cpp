@@ -14,6 +14,7 @@
 #include "meshdiff/registry.h"
 #include "meshdiff/shapes.h"
 #include "mesh_checks.h"
+#include "metric_checks.h"
 #include "test_support.h"
 
 using namespace meshdiff;
@@ -22,26 +23,15 @@ using std::numbers::pi;
 
 namespace {
 
-struct ErrorSummary
-{
-    double rms = 0, max = 0;
-};
+;
 
 // Per-vertex error of K on a torus against cos v / (r (R + r cos v)).
-ErrorSummary torus_error(double major, double minor, int n_major, int n_minor)
+test::ErrorSummary torus_error(double major, double minor, int n_major, int n_minor)
 {
     const TriangleMesh m = shapes::torus(major, minor, n_major, n_minor);
-    const auto k = gaussian_curvature(m);
-    ErrorSummary e;
-    for (std::size_t v = 0; v < m.n_vertices(); ++v) {
-        const double truth = shapes::torus_gaussian_curvature(
-            major, minor, shapes::torus_tube_angle(major, m.positions[v]));
-        const double d = std::abs(k[v] - truth);
-        e.rms += d * d;
-        e.max = std::max(e.max, d);
-    }
-    e.rms = std::sqrt(e.rms / static_cast<double>(m.n_vertices()));
-    return e;
+    return test::error_against(m, gaussian_curvature(m), [&](const Vec3& p) {
+        return shapes::torus_gaussian_curvature(major, minor, shapes::torus_tube_angle(major, p));
+    });
 }
 
 // Σ Δθ over the vertices with a value: K·A/3 summed.
@@ -123,8 +113,8 @@ TEST(GaussianCurvature, IcosphereGivesInverseRadiusSquared)
 TEST(GaussianCurvature, TorusMatchesAnalyticAndErrorFallsQuadratically)
 {
     const double major = 1.0, minor = 0.4;
-    const ErrorSummary coarse = torus_error(major, minor, 64, 32);
-    const ErrorSummary fine = torus_error(major, minor, 128, 64);
+    const test::ErrorSummary coarse = torus_error(major, minor, 64, 32);
+    const test::ErrorSummary fine = torus_error(major, minor, 128, 64);
     std::cout << "[measured] torus K error (64,32): rms " << coarse.rms << " max " << coarse.max
               << "; (128,64): rms " << fine.rms << " max " << fine.max << "; ratio rms "
               << coarse.rms / fine.rms << " max " << coarse.max / fine.max << "\n";

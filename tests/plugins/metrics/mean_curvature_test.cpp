@@ -13,33 +13,26 @@
 #include "meshdiff/registry.h"
 #include "meshdiff/shapes.h"
 #include "mesh_checks.h"
+#include "metric_checks.h"
 #include "test_support.h"
 
 using namespace meshdiff;
 using namespace meshdiff::curvature;
 
+using test::field_of;
+using test::scalar_of;
+
 namespace {
 
-struct ErrorSummary
-{
-    double rms = 0, max = 0;
-};
+;
 
 // Per-vertex error of H on a torus against (R + 2 r cos v) / (2 r (R + r cos v)).
-ErrorSummary torus_error(double major, double minor, int n_major, int n_minor)
+test::ErrorSummary torus_error(double major, double minor, int n_major, int n_minor)
 {
     const TriangleMesh m = shapes::torus(major, minor, n_major, n_minor);
-    const auto h = mean_curvature(m);
-    ErrorSummary e;
-    for (std::size_t v = 0; v < m.n_vertices(); ++v) {
-        const double truth = shapes::torus_mean_curvature(
-            major, minor, shapes::torus_tube_angle(major, m.positions[v]));
-        const double d = std::abs(h[v] - truth);
-        e.rms += d * d;
-        e.max = std::max(e.max, d);
-    }
-    e.rms = std::sqrt(e.rms / static_cast<double>(m.n_vertices()));
-    return e;
+    return test::error_against(m, mean_curvature(m), [&](const Vec3& p) {
+        return shapes::torus_mean_curvature(major, minor, shapes::torus_tube_angle(major, p));
+    });
 }
 
 // Number of faces at every vertex.
@@ -52,16 +45,6 @@ std::vector<int> valences(const TriangleMesh& m)
         }
     }
     return n;
-}
-
-const MetricField* field_of(const MetricResult& r, const std::string& key)
-{
-    for (const auto& f : r.fields) {
-        if (f.report_key == key) {
-            return &f;
-        }
-    }
-    return nullptr;
 }
 
 }  // namespace
@@ -113,8 +96,8 @@ TEST(MeanCurvature, IcosphereGivesInverseRadius)
 TEST(MeanCurvature, TorusMatchesAnalyticAndErrorFallsQuadratically)
 {
     const double major = 1.0, minor = 0.4;
-    const ErrorSummary coarse = torus_error(major, minor, 64, 32);
-    const ErrorSummary fine = torus_error(major, minor, 128, 64);
+    const test::ErrorSummary coarse = torus_error(major, minor, 64, 32);
+    const test::ErrorSummary fine = torus_error(major, minor, 128, 64);
     std::cout << "[measured] torus H error (64,32): rms " << coarse.rms << " max " << coarse.max
               << "; (128,64): rms " << fine.rms << " max " << fine.max << "; ratio rms "
               << coarse.rms / fine.rms << " max " << coarse.max / fine.max << "\n";
