@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-add_library(meshdiff_cli_lib STATIC cli.cpp summary.cpp compare.cpp)
+add_library(meshdiff_cli_lib STATIC cli.cpp summary.cpp compare.cpp simplify.cpp)
 target_include_directories(meshdiff_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(meshdiff_cli_lib PUBLIC meshdiff_core Boost::program_options
   nlohmann_json::nlohmann_json)

@@ -16,6 +16,7 @@
 #include "meshdiff/registry.h"
 #include "meshdiff/version.h"
 #include "compare.h"
+#include "simplify.h"
 #include "summary.h"
 
 namespace meshdiff::cli {
@@ -39,6 +40,8 @@ commands:
   compare BASE OTHER        the paper's comparison; BASE is the pivot mesh
           [--metrics a,b] [--both-directions] [--report R.json] [--csv R.csv]
           [--fields R.ply] [--seed N] [--threads N] [--bins N]
+  simplify IN OUT           one HMR method: --method ID (--faces N | --ratio R |
+          --max-error E[%diag]) [--set ID.key=v] [--report R.json]
   demo [--out DIR]          the main job on built-in data
 
 MESH is a file (.off .obj .ply .stl .wrl .iv, optionally .gz) or a generator URI such as
@@ -62,6 +65,8 @@ struct Options
     std::uint64_t seed = 0;
     int threads = 0;
     int bins = 64;
+    std::string method;
+    std::optional<TargetSpec> target;
 };
 
 po::options_description option_descriptions()
@@ -84,7 +89,12 @@ po::options_description option_descriptions()
         "fields", po::value<std::string>(), "compare: write BASE with every field as PLY to FILE")(
         "seed", po::value<std::uint64_t>()->default_value(0), "seed of every random sampling")(
         "threads", po::value<int>()->default_value(0), "threads (0 = all cores)")(
-        "bins", po::value<int>()->default_value(64), "histogram bins in the report");
+        "bins", po::value<int>()->default_value(64), "histogram bins in the report")(
+        "method", po::value<std::string>(), "simplify: simplifier id or short name")(
+        "faces", po::value<double>(), "simplify: target face count")(
+        "ratio", po::value<double>(), "simplify: target fraction of the input faces, in (0, 1]")(
+        "max-error", po::value<std::string>(),
+        "simplify: error bound, mesh units or a percentage of the diagonal (0.5%diag)");
     return d;
 }
 
@@ -167,6 +177,25 @@ std::optional<Options> parse(const std::vector<std::string>& args, std::ostream&
          {std::pair{"report", &o.report}, {"csv", &o.csv}, {"fields", &o.fields}}) {
         if (vm.count(key)) {
             *dest = vm[key].as<std::string>();
+        }
+    }
+    if (vm.count("method")) {
+        o.method = vm["method"].as<std::string>();
+    }
+    const int targets =
+        static_cast<int>(vm.count("faces") + vm.count("ratio") + vm.count("max-error"));
+    if (targets > 1) {
+        throw UsageError("give only one of --faces, --ratio and --max-error");
+    }
+    if (vm.count("faces")) {
+        o.target = TargetSpec{SimplifyTarget::Kind::FaceCount, vm["faces"].as<double>()};
+    } else if (vm.count("ratio")) {
+        o.target = TargetSpec{SimplifyTarget::Kind::Ratio, vm["ratio"].as<double>()};
+    } else if (vm.count("max-error")) {
+        try {
+            o.target = parse_max_error(vm["max-error"].as<std::string>());
+        } catch (const ParamError& e) {
+            throw UsageError(e.what());
         }
     }
     o.seed = vm["seed"].as<std::uint64_t>();
@@ -358,6 +387,34 @@ int cmd_compare(Registry& reg, const Options& o, std::ostream& out)
     return Success;
 }
 
+int cmd_simplify(Registry& reg, const Options& o, std::ostream& out)
+{
+    expect_args(o, 2, "IN and OUT");
+    if (o.method.empty()) {
+        throw UsageError("simplify needs --method ID (see meshdiff plugins)");
+    }
+    if (!o.target) {
+        throw UsageError("simplify needs one of --faces N, --ratio R or --max-error E");
+    }
+    // The writer is found before the work starts, so a bad OUT extension fails fast.
+    reg.writer_for(o.args[1]);
+    const TriangleMesh input = load_mesh(reg, o.args[0], o.overrides);
+    Progress progress = make_progress(o);
+    const SimplifyRun run =
+        run_simplify(reg, input, o.args[0], o.method, *o.target, o.overrides, progress);
+    save_mesh(reg, run.result.mesh, o.args[1], o.overrides);
+    if (!o.report.empty()) {
+        write_file_atomic(o.report, run.summary.dump(2) + "\n");
+    }
+    out << format_simplify_line(run.summary) << "\n";
+    if (!o.quiet) {
+        for (const auto& w : run.result.warnings) {
+            out << "warning: " << w << "\n";
+        }
+    }
+    return Success;
+}
+
 int cmd_demo(Registry& reg, const Options& o, std::ostream& out)
 {
     expect_args(o, 0, "no arguments");
@@ -417,6 +474,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
         const std::vector<std::pair<std::string, Command>> commands = {{"plugins", cmd_plugins},
                                                                        {"info", cmd_info},
                                                                        {"compare", cmd_compare},
+                                                                       {"simplify", cmd_simplify},
                                                                        {"demo", cmd_demo}};
         Command cmd = nullptr;
         for (const auto& [name, fn] : commands) {

@@ -114,17 +114,24 @@ json run_metrics(Registry& reg, const Comparison& cmp,
 
 CompareOutput run_compare(Registry& reg, const CompareSettings& s, Progress& progress)
 {
+    const auto t0 = std::chrono::steady_clock::now();
+    TriangleMesh base = load_mesh(reg, s.base, s.overrides, progress);
+    const TriangleMesh other = load_mesh(reg, s.other, s.overrides, progress);
+    return compare_meshes(reg, std::move(base), other, s, progress, seconds_since(t0));
+}
+
+CompareOutput compare_meshes(Registry& reg, TriangleMesh base, const TriangleMesh& other,
+                             const CompareSettings& s, Progress& progress, double load_seconds)
+{
     const auto metrics = selected_metrics(reg, s.metrics);
     CompareOutput out;
     json timings = json::object();
-    auto t0 = std::chrono::steady_clock::now();
-    out.base = load_mesh(reg, s.base, s.overrides, progress);
-    const TriangleMesh other = load_mesh(reg, s.other, s.overrides, progress);
-    timings["load"] = seconds_since(t0);
+    timings["load"] = load_seconds;
+    out.base = std::move(base);
 
     const Comparison cmp(out.base, other, s.seed, s.threads);
     // The shared work, done once and timed on its own: both indices and the comparison pairs.
-    t0 = std::chrono::steady_clock::now();
+    auto t0 = std::chrono::steady_clock::now();
     cmp.pairs(NormalCheck::Count, progress);
     if (s.both_directions) {
         cmp.reversed().pairs(NormalCheck::Count, progress);

@@ -42,6 +42,13 @@ struct CompareOutput
 CompareOutput run_compare(Registry& registry, const CompareSettings& settings,
                           Progress& progress = Progress::none());
 
+//! \brief The same on meshes already loaded; `s.base` and `s.other` only name them in the
+//! report. `load_seconds` is reported as timings_s.load.
+//! \pre both meshes pass check_mesh. \throw InvalidInputError, ParamError, Error, Cancelled
+CompareOutput compare_meshes(Registry& registry, TriangleMesh base, const TriangleMesh& other,
+                             const CompareSettings& settings, Progress& progress = Progress::none(),
+                             double load_seconds = 0);
+
 //! The CSV of DESIGN §4: `vertex,x,y,z,` then one column per field, 17 significant digits.
 std::string fields_csv(const TriangleMesh& base, const std::vector<ScalarField>& fields);
 
