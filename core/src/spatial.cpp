@@ -102,11 +102,29 @@ ClosestPoint closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3&
 // ---------------------------------------------------------------------------------------------
 // BVH
 
+//! \brief A 4-wide node: the boxes of its up to four children side by side (one array per
+//! bound), so one node fetch tests all four and the loops over the lanes vectorise. Boxes stay
+//! double, so pruning is exact. A child is a node (count 0), a leaf of `count` faces at
+//! order_[child], or empty (count 0 and child == no_child, an inverted box that never passes).
 struct TriangleBvh::Node
+{
+    double lo[3][4];
+    double hi[3][4];
+    std::uint32_t child[4];
+    std::uint8_t count[4];
+};
+
+//! A node of the binary SAH tree the 4-wide tree is collapsed from.
+struct TriangleBvh::BinaryNode
 {
     Vec3 lo, hi;
     std::uint32_t first = 0;  // internal: index of the left child (right = first + 1)
     std::uint32_t count = 0;  // leaf: number of faces in order_[first, first + count); 0: internal
+    double half_area() const
+    {
+        const Vec3 d = hi - lo;
+        return d.x * d.y + d.y * d.z + d.z * d.x;
+    }
 };
 
 namespace {
@@ -136,18 +154,7 @@ struct Box
     }
 };
 
-double box_distance2(const Vec3& p, const Vec3& lo, const Vec3& hi)
-{
-    // The per-axis gap is positive on at most one side. Plain comparisons, not std::fmax: without
-    // -ffast-math GCC calls libm for fmax, which cost 7% of a distance run.
-    auto gap = [](double p, double lo, double hi) {
-        const double below = lo - p, above = p - hi;
-        const double g = below > above ? below : above;
-        return g > 0 ? g : 0.0;
-    };
-    const double dx = gap(p.x, lo.x, hi.x), dy = gap(p.y, lo.y, hi.y), dz = gap(p.z, lo.z, hi.z);
-    return dx * dx + dy * dy + dz * dz;
-}
+constexpr std::uint32_t no_child = 0xffffffffu;
 
 }  // namespace
 
@@ -172,8 +179,10 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh) : mesh_(&mesh)
     for (std::size_t f = 0; f < nf; ++f) {
         order_[f] = static_cast<std::uint32_t>(f);
     }
-    nodes_.reserve(2 * nf / leaf_size + 2);
-    nodes_.emplace_back();
+    // A binary SAH tree first, then collapsed into 4-wide nodes.
+    std::vector<BinaryNode> bin;
+    bin.reserve(2 * nf / leaf_size + 2);
+    bin.emplace_back();
 
     struct Task
     {
@@ -188,12 +197,12 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh) : mesh_(&mesh)
             box.grow(boxes[order_[i]]);
             cbox.grow(centroids[order_[i]]);
         }
-        nodes_[t.node].lo = box.lo;
-        nodes_[t.node].hi = box.hi;
+        bin[t.node].lo = box.lo;
+        bin[t.node].hi = box.hi;
         const std::uint32_t n = t.end - t.begin;
         if (n <= leaf_size) {
-            nodes_[t.node].first = t.begin;
-            nodes_[t.node].count = n;
+            bin[t.node].first = t.begin;
+            bin[t.node].count = n;
             continue;
         }
         // Binned SAH over the centroid box's widest axis.
@@ -265,14 +274,74 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh) : mesh_(&mesh)
                                         (centroids[a][axis] == centroids[b][axis] && a < b);
                              });
         }
-        const auto left_index = static_cast<std::uint32_t>(nodes_.size());
-        nodes_.emplace_back();
-        nodes_.emplace_back();
-        nodes_[t.node].first = left_index;
-        nodes_[t.node].count = 0;
+        const auto left_index = static_cast<std::uint32_t>(bin.size());
+        bin.emplace_back();
+        bin.emplace_back();
+        bin[t.node].first = left_index;
+        bin[t.node].count = 0;
         stack.push_back({left_index + 1, mid, t.end, t.depth + 1});
         stack.push_back({left_index, t.begin, mid, t.depth + 1});
     }
+    nodes_.reserve(bin.size() / 3 + 1);
+    collapse(bin, 0);
+}
+
+std::uint32_t TriangleBvh::collapse(const std::vector<BinaryNode>& bin, std::uint32_t b)
+{
+    // The up to four grandchildren that replace a binary node: open the largest internal child
+    // (by surface area) until there are four (Wald et al. 2008, "Getting rid of packets").
+    std::uint32_t kids[4];
+    int n = 0;
+    if (bin[b].count > 0) {
+        kids[n++] = b;  // a leaf root
+    } else {
+        kids[n++] = bin[b].first;
+        kids[n++] = bin[b].first + 1;
+    }
+    while (n < 4) {
+        int open = -1;
+        double best = -1;
+        for (int i = 0; i < n; ++i) {
+            if (bin[kids[i]].count == 0 && bin[kids[i]].half_area() > best) {
+                best = bin[kids[i]].half_area();
+                open = i;
+            }
+        }
+        if (open < 0) {
+            break;
+        }
+        const std::uint32_t first = bin[kids[open]].first;
+        kids[open] = first;
+        kids[n++] = first + 1;
+    }
+    const auto index = static_cast<std::uint32_t>(nodes_.size());
+    nodes_.emplace_back();
+    for (int i = 0; i < 4; ++i) {
+        Node& node = nodes_[index];
+        if (i >= n) {
+            for (int k = 0; k < 3; ++k) {
+                node.lo[k][i] = HUGE_VAL;
+                node.hi[k][i] = -HUGE_VAL;
+            }
+            node.child[i] = no_child;
+            node.count[i] = 0;
+            continue;
+        }
+        const BinaryNode& c = bin[kids[i]];
+        for (int k = 0; k < 3; ++k) {
+            node.lo[k][i] = c.lo[k];
+            node.hi[k][i] = c.hi[k];
+        }
+        node.count[i] = static_cast<std::uint8_t>(c.count);
+        node.child[i] = c.count > 0 ? c.first : 0;
+    }
+    for (int i = 0; i < n; ++i) {
+        if (bin[kids[i]].count == 0) {
+            const std::uint32_t child = collapse(bin, kids[i]);
+            nodes_[index].child[i] = child;  // nodes_ may have moved: index again
+        }
+    }
+    return index;
 }
 
 TriangleBvh::~TriangleBvh() = default;
@@ -290,22 +359,24 @@ ClosestPoint TriangleBvh::query(const Vec3& p, double max_distance, const Accept
     ClosestPoint best;
     double best2 = max_distance < HUGE_VAL ? max_distance * max_distance : HUGE_VAL;
     const auto& pos = mesh_->positions;
+    // Entries are nodes or leaves, each with the squared distance of its box.
     struct Entry
     {
-        std::uint32_t node;
         double d2;
+        std::uint32_t ref;
+        std::uint32_t count;  // 0: node ref; else a leaf of `count` faces at order_[ref]
     };
-    Entry stack[128];
+    constexpr int stack_size = 256;
+    Entry stack[stack_size];
     int top = 0;
-    stack[top++] = {0, box_distance2(p, nodes_[0].lo, nodes_[0].hi)};
+    stack[top++] = {0.0, 0, 0};
     while (top > 0) {
         const Entry e = stack[--top];
         if (e.d2 > best2) {
             continue;
         }
-        const Node& node = nodes_[e.node];
-        if (node.count > 0) {
-            for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
+        if (e.count > 0) {
+            for (std::uint32_t i = e.ref; i < e.ref + e.count; ++i) {
                 const std::uint32_t f = order_[i];
                 if (!accept(f)) {
                     continue;
@@ -321,23 +392,40 @@ ClosestPoint TriangleBvh::query(const Vec3& p, double max_distance, const Accept
             }
             continue;
         }
-        const std::uint32_t l = node.first, r = node.first + 1;
-        const double dl = box_distance2(p, nodes_[l].lo, nodes_[l].hi);
-        const double dr = box_distance2(p, nodes_[r].lo, nodes_[r].hi);
-        // Push the farther child first so the nearer one is visited first.
-        if (top + 2 > 128) {
+        const Node& node = nodes_[e.ref];
+        // The four box distances: per axis the gap is positive on at most one side. Plain
+        // comparisons (not std::fmax, which GCC calls in libm without -ffast-math).
+        double d2[4];
+        for (int i = 0; i < 4; ++i) {
+            double sum = 0;
+            for (int k = 0; k < 3; ++k) {
+                const double below = node.lo[k][i] - p[k], above = p[k] - node.hi[k][i];
+                double g = below > above ? below : above;
+                g = g > 0 ? g : 0.0;
+                sum += g * g;
+            }
+            d2[i] = sum;
+        }
+        // Push the children that can still hold a closer point, farthest first, so the nearest
+        // is visited next. Insertion sort of at most four.
+        int order[4];
+        int m = 0;
+        for (int i = 0; i < 4; ++i) {
+            if (node.child[i] != no_child && d2[i] <= best2) {
+                int j = m++;
+                while (j > 0 && d2[order[j - 1]] < d2[i]) {
+                    order[j] = order[j - 1];
+                    --j;
+                }
+                order[j] = i;
+            }
+        }
+        if (top + m > stack_size) {
             throw Error("spatial index: tree too deep");
         }
-        if (dl <= dr) {
-            if (dr <= best2)
-                stack[top++] = {r, dr};
-            if (dl <= best2)
-                stack[top++] = {l, dl};
-        } else {
-            if (dl <= best2)
-                stack[top++] = {l, dl};
-            if (dr <= best2)
-                stack[top++] = {r, dr};
+        for (int j = 0; j < m; ++j) {
+            const int i = order[j];
+            stack[top++] = {d2[i], node.child[i], node.count[i]};
         }
     }
     return best;

@@ -55,6 +55,8 @@ public:
         pos_ += n;
     }
     std::size_t offset() const { return pos_; }
+    //! The whole buffer (for fixed-layout fast paths that check sizes themselves).
+    const char* data() const { return data_.data(); }
     std::size_t remaining() const { return data_.size() - pos_; }
     const std::string& source() const { return source_; }
 

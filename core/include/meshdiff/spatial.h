@@ -35,7 +35,8 @@ MESHDIFF_CORE_API ClosestPoint closest_point_on_triangle(const Vec3& p, const Ve
 //! \brief Bounding volume hierarchy over the triangles of a mesh for exact closest-point queries.
 //!
 //! Built once (binned surface-area heuristic over triangle centroids, leaves of up to 4
-//! triangles). A query visits the nearer child first and prunes boxes farther than the best
+//! triangles), then collapsed into 4-wide nodes whose child boxes are tested together. A query
+//! visits the nearest child first and prunes boxes farther than the best
 //! distance so far, so its answer is exact and depends only on the mesh and the query point —
 //! never on the thread that runs it. Ties between faces at the same distance go to the face
 //! found first in the fixed traversal order.
@@ -65,6 +66,8 @@ public:
 
 private:
     struct Node;
+    struct BinaryNode;
+    std::uint32_t collapse(const std::vector<BinaryNode>& binary, std::uint32_t node);
     template <class Accept>
     ClosestPoint query(const Vec3& p, double max_distance, const Accept& accept) const;
     const TriangleMesh* mesh_;

@@ -581,6 +581,62 @@ TEST(PlyErrors, SemanticErrorsAreInvalidInput)
                         "): uses vertex -5, but there are 3 vertices");
 }
 
+// The plain binary layout (x y z only, triangles of uchar/int lists) is read by a fixed-stride
+// fast path; it must give what the general loop gives, including where it hands over.
+TEST(PlyEncodings, FixedLayoutFastPathMatchesTheGeneralReader)
+{
+    for (const bool little : {true, false}) {
+        for (const char* type : {"float", "double"}) {
+            const std::string header = std::string("ply\nformat ") +
+                                       (little ? "binary_little_endian" : "binary_big_endian") +
+                                       " 1.0\nelement vertex 5\nproperty " + type +
+                                       " x\nproperty " + type + " y\nproperty " + type +
+                                       " z\nelement face 4\n"
+                                       "property list uchar int vertex_indices\nend_header\n";
+            std::string ascii =
+                "ply\nformat ascii 1.0\nelement vertex 5\nproperty double x\n"
+                "property double y\nproperty double z\nelement face 4\n"
+                "property list uchar int vertex_indices\nend_header\n";
+            Bytes b(little);
+            const double xyz[5][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0.5, 0.5, 1}};
+            for (const auto& v : xyz) {
+                for (double c : v) {
+                    if (std::string(type) == "float") {
+                        b.put(static_cast<float>(c));
+                    } else {
+                        b.put(c);
+                    }
+                }
+                ascii += std::to_string(v[0]) + " " + std::to_string(v[1]) + " " +
+                         std::to_string(v[2]) + "\n";
+            }
+            // Two triangles, then a quad (the fast path hands over), then a triangle.
+            b.put(std::uint8_t{3}).put(0).put(1).put(4);
+            b.put(std::uint8_t{3}).put(1).put(2).put(4);
+            b.put(std::uint8_t{4}).put(0).put(3).put(2).put(1);
+            b.put(std::uint8_t{3}).put(2).put(3).put(4);
+            ascii += "3 0 1 4\n3 1 2 4\n4 0 3 2 1\n3 2 3 4\n";
+            const TriangleMesh fast = read(header + b.str());
+            expect_same(fast, read(ascii));
+            EXPECT_EQ(fast.n_faces(), 5u);
+            EXPECT_EQ(fast.source_polygons, 4u);
+        }
+    }
+}
+
+TEST(PlyErrors, FastPathNonFiniteCoordinateNamesVertexAndByte)
+{
+    Bytes b(true);
+    for (float v :
+         {0.f, 0.f, 0.f, 1.f, std::numeric_limits<float>::infinity(), 0.f, 0.f, 1.f, 0.f}) {
+        b.put(v);
+    }
+    b.put(std::uint8_t{3}).put(0).put(1).put(2).put(std::uint8_t{3}).put(0).put(1).put(2);
+    EXPECT_EQ(error_of<InvalidInputError>(tri_header_binary + b.str()),
+              "t.ply: vertex 1 (byte " + std::to_string(tri_header_binary.size() + 12) +
+                  "): non-finite coordinate (1.000000, inf, 0.000000)");
+}
+
 TEST(PlyErrors, BinaryTruncationNamesTheElement)
 {
     const std::string v = three_vertices_le();
