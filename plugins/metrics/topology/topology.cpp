@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <numeric>
-#include <tuple>
 #include <vector>
 
 namespace meshdiff::topology {
@@ -52,9 +51,11 @@ TopologyCounts count_topology(const TriangleMesh& m)
         std::uint32_t a, b, face;
         bool forward;
     };
-    std::vector<Half> half;
-    half.reserve(3 * m.n_faces());
+    // Sorted by (a, b, face) with a counting sort on a (the half-edges are made in face order,
+    // so each bucket is already in face order) and an insertion sort by b inside each bucket
+    // (a vertex has a handful of edges): O(F) where std::sort took a fifth of a full compare.
     std::vector<char> referenced(nv, 0);
+    std::vector<std::uint32_t> start(static_cast<std::size_t>(nv) + 1, 0);
     for (std::uint32_t f = 0; f < m.n_faces(); ++f) {
         const Face& tri = m.faces[f];
         t.degenerate_faces += degenerate(m, tri);
@@ -62,13 +63,45 @@ TopologyCounts count_topology(const TriangleMesh& m)
             const std::uint32_t u = tri[i], v = tri[(i + 1) % 3];
             referenced[u] = 1;
             if (u != v) {
-                half.push_back({std::min(u, v), std::max(u, v), f, u < v});
+                ++start[std::min(u, v) + 1];
             }
         }
     }
-    std::sort(half.begin(), half.end(), [](const Half& x, const Half& y) {
-        return std::tie(x.a, x.b, x.face) < std::tie(y.a, y.b, y.face);
-    });
+    for (std::uint32_t v = 0; v < nv; ++v) {
+        start[v + 1] += start[v];
+    }
+    std::vector<Half> half(start[nv]);
+    {
+        std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+        for (std::uint32_t f = 0; f < m.n_faces(); ++f) {
+            const Face& tri = m.faces[f];
+            for (int i = 0; i < 3; ++i) {
+                const std::uint32_t u = tri[i], v = tri[(i + 1) % 3];
+                if (u != v) {
+                    const std::uint32_t a = std::min(u, v);
+                    half[fill[a]++] = {a, std::max(u, v), f, u < v};
+                }
+            }
+        }
+    }
+    for (std::uint32_t v = 0; v < nv; ++v) {
+        if (start[v + 1] - start[v] > 32) {
+            // A high-valence vertex (a fan's apex): no quadratic insertion sort there.
+            std::stable_sort(half.begin() + start[v], half.begin() + start[v + 1],
+                             [](const Half& x, const Half& y) { return x.b < y.b; });
+            continue;
+        }
+        for (std::uint32_t i = start[v] + 1; i < start[v + 1]; ++i) {
+            const Half h = half[i];
+            std::uint32_t j = i;
+            // Stable: equal b keeps face order.
+            while (j > start[v] && half[j - 1].b > h.b) {
+                half[j] = half[j - 1];
+                --j;
+            }
+            half[j] = h;
+        }
+    }
 
     // Components join through shared vertices (a pinch vertex joins its fans), as SOURCES.md
     // counts them.
