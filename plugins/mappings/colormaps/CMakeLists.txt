@@ -1,0 +1,5 @@
+# SPDX-License-Identifier: MIT
+# One library, seven mappings: mapping.rainbow, gray, white_black_white, red_black_green,
+# viridis, cividis and coolwarm.
+meshdiff_add_plugin(mapping colormaps ALGO_SOURCES colormaps.cpp PLUGIN_SOURCES plugin.cpp
+  LIBS mapping_colormap_common)
