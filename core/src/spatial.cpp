@@ -51,6 +51,39 @@ ClosestPoint vertex_result(const Vec3& p, const Vec3& q, double u, double v, dou
     return c;
 }
 
+//! \brief Thin triangles (needles and caps): the closest of the three edges, or the projection
+//! onto the plane when it falls inside, tested with one edge function per edge taken from that
+//! edge's own corner. Every candidate is a point of the triangle, and each test loses only
+//! rounding of its own edge's size, where Ericson's region tests lose |ab×ac|² against
+//! |ab|²|ap|² and misclassify (an error of 1e-4 on a unit triangle of area 1e-17 was seen).
+ClosestPoint thin_closest(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c,
+                          const Vec3& normal)
+{
+    ClosestPoint best = degenerate_closest(p, a, b, c);
+    const double len = norm(normal);
+    if (!(len > 0) || !std::isfinite(len)) {
+        return best;
+    }
+    const Vec3 n = normal / len;
+    const Vec3 q = p - dot(n, p - a) * n;
+    const double ea = dot(n, cross(b - a, q - a));
+    const double eb = dot(n, cross(c - b, q - b));
+    const double ec = dot(n, cross(a - c, q - c));
+    if (ea >= 0 && eb >= 0 && ec >= 0) {
+        const double d = norm(p - q);
+        if (d < best.distance) {
+            // Barycentric weights from the edge functions (each proportional to the opposite
+            // sub-triangle's area).
+            const double sum = ea + eb + ec;
+            best.point = q;
+            best.distance = d;
+            best.bary = sum > 0 ? std::array<double, 3>{eb / sum, ec / sum, ea / sum}
+                                : std::array<double, 3>{1, 0, 0};
+        }
+    }
+    return best;
+}
+
 }  // namespace
 
 ClosestPoint closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c)
@@ -58,9 +91,17 @@ ClosestPoint closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3&
     // Ericson, Real-Time Collision Detection, §5.1.5: classify p against the Voronoi regions of
     // the corners, then the edges, then the face.
     const Vec3 ab = b - a, ac = c - a, ap = p - a;
-    const double cross2 = squared_norm(cross(ab, ac));
+    const Vec3 normal = cross(ab, ac);
+    const double cross2 = squared_norm(normal);
     if (!(cross2 > 0)) {
         return degenerate_closest(p, a, b, c);
+    }
+    // Ericson's tests cancel when the triangle is thin: |ab×ac|² below 1e-6 of |ab|²|ac|²
+    // (an angle under 0.06° at a, or a cap) goes the robust way.
+    const double ab2 = squared_norm(ab), ac2 = squared_norm(ac), bc2 = squared_norm(c - b);
+    const double longest2 = std::max({ab2, ac2, bc2});
+    if (cross2 <= 1e-6 * longest2 * longest2) {
+        return thin_closest(p, a, b, c, normal);
     }
     const double d1 = dot(ab, ap), d2 = dot(ac, ap);
     if (d1 <= 0 && d2 <= 0) {

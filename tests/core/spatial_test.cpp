@@ -89,6 +89,37 @@ TEST(ClosestPointOnTriangle, DegenerateTrianglesAreNeverNaN)
     }
 }
 
+// Thin triangles of every kind (rounding-collinear corners, needles from 1e-3 to 1e-15 wide,
+// caps): Ericson's region tests cancel there, so the core takes edges and an edge-function
+// inside test instead. A unit triangle of area 1e-17 was once off by 1e-4.
+TEST(ClosestPointOnTriangle, ThinTrianglesAgreeWithTheIndependentComputation)
+{
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (int i = 0; i < 20000; ++i) {
+        const Vec3 a{u(rng), u(rng), u(rng)}, p{2 * u(rng), 2 * u(rng), 2 * u(rng)};
+        const Vec3 b{u(rng), u(rng), u(rng)};
+        const Vec3 side{u(rng), u(rng), u(rng)};
+        Vec3 c;
+        switch (i % 4) {
+            case 0:  // collinear up to rounding: area ~1e-17
+                c = a + (b - a) * 0.3;
+                break;
+            case 1:  // a needle of width 10^-(3..15)
+                c = a + (b - a) * 0.7 + side * std::pow(10.0, -3 - (i / 4) % 13);
+                break;
+            case 2:  // a cap: the third corner just off the far end
+                c = b + (b - a) * 0.2 + side * 1e-9;
+                break;
+            default:  // two corners nearly equal
+                c = a + side * 1e-12;
+                break;
+        }
+        expect_rel(closest_point_on_triangle(p, a, b, c).distance, brute_triangle(p, a, b, c));
+        expect_rel(closest_point_on_triangle(p, c, a, b).distance, brute_triangle(p, a, b, c));
+    }
+}
+
 TEST(TriangleBvh, AgreesWithBruteForceOnRandomQueries)
 {
     TriangleMesh m = shapes::torus(1.0, 0.35, 40, 20);
