@@ -50,3 +50,5 @@ timed "meshdiff bounded symmetric Hausdorff 1e-6" $md compare "$fine" "$coarse" 
 timed "meshdiff full default compare" $md compare "$fine" "$coarse" --threads 2 --quiet
 echo "closest-point index, same queries (fine vertices onto the coarse mesh):"
 ./build-bench/bin/bench_embree "$coarse" "$fine"
+echo "simplification (bench/simplify/run.sh):"
+bench/simplify/run.sh "$res" "$target"

@@ -33,7 +33,10 @@ file(GLOB core_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.c
 meshdiff_add_test(core_tests SOURCES ${core_tests})
 
 file(GLOB app_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/*_test.cpp)
-meshdiff_add_test(app_tests SOURCES ${app_tests} LIBS meshdiff_cli_lib)
+meshdiff_add_test(app_tests SOURCES ${app_tests} LIBS meshdiff_cli_lib meshdiff_render)
+
+# The GUI host (apps/gui): widget model, camera and session, and the xvfb-run smoke tests.
+add_subdirectory(gui)
 
 # tests/plugins/<kind>s/<name>_test.cpp tests the algorithm library <kind>_<name>_algo directly;
 # files whose name matches no plugin (real_data_test.cpp, ...) go into one integration runner.

@@ -5,8 +5,10 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <iostream>
 #include <optional>
 #include <sstream>
+#include <tuple>
 
 #include <boost/program_options.hpp>
 #include <nlohmann/json.hpp>
@@ -16,7 +18,10 @@
 #include "meshdiff/registry.h"
 #include "meshdiff/version.h"
 #include "compare.h"
+#include "images.h"
+#include "render_cmd.h"
 #include "simplify.h"
+#include "study.h"
 #include "summary.h"
 
 namespace meshdiff::cli {
@@ -39,10 +44,16 @@ commands:
   info MESH [--json]        counts, topology, area and volume of one mesh (file or gen: URI)
   compare BASE OTHER        the paper's comparison; BASE is the pivot mesh
           [--metrics a,b] [--both-directions] [--report R.json] [--csv R.csv]
-          [--fields R.ply] [--seed N] [--threads N] [--bins N]
+          [--fields R.ply] [--seed N] [--threads N] [--bins N] [--images DIR]
   simplify IN OUT           one HMR method: --method ID (--faces N | --ratio R |
           --max-error E[%diag]) [--set ID.key=v] [--report R.json]
-  demo [--out DIR]          the main job on built-in data
+  study SPEC.json --out DIR simplifiers x levels x metrics: results.csv, tables.md,
+                            figures and index.html (cached: a rerun redoes only what changed)
+  render MESH -o OUT.png    offscreen picture of a mesh, or of a field on it with a colour bar
+          [--field NAME [--from FIELDS.ply]] [--mapping ID] [--view AZ,EL]
+          [--size WxH] [--shading flat|smooth|wireframe|wireframe-shaded]
+  demo [--out DIR]          the main job on built-in data: every simplifier on the built-in
+                            isosurface, every metric; tables, figures, index.html (meshdiff-demo/)
 
 MESH is a file (.off .obj .ply .stl .wrl .iv, optionally .gz) or a generator URI such as
 gen:icosphere?subdivisions=4, gen:torus?major=1&minor=0.3, gen:isosurface?resolution=60.
@@ -67,6 +78,10 @@ struct Options
     int bins = 64;
     std::string method;
     std::optional<TargetSpec> target;
+    std::string images, output, field, from, mapping;
+    std::optional<std::pair<double, double>> view;
+    std::optional<std::pair<int, int>> size;
+    render::Shading shading = render::Shading::Smooth;
 };
 
 po::options_description option_descriptions()
@@ -78,8 +93,8 @@ po::options_description option_descriptions()
         "also load plugins from DIR (repeatable); MESHDIFF_PLUGIN_PATH is read too")(
         "set", po::value<std::vector<std::string>>()->composing(),
         "ID.key=value: set a component parameter, e.g. --set reader.stl.weld=false")(
-        "out", po::value<std::string>(), "output folder (demo)")("quiet,q", po::bool_switch(),
-                                                                 "no progress or warnings")(
+        "out", po::value<std::string>(), "output folder (study, demo)")(
+        "quiet,q", po::bool_switch(), "no progress or warnings")(
         "metrics", po::value<std::string>(),
         "compare: comma-separated metric ids or short names "
         "(default: every metric plugin)")("both-directions", po::bool_switch(),
@@ -95,6 +110,21 @@ po::options_description option_descriptions()
         "ratio", po::value<double>(), "simplify: target fraction of the input faces, in (0, 1]")(
         "max-error", po::value<std::string>(),
         "simplify: error bound, mesh units or a percentage of the diagonal (0.5%diag)");
+    d.add_options()("images", po::value<std::string>(),
+                    "compare: write the figures (triptychs, colour bars, histograms, "
+                    "side by side, overlay) to DIR")("output,o", po::value<std::string>(),
+                                                     "render: the PNG to write")(
+        "field", po::value<std::string>(), "render: the per-vertex field to show")(
+        "from", po::value<std::string>(), "render: the file holding --field (compare --fields)")(
+        "mapping", po::value<std::string>(),
+        "render, compare --images: mapping id or short name (default rainbow; coolwarm for "
+        "signed fields)")("view", po::value<std::string>(),
+                          "render, compare --images: AZIMUTH,ELEVATION in degrees (30,20)")(
+        "size", po::value<std::string>(),
+        "render: WxH of the picture (1024x768); compare --images: of each view (560x480)")(
+        "shading", po::value<std::string>(),
+        "render, compare --images: flat, smooth (default), "
+        "wireframe or wireframe-shaded");
     return d;
 }
 
@@ -201,6 +231,28 @@ std::optional<Options> parse(const std::vector<std::string>& args, std::ostream&
     o.seed = vm["seed"].as<std::uint64_t>();
     o.threads = vm["threads"].as<int>();
     o.bins = vm["bins"].as<int>();
+    for (auto [key, dest] : {std::pair{"images", &o.images},
+                             {"output", &o.output},
+                             {"field", &o.field},
+                             {"from", &o.from},
+                             {"mapping", &o.mapping}}) {
+        if (vm.count(key)) {
+            *dest = vm[key].as<std::string>();
+        }
+    }
+    try {
+        if (vm.count("view")) {
+            o.view = parse_view(vm["view"].as<std::string>());
+        }
+        if (vm.count("size")) {
+            o.size = parse_size(vm["size"].as<std::string>());
+        }
+        if (vm.count("shading")) {
+            o.shading = render::parse_shading(vm["shading"].as<std::string>());
+        }
+    } catch (const ParamError& e) {
+        throw UsageError(e.what());
+    }
     if (o.threads < 0 || o.bins < 1 || o.bins > 100000) {
         throw UsageError("--threads must be >= 0 and --bins in [1, 100000]");
     }
@@ -359,6 +411,7 @@ int cmd_compare(Registry& reg, const Options& o, std::ostream& out)
     s.threads = o.threads;
     s.bins = o.bins;
     s.full_summaries = !o.report.empty();
+    s.keep_other = !o.images.empty();
     Progress progress = make_progress(o);
     const CompareOutput r = run_compare(reg, s, progress);
     if (!o.report.empty()) {
@@ -377,12 +430,60 @@ int cmd_compare(Registry& reg, const Options& o, std::ostream& out)
         }
         save_mesh(reg, m, o.fields, o.overrides);
     }
+    std::size_t pictures = 0;
+    if (!o.images.empty()) {
+        ImageSettings is;
+        is.dir = o.images;
+        is.mapping = o.mapping;
+        is.overrides = o.overrides;
+        if (o.view) {
+            std::tie(is.azimuth, is.elevation) = *o.view;
+        }
+        if (o.size) {
+            std::tie(is.panel_width, is.panel_height) = *o.size;
+        }
+        is.shading = o.shading;
+        is.bins = o.bins;
+        is.base_name = s.base;
+        is.other_name = s.other;
+        pictures = write_images(reg, r, is).size();
+    }
     if (!o.quiet) {
         out << "base:  " << s.base << " (" << r.report["inputs"]["base"]["vertices"]
             << " vertices, " << r.report["inputs"]["base"]["faces"] << " faces)\n"
             << "other: " << s.other << " (" << r.report["inputs"]["other"]["vertices"]
             << " vertices, " << r.report["inputs"]["other"]["faces"] << " faces)\n"
             << format_report(r.report);
+        if (!o.images.empty()) {
+            out << "images: " << pictures << " files in " << o.images << "\n";
+        }
+    }
+    return Success;
+}
+
+int cmd_render(Registry& reg, const Options& o, std::ostream& out)
+{
+    expect_args(o, 1, "one MESH");
+    if (o.output.empty()) {
+        throw UsageError("render needs -o OUT.png");
+    }
+    RenderSettings s;
+    s.mesh = o.args[0];
+    s.field = o.field;
+    s.from = o.from;
+    s.mapping = o.mapping;
+    s.overrides = o.overrides;
+    if (o.view) {
+        std::tie(s.azimuth, s.elevation) = *o.view;
+    }
+    if (o.size) {
+        std::tie(s.width, s.height) = *o.size;
+    }
+    s.shading = o.shading;
+    s.output = o.output;
+    run_render(reg, s);
+    if (!o.quiet) {
+        out << "wrote " << s.output << "\n";
     }
     return Success;
 }
@@ -415,48 +516,81 @@ int cmd_simplify(Registry& reg, const Options& o, std::ostream& out)
     return Success;
 }
 
+int cmd_study(Registry& reg, const Options& o, std::ostream& out)
+{
+    expect_args(o, 1, "one SPEC.json");
+    if (o.out_dir.empty()) {
+        throw UsageError("study needs --out DIR");
+    }
+    const fs::path spec_path = o.args[0];
+    const StudySpec spec = parse_study_spec(read_file(spec_path), spec_path, reg);
+    const StudyOutput r = run_study(reg, spec, o.out_dir, o.threads, o.quiet, std::cerr);
+    std::size_t cached = 0;
+    for (const auto& row : r.rows) {
+        cached += row.simplify_cached && row.compare_cached ? 1 : 0;
+    }
+    out << "study " << spec.name << ": " << r.rows.size() << " combinations (" << cached
+        << " from the cache), " << r.files.size() << " files in " << o.out_dir << "\n"
+        << "  " << (fs::path(o.out_dir) / "index.html").string() << "\n"
+        << "  " << (fs::path(o.out_dir) / "tables.md").string() << "\n"
+        << "  " << (fs::path(o.out_dir) / "results.csv").string() << "\n";
+    if (!o.quiet) {
+        for (const auto& row : r.rows) {
+            for (const auto& w : row.warnings) {
+                out << "warning: " << row.dataset << " / " << row.method << " / " << row.level
+                    << ": " << w << "\n";
+            }
+        }
+    }
+    return Success;
+}
+
+//! The demo's study: the paper's Table 3 case (an isosurface reduced to about 5.9k triangles)
+//! on the built-in isosurface, every simplifier that is installed, every metric, with figures.
+StudySpec demo_spec(const Registry& reg)
+{
+    StudySpec spec;
+    spec.name = "meshdiff demo: the built-in isosurface, every simplifier (paper Table 3)";
+    spec.description =
+        "gen:isosurface (40,760 triangles: three closed components, one of genus 1; the stand-in "
+        "for the paper's wind-tunnel case study) reduced to about 5,900 triangles by each "
+        "installed HMR method and compared with the original (BASE).";
+    spec.seed = 1;
+    spec.datasets = {{"isosurface", "gen:isosurface"}};
+    for (const ComponentInfo* c : reg.components(ComponentKind::Simplifier)) {
+        spec.methods.push_back({c->id, std::string(c->short_name()), {}});
+    }
+    if (spec.methods.empty()) {
+        throw Error("the demo needs at least one simplifier plugin (none is loaded)");
+    }
+    spec.levels = {{"5900 faces", {SimplifyTarget::Kind::FaceCount, 5900, false}}};
+    spec.images.width = 480;
+    spec.images.height = 400;
+    spec.images.azimuth = 35;
+    spec.images.elevation = 25;
+    return spec;
+}
+
 int cmd_demo(Registry& reg, const Options& o, std::ostream& out)
 {
     expect_args(o, 0, "no arguments");
-    out << "meshdiff demo: until the study command lands, the demo shows `info` on the built-in\n"
-           "shapes and compares the built-in isosurface (the stand-in for the paper's wind-tunnel\n"
-           "case study, 40k triangles) with a coarse extraction of the same field.\n";
-    const std::vector<std::pair<std::string, std::string>> shapes = {
-        {"icosphere", "gen:icosphere?subdivisions=4"},
-        {"torus", "gen:torus?major=1&minor=0.3"},
-        {"isosurface", "gen:isosurface"}};
-    json all = json::object();
-    const fs::path dir = o.out_dir;
-    if (!o.out_dir.empty()) {
-        fs::create_directories(dir);
+    const fs::path dir = o.out_dir.empty() ? fs::path("meshdiff-demo") : fs::path(o.out_dir);
+    StudySpec spec = demo_spec(reg);
+    // --set applies to the demo's metrics and simplifiers alike.
+    spec.metric_params = o.overrides;
+    for (auto& m : spec.methods) {
+        m.params = o.overrides;
     }
-    for (const auto& [name, uri] : shapes) {
-        const TriangleMesh mesh = load_mesh(reg, uri, o.overrides);
-        const json s = mesh_summary(reg, mesh, uri);
-        out << "\n$ meshdiff info " << uri << "\n" << format_summary(s);
-        all[name] = s;
-        if (!o.out_dir.empty()) {
-            save_mesh(reg, mesh, dir / (name + ".ply"), o.overrides);
-        }
-    }
-    CompareSettings cs;
-    cs.base = "gen:isosurface";
-    cs.other = "gen:isosurface?resolution=30";
-    cs.overrides = o.overrides;
-    cs.seed = o.seed;
-    cs.threads = o.threads;
-    cs.both_directions = true;
-    out << "\n$ meshdiff compare " << cs.base << " " << cs.other << " --both-directions\n";
-    Progress progress = make_progress(o);
-    const CompareOutput r = run_compare(reg, cs, progress);
-    out << format_report(r.report);
-    if (!o.out_dir.empty()) {
-        write_file_atomic(dir / "shapes.json", all.dump(2) + "\n");
-        write_file_atomic(dir / "report.json", r.report.dump(2) + "\n");
-        write_file_atomic(dir / "fields.csv", fields_csv(r.base, r.vertex_fields));
-        out << "\nwrote " << (dir / "report.json").string() << ", fields.csv, shapes.json and one "
-            << ".ply per shape to " << dir.string() << "\n";
-    }
+    out << spec.name << "\n" << spec.description << "\n\n";
+    const TriangleMesh iso = load_mesh(reg, "gen:isosurface", o.overrides);
+    out << "$ meshdiff info gen:isosurface\n"
+        << format_summary(mesh_summary(reg, iso, "gen:isosurface"));
+    out << "\n$ meshdiff study (" << spec.methods.size() << " methods) --out " << dir.string()
+        << "\n";
+    const StudyOutput r = run_study(reg, spec, dir, o.threads, o.quiet, std::cerr);
+    out << "\n" << study_tables_markdown(spec, r.rows);
+    out << "wrote " << r.files.size() << " files to " << dir.string() << ": open "
+        << (dir / "index.html").string() << "\n";
     return Success;
 }
 
@@ -471,11 +605,10 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
         }
         const Options& o = *parsed;
         using Command = int (*)(Registry&, const Options&, std::ostream&);
-        const std::vector<std::pair<std::string, Command>> commands = {{"plugins", cmd_plugins},
-                                                                       {"info", cmd_info},
-                                                                       {"compare", cmd_compare},
-                                                                       {"simplify", cmd_simplify},
-                                                                       {"demo", cmd_demo}};
+        const std::vector<std::pair<std::string, Command>> commands = {
+            {"plugins", cmd_plugins},   {"info", cmd_info},   {"compare", cmd_compare},
+            {"simplify", cmd_simplify}, {"study", cmd_study}, {"render", cmd_render},
+            {"demo", cmd_demo}};
         Command cmd = nullptr;
         for (const auto& [name, fn] : commands) {
             if (name == o.command) {

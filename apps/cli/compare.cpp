@@ -128,6 +128,9 @@ CompareOutput compare_meshes(Registry& reg, TriangleMesh base, const TriangleMes
     json timings = json::object();
     timings["load"] = load_seconds;
     out.base = std::move(base);
+    if (s.keep_other) {
+        out.other = other;
+    }
 
     const Comparison cmp(out.base, other, s.seed, s.threads);
     // The shared work, done once and timed on its own: both indices and the comparison pairs.

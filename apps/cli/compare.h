@@ -26,13 +26,16 @@ struct CompareSettings
     //! Full MeshSummary of both inputs (topology, area, volume: two passes over each mesh); when
     //! false the inputs carry only path, counts and bounding box (nothing is written to read it).
     bool full_summaries = true;
+    //! Keep a copy of OTHER in CompareOutput::other (the pictures of --images need it).
+    bool keep_other = false;
 };
 
 //! Everything one run produced: the report and the per-vertex fields of BASE, in column order.
 struct CompareOutput
 {
     nlohmann::ordered_json report;
-    TriangleMesh base;                       //!< BASE as loaded
+    TriangleMesh base;   //!< BASE as loaded
+    TriangleMesh other;  //!< OTHER as loaded when settings.keep_other, else empty
     std::vector<ScalarField> vertex_fields;  //!< every per-vertex field, CSV column order
     std::vector<ScalarField> face_fields;
 };

@@ -1,0 +1,172 @@
+// SPDX-License-Identifier: MIT
+#include "meshdiff/render/image.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <stb/stb_image.h>
+#include <stb/stb_image_write.h>
+
+#include "meshdiff/errors.h"
+#include "meshdiff/mesh_io.h"
+
+namespace meshdiff::render {
+
+static_assert(sizeof(Rgba8) == 4, "pixels are handed to stb as packed RGBA bytes");
+
+Rgba8 to_rgba8(const Rgba& c)
+{
+    auto q = [](float v) {
+        return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
+    };
+    return {q(c.r), q(c.g), q(c.b), q(c.a)};
+}
+
+Image::Image(int width, int height, Rgba8 fill)
+{
+    if (width < 0 || height < 0 || std::int64_t(width) * height > (std::int64_t(1) << 28)) {
+        throw InvalidInputError("image size " + std::to_string(width) + "x" +
+                                std::to_string(height) + " is out of range");
+    }
+    width_ = width;
+    height_ = height;
+    pixels_.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), fill);
+}
+
+void Image::set(int x, int y, Rgba8 c)
+{
+    if (x >= 0 && y >= 0 && x < width_ && y < height_) {
+        pixels_[index(x, y)] = c;
+    }
+}
+
+void Image::blend(int x, int y, Rgba8 c, float coverage)
+{
+    if (x < 0 || y < 0 || x >= width_ || y >= height_) {
+        return;
+    }
+    const float a = std::clamp(coverage, 0.0f, 1.0f) * (c.a / 255.0f);
+    if (a <= 0) {
+        return;
+    }
+    Rgba8& d = pixels_[index(x, y)];
+    // Straight-alpha "over": the result alpha is a + da (1 - a).
+    const float da = d.a / 255.0f;
+    const float oa = a + da * (1 - a);
+    auto mix = [&](std::uint8_t s, std::uint8_t t) {
+        const float v = (s * a + t * da * (1 - a)) / std::max(oa, 1e-6f);
+        return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 255.0f)));
+    };
+    d = {mix(c.r, d.r), mix(c.g, d.g), mix(c.b, d.b),
+         static_cast<std::uint8_t>(std::lround(oa * 255.0f))};
+}
+
+void Image::fill_rect(int x, int y, int w, int h, Rgba8 c)
+{
+    const int x0 = std::max(x, 0), y0 = std::max(y, 0);
+    const int x1 = std::min(x + w, width_), y1 = std::min(y + h, height_);
+    for (int j = y0; j < y1; ++j) {
+        for (int i = x0; i < x1; ++i) {
+            if (c.a == 255) {
+                pixels_[index(i, j)] = c;
+            } else {
+                blend(i, j, c);
+            }
+        }
+    }
+}
+
+void Image::stroke_rect(int x, int y, int w, int h, Rgba8 c)
+{
+    fill_rect(x, y, w, 1, c);
+    fill_rect(x, y + h - 1, w, 1, c);
+    fill_rect(x, y, 1, h, c);
+    fill_rect(x + w - 1, y, 1, h, c);
+}
+
+void Image::blit(const Image& src, int x, int y)
+{
+    for (int j = 0; j < src.height(); ++j) {
+        for (int i = 0; i < src.width(); ++i) {
+            const Rgba8 c = src.at(i, j);
+            if (c.a == 255) {
+                set(x + i, y + j, c);
+            } else {
+                blend(x + i, y + j, c);
+            }
+        }
+    }
+}
+
+void Image::line(double x0, double y0, double x1, double y1, Rgba8 c, double width)
+{
+    // Coverage from the distance of each pixel centre to the segment: a one-pixel falloff at
+    // the rim gives antialiased lines without a rasteriser.
+    const double half = std::max(width, 0.5) / 2;
+    const int i0 = static_cast<int>(std::floor(std::min(x0, x1) - half - 1));
+    const int i1 = static_cast<int>(std::ceil(std::max(x0, x1) + half + 1));
+    const int j0 = static_cast<int>(std::floor(std::min(y0, y1) - half - 1));
+    const int j1 = static_cast<int>(std::ceil(std::max(y0, y1) + half + 1));
+    const double dx = x1 - x0, dy = y1 - y0;
+    const double len2 = dx * dx + dy * dy;
+    for (int j = std::max(j0, 0); j <= std::min(j1, height_ - 1); ++j) {
+        for (int i = std::max(i0, 0); i <= std::min(i1, width_ - 1); ++i) {
+            const double px = i + 0.5, py = j + 0.5;
+            double t = len2 > 0 ? ((px - x0) * dx + (py - y0) * dy) / len2 : 0.0;
+            t = std::clamp(t, 0.0, 1.0);
+            const double d = std::hypot(px - (x0 + t * dx), py - (y0 + t * dy));
+            const double cov = std::clamp(half + 0.5 - d, 0.0, 1.0);
+            if (cov > 0) {
+                blend(i, j, c, static_cast<float>(cov));
+            }
+        }
+    }
+}
+
+namespace {
+
+void append_bytes(void* context, void* data, int size)
+{
+    static_cast<std::string*>(context)->append(static_cast<const char*>(data),
+                                               static_cast<std::size_t>(size));
+}
+
+}  // namespace
+
+std::string Image::encode_png() const
+{
+    if (empty()) {
+        throw IOError("cannot encode an empty image as PNG");
+    }
+    std::string out;
+    if (!stbi_write_png_to_func(append_bytes, &out, width_, height_, 4, pixels_.data(),
+                                width_ * 4)) {
+        throw IOError("PNG encoding failed");
+    }
+    return out;
+}
+
+Image Image::decode(std::string_view bytes, std::string_view source)
+{
+    int w = 0, h = 0, n = 0;
+    stbi_uc* data = stbi_load_from_memory(
+        reinterpret_cast<const stbi_uc*>(bytes.data()),
+        static_cast<int>(std::min<std::size_t>(bytes.size(), INT32_MAX)), &w, &h, &n, 4);
+    if (!data) {
+        throw IOError(std::string(source) + ": not an image: " + stbi_failure_reason());
+    }
+    Image img;
+    img.width_ = w;
+    img.height_ = h;
+    img.pixels_.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+    std::copy_n(data, img.pixels_.size() * 4, reinterpret_cast<std::uint8_t*>(img.pixels_.data()));
+    stbi_image_free(data);
+    return img;
+}
+
+void Image::write_png(const std::filesystem::path& path) const
+{
+    write_file_atomic(path, encode_png());
+}
+
+}  // namespace meshdiff::render

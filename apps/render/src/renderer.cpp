@@ -1,0 +1,412 @@
+// SPDX-License-Identifier: MIT
+#include "meshdiff/render/renderer.h"
+
+#include <algorithm>
+#include <string>
+#include <utility>
+
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/glcorearb.h>
+
+#include "meshdiff/errors.h"
+#include "meshdiff/geometry.h"
+#include "meshdiff/render/headless_context.h"
+
+namespace meshdiff::render {
+
+Shading parse_shading(std::string_view name)
+{
+    if (name == "flat") {
+        return Shading::Flat;
+    }
+    if (name == "smooth") {
+        return Shading::Smooth;
+    }
+    if (name == "wireframe") {
+        return Shading::Wireframe;
+    }
+    if (name == "wireframe-shaded") {
+        return Shading::WireframeShaded;
+    }
+    throw ParamError("shading '" + std::string(name) +
+                     "': expected flat, smooth, wireframe or wireframe-shaded");
+}
+
+namespace {
+
+constexpr Rgba neutral_grey{0.75f, 0.75f, 0.75f, 1};
+
+std::vector<float> pack_colors(const std::vector<Rgba>& colors, std::size_t n)
+{
+    std::vector<float> out(4 * n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const Rgba& c = colors.empty() ? neutral_grey : colors[i];
+        out[4 * i] = c.r;
+        out[4 * i + 1] = c.g;
+        out[4 * i + 2] = c.b;
+        out[4 * i + 3] = c.a;
+    }
+    return out;
+}
+
+void check_colors(const std::vector<Rgba>& colors, std::size_t n)
+{
+    if (!colors.empty() && colors.size() != n) {
+        throw InvalidInputError("renderer: " + std::to_string(colors.size()) + " colours for " +
+                                std::to_string(n) + " vertices");
+    }
+}
+
+// The vertex shader moves to eye space; the geometry shader sees whole triangles, so it gives
+// the face normal (flat shading) and each corner's window-space distance to the opposite edge
+// (single-pass wireframe, Bærentzen et al. 2006) without unindexing the mesh.
+constexpr const char* vertex_src = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec4 a_color;
+uniform mat4 u_view;
+uniform mat4 u_projection;
+uniform vec3 u_offset;
+out VertexData { vec3 eye_pos; vec3 normal; vec4 color; } v_out;
+void main()
+{
+    vec4 p = u_view * vec4(a_position + u_offset, 1.0);
+    v_out.eye_pos = p.xyz;
+    v_out.normal = mat3(u_view) * a_normal;
+    v_out.color = a_color;
+    gl_Position = u_projection * p;
+}
+)";
+
+constexpr const char* geometry_src = R"(#version 330 core
+layout(triangles) in;
+layout(triangle_strip, max_vertices = 3) out;
+in VertexData { vec3 eye_pos; vec3 normal; vec4 color; } g_in[];
+uniform vec2 u_viewport;
+out vec3 f_normal;
+flat out vec3 f_face_normal;
+out vec4 f_color;
+noperspective out vec3 f_edge;
+void main()
+{
+    vec2 s[3];
+    for (int i = 0; i < 3; ++i) {
+        s[i] = 0.5 * u_viewport * gl_in[i].gl_Position.xy / gl_in[i].gl_Position.w;
+    }
+    float area2 = abs((s[1].x - s[0].x) * (s[2].y - s[0].y) - (s[2].x - s[0].x) * (s[1].y - s[0].y));
+    vec3 h = vec3(area2 / max(length(s[2] - s[1]), 1e-6),
+                  area2 / max(length(s[2] - s[0]), 1e-6),
+                  area2 / max(length(s[1] - s[0]), 1e-6));
+    vec3 fn = cross(g_in[1].eye_pos - g_in[0].eye_pos, g_in[2].eye_pos - g_in[0].eye_pos);
+    fn = length(fn) > 0.0 ? normalize(fn) : vec3(0.0, 0.0, 1.0);
+    for (int i = 0; i < 3; ++i) {
+        f_normal = g_in[i].normal;
+        f_face_normal = fn;
+        f_color = g_in[i].color;
+        f_edge = vec3(0.0);
+        f_edge[i] = h[i];
+        gl_Position = gl_in[i].gl_Position;
+        EmitVertex();
+    }
+    EndPrimitive();
+}
+)";
+
+constexpr const char* fragment_src = R"(#version 330 core
+in vec3 f_normal;
+flat in vec3 f_face_normal;
+in vec4 f_color;
+noperspective in vec3 f_edge;
+uniform int u_shading;  // 0 flat, 1 smooth, 2 wireframe, 3 wireframe over smooth
+uniform int u_pass;     // 0 opaque fragments, 1 transparent fragments
+uniform bool u_lighting;
+uniform float u_ambient;
+uniform vec4 u_wire_color;
+uniform float u_wire_width;
+out vec4 o_color;
+void main()
+{
+    vec3 n = f_face_normal;
+    if (u_shading != 0 && length(f_normal) > 1e-12) {
+        n = normalize(f_normal);
+    }
+    // Headlight along the view axis, two-sided: the back of an open sheet is lit like its front.
+    float shade = u_lighting ? u_ambient + (1.0 - u_ambient) * abs(n.z) : 1.0;
+    vec4 c = vec4(f_color.rgb * shade, f_color.a);
+    float d = min(f_edge.x, min(f_edge.y, f_edge.z));
+    float wire = 1.0 - smoothstep(u_wire_width - 0.5, u_wire_width + 0.5, d);
+    if (u_shading == 2) {
+        c.a *= wire;
+        if (c.a <= 0.004) {
+            discard;
+        }
+    } else if (u_shading == 3) {
+        c.rgb = mix(c.rgb, u_wire_color.rgb, wire * u_wire_color.a);
+    }
+    bool opaque = c.a >= 0.999;
+    if ((u_pass == 0) != opaque) {
+        discard;
+    }
+    o_color = c;
+}
+)";
+
+unsigned compile(GLenum kind, const char* src)
+{
+    const GLuint s = glCreateShader(kind);
+    glShaderSource(s, 1, &src, nullptr);
+    glCompileShader(s);
+    GLint ok = 0;
+    glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        char log[2048] = {};
+        glGetShaderInfoLog(s, sizeof log, nullptr, log);
+        glDeleteShader(s);
+        throw GraphicsError(std::string("renderer: shader does not compile: ") + log);
+    }
+    return s;
+}
+
+GLint uniform(unsigned program, const char* name)
+{
+    return glGetUniformLocation(program, name);
+}
+
+}  // namespace
+
+GpuMesh::GpuMesh(const TriangleMesh& mesh, const std::vector<Rgba>& colors)
+    : vertex_count_(mesh.n_vertices()), index_count_(3 * mesh.n_faces()), box_(bounding_box(mesh))
+{
+    if (mesh.empty()) {
+        throw InvalidInputError("renderer: the mesh has no faces to draw");
+    }
+    check_colors(colors, vertex_count_);
+    std::vector<float> pos(3 * vertex_count_), nrm(3 * vertex_count_);
+    const std::vector<Vec3> normals = vertex_normals(mesh);
+    for (std::size_t i = 0; i < vertex_count_; ++i) {
+        for (int k = 0; k < 3; ++k) {
+            pos[3 * i + k] = static_cast<float>(mesh.positions[i][k]);
+            nrm[3 * i + k] = static_cast<float>(normals[i][k]);
+        }
+    }
+    glGenVertexArrays(1, &vao_);
+    glBindVertexArray(vao_);
+    auto attribute = [](GLuint& buffer, GLuint location, int size, const std::vector<float>& data,
+                        GLenum usage) {
+        glGenBuffers(1, &buffer);
+        glBindBuffer(GL_ARRAY_BUFFER, buffer);
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)),
+                     data.data(), usage);
+        glEnableVertexAttribArray(location);
+        glVertexAttribPointer(location, size, GL_FLOAT, GL_FALSE, 0, nullptr);
+    };
+    attribute(positions_, 0, 3, pos, GL_STATIC_DRAW);
+    attribute(normals_, 1, 3, nrm, GL_STATIC_DRAW);
+    attribute(colors_, 2, 4, pack_colors(colors, vertex_count_), GL_DYNAMIC_DRAW);
+    glGenBuffers(1, &indices_);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices_);
+    static_assert(sizeof(Face) == 3 * sizeof(std::uint32_t));
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(index_count_ * 4),
+                 mesh.faces.data(), GL_STATIC_DRAW);
+    glBindVertexArray(0);
+}
+
+GpuMesh::GpuMesh(GpuMesh&& o) noexcept
+    : vao_(std::exchange(o.vao_, 0)),
+      positions_(std::exchange(o.positions_, 0)),
+      normals_(std::exchange(o.normals_, 0)),
+      colors_(std::exchange(o.colors_, 0)),
+      indices_(std::exchange(o.indices_, 0)),
+      vertex_count_(o.vertex_count_),
+      index_count_(o.index_count_),
+      box_(o.box_),
+      offset_(o.offset_)
+{
+}
+
+GpuMesh::~GpuMesh()
+{
+    if (vao_) {
+        const GLuint buffers[] = {positions_, normals_, colors_, indices_};
+        glDeleteBuffers(4, buffers);
+        glDeleteVertexArrays(1, &vao_);
+    }
+}
+
+void GpuMesh::set_colors(const std::vector<Rgba>& colors)
+{
+    check_colors(colors, vertex_count_);
+    const std::vector<float> data = pack_colors(colors, vertex_count_);
+    glBindBuffer(GL_ARRAY_BUFFER, colors_);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(data.size() * sizeof(float)),
+                    data.data());
+}
+
+Aabb GpuMesh::bounds() const
+{
+    return {box_.min + offset_, box_.max + offset_};
+}
+
+MeshRenderer::MeshRenderer()
+{
+    const GLuint vs = compile(GL_VERTEX_SHADER, vertex_src);
+    const GLuint gs = compile(GL_GEOMETRY_SHADER, geometry_src);
+    const GLuint fs = compile(GL_FRAGMENT_SHADER, fragment_src);
+    program_ = glCreateProgram();
+    for (GLuint s : {vs, gs, fs}) {
+        glAttachShader(program_, s);
+    }
+    glLinkProgram(program_);
+    for (GLuint s : {vs, gs, fs}) {
+        glDeleteShader(s);
+    }
+    GLint ok = 0;
+    glGetProgramiv(program_, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        char log[2048] = {};
+        glGetProgramInfoLog(program_, sizeof log, nullptr, log);
+        glDeleteProgram(program_);
+        throw GraphicsError(std::string("renderer: shaders do not link: ") + log);
+    }
+}
+
+MeshRenderer::~MeshRenderer()
+{
+    glDeleteProgram(program_);
+}
+
+void MeshRenderer::draw(const std::vector<const GpuMesh*>& meshes, const Camera& camera,
+                        const DrawStyle& style, int width, int height) const
+{
+    glViewport(0, 0, width, height);
+    glClearColor(style.background.r, style.background.g, style.background.b, style.background.a);
+    glClearDepth(1.0);
+    glDepthMask(GL_TRUE);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_CULL_FACE);
+    glUseProgram(program_);
+    glUniformMatrix4fv(uniform(program_, "u_view"), 1, GL_FALSE, camera.view.data());
+    glUniformMatrix4fv(uniform(program_, "u_projection"), 1, GL_FALSE, camera.projection.data());
+    glUniform2f(uniform(program_, "u_viewport"), float(width), float(height));
+    glUniform1i(uniform(program_, "u_shading"), static_cast<int>(style.shading));
+    glUniform1i(uniform(program_, "u_lighting"), style.lighting ? 1 : 0);
+    glUniform1f(uniform(program_, "u_ambient"), style.ambient);
+    glUniform4f(uniform(program_, "u_wire_color"), style.wire_color.r, style.wire_color.g,
+                style.wire_color.b, style.wire_color.a);
+    glUniform1f(uniform(program_, "u_wire_width"), style.wire_width);
+    const GLint pass = uniform(program_, "u_pass");
+    const GLint offset = uniform(program_, "u_offset");
+    for (int p = 0; p < 2; ++p) {
+        glUniform1i(pass, p);
+        if (p == 0) {
+            glDisable(GL_BLEND);
+            glDepthMask(GL_TRUE);
+        } else {
+            glEnable(GL_BLEND);
+            glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE,
+                                GL_ONE_MINUS_SRC_ALPHA);
+            glDepthMask(GL_FALSE);
+        }
+        for (const GpuMesh* m : meshes) {
+            glUniform3f(offset, float(m->offset().x), float(m->offset().y), float(m->offset().z));
+            glBindVertexArray(m->vao());
+            glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(m->index_count()), GL_UNSIGNED_INT,
+                           nullptr);
+        }
+    }
+    glBindVertexArray(0);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+}
+
+OffscreenTarget::OffscreenTarget(int width, int height, int samples)
+    : width_(width), height_(height)
+{
+    GLint max_size = 0, max_samples = 0;
+    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
+    glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+    if (width < 1 || height < 1 || width > max_size || height > max_size) {
+        throw InvalidInputError("picture size " + std::to_string(width) + "x" +
+                                std::to_string(height) + " is outside 1.." +
+                                std::to_string(max_size));
+    }
+    samples = std::clamp(samples, 0, int(max_samples));
+    glGenRenderbuffers(1, &msaa_color_);
+    glBindRenderbuffer(GL_RENDERBUFFER, msaa_color_);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
+    glGenRenderbuffers(1, &msaa_depth_);
+    glBindRenderbuffer(GL_RENDERBUFFER, msaa_depth_);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width, height);
+    glGenFramebuffers(1, &msaa_fbo_);
+    glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_color_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaa_depth_);
+    const GLenum msaa_status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    glGenRenderbuffers(1, &color_);
+    glBindRenderbuffer(GL_RENDERBUFFER, color_);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    glGenFramebuffers(1, &fbo_);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_);
+    const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    if (msaa_status != GL_FRAMEBUFFER_COMPLETE || status != GL_FRAMEBUFFER_COMPLETE) {
+        release();
+        throw GraphicsError("renderer: framebuffer incomplete (status " +
+                            std::to_string(msaa_status) + ", " + std::to_string(status) + ")");
+    }
+}
+
+OffscreenTarget::~OffscreenTarget()
+{
+    release();
+}
+
+void OffscreenTarget::release()
+{
+    const GLuint fbos[] = {msaa_fbo_, fbo_};
+    glDeleteFramebuffers(2, fbos);
+    const GLuint rbs[] = {msaa_color_, msaa_depth_, color_};
+    glDeleteRenderbuffers(3, rbs);
+    msaa_fbo_ = fbo_ = msaa_color_ = msaa_depth_ = color_ = 0;
+}
+
+void OffscreenTarget::bind() const
+{
+    glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
+    glViewport(0, 0, width_, height_);
+}
+
+Image OffscreenTarget::read() const
+{
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo_);
+    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    Image img(width_, height_);
+    std::vector<Rgba8> rows(img.pixels().size());
+    glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    // GL rows go bottom-up; images top-down.
+    const auto w = static_cast<std::size_t>(width_);
+    for (int y = 0; y < height_; ++y) {
+        std::copy_n(rows.begin() + static_cast<std::ptrdiff_t>((height_ - 1 - y) * w), w,
+                    img.pixels().begin() + static_cast<std::ptrdiff_t>(y * w));
+    }
+    return img;
+}
+
+Image render_to_image(const MeshRenderer& renderer, const std::vector<const GpuMesh*>& meshes,
+                      const Camera& camera, const DrawStyle& style, int width, int height)
+{
+    const OffscreenTarget target(width, height);
+    target.bind();
+    renderer.draw(meshes, camera, style, width, height);
+    return target.read();
+}
+
+}  // namespace meshdiff::render

@@ -1,0 +1,37 @@
+# SPDX-License-Identifier: MIT
+# Simplification benchmark (bench/simplify/run.sh): simplifier.quadric against meshoptimizer,
+# OpenMesh's Decimater with ModQuadric and CGAL 5.5's Garland-Heckbert policies, each peer
+# linked directly in its own small program so /usr/bin/time sees one method per process.
+if(MESHOPT_LIB AND MESHOPT_INCLUDE)
+  add_executable(bench_simplify simplify_bench.cpp)
+  target_include_directories(bench_simplify PRIVATE ${MESHOPT_INCLUDE})
+  target_link_libraries(bench_simplify PRIVATE simplifier_quadric_algo metric_hausdorff_algo
+    ${MESHOPT_LIB})
+  add_dependencies(bench_simplify ${MESHDIFF_ALL_PLUGINS})
+else()
+  message(STATUS "bench/simplify: libmeshoptimizer-dev not found, bench_simplify skipped")
+endif()
+find_library(OPENMESH_CORE_LIB OpenMeshCore)
+find_library(OPENMESH_TOOLS_LIB OpenMeshTools)
+find_path(OPENMESH_INCLUDE OpenMesh/Tools/Decimater/ModQuadricT.hh)
+if(OPENMESH_CORE_LIB AND OPENMESH_TOOLS_LIB AND OPENMESH_INCLUDE)
+  add_executable(bench_simplify_openmesh openmesh_peer.cpp)
+  target_include_directories(bench_simplify_openmesh PRIVATE ${OPENMESH_INCLUDE})
+  target_link_libraries(bench_simplify_openmesh PRIVATE ${OPENMESH_TOOLS_LIB} ${OPENMESH_CORE_LIB})
+  target_compile_options(bench_simplify_openmesh PRIVATE -w)
+else()
+  message(STATUS "bench/simplify: libopenmesh-dev not found, the OpenMesh peer is skipped")
+endif()
+find_package(CGAL QUIET)
+if(CGAL_FOUND)
+  find_package(Eigen3 QUIET)
+  include(CGAL_Eigen3_support)
+endif()
+if(CGAL_FOUND AND TARGET CGAL::Eigen3_support)
+  add_executable(bench_simplify_cgal cgal_peer.cpp)
+  target_link_libraries(bench_simplify_cgal PRIVATE CGAL::CGAL CGAL::Eigen3_support)
+  target_compile_options(bench_simplify_cgal PRIVATE -w)
+else()
+  message(STATUS "bench/simplify: CGAL with Eigen 3 (libcgal-dev, libeigen3-dev) not found, "
+    "the CGAL peer is skipped")
+endif()

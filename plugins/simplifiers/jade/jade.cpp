@@ -1,0 +1,258 @@
+// SPDX-License-Identifier: MIT
+#include "jade.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numbers>
+#include <queue>
+#include <string>
+#include <vector>
+
+#include "dynamic_mesh.h"
+#include "meshdiff/errors.h"
+#include "meshdiff/geometry.h"
+#include "meshdiff/spatial.h"
+#include "orientation_check.h"
+#include "meshdiff/params.h"
+#include "point_triangle.h"
+
+namespace meshdiff::jade {
+namespace {
+
+using bounded::CollapsePlan;
+using bounded::DynamicMesh;
+using bounded::point_triangle_sq;
+
+constexpr double infinity = std::numeric_limits<double>::infinity();
+
+struct Entry
+{
+    double error;
+    std::uint32_t u;
+    std::uint32_t stamp;
+    bool operator<(const Entry& o) const
+    {
+        // std::priority_queue pops the largest: invert for the least error, ties by index.
+        return error != o.error ? error > o.error : u > o.u;
+    }
+};
+
+//! Jade's bookkeeping: the removed input vertices each current face covers.
+class GlobalError
+{
+public:
+    GlobalError(const TriangleMesh& input, const DynamicMesh& mesh, double min_cos)
+        : in_(input),
+          mesh_(mesh),
+          min_cos_(min_cos),
+          index_(input),
+          normals_(face_normals(input)),
+          covered_(input.n_faces()),
+          error_(input.n_faces(), 0.0)
+    {
+    }
+
+    //! The least error of removing u over its valid fans; `best` gets the fan's apex.
+    double evaluate(std::uint32_t u, std::uint32_t& best)
+    {
+        gather(u);
+        mesh_.neighbours(u, ring_);
+        fans_.clear();
+        fan_faces_.clear();
+        for (std::uint32_t v : ring_) {
+            if (!mesh_.plan_collapse(u, v, min_cos_, plan_, &ring_))
+                continue;
+            fans_.push_back({fan_error(plan_.new_faces, infinity), v, fan_faces_.size(),
+                             plan_.new_faces.size()});
+            fan_faces_.insert(fan_faces_.end(), plan_.new_faces.begin(), plan_.new_faces.end());
+        }
+        std::sort(fans_.begin(), fans_.end(), [](const Fan& a, const Fan& b) {
+            return a.error != b.error ? a.error < b.error : a.apex < b.apex;
+        });
+        // The fan of least error whose faces all agree with the input under them; only the
+        // fans tried pay for the closest-point queries.
+        for (const Fan& fan : fans_) {
+            faces_.assign(fan_faces_.begin() + static_cast<std::ptrdiff_t>(fan.first),
+                          fan_faces_.begin() + static_cast<std::ptrdiff_t>(fan.first + fan.count));
+            double centroid = 0;
+            if (!bounded::agree_with_input(in_, index_, normals_, faces_, centroid))
+                continue;
+            best = fan.apex;
+            return std::max(fan.error, centroid);
+        }
+        return infinity;
+    }
+
+    //! Plans u -> v again (its link may have changed since it was evaluated).
+    bool replan(std::uint32_t u, std::uint32_t v)
+    {
+        return mesh_.plan_collapse(u, v, min_cos_, plan_);
+    }
+    const CollapsePlan& plan() const { return plan_; }
+
+    //! Hands the covered vertices of the planned removal to the new faces; before apply().
+    void commit()
+    {
+        gather(plan_.u);
+        for (std::uint32_t f : plan_.removed) std::vector<std::uint32_t>().swap(covered_[f]);
+        for (std::uint32_t f : plan_.modified) {
+            covered_[f].clear();
+            error_[f] = 0;
+        }
+        for (std::uint32_t p : points_) {
+            const Vec3& x = in_.positions[p];
+            std::size_t nearest = 0;
+            double d = infinity;
+            for (std::size_t i = 0; i < plan_.new_faces.size(); ++i) {
+                const Face& t = plan_.new_faces[i];
+                const double di = point_triangle_sq(x, in_.positions[t[0]], in_.positions[t[1]],
+                                                    in_.positions[t[2]]);
+                if (di < d) {
+                    d = di;
+                    nearest = i;
+                }
+            }
+            const std::uint32_t f = plan_.modified[nearest];
+            covered_[f].push_back(p);
+            error_[f] = std::max(error_[f], std::sqrt(d));
+        }
+        for (std::size_t i = 0; i < plan_.new_faces.size(); ++i) {
+            const Face& t = plan_.new_faces[i];
+            const std::uint32_t f = plan_.modified[i];
+            error_[f] = std::max(error_[f], bounded::closest_to_centroid(in_, index_, t).distance);
+        }
+    }
+
+    double max_error() const
+    {
+        double m = 0;
+        for (std::uint32_t f = 0; f < error_.size(); ++f)
+            if (mesh_.alive(f))
+                m = std::max(m, error_[f]);
+        return m;
+    }
+
+private:
+    //! points_ = u and every removed vertex covered by u's faces.
+    void gather(std::uint32_t u)
+    {
+        points_.assign(1, u);
+        for (std::uint32_t f : mesh_.star(u))
+            points_.insert(points_.end(), covered_[f].begin(), covered_[f].end());
+    }
+
+    //! max over points_ of the distance to the nearest of `faces`; infinity once it reaches
+    //! `cutoff` (that fan cannot win).
+    double fan_error(const std::vector<Face>& faces, double cutoff) const
+    {
+        const double cut2 = cutoff * cutoff;
+        double worst = 0;
+        for (std::uint32_t p : points_) {
+            const Vec3& x = in_.positions[p];
+            double d = infinity;
+            for (const Face& t : faces) {
+                d = std::min(d, point_triangle_sq(x, in_.positions[t[0]], in_.positions[t[1]],
+                                                  in_.positions[t[2]]));
+                if (d <= worst)
+                    break;  // this point cannot raise the maximum
+            }
+            worst = std::max(worst, d);
+            if (worst >= cut2)
+                return infinity;
+        }
+        return std::sqrt(worst);
+    }
+
+    const TriangleMesh& in_;
+    const DynamicMesh& mesh_;
+    double min_cos_;
+    TriangleBvh index_;
+    std::vector<Vec3> normals_;
+    std::vector<std::vector<std::uint32_t>> covered_;  // per current face
+    std::vector<double> error_;                        // per current face
+    struct Fan
+    {
+        double error;
+        std::uint32_t apex;
+        std::size_t first, count;  // its faces in fan_faces_
+    };
+    std::vector<Fan> fans_;
+    std::vector<Face> fan_faces_, faces_;
+    std::vector<std::uint32_t> points_, ring_;
+    CollapsePlan plan_;
+};
+
+}  // namespace
+
+SimplifyResult simplify(const TriangleMesh& input, const Settings& settings, Progress& progress)
+{
+    if (input.faces.empty())
+        throw InvalidInputError("jade: the input has no faces");
+    if (!(settings.max_error >= 0))
+        throw InvalidInputError("jade: max_error must be >= 0, got " +
+                                format_param(settings.max_error));
+    DynamicMesh mesh(input);
+    const double min_cos = std::cos(settings.max_normal_change_deg * std::numbers::pi / 180.0);
+    GlobalError tracker(input, mesh, min_cos);
+
+    std::vector<std::uint32_t> stamp(input.n_vertices(), 0), apex(input.n_vertices(), 0);
+    std::priority_queue<Entry> heap;
+    auto push = [&](std::uint32_t u) {
+        ++stamp[u];
+        if (!mesh.removable(u))
+            return;
+        const double e = tracker.evaluate(u, apex[u]);
+        if (std::isfinite(e))
+            heap.push({e, u, stamp[u]});
+    };
+    for (std::uint32_t u = 0; u < input.n_vertices(); ++u) push(u);
+
+    const std::size_t start_faces = mesh.face_count();
+    const std::size_t target = settings.target_faces;
+    std::size_t removals = 0, pops = 0;
+    double global = 0;
+    std::vector<std::uint32_t> ring;
+    while (!heap.empty() && mesh.face_count() > target) {
+        const Entry e = heap.top();
+        heap.pop();
+        if (e.stamp != stamp[e.u] || !mesh.removable(e.u))
+            continue;
+        if (e.error > settings.max_error)
+            break;
+        if (++pops % 1024 == 0) {
+            const double done =
+                static_cast<double>(start_faces - mesh.face_count()) /
+                static_cast<double>(start_faces - std::min(target, start_faces) + 1);
+            progress.check(std::min(1.0, done), "jade");
+        }
+        if (!tracker.replan(e.u, apex[e.u])) {
+            // The link changed around u since it was evaluated: evaluate it again.
+            push(e.u);
+            continue;
+        }
+        mesh.neighbours(e.u, ring);
+        tracker.commit();
+        mesh.apply(tracker.plan());
+        global = std::max(global, e.error);
+        ++removals;
+        for (std::uint32_t w : ring) push(w);
+    }
+
+    SimplifyResult result;
+    result.mesh = mesh.extract(result.vertex_origin);
+    result.reported_error = tracker.max_error();
+    if (target > 0 && mesh.face_count() > target) {
+        result.warnings.push_back("target " + std::to_string(target) +
+                                  " faces not reached: " + std::to_string(mesh.face_count()) +
+                                  " faces (no valid vertex removal is left)");
+    }
+    result.scalars = {{"tracked_vertex_error", result.reported_error},
+                      {"largest_removal_error", global},
+                      {"removals", static_cast<double>(removals)},
+                      {"locked_vertices", static_cast<double>(mesh.locked_vertices())}};
+    return result;
+}
+
+}  // namespace meshdiff::jade
