@@ -488,9 +488,7 @@ std::vector<ClosestPoint> TriangleBvh::closest_all(const std::vector<Vec3>& poin
                                                    Progress& progress) const
 {
     std::vector<ClosestPoint> out(points.size());
-    // Chunks of 4096 queries: coarse enough to keep progress and cancellation cheap. (Starting
-    // each query from the previous query's face was measured: no gain, the nearest-first
-    // traversal finds the best leaf at once and the cost is the sibling boxes.)
+    // Chunks of 4096 queries: coarse enough to keep progress and cancellation cheap.
     const std::size_t chunk = 4096;
     const std::size_t chunks = (points.size() + chunk - 1) / chunk;
     std::atomic<std::size_t> done{0};
@@ -503,6 +501,21 @@ std::vector<ClosestPoint> TriangleBvh::closest_all(const std::vector<Vec3>& poin
                 }
                 const std::size_t end = std::min(points.size(), (c + 1) * chunk);
                 for (std::size_t i = c * chunk; i < end; ++i) {
+                    // Seeded by the query before it: the previous closest point lies on the mesh,
+                    // so d(p) <= d(prev) + |p - prev| bounds the search from the start (a
+                    // hair above, for rounding). The answer is the same exact closest point, ties
+                    // included (faces at the final distance are never pruned); only the work
+                    // shrinks, since neighbouring vertices are neighbours in space.
+                    if (i > c * chunk && out[i - 1].face != no_face) {
+                        const double bound =
+                            (out[i - 1].distance + norm(points[i] - points[i - 1])) *
+                                (1 + 1e-9) +
+                            1e-300;
+                        out[i] = closest(points[i], bound);
+                        if (out[i].face != no_face) {
+                            continue;
+                        }
+                    }
                     out[i] = closest(points[i]);
                 }
                 ++done;
