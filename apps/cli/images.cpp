@@ -11,6 +11,7 @@
 #include "meshdiff/render/camera.h"
 #include "meshdiff/render/font.h"
 #include "meshdiff/render/headless_context.h"
+#include "meshdiff/spatial.h"
 
 namespace meshdiff::cli {
 
@@ -327,6 +328,51 @@ std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const 
                          ", order and mode: --set animation.KEY=VALUE)"},
                         px),
                 written);
+            // The animation itself as numbered frames (animation/FIELD_reveal_0001.png ...):
+            // the reveal in rank order, then BASE moving onto OTHER along the comparison pairs
+            // (mapping.animation in blend mode), coloured by the field throughout.
+            const fs::path frames_dir = s.dir / "animation";
+            fs::create_directories(frames_dir);
+            constexpr int movie_frames = 12;
+            auto frame_name = [&](const char* mode, int k) {
+                char buf[16];
+                std::snprintf(buf, sizeof buf, "_%04d.png", k);
+                return frames_dir / (file_stem(field.name) + "_" + mode + buf);
+            };
+            for (int k = 0; k < movie_frames; ++k) {
+                const float t = float(k + 1) / movie_frames;
+                std::vector<Rgba> colors(r.base.n_vertices(), Rgba{0.75f, 0.75f, 0.75f, 1});
+                for (std::size_t i = 0; i < colors.size(); ++i) {
+                    if (mapped.reveal[i] <= t) {
+                        colors[i] = mapped.colors[i];
+                    }
+                }
+                base.set_colors(colors);
+                write_png(frame_name("reveal", k + 1), view({&base}, camera), written);
+            }
+            base.set_colors({});
+            if (r.other.n_faces() > 0) {
+                const TriangleBvh other_index(r.other);
+                const std::vector<ClosestPoint> pairs =
+                    other_index.closest_all(r.base.positions, 0);
+                ParamOverrides blend = s.overrides;
+                blend[info->id + ".mode"] = "blend";
+                const MappingOutput moved = apply_mapping(
+                    reg, *info, blend,
+                    {.mesh = r.base, .field = field, .other = &r.other, .pairs = &pairs});
+                for (int k = 0;
+                     k < movie_frames && moved.blend_target.size() == r.base.n_vertices(); ++k) {
+                    const double t = double(k) / (movie_frames - 1);
+                    TriangleMesh m;
+                    m.faces = r.base.faces;
+                    m.positions.resize(r.base.n_vertices());
+                    for (std::size_t i = 0; i < m.positions.size(); ++i) {
+                        m.positions[i] = (1 - t) * r.base.positions[i] + t * moved.blend_target[i];
+                    }
+                    const GpuMesh g(m, moved.colors);
+                    write_png(frame_name("blend", k + 1), view({&g}, camera), written);
+                }
+            }
         }
     }
     return written;

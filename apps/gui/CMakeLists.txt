@@ -20,6 +20,9 @@ target_include_directories(meshdiff-gui SYSTEM PRIVATE /usr/include/imgui
   /usr/include/imgui/backends)
 target_link_libraries(meshdiff-gui PRIVATE meshdiff_gui_lib meshdiff_cli_lib glfw
   OpenGL::OpenGL ${MESHDIFF_IMGUI_LIBRARY} ${MESHDIFF_STB_LIBRARY} Threads::Threads)
+# Third-party code, built as Debian ships it: no warnings, and no UBSan in the sanitizer build
+# (imgui 1.86's GL loader fills a 53-entry array from 54 names through a union; it is harmless
+# in memory but aborts a -fno-sanitize-recover=undefined run).
 set_source_files_properties(${imgui_backends}/imgui_impl_glfw.cpp
-  ${imgui_backends}/imgui_impl_opengl3.cpp PROPERTIES COMPILE_OPTIONS "-w")
+  ${imgui_backends}/imgui_impl_opengl3.cpp PROPERTIES COMPILE_OPTIONS "-w;-fno-sanitize=undefined")
 add_dependencies(meshdiff-gui ${MESHDIFF_ALL_PLUGINS})

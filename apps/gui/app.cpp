@@ -223,7 +223,12 @@ public:
         "\x01"
         "cancelled";
 
-    ~Worker() { join(); }
+    //! A job still running when the window closes is cancelled, then waited for.
+    ~Worker()
+    {
+        cancel();
+        join();
+    }
     bool busy() const { return running_.load(); }
     void start(std::string name, Work work)
     {
@@ -376,6 +381,7 @@ private:
     const void* uploaded_other_ = nullptr;
     bool remap_ = false, recolour_ = false;
     MappingOutput mapped_;
+    std::vector<std::size_t> histogram_;  //!< 48 bins of the field over mapped_.range
     std::vector<ViewSlot> views_;
     std::optional<PickInfo> pick_;
     ImVec2 press_pos_{0, 0};
@@ -388,9 +394,13 @@ private:
     int idle_frames_ = 0;
     std::uint64_t scene_version_ = 0;  //!< bumped whenever a GPU mesh or its colours change
     std::string drawn_key_;            //!< what the view targets show now
-    double render_ms_ = 0;      //!< the last drawing of the views (after glFinish), milliseconds
-    double map_ms_ = 0;         //!< the last remap (upload when new, mapping), milliseconds
-    double idle_frame_ms_ = 0;  //!< sum of the idle frames' times (screenshot runs report it)
+    double render_ms_ = 0;    //!< the last drawing of the views (after glFinish), milliseconds
+    double recolour_ms_ = 0;  //!< the last colour-buffer update, milliseconds
+    double map_ms_ = 0;       //!< the last remap (upload when new, mapping), milliseconds
+    //! Frames that only drew the panel (the views unchanged): count and total milliseconds.
+    int plain_frames_ = 0;
+    double plain_ms_ = 0;
+    bool prev_plain_ = false, drew_views_ = false;
     bool exported_ = false;
     bool done_ = false;
     std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
@@ -708,8 +718,9 @@ Aabb App::scene_box() const
     return render::box_union(bounding_box(h.out.base), bounding_box(h.other));
 }
 
-//! Uploads what changed and runs the mapping (UI thread, never while the worker runs: the
-//! registry creates plugin instances lazily and is not shared between threads).
+//! Uploads what changed and runs the mapping, on the UI thread (GL). It may run while the worker
+//! computes: the job owns copies of its inputs, results_ changes only here, and the registry
+//! creates each plugin instance once under a std::once_flag.
 void App::remap()
 {
     remap_ = false;
@@ -746,6 +757,14 @@ void App::remap()
             gpu_extra_ = std::make_unique<GpuMesh>(mapped_.geometry, mapped_.geometry.colors);
         }
         gpu_diff_->set_offset(mapped_.mesh_offset);
+        histogram_.assign(48, 0);
+        const double lo = mapped_.range.lo, hi = mapped_.range.hi;
+        const double span = hi > lo ? hi - lo : 1;
+        for (double v : f->values) {
+            if (std::isfinite(v) && v >= lo && v <= hi) {
+                histogram_[std::min<std::size_t>(47, std::size_t((v - lo) / span * 48))]++;
+            }
+        }
         if (mapped_.reveal.empty()) {
             playing_ = false;
             anim_t_ = 1;
@@ -771,6 +790,7 @@ void App::recolour()
     if (!gpu_diff_ || mapped_.colors.empty()) {
         return;
     }
+    const auto t0 = std::chrono::steady_clock::now();
     std::vector<Rgba> c = mapped_.colors;
     for (std::size_t i = 0; i < c.size(); ++i) {
         if (!mapped_.reveal.empty() && mapped_.reveal[i] > anim_t_) {
@@ -779,6 +799,9 @@ void App::recolour()
         c[i].a *= opacity_;
     }
     gpu_diff_->set_colors(c);
+    glFinish();
+    recolour_ms_ =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
 void App::layout_views(float w, float h)
@@ -827,6 +850,7 @@ void App::render_views()
         return;
     }
     drawn_key_ = key.str();
+    drew_views_ = true;
     const auto t0 = std::chrono::steady_clock::now();
     const Aabb box = scene_box();
     render::DrawStyle style;
@@ -1133,14 +1157,11 @@ void App::draw_color_bar()
     ImGui::SameLine(w - ImGui::CalcTextSize(hi).x);
     ImGui::TextUnformatted(hi);
     // Histogram of the finite values over the mapped range, each bin in its colour.
-    constexpr int bins = 48;
-    std::vector<std::size_t> counts(bins, 0);
-    const double lo = mapped_.range.lo, hi_v = mapped_.range.hi;
-    const double span = hi_v > lo ? hi_v - lo : 1;
-    for (double v : f->values) {
-        if (std::isfinite(v) && v >= lo && v <= hi_v) {
-            counts[std::min(bins - 1, int((v - lo) / span * bins))]++;
-        }
+    // Counted once per mapping (remap), not per frame: a 1M-vertex field costs milliseconds.
+    const std::vector<std::size_t>& counts = histogram_;
+    const int bins = int(counts.size());
+    if (bins == 0) {
+        return;
     }
     const std::size_t top = *std::max_element(counts.begin(), counts.end());
     p = ImGui::GetCursorScreenPos();
@@ -1495,6 +1516,11 @@ void App::frame()
     const auto now = std::chrono::steady_clock::now();
     const double dt = std::chrono::duration<double>(now - last_frame_).count();
     last_frame_ = now;
+    if (prev_plain_) {
+        plain_ms_ += 1000 * dt;
+        ++plain_frames_;
+    }
+    drew_views_ = false;
     if (playing_) {
         anim_t_ += dt / anim_seconds_;
         if (anim_t_ >= 1) {
@@ -1503,13 +1529,11 @@ void App::frame()
         }
         recolour_ = true;
     }
-    if (!worker_.busy()) {
-        if (remap_) {
-            remap();
-        }
-        if (recolour_) {
-            recolour();
-        }
+    if (remap_) {
+        remap();
+    }
+    if (recolour_) {
+        recolour();
     }
 
     ImGui_ImplOpenGL3_NewFrame();
@@ -1606,7 +1630,7 @@ void App::frame()
         idle_frames_ = 0;
     }
     idle_frames_ = idle ? idle_frames_ + 1 : 0;
-    idle_frame_ms_ = idle_frames_ > 1 ? idle_frame_ms_ + 1000 * dt : 0;
+    prev_plain_ = idle && !drew_views_;
     if (!options_.screenshot.empty()) {
         // Wait for the computations (with a ceiling, so a hung plugin cannot hang a test).
         const double waited = std::chrono::duration<double>(now - start_).count();
@@ -1616,9 +1640,10 @@ void App::frame()
                 std::ostringstream line;
                 line.precision(4);
                 line << "screenshot " << options_.screenshot << " (" << idle_frames_
-                     << " idle frames, " << idle_frame_ms_ / std::max(1, idle_frames_ - 1)
-                     << " ms per frame; last view drawing " << render_ms_ << " ms, last mapping "
-                     << map_ms_ << " ms)";
+                     << " idle frames; " << plain_ms_ / std::max(1, plain_frames_)
+                     << " ms per frame without view changes; last view drawing " << render_ms_
+                     << " ms, last mapping " << map_ms_ << " ms, last recolour " << recolour_ms_
+                     << " ms)";
                 set_status(line.str());
             } catch (const std::exception& e) {
                 set_error(e.what());

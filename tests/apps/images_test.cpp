@@ -184,7 +184,14 @@ TEST(CompareImages, OverflowIsLeftOutOfTheRangeAndCountedInTheLegend)
     s.panel_width = 160;
     s.panel_height = 120;
     const auto files = cli::write_images(reg, result, s);
-    EXPECT_EQ(files.size(), 5u + 3u);  // the field's five, side by side, overlay, animation
+    // The field's five, side by side, overlay, the animation strip, and 12 + 12 numbered frames
+    // (reveal, then blend along the comparison pairs).
+    EXPECT_EQ(files.size(), 5u + 3u + 24u);
+    for (const char* frame : {"animation/mean_curvature_difference_reveal_0001.png",
+                              "animation/mean_curvature_difference_reveal_0012.png",
+                              "animation/mean_curvature_difference_blend_0012.png"}) {
+        EXPECT_TRUE(fs::exists(s.dir / frame)) << frame;
+    }
     const std::string svg = test::read_bytes(s.dir / "mean_curvature_difference_colorbar.svg");
     EXPECT_NE(svg.find("overflow"), std::string::npos);
     EXPECT_NE(svg.find("1 vertex"), std::string::npos);

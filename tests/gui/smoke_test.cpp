@@ -80,11 +80,16 @@ TEST(GuiSmoke, ThreeViewsWithTheDistanceField)
     if (!have_xvfb()) {
         GTEST_SKIP() << "xvfb-run is missing (scripts/setup installs it)";
     }
-    const fs::path shot = test::temp_dir() / "gui.png";
-    const GuiRun r = run_gui(
+    const fs::path dir = test::temp_dir();
+    const fs::path shot = dir / "gui.png";
+    std::string args =
         "'gen:sphere?slices=48&stacks=24' 'gen:icosphere?subdivisions=2' "
-        "--metrics distance --screenshot '" +
-        shot.string() + "' --frames 4");
+        "--metrics distance --save-views '";
+    args += dir.string();
+    args += "' --screenshot '";
+    args += shot.string();
+    args += "' --frames 4";
+    const GuiRun r = run_gui(args);
     ASSERT_EQ(r.rc, 0) << r.out;
     EXPECT_EQ(r.out.find("error"), std::string::npos) << r.out;
     ASSERT_TRUE(fs::exists(shot)) << r.out;
