@@ -52,7 +52,7 @@ commands:
   render MESH -o OUT.png    offscreen picture of a mesh, or of a field on it with a colour bar
           [--field NAME [--from FIELDS.ply]] [--mapping ID] [--view AZ,EL]
           [--size WxH] [--shading flat|smooth|wireframe|wireframe-shaded]
-  demo [--out DIR]          the main job on built-in data: every simplifier on the built-in
+  demo [--out DIR] [--quick] the main job on built-in data: every simplifier on the built-in
                             isosurface, every metric; tables, figures, index.html (meshdiff-demo/)
 
 MESH is a file (.off .obj .ply .stl .wrl .iv, optionally .gz) or a generator URI such as
@@ -69,6 +69,7 @@ struct Options
     ParamOverrides overrides;
     bool json = false;
     bool quiet = false;
+    bool quick = false;
     std::string out_dir;
     std::vector<std::string> metrics;
     bool both_directions = false;
@@ -94,6 +95,7 @@ po::options_description option_descriptions()
         "set", po::value<std::vector<std::string>>()->composing(),
         "ID.key=value: set a component parameter, e.g. --set reader.stl.weld=false")(
         "out", po::value<std::string>(), "output folder (study, demo)")(
+        "quick", po::bool_switch(), "demo: a smaller isosurface and pictures (CI)")(
         "quiet,q", po::bool_switch(), "no progress or warnings")(
         "metrics", po::value<std::string>(),
         "compare: comma-separated metric ids or short names "
@@ -180,6 +182,7 @@ std::optional<Options> parse(const std::vector<std::string>& args, std::ostream&
     }
     o.json = vm["json"].as<bool>();
     o.quiet = vm["quiet"].as<bool>();
+    o.quick = vm["quick"].as<bool>();
     if (vm.count("out")) {
         o.out_dir = vm["out"].as<std::string>();
     }
@@ -547,25 +550,27 @@ int cmd_study(Registry& reg, const Options& o, std::ostream& out)
 
 //! The demo's study: the paper's Table 3 case (an isosurface reduced to about 5.9k triangles)
 //! on the built-in isosurface, every simplifier that is installed, every metric, with figures.
-StudySpec demo_spec(const Registry& reg)
+StudySpec demo_spec(const Registry& reg, bool quick)
 {
     StudySpec spec;
     spec.name = "meshdiff demo: the built-in isosurface, every simplifier (paper Table 3)";
     spec.description =
         "gen:isosurface (40,760 triangles: three closed components, one of genus 1; the stand-in "
-        "for the paper's wind-tunnel case study) reduced to about 5,900 triangles by each "
-        "installed HMR method and compared with the original (BASE).";
+        "for the paper's wind-tunnel case study) reduced to 15% of its faces (about 6,100, the "
+        "paper's Table 3 had 5,900) by each installed HMR method and compared with the original "
+        "(BASE) on every metric.";
     spec.seed = 1;
-    spec.datasets = {{"isosurface", "gen:isosurface"}};
+    // --quick (CI): the same field extracted on a coarser grid, smaller pictures.
+    spec.datasets = {{"isosurface", quick ? "gen:isosurface?resolution=36" : "gen:isosurface"}};
     for (const ComponentInfo* c : reg.components(ComponentKind::Simplifier)) {
         spec.methods.push_back({c->id, std::string(c->short_name()), {}});
     }
     if (spec.methods.empty()) {
         throw Error("the demo needs at least one simplifier plugin (none is loaded)");
     }
-    spec.levels = {{"5900 faces", {SimplifyTarget::Kind::FaceCount, 5900, false}}};
-    spec.images.width = 480;
-    spec.images.height = 400;
+    spec.levels = {{"15% of the faces", {SimplifyTarget::Kind::Ratio, 0.15, false}}};
+    spec.images.width = quick ? 240 : 480;
+    spec.images.height = quick ? 200 : 400;
     spec.images.azimuth = 35;
     spec.images.elevation = 25;
     return spec;
@@ -575,7 +580,7 @@ int cmd_demo(Registry& reg, const Options& o, std::ostream& out)
 {
     expect_args(o, 0, "no arguments");
     const fs::path dir = o.out_dir.empty() ? fs::path("meshdiff-demo") : fs::path(o.out_dir);
-    StudySpec spec = demo_spec(reg);
+    StudySpec spec = demo_spec(reg, o.quick);
     // --set applies to the demo's metrics and simplifiers alike.
     spec.metric_params = o.overrides;
     for (auto& m : spec.methods) {

@@ -281,3 +281,68 @@ TEST(StudyPage, RendersInHeadlessChromiumWithEveryImageLoaded)
     EXPECT_EQ(value.substr(0, slash), value.substr(slash + 1)) << "images loaded: " << value;
     EXPECT_GE(std::stoi(value.substr(slash + 1)), 4) << value;
 }
+
+TEST(Study, NumbersMatchASeparateCompareRun)
+{
+    const fs::path dir = test::temp_dir();
+    const cli::StudySpec spec = cli::parse_study_spec(small_spec, dir / "spec.json", registry());
+    std::ostringstream log;
+    const cli::StudyOutput out = cli::run_study(registry(), spec, dir / "out", 0, true, log);
+    for (const cli::StudyRow& row : out.rows) {
+        const fs::path report = dir / "r.json";
+        std::ostringstream o, e;
+        ASSERT_EQ(
+            cli::run({"compare", "gen:icosphere?subdivisions=3", row.mesh_path.string(),
+                      "--metrics", "distance,hausdorff,area_volume", "--seed", "3", "--report",
+                      report.string(), "--quiet", "--plugin-dir", test::plugin_dir().string()},
+                     o, e),
+            0)
+            << e.str();
+        const auto separate = nlohmann::ordered_json::parse(test::read_bytes(report));
+        EXPECT_EQ(separate["metrics"], row.report["metrics"]) << row.method << " " << row.level;
+    }
+}
+
+TEST(Study, AFailedRunKeepsEveryFinishedCombination)
+{
+    const fs::path dir = test::temp_dir();
+    const fs::path late = dir / "late.off";
+    {
+        std::ofstream(late) << "OFF\n3 1 0\n0 0 0\n1 0 0\n";  // truncated: fails to load
+    }
+    nlohmann::json j = nlohmann::json::parse(small_spec);
+    j["precomputed"] = {{{"dataset", "sphere"}, {"method", "late"}, {"mesh", late.string()}}};
+    const cli::StudySpec spec = cli::parse_study_spec(j.dump(), dir / "spec.json", registry());
+    std::ostringstream log;
+    // One thread: the four method combinations finish before the precomputed one fails.
+    EXPECT_THROW(cli::run_study(registry(), spec, dir / "out", 1, true, log), IOError);
+    {
+        std::ofstream(late) << "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+    }
+    const cli::StudyOutput again = cli::run_study(registry(), spec, dir / "out", 1, true, log);
+    ASSERT_EQ(again.rows.size(), 5u);
+    for (std::size_t i = 0; i < 4; ++i) {
+        EXPECT_TRUE(again.rows[i].simplify_cached) << i;
+        EXPECT_TRUE(again.rows[i].compare_cached) << i;
+    }
+    EXPECT_FALSE(again.rows[4].compare_cached);
+}
+
+TEST(Demo, QuickRunWritesTheStudyAndPrintsItsTable)
+{
+    const fs::path dir = test::temp_dir() / "demo";
+    std::ostringstream out, err;
+    ASSERT_EQ(cli::run({"demo", "--quick", "--quiet", "--out", dir.string(), "--plugin-dir",
+                        test::plugin_dir().string()},
+                       out, err),
+              0)
+        << err.str();
+    EXPECT_NE(out.str().find("metrics per method (Tables 1 and 3)"), std::string::npos);
+    EXPECT_NE(out.str().find((dir / "index.html").string()), std::string::npos);
+    for (const char* f : {"index.html", "results.csv", "tables.md"}) {
+        EXPECT_TRUE(fs::exists(dir / f)) << f;
+    }
+    // One row per installed simplifier.
+    const auto csv = read_csv(test::read_bytes(dir / "results.csv"));
+    EXPECT_EQ(csv.size(), 1 + registry().components(ComponentKind::Simplifier).size());
+}
