@@ -199,6 +199,52 @@ constexpr std::uint32_t no_child = 0xffffffffu;
 
 }  // namespace
 
+namespace {
+
+//! \brief One triangle while the tree is built: its box rounded outward to float (so every
+//! node box built from it still contains the exact triangle), its centroid and its face, in
+//! one contiguous record. The build partitions these records in place, so every pass reads
+//! memory in order (the index-into-arrays version spent two thirds of a 1M-face build on
+//! cache misses).
+struct Prim
+{
+    float lo[3], hi[3], c[3];
+    std::uint32_t face;
+};
+
+float round_down(double x)
+{
+    float f = static_cast<float>(x);
+    return static_cast<double>(f) > x ? std::nextafter(f, -HUGE_VALF) : f;
+}
+
+float round_up(double x)
+{
+    float f = static_cast<float>(x);
+    return static_cast<double>(f) < x ? std::nextafter(f, HUGE_VALF) : f;
+}
+
+struct FBox
+{
+    float lo[3] = {HUGE_VALF, HUGE_VALF, HUGE_VALF}, hi[3] = {-HUGE_VALF, -HUGE_VALF, -HUGE_VALF};
+    void grow(const float* l, const float* h)
+    {
+        for (int k = 0; k < 3; ++k) {
+            lo[k] = std::min(lo[k], l[k]);
+            hi[k] = std::max(hi[k], h[k]);
+        }
+    }
+    void grow(const FBox& b) { grow(b.lo, b.hi); }
+    double half_area() const
+    {
+        const double dx = double(hi[0]) - lo[0], dy = double(hi[1]) - lo[1],
+                     dz = double(hi[2]) - lo[2];
+        return dx < 0 ? 0 : dx * dy + dy * dz + dz * dx;
+    }
+};
+
+}  // namespace
+
 TriangleBvh::TriangleBvh(const TriangleMesh& mesh) : mesh_(&mesh)
 {
     const std::size_t nf = mesh.n_faces();
@@ -208,17 +254,19 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh) : mesh_(&mesh)
     if (nf >= no_face) {
         throw InvalidInputError("spatial index: too many faces");
     }
-    std::vector<Box> boxes(nf);
-    std::vector<Vec3> centroids(nf);
+    std::vector<Prim> prims(nf);
     for (std::size_t f = 0; f < nf; ++f) {
+        Box box;
         for (std::uint32_t v : mesh.faces[f]) {
-            boxes[f].grow(mesh.positions[v]);
+            box.grow(mesh.positions[v]);
         }
-        centroids[f] = (boxes[f].lo + boxes[f].hi) * 0.5;
-    }
-    order_.resize(nf);
-    for (std::size_t f = 0; f < nf; ++f) {
-        order_[f] = static_cast<std::uint32_t>(f);
+        Prim& p = prims[f];
+        for (int k = 0; k < 3; ++k) {
+            p.lo[k] = round_down(box.lo[k]);
+            p.hi[k] = round_up(box.hi[k]);
+            p.c[k] = static_cast<float>((box.lo[k] + box.hi[k]) * 0.5);
+        }
+        p.face = static_cast<std::uint32_t>(f);
     }
     // A binary SAH tree first, then collapsed into 4-wide nodes.
     std::vector<BinaryNode> bin;
@@ -233,13 +281,20 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh) : mesh_(&mesh)
     while (!stack.empty()) {
         const Task t = stack.back();
         stack.pop_back();
-        Box box, cbox;
+        FBox box;
+        float clo[3] = {HUGE_VALF, HUGE_VALF, HUGE_VALF},
+              chi[3] = {-HUGE_VALF, -HUGE_VALF, -HUGE_VALF};
         for (std::uint32_t i = t.begin; i < t.end; ++i) {
-            box.grow(boxes[order_[i]]);
-            cbox.grow(centroids[order_[i]]);
+            box.grow(prims[i].lo, prims[i].hi);
+            for (int k = 0; k < 3; ++k) {
+                clo[k] = std::min(clo[k], prims[i].c[k]);
+                chi[k] = std::max(chi[k], prims[i].c[k]);
+            }
         }
-        bin[t.node].lo = box.lo;
-        bin[t.node].hi = box.hi;
+        for (int k = 0; k < 3; ++k) {
+            bin[t.node].lo[k] = box.lo[k];
+            bin[t.node].hi[k] = box.hi[k];
+        }
         const std::uint32_t n = t.end - t.begin;
         if (n <= leaf_size) {
             bin[t.node].first = t.begin;
@@ -248,33 +303,33 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh) : mesh_(&mesh)
         }
         // Binned SAH over the centroid box's widest axis.
         int axis = 0;
-        const Vec3 extent = cbox.hi - cbox.lo;
-        if (extent.y > extent[axis]) {
+        const float extent[3] = {chi[0] - clo[0], chi[1] - clo[1], chi[2] - clo[2]};
+        if (extent[1] > extent[axis]) {
             axis = 1;
         }
-        if (extent.z > extent[axis]) {
+        if (extent[2] > extent[axis]) {
             axis = 2;
         }
         std::uint32_t mid = t.begin + n / 2;
         bool median = false;
         // Past depth 48 splits are medians, so the tree stays under ~90 levels whatever the
-        // input (the query stack holds 128).
+        // input (the query stack holds 256).
         if (extent[axis] > 0 && t.depth < 48) {
-            Box bin_box[sah_bins];
+            FBox bin_box[sah_bins];
             std::uint32_t bin_count[sah_bins] = {};
-            const double scale = sah_bins / extent[axis];
-            auto bin_of = [&](std::uint32_t f) {
-                return std::min(sah_bins - 1,
-                                static_cast<int>((centroids[f][axis] - cbox.lo[axis]) * scale));
+            const float lo_axis = clo[axis];
+            const float scale = sah_bins / extent[axis];
+            auto bin_of = [&](const Prim& p) {
+                return std::min(sah_bins - 1, static_cast<int>((p.c[axis] - lo_axis) * scale));
             };
             for (std::uint32_t i = t.begin; i < t.end; ++i) {
-                const int b = bin_of(order_[i]);
-                bin_box[b].grow(boxes[order_[i]]);
+                const int b = bin_of(prims[i]);
+                bin_box[b].grow(prims[i].lo, prims[i].hi);
                 ++bin_count[b];
             }
             double right_area[sah_bins];
             std::uint32_t right_count[sah_bins];
-            Box acc;
+            FBox acc;
             std::uint32_t cnt = 0;
             for (int b = sah_bins - 1; b > 0; --b) {
                 acc.grow(bin_box[b]);
@@ -282,7 +337,7 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh) : mesh_(&mesh)
                 right_area[b] = acc.half_area();
                 right_count[b] = cnt;
             }
-            Box left;
+            FBox left;
             std::uint32_t lcount = 0;
             double best = HUGE_VAL;
             int best_split = -1;
@@ -299,9 +354,9 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh) : mesh_(&mesh)
                 }
             }
             if (best_split > 0 && best < HUGE_VAL) {
-                auto it = std::partition(order_.begin() + t.begin, order_.begin() + t.end,
-                                         [&](std::uint32_t f) { return bin_of(f) < best_split; });
-                mid = static_cast<std::uint32_t>(it - order_.begin());
+                auto it = std::partition(prims.begin() + t.begin, prims.begin() + t.end,
+                                         [&](const Prim& p) { return bin_of(p) < best_split; });
+                mid = static_cast<std::uint32_t>(it - prims.begin());
             } else {
                 median = true;
             }
@@ -309,10 +364,10 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh) : mesh_(&mesh)
             median = true;
         }
         if (median) {
-            std::nth_element(order_.begin() + t.begin, order_.begin() + mid, order_.begin() + t.end,
-                             [&](std::uint32_t a, std::uint32_t b) {
-                                 return centroids[a][axis] < centroids[b][axis] ||
-                                        (centroids[a][axis] == centroids[b][axis] && a < b);
+            std::nth_element(prims.begin() + t.begin, prims.begin() + mid, prims.begin() + t.end,
+                             [&](const Prim& a, const Prim& b) {
+                                 return a.c[axis] < b.c[axis] ||
+                                        (a.c[axis] == b.c[axis] && a.face < b.face);
                              });
         }
         const auto left_index = static_cast<std::uint32_t>(bin.size());
@@ -322,6 +377,10 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh) : mesh_(&mesh)
         bin[t.node].count = 0;
         stack.push_back({left_index + 1, mid, t.end, t.depth + 1});
         stack.push_back({left_index, t.begin, mid, t.depth + 1});
+    }
+    order_.resize(nf);
+    for (std::size_t i = 0; i < nf; ++i) {
+        order_[i] = prims[i].face;
     }
     nodes_.reserve(bin.size() / 3 + 1);
     collapse(bin, 0);
@@ -508,8 +567,7 @@ std::vector<ClosestPoint> TriangleBvh::closest_all(const std::vector<Vec3>& poin
                     // shrinks, since neighbouring vertices are neighbours in space.
                     if (i > c * chunk && out[i - 1].face != no_face) {
                         const double bound =
-                            (out[i - 1].distance + norm(points[i] - points[i - 1])) *
-                                (1 + 1e-9) +
+                            (out[i - 1].distance + norm(points[i] - points[i - 1])) * (1 + 1e-9) +
                             1e-300;
                         out[i] = closest(points[i], bound);
                         if (out[i].face != no_face) {
