@@ -44,6 +44,15 @@ void expect_valid_result(const TriangleMesh& input, const SimplifyResult& result
     EXPECT_GE(result.reported_error, 0.0);
 }
 
+void expect_same_result(const SimplifyResult& a, const SimplifyResult& b)
+{
+    EXPECT_EQ(a.mesh.positions, b.mesh.positions);
+    EXPECT_EQ(a.mesh.faces, b.mesh.faces);
+    EXPECT_EQ(a.vertex_origin, b.vertex_origin);
+    EXPECT_EQ(a.reported_error, b.reported_error);
+    EXPECT_EQ(a.compressed_bytes, b.compressed_bytes);
+}
+
 void expect_faces_near(const SimplifyResult& result, std::size_t target, double relative)
 {
     const double faces = static_cast<double>(result.mesh.n_faces());

@@ -20,6 +20,10 @@ TriangleMesh load_data_mesh(const std::filesystem::path& name);
 //! reported error is finite and >= 0.
 void expect_valid_result(const TriangleMesh& input, const SimplifyResult& result);
 
+//! GoogleTest failures unless two results are identical: positions, faces, vertex origins,
+//! reported error, compressed bytes (the determinism every method promises).
+void expect_same_result(const SimplifyResult& a, const SimplifyResult& b);
+
 //! |faces − target| <= relative · target.
 void expect_faces_near(const SimplifyResult& result, std::size_t target, double relative = 0.005);
 

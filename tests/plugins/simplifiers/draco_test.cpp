@@ -181,10 +181,7 @@ TEST(Draco, Deterministic)
     const TriangleMesh input = test::load_data_mesh("cow.off");
     const SimplifyResult a = dc::simplify(input, faces(1000), {}, Progress::none());
     const SimplifyResult b = dc::simplify(input, faces(1000), {}, Progress::none());
-    EXPECT_EQ(a.mesh.positions, b.mesh.positions);
-    EXPECT_EQ(a.mesh.faces, b.mesh.faces);
-    EXPECT_EQ(a.vertex_origin, b.vertex_origin);
-    EXPECT_EQ(a.compressed_bytes, b.compressed_bytes);
+    test::expect_same_result(a, b);
 }
 
 class Degenerate : public ::testing::TestWithParam<const char*>

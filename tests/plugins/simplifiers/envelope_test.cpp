@@ -187,9 +187,7 @@ TEST(EnvelopeTest, SameInputSameOutputAndTheInputIsUntouched)
     const TriangleMesh copy = in;
     const SimplifyResult a = run(in, 0.01, 1000);
     const SimplifyResult b = run(in, 0.01, 1000);
-    EXPECT_EQ(a.mesh.positions, b.mesh.positions);
-    EXPECT_EQ(a.mesh.faces, b.mesh.faces);
-    EXPECT_EQ(a.vertex_origin, b.vertex_origin);
+    test::expect_same_result(a, b);
     EXPECT_EQ(in.positions, copy.positions);
     EXPECT_EQ(in.faces, copy.faces);
     // Output vertices are input vertices, unmoved.

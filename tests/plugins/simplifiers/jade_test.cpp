@@ -132,10 +132,7 @@ TEST(JadeTest, SameInputSameOutputAndTheInputIsUntouched)
     const TriangleMesh copy = in;
     const SimplifyResult a = run_faces(in, 800);
     const SimplifyResult b = run_faces(in, 800);
-    EXPECT_EQ(a.mesh.positions, b.mesh.positions);
-    EXPECT_EQ(a.mesh.faces, b.mesh.faces);
-    EXPECT_EQ(a.vertex_origin, b.vertex_origin);
-    EXPECT_EQ(a.reported_error, b.reported_error);
+    test::expect_same_result(a, b);
     EXPECT_EQ(in.positions, copy.positions);
     EXPECT_EQ(in.faces, copy.faces);
     for (std::size_t v = 0; v < a.mesh.n_vertices(); ++v)

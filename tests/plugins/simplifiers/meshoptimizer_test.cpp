@@ -163,10 +163,7 @@ TEST(Meshoptimizer, Deterministic)
         s.mode = mode;
         const SimplifyResult a = meshopt::simplify(input, faces(1000), s, Progress::none());
         const SimplifyResult b = meshopt::simplify(input, faces(1000), s, Progress::none());
-        EXPECT_EQ(a.mesh.positions, b.mesh.positions);
-        EXPECT_EQ(a.mesh.faces, b.mesh.faces);
-        EXPECT_EQ(a.vertex_origin, b.vertex_origin);
-        EXPECT_EQ(a.reported_error, b.reported_error);
+        test::expect_same_result(a, b);
     }
 }
 

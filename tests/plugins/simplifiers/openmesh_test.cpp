@@ -190,10 +190,7 @@ TEST(OpenMesh, Deterministic)
     const TriangleMesh input = test::load_data_mesh("cow.off");
     const SimplifyResult a = om::simplify(input, faces(1000), {}, Progress::none());
     const SimplifyResult b = om::simplify(input, faces(1000), {}, Progress::none());
-    EXPECT_EQ(a.mesh.positions, b.mesh.positions);
-    EXPECT_EQ(a.mesh.faces, b.mesh.faces);
-    EXPECT_EQ(a.vertex_origin, b.vertex_origin);
-    EXPECT_EQ(a.reported_error, b.reported_error);
+    test::expect_same_result(a, b);
 }
 
 class Degenerate : public ::testing::TestWithParam<const char*>
