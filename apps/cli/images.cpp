@@ -108,7 +108,8 @@ std::string faces_label(const std::string& role, const std::string& name, const 
     return role + ": " + name + " (" + std::to_string(m.n_faces()) + " faces)";
 }
 
-// A picture with one label line above it.
+}  // namespace
+
 Image labelled(const Font& font, const Image& picture, const std::string& label, double px)
 {
     const int band = static_cast<int>(px * 1.9);
@@ -118,7 +119,6 @@ Image labelled(const Font& font, const Image& picture, const std::string& label,
     return out;
 }
 
-// Panels side by side with a gap, a title line above and caption lines below.
 Image compose(const Font& font, const std::vector<Image>& panels, const std::string& title,
               const std::vector<std::string>& captions, double px)
 {
@@ -144,6 +144,8 @@ Image compose(const Font& font, const std::vector<Image>& panels, const std::str
     }
     return out;
 }
+
+namespace {
 
 std::string range_caption(const ScalarField& f, const Stats& s, const MapRange& r)
 {

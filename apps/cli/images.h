@@ -57,6 +57,15 @@ MappingOutput apply_mapping(Registry& registry, const ComponentInfo& mapping,
 render::ColorBar field_color_bar(const ScalarField& field, const MappingOutput& mapped,
                                  const Stats& stats);
 
+//! A picture with one label line (text of `px` pixels) above it, on white.
+render::Image labelled(const render::Font& font, const render::Image& picture,
+                       const std::string& label, double px);
+
+//! Panels side by side with a gap, a title line above and caption lines below, on white.
+render::Image compose(const render::Font& font, const std::vector<render::Image>& panels,
+                      const std::string& title, const std::vector<std::string>& captions,
+                      double px);
+
 //! A file-name-safe form of a field name ("mean_curvature_difference" stays as it is).
 std::string file_stem(const std::string& field_name);
 

@@ -183,15 +183,4 @@ std::string plot_svg(const Plot& p)
     return s + "</svg>\n";
 }
 
-std::string safe_file_name(const std::string& name)
-{
-    std::string o;
-    for (char c : name) {
-        const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
-                        (c >= '0' && c <= '9') || c == '-' || c == '_' || c == '.';
-        o += ok ? c : '_';
-    }
-    return o.empty() ? "_" : o;
-}
-
 }  // namespace meshdiff::cli

@@ -44,7 +44,4 @@ std::string plot_svg(const Plot& plot);
 //! The plot as a PNG, written atomically. \throw IOError.
 void write_plot_png(const Plot& plot, const std::filesystem::path& path);
 
-//! Letters, digits, '-', '_' and '.' of `name`, the rest as '_': a file name from a label.
-std::string safe_file_name(const std::string& name);
-
 }  // namespace meshdiff::cli

@@ -20,6 +20,7 @@
 #include "meshdiff/render/headless_context.h"
 #include "meshdiff/version.h"
 #include "compare.h"
+#include "images.h"
 #include "plot.h"
 #include "study_images.h"
 
@@ -605,30 +606,7 @@ struct Table
     }
 };
 
-struct Group
-{
-    std::string dataset, level;
-    std::vector<const StudyRow*> rows;
-};
-
-//! Rows grouped by dataset and level, in the order they first appear.
-std::vector<Group> groups_of(const std::vector<StudyRow>& rows)
-{
-    std::vector<Group> g;
-    for (const auto& r : rows) {
-        auto it = std::find_if(g.begin(), g.end(), [&](const Group& x) {
-            return x.dataset == r.dataset && x.level == r.level;
-        });
-        if (it == g.end()) {
-            g.push_back({r.dataset, r.level, {}});
-            it = g.end() - 1;
-        }
-        it->rows.push_back(&r);
-    }
-    return g;
-}
-
-Table quality_table(const Group& g)
+Table quality_table(const StudyGroup& g)
 {
     Table t;
     t.title = g.dataset + ", " + g.level + ": metrics per method (Tables 1 and 3)";
@@ -662,7 +640,7 @@ Table quality_table(const Group& g)
     return t;
 }
 
-Table area_volume_table(const Group& g)
+Table area_volume_table(const StudyGroup& g)
 {
     Table t;
     t.title = g.dataset + ", " + g.level + ": area and volume (Table 2)";
@@ -745,6 +723,22 @@ double plotted_error(const StudyRow& r, std::string& name)
 
 }  // namespace
 
+std::vector<StudyGroup> study_groups(const std::vector<StudyRow>& rows)
+{
+    std::vector<StudyGroup> g;
+    for (const auto& r : rows) {
+        auto it = std::find_if(g.begin(), g.end(), [&](const StudyGroup& x) {
+            return x.dataset == r.dataset && x.level == r.level;
+        });
+        if (it == g.end()) {
+            g.push_back({r.dataset, r.level, {}});
+            it = g.end() - 1;
+        }
+        it->rows.push_back(&r);
+    }
+    return g;
+}
+
 std::string study_csv(const std::vector<StudyRow>& rows)
 {
     std::vector<std::string> columns;
@@ -793,7 +787,7 @@ std::string study_tables_markdown(const StudySpec& spec, const std::vector<Study
     s += "meshdiff " + std::string(version()) + ", seed " + std::to_string(spec.seed) +
          ", BASE = " + (spec.base == "reference" ? "the reference mesh" : "the simplified mesh") +
          ". Lengths in mesh units; curvature columns are the per-vertex difference fields.\n\n";
-    for (const Group& g : groups_of(rows)) {
+    for (const StudyGroup& g : study_groups(rows)) {
         s += "### " + g.dataset + " — " + g.level + "\n\n";
         s += quality_table(g).markdown();
         const Table av = area_volume_table(g);
@@ -836,7 +830,7 @@ void write_index_html(const StudySpec& spec, const std::vector<StudyRow>& rows,
     h += "<p>meshdiff " + std::string(version()) + ", seed " + std::to_string(spec.seed) +
          ". Data: <a href=\"results.csv\">results.csv</a>, <a "
          "href=\"tables.md\">tables.md</a>.</p>\n";
-    for (const Group& g : groups_of(rows)) {
+    for (const StudyGroup& g : study_groups(rows)) {
         h += "<h2>" + html_escape(g.dataset + " — " + g.level) + "</h2>\n";
         h += quality_table(g).html();
         const Table av = area_volume_table(g);
@@ -1051,7 +1045,7 @@ StudyOutput run_study(Registry& reg, const StudySpec& spec, const fs::path& out_
             p.log_x = true;
             p.log_y = true;
             const std::string stem =
-                "plots/" + safe_file_name(d) + (by_time ? "_error_time" : "_error_faces");
+                "plots/" + file_stem(d) + (by_time ? "_error_time" : "_error_faces");
             write_file_atomic(out_dir / (stem + ".svg"), plot_svg(p));
             write_plot_png(p, out_dir / (stem + ".png"));
             plots.push_back(stem + ".png");

@@ -100,6 +100,16 @@ struct StudyRow
     std::filesystem::path fields_path;  //!< BASE with every per-vertex field (PLY) in the cache
 };
 
+//! The rows of one dataset and level: one table, one set of figures on one colour range.
+struct StudyGroup
+{
+    std::string dataset, level;
+    std::vector<const StudyRow*> rows;
+};
+
+//! Rows grouped by dataset and level, in the order they first appear.
+std::vector<StudyGroup> study_groups(const std::vector<StudyRow>& rows);
+
 struct StudyOutput
 {
     std::vector<StudyRow> rows;  //!< dataset-major, then level, then method (spec order)

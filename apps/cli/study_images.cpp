@@ -14,6 +14,7 @@
 #include "meshdiff/render/image.h"
 #include "meshdiff/render/renderer.h"
 #include "meshdiff/stats.h"
+#include "images.h"
 #include "plot.h"
 
 namespace meshdiff::cli {
@@ -22,65 +23,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct GroupRows
-{
-    std::string dataset, level;
-    std::vector<const StudyRow*> rows;
-};
-
-std::vector<GroupRows> group_rows(const std::vector<StudyRow>& rows)
-{
-    std::vector<GroupRows> g;
-    for (const auto& r : rows) {
-        auto it = std::find_if(g.begin(), g.end(), [&](const GroupRows& x) {
-            return x.dataset == r.dataset && x.level == r.level;
-        });
-        if (it == g.end()) {
-            g.push_back({r.dataset, r.level, {}});
-            it = g.end() - 1;
-        }
-        it->rows.push_back(&r);
-    }
-    return g;
-}
-
 //! The values a colour range may span: finite and not overflowed (DESIGN §3).
 bool in_range(double v)
 {
     return std::isfinite(v) && std::abs(v) <= default_overflow_threshold;
-}
-
-//! A titled panel: the picture with one or two lines of text above it.
-render::Image titled(const render::Image& picture, const std::string& line1,
-                     const std::string& line2)
-{
-    const render::Font& font = render::Font::default_font();
-    const int header = line2.empty() ? 26 : 44;
-    render::Image panel(picture.width(), picture.height() + header);
-    font.draw(panel, line1, picture.width() / 2.0, 19, 15, {0, 0, 0, 255}, render::Align::Centre);
-    if (!line2.empty()) {
-        font.draw(panel, line2, picture.width() / 2.0, 37, 13, {70, 70, 70, 255},
-                  render::Align::Centre);
-    }
-    panel.blit(picture, 0, header);
-    return panel;
-}
-
-//! Images side by side, top-aligned, on white, `gap` pixels apart.
-render::Image row_of(const std::vector<render::Image>& images, int gap = 8)
-{
-    int w = 0, h = 0;
-    for (const auto& i : images) {
-        w += i.width() + gap;
-        h = std::max(h, i.height());
-    }
-    render::Image out(std::max(1, w - gap), std::max(1, h));
-    int x = 0;
-    for (const auto& i : images) {
-        out.blit(i, x, 0);
-        x += i.width() + gap;
-    }
-    return out;
 }
 
 }  // namespace
@@ -98,9 +44,10 @@ std::vector<StudyFigure> write_study_images(Registry& reg, const StudySpec& spec
     const int w = spec.images.width, h = spec.images.height;
     const double aspect = static_cast<double>(w) / h;
     const render::Font& font = render::Font::default_font();
+    constexpr double label_px = 14;  // label text height of the panels
 
-    for (const GroupRows& g : group_rows(rows)) {
-        const std::string stem = safe_file_name(g.dataset) + "_" + safe_file_name(g.level);
+    for (const StudyGroup& g : study_groups(rows)) {
+        const std::string stem = file_stem(g.dataset) + "_" + file_stem(g.level);
         // The reference with each method's fields, and the methods' meshes.
         std::vector<TriangleMesh> fields(g.rows.size());
         std::vector<TriangleMesh> meshes(g.rows.size());
@@ -121,11 +68,13 @@ std::vector<StudyFigure> write_study_images(Registry& reg, const StudySpec& spec
             render::DrawStyle style;
             style.shading = render::Shading::WireframeShaded;
             mesh_panels.push_back(
-                titled(render::render_to_image(renderer, {&gpu}, camera, style, w, h),
-                       g.rows[i]->method, std::to_string(meshes[i].n_faces()) + " faces"));
+                labelled(font, render::render_to_image(renderer, {&gpu}, camera, style, w, h),
+                         g.rows[i]->method + ", " + std::to_string(meshes[i].n_faces()) + " faces",
+                         label_px));
         }
         const std::string mesh_path = "figures/" + stem + "_meshes.png";
-        row_of(mesh_panels).write_png(out_dir / mesh_path);
+        compose(font, mesh_panels, g.dataset + ", " + g.level + ": the meshes", {}, label_px)
+            .write_png(out_dir / mesh_path);
         figures.push_back({g.dataset, g.level, "", "", mesh_path,
                            g.dataset + ", " + g.level + ": the meshes of every method"});
 
@@ -190,13 +139,14 @@ std::vector<StudyFigure> write_study_images(Registry& reg, const StudySpec& spec
                 render::DrawStyle style;
                 style.shading = render::Shading::Smooth;
                 panels.push_back(
-                    titled(render::render_to_image(renderer, {&gpu}, camera, style, w, h),
-                           g.rows[i]->method, std::to_string(g.rows[i]->faces) + " faces"));
+                    labelled(font, render::render_to_image(renderer, {&gpu}, camera, style, w, h),
+                             g.rows[i]->method + ", " + std::to_string(g.rows[i]->faces) + " faces",
+                             label_px));
                 // A histogram of each method's field, in the shared colours and range.
                 const Stats st = summarize(field.values, {}, default_overflow_threshold, 48);
                 render::ColorBar colors{name, last.range, last.ramp, last.legend, {}};
-                const std::string hist_path = "figures/" + stem + "_" + safe_file_name(name) + "_" +
-                                              safe_file_name(g.rows[i]->method) + "_histogram.png";
+                const std::string hist_path = "figures/" + stem + "_" + file_stem(name) + "_" +
+                                              file_stem(g.rows[i]->method) + "_histogram.png";
                 render::draw_histogram(font, st.histogram, colors, name + ", " + g.rows[i]->method,
                                        420, 260)
                     .write_png(out_dir / hist_path);
@@ -210,15 +160,16 @@ std::vector<StudyFigure> write_study_images(Registry& reg, const StudySpec& spec
             }
             const render::Image bar_image = render::draw_color_bar(font, bar, h);
             panels.push_back(bar_image);
-            const std::string strip = "figures/" + stem + "_" + safe_file_name(name) + ".png";
-            row_of(panels).write_png(out_dir / strip);
-            const std::string bar_stem = "figures/" + stem + "_" + safe_file_name(name) + "_bar";
-            bar_image.write_png(out_dir / (bar_stem + ".png"));
-            write_file_atomic(out_dir / (bar_stem + ".svg"), render::color_bar_svg(font, bar, h));
             char caption[256];
             std::snprintf(caption, sizeof caption,
                           "%s on the reference, every method on one range [%s, %s]", name.c_str(),
                           render::format_number(lo).c_str(), render::format_number(hi).c_str());
+            const std::string strip = "figures/" + stem + "_" + file_stem(name) + ".png";
+            compose(font, panels, g.dataset + ", " + g.level + ": " + name, {caption}, label_px)
+                .write_png(out_dir / strip);
+            const std::string bar_stem = "figures/" + stem + "_" + file_stem(name) + "_bar";
+            bar_image.write_png(out_dir / (bar_stem + ".png"));
+            write_file_atomic(out_dir / (bar_stem + ".svg"), render::color_bar_svg(font, bar, h));
             // The strip goes first among this field's figures: the page shows it before the
             // histograms.
             const auto first_hist =

@@ -69,13 +69,8 @@ TEST(EnvelopeTest, PointTriangleDistanceMatchesTheCoreClosestPoint)
             c = a + (b - a) * 0.3;  // collinear: zero area
         if (i % 17 == 0)
             b = a;  // two corners equal
-        // Collinear corners: the union of the edges, each edge as a triangle with a repeated
-        // corner (the core's exact zero-area path).
-        const bool collinear = i % 10 == 0 || i % 17 == 0;
-        const double want = collinear ? std::min({closest_point_on_triangle(p, a, b, b).distance,
-                                                  closest_point_on_triangle(p, b, c, c).distance,
-                                                  closest_point_on_triangle(p, c, a, a).distance})
-                                      : closest_point_on_triangle(p, a, b, c).distance;
+        // The core's closest point handles zero-area and thin triangles itself.
+        const double want = closest_point_on_triangle(p, a, b, c).distance;
         ASSERT_NEAR(std::sqrt(bounded::point_triangle_sq(p, a, b, c)), want, 1e-12) << i;
     }
 }
