@@ -6,6 +6,7 @@
 
 #include "meshdiff/errors.h"
 #include "meshdiff/mesh_io.h"
+#include "meshdiff/parallel.h"
 #include "meshdiff/stats.h"
 #include "meshdiff/version.h"
 #include "summary.h"
@@ -78,7 +79,7 @@ json run_metrics(Registry& reg, const Comparison& cmp,
             *info, [&] { return reg.metric(*info).compute(cmp, params, progress); });
         timings[timing_prefix + std::string(info->short_name())] = seconds_since(t0);
         json obj = json::object();
-        for (auto& f : r.fields) {
+        for (const auto& f : r.fields) {
             const std::size_t expected = f.field.location == Location::Vertex
                                              ? cmp.base().n_vertices()
                                              : cmp.base().n_faces();
@@ -87,12 +88,30 @@ json run_metrics(Registry& reg, const Comparison& cmp,
                             std::to_string(f.field.values.size()) + " values for " +
                             std::to_string(expected) + " elements");
             }
+        }
+        // The statistics of a metric's fields are independent: one task per field (each one a
+        // few selections over a million values).
+        const std::vector<double>& areas = cmp.base_vertex_areas();
+        const std::vector<double> no_weights;
+        std::vector<Stats> stats(r.fields.size());
+        parallel_for(
+            r.fields.size(), s.threads,
+            [&](std::size_t b, std::size_t e) {
+                for (std::size_t i = b; i < e; ++i) {
+                    const auto& f = r.fields[i];
+                    if (!f.report_key.empty()) {
+                        stats[i] =
+                            summarize(f.field.values,
+                                      f.field.location == Location::Vertex ? areas : no_weights,
+                                      default_overflow_threshold, s.bins);
+                    }
+                }
+            },
+            1);
+        for (std::size_t i = 0; i < r.fields.size(); ++i) {
+            auto& f = r.fields[i];
             if (!f.report_key.empty()) {
-                const std::vector<double> no_weights;
-                const auto& w =
-                    f.field.location == Location::Vertex ? cmp.base_vertex_areas() : no_weights;
-                obj[f.report_key] =
-                    stats_json(summarize(f.field.values, w, default_overflow_threshold, s.bins));
+                obj[f.report_key] = stats_json(stats[i]);
             }
             if (out) {
                 (f.field.location == Location::Vertex ? out->vertex_fields : out->face_fields)

@@ -18,6 +18,14 @@ namespace {
 //! ask for huge pages, and it reads the tunable at start-up only. Skipped when the tunable is
 //! already set (by us or by the user) or MESHDIFF_NO_HUGEPAGES is set; a failed exec simply
 //! continues.
+//!
+//! The same restart keeps freed memory in the process (glibc.malloc.mmap_max=0: no block gets
+//! its own mapping, which free() would unmap at once; glibc.malloc.trim_threshold=4 GiB: the
+//! heap top is not given back). The metrics of one run allocate and free fields, normals and
+//! neighbourhoods of similar sizes one after another; reusing those pages instead of faulting
+//! fresh ones in took the system time of a full 1M-face compare from 0.3-0.6 s to under 0.2 s.
+//! Large blocks of threads other than the main one still get memory: glibc retries them in the
+//! main arena.
 void reexec_with_huge_pages(char** argv)
 {
     const char* env = std::getenv("GLIBC_TUNABLES");
@@ -27,8 +35,9 @@ void reexec_with_huge_pages(char** argv)
         old.find("glibc.malloc.hugetlb") != std::string::npos) {
         return;
     }
-    const std::string value =
-        old.empty() ? "glibc.malloc.hugetlb=1" : old + ":glibc.malloc.hugetlb=1";
+    const std::string ours =
+        "glibc.malloc.hugetlb=1:glibc.malloc.mmap_max=0:glibc.malloc.trim_threshold=4294967296";
+    const std::string value = old.empty() ? ours : old + ":" + ours;
     if (setenv("GLIBC_TUNABLES", value.c_str(), 1) != 0) {
         return;
     }

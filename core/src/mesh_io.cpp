@@ -71,7 +71,11 @@ std::string read_file(const fs::path& path)
     if (in.bad()) {
         throw IOError(path.string() + ": read error");
     }
-    return ends_with_gz(path) ? gunzip(data, path.string()) : data;
+    // Two returns, not `gz ? gunzip(data) : data`: the conditional would copy the whole file.
+    if (ends_with_gz(path)) {
+        return gunzip(data, path.string());
+    }
+    return data;
 }
 
 std::string gunzip(std::string_view data, std::string_view source)

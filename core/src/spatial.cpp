@@ -5,6 +5,9 @@
 #include <cmath>
 
 #include <nanoflann.hpp>
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
 
 #include "meshdiff/errors.h"
 #include "meshdiff/parallel.h"
@@ -143,14 +146,16 @@ ClosestPoint closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3&
 // ---------------------------------------------------------------------------------------------
 // BVH
 
-//! \brief A 4-wide node: the boxes of its up to four children side by side (one array per
-//! bound), so one node fetch tests all four and the loops over the lanes vectorise. Boxes stay
-//! double, so pruning is exact. A child is a node (count 0), a leaf of `count` faces at
-//! order_[child], or empty (count 0 and child == no_child, an inverted box that never passes).
-struct TriangleBvh::Node
+//! \brief A 4-wide node (128 bytes, two cache lines): the float boxes of its up to four children
+//! side by side (one array per bound), so one SSE instruction per bound tests all four. The boxes
+//! are rounded outward from the exact triangles, so they always contain them; the query prunes
+//! with a margin that covers the float arithmetic (see TriangleBvh::query), so the answer is the
+//! exact double-precision one. A child is a node (count 0), a leaf of `count` faces at
+//! leaf_faces_[child], or empty (count 0 and child == no_child, an inverted box).
+struct alignas(64) TriangleBvh::Node
 {
-    double lo[3][4];
-    double hi[3][4];
+    float lo[3][4];
+    float hi[3][4];
     std::uint32_t child[4];
     std::uint8_t count[4];
 };
@@ -158,13 +163,14 @@ struct TriangleBvh::Node
 //! A node of the binary SAH tree the 4-wide tree is collapsed from.
 struct TriangleBvh::BinaryNode
 {
-    Vec3 lo, hi;
+    float lo[3], hi[3];
     std::uint32_t first = 0;  // internal: index of the left child (right = first + 1)
-    std::uint32_t count = 0;  // leaf: number of faces in order_[first, first + count); 0: internal
+    std::uint32_t count = 0;  // leaf: number of faces in [first, first + count); 0: internal
     double half_area() const
     {
-        const Vec3 d = hi - lo;
-        return d.x * d.y + d.y * d.z + d.z * d.x;
+        const double dx = double(hi[0]) - lo[0], dy = double(hi[1]) - lo[1],
+                     dz = double(hi[2]) - lo[2];
+        return dx * dy + dy * dz + dz * dx;
     }
 };
 
@@ -172,34 +178,7 @@ namespace {
 
 constexpr std::uint32_t leaf_size = 4;
 constexpr int sah_bins = 12;
-
-struct Box
-{
-    Vec3 lo{HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
-    void grow(const Vec3& p)
-    {
-        for (int i = 0; i < 3; ++i) {
-            lo[i] = std::min(lo[i], p[i]);
-            hi[i] = std::max(hi[i], p[i]);
-        }
-    }
-    void grow(const Box& b)
-    {
-        grow(b.lo);
-        grow(b.hi);
-    }
-    double half_area() const
-    {
-        const Vec3 d = hi - lo;
-        return d.x < 0 ? 0 : d.x * d.y + d.y * d.z + d.z * d.x;
-    }
-};
-
 constexpr std::uint32_t no_child = 0xffffffffu;
-
-}  // namespace
-
-namespace {
 
 //! \brief One triangle while the tree is built: its box rounded outward to float (so every
 //! node box built from it still contains the exact triangle), its centroid and its face, in
@@ -243,6 +222,34 @@ struct FBox
     }
 };
 
+//! Squared distances from q to the four float boxes of a node, in float.
+inline void box_distances(const float (&lo)[3][4], const float (&hi)[3][4], const float* q,
+                          float* out)
+{
+#if defined(__SSE2__)
+    __m128 sum = _mm_setzero_ps();
+    for (int k = 0; k < 3; ++k) {
+        const __m128 p = _mm_set1_ps(q[k]);
+        const __m128 below = _mm_sub_ps(_mm_load_ps(lo[k]), p);
+        const __m128 above = _mm_sub_ps(p, _mm_load_ps(hi[k]));
+        const __m128 g = _mm_max_ps(_mm_max_ps(below, above), _mm_setzero_ps());
+        sum = _mm_add_ps(sum, _mm_mul_ps(g, g));
+    }
+    _mm_storeu_ps(out, sum);
+#else
+    for (int i = 0; i < 4; ++i) {
+        float sum = 0;
+        for (int k = 0; k < 3; ++k) {
+            const float below = lo[k][i] - q[k], above = q[k] - hi[k][i];
+            float g = below > above ? below : above;
+            g = g > 0 ? g : 0.0f;
+            sum += g * g;
+        }
+        out[i] = sum;
+    }
+#endif
+}
+
 }  // namespace
 
 TriangleBvh::TriangleBvh(const TriangleMesh& mesh) : mesh_(&mesh)
@@ -255,16 +262,23 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh) : mesh_(&mesh)
         throw InvalidInputError("spatial index: too many faces");
     }
     std::vector<Prim> prims(nf);
+    for (const Vec3& p : mesh.positions) {
+        magnitude_ = std::max({magnitude_, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+    }
     for (std::size_t f = 0; f < nf; ++f) {
-        Box box;
+        Vec3 lo{HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
         for (std::uint32_t v : mesh.faces[f]) {
-            box.grow(mesh.positions[v]);
+            const Vec3& q = mesh.positions[v];
+            for (int k = 0; k < 3; ++k) {
+                lo[k] = std::min(lo[k], q[k]);
+                hi[k] = std::max(hi[k], q[k]);
+            }
         }
         Prim& p = prims[f];
         for (int k = 0; k < 3; ++k) {
-            p.lo[k] = round_down(box.lo[k]);
-            p.hi[k] = round_up(box.hi[k]);
-            p.c[k] = static_cast<float>((box.lo[k] + box.hi[k]) * 0.5);
+            p.lo[k] = round_down(lo[k]);
+            p.hi[k] = round_up(hi[k]);
+            p.c[k] = static_cast<float>((lo[k] + hi[k]) * 0.5);
         }
         p.face = static_cast<std::uint32_t>(f);
     }
@@ -378,9 +392,9 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh) : mesh_(&mesh)
         stack.push_back({left_index + 1, mid, t.end, t.depth + 1});
         stack.push_back({left_index, t.begin, mid, t.depth + 1});
     }
-    order_.resize(nf);
+    leaf_faces_.resize(nf);
     for (std::size_t i = 0; i < nf; ++i) {
-        order_[i] = prims[i].face;
+        leaf_faces_[i] = {mesh.faces[prims[i].face], prims[i].face};
     }
     nodes_.reserve(bin.size() / 3 + 1);
     collapse(bin, 0);
@@ -420,8 +434,8 @@ std::uint32_t TriangleBvh::collapse(const std::vector<BinaryNode>& bin, std::uin
         Node& node = nodes_[index];
         if (i >= n) {
             for (int k = 0; k < 3; ++k) {
-                node.lo[k][i] = HUGE_VAL;
-                node.hi[k][i] = -HUGE_VAL;
+                node.lo[k][i] = HUGE_VALF;
+                node.hi[k][i] = -HUGE_VALF;
             }
             node.child[i] = no_child;
             node.count[i] = 0;
@@ -450,68 +464,96 @@ TriangleBvh& TriangleBvh::operator=(TriangleBvh&&) noexcept = default;
 
 std::size_t TriangleBvh::memory_bytes() const
 {
-    return nodes_.capacity() * sizeof(Node) + order_.capacity() * sizeof(std::uint32_t);
+    return nodes_.capacity() * sizeof(Node) + leaf_faces_.capacity() * sizeof(LeafFace);
 }
 
 template <class Accept>
-ClosestPoint TriangleBvh::query(const Vec3& p, double max_distance, const Accept& accept) const
+ClosestPoint TriangleBvh::query(const Vec3& p, double max_distance, const Accept& accept,
+                                std::uint32_t hint) const
 {
     ClosestPoint best;
     double best2 = max_distance < HUGE_VAL ? max_distance * max_distance : HUGE_VAL;
     const auto& pos = mesh_->positions;
-    // Entries are nodes or leaves, each with the squared distance of its box.
+    // The float box distances are pruned against (best + δ)² only: δ covers rounding the query
+    // to float (2^-24 of its magnitude per axis), the float subtractions (2^-24 of the largest
+    // coordinate) and the float squares and sum (a few 2^-24 relative), with room to spare. So a
+    // box is skipped only when its exact distance is above the best distance, and the answer is
+    // the one an exact double-precision traversal gives.
+    const double scale =
+        std::max({magnitude_, std::abs(p.x), std::abs(p.y), std::abs(p.z)}) * 0x1p-19;
+    auto limit_of = [&](double b2) {
+        if (!(b2 < HUGE_VAL)) {
+            return HUGE_VALF;
+        }
+        const double b = std::sqrt(b2);
+        const double l = (b + scale + b * 0x1p-19);
+        return static_cast<float>(l * l * (1 + 0x1p-19));
+    };
+    auto test_face = [&](const Face& v, std::uint32_t face) {
+        if (!accept(face)) {
+            return;
+        }
+        const Vec3 &a = pos[v[0]], &b = pos[v[1]], &t = pos[v[2]];
+        // The triangle's own box first: a leaf's box passing says little about its four
+        // triangles, and this exact (double) test is a fraction of the closest-point test.
+        double box2 = 0;
+        for (int k = 0; k < 3; ++k) {
+            const double lo = std::min({a[k], b[k], t[k]}), hi = std::max({a[k], b[k], t[k]});
+            const double g = lo - p[k] > p[k] - hi ? lo - p[k] : p[k] - hi;
+            box2 += g > 0 ? g * g : 0.0;
+        }
+        // A hair of slack: best2 is a rounded square of a rounded square root, and a face whose
+        // box touches the answer may tie with it (ties must reach the index rule below).
+        if (box2 > best2 * (1 + 0x1p-40)) {
+            return;
+        }
+        ClosestPoint c = closest_point_on_triangle(p, a, b, t);
+        const double d2 = c.distance * c.distance;
+        // Ties go to the lowest face index, so the answer does not depend on the visiting
+        // order (nor on the hint).
+        if (d2 < best2 || (d2 == best2 && face < best.face)) {
+            best2 = d2;
+            best = c;
+            best.face = face;
+        }
+    };
+    if (hint != no_face) {
+        test_face(mesh_->faces[hint], hint);
+    }
+    float limit = limit_of(best2);
+    const float q[3] = {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)};
+    // Entries are nodes or leaves, each with the squared float distance of its box.
     struct Entry
     {
-        double d2;
+        float d2;
         std::uint32_t ref;
-        std::uint32_t count;  // 0: node ref; else a leaf of `count` faces at order_[ref]
+        std::uint32_t count;  // 0: node ref; else a leaf of `count` faces at leaf_faces_[ref]
     };
     constexpr int stack_size = 256;
     Entry stack[stack_size];
     int top = 0;
-    stack[top++] = {0.0, 0, 0};
+    stack[top++] = {0.0f, 0, 0};
     while (top > 0) {
         const Entry e = stack[--top];
-        if (e.d2 > best2) {
+        if (e.d2 > limit) {
             continue;
         }
         if (e.count > 0) {
             for (std::uint32_t i = e.ref; i < e.ref + e.count; ++i) {
-                const std::uint32_t f = order_[i];
-                if (!accept(f)) {
-                    continue;
-                }
-                const Face& t = mesh_->faces[f];
-                ClosestPoint c = closest_point_on_triangle(p, pos[t[0]], pos[t[1]], pos[t[2]]);
-                const double d2 = c.distance * c.distance;
-                if (d2 < best2 || (d2 == best2 && f < best.face)) {
-                    best2 = d2;
-                    best = c;
-                    best.face = f;
-                }
+                test_face(leaf_faces_[i].v, leaf_faces_[i].face);
             }
+            limit = limit_of(best2);
             continue;
         }
         const Node& node = nodes_[e.ref];
-        // The four box distances: per axis the gap is positive on at most one side. Plain
-        // comparisons (not std::fmax, which GCC calls in libm without -ffast-math).
-        double d2[4];
-        for (int i = 0; i < 4; ++i) {
-            double sum = 0;
-            for (int k = 0; k < 3; ++k) {
-                const double below = node.lo[k][i] - p[k], above = p[k] - node.hi[k][i];
-                double g = below > above ? below : above;
-                g = g > 0 ? g : 0.0;
-                sum += g * g;
-            }
-            d2[i] = sum;
-        }
+        alignas(16) float d2[4];
+        box_distances(node.lo, node.hi, q, d2);
         // Push the children that can still hold a closer point, farthest first, so the nearest
         // is visited next. Insertion sort of at most four.
         int order[4];
         int m = 0;
         for (int i = 0; i < 4; ++i) {
-            if (node.child[i] != no_child && d2[i] <= best2) {
+            if (node.child[i] != no_child && d2[i] <= limit) {
                 int j = m++;
                 while (j > 0 && d2[order[j - 1]] < d2[i]) {
                     order[j] = order[j - 1];
@@ -533,14 +575,25 @@ ClosestPoint TriangleBvh::query(const Vec3& p, double max_distance, const Accept
 
 ClosestPoint TriangleBvh::closest(const Vec3& p, double max_distance) const
 {
-    return query(p, max_distance, [](std::uint32_t) { return true; });
+    return query(
+        p, max_distance, [](std::uint32_t) { return true; }, no_face);
+}
+
+ClosestPoint TriangleBvh::closest_from(const Vec3& p, std::uint32_t hint) const
+{
+    if (hint != no_face && hint >= leaf_faces_.size()) {
+        throw InvalidInputError("spatial index: hint face " + std::to_string(hint) +
+                                " is not a face of the mesh");
+    }
+    return query(
+        p, HUGE_VAL, [](std::uint32_t) { return true; }, hint);
 }
 
 ClosestPoint TriangleBvh::closest_if(const Vec3& p,
                                      const std::function<bool(std::uint32_t)>& accept,
                                      double max_distance) const
 {
-    return query(p, max_distance, accept);
+    return query(p, max_distance, accept, no_face);
 }
 
 std::vector<ClosestPoint> TriangleBvh::closest_all(const std::vector<Vec3>& points, int threads,
@@ -559,22 +612,14 @@ std::vector<ClosestPoint> TriangleBvh::closest_all(const std::vector<Vec3>& poin
                     return;
                 }
                 const std::size_t end = std::min(points.size(), (c + 1) * chunk);
+                // Each query starts from the face of the query before it: neighbouring vertices
+                // are neighbours in space, so that face's distance is a tight bound from the
+                // start. The answer does not depend on it (ties go to the lowest face index).
+                std::uint32_t hint = no_face;
                 for (std::size_t i = c * chunk; i < end; ++i) {
-                    // Seeded by the query before it: the previous closest point lies on the mesh,
-                    // so d(p) <= d(prev) + |p - prev| bounds the search from the start (a
-                    // hair above, for rounding). The answer is the same exact closest point, ties
-                    // included (faces at the final distance are never pruned); only the work
-                    // shrinks, since neighbouring vertices are neighbours in space.
-                    if (i > c * chunk && out[i - 1].face != no_face) {
-                        const double bound =
-                            (out[i - 1].distance + norm(points[i] - points[i - 1])) * (1 + 1e-9) +
-                            1e-300;
-                        out[i] = closest(points[i], bound);
-                        if (out[i].face != no_face) {
-                            continue;
-                        }
-                    }
-                    out[i] = closest(points[i]);
+                    out[i] = query(
+                        points[i], HUGE_VAL, [](std::uint32_t) { return true; }, hint);
+                    hint = out[i].face;
                 }
                 ++done;
             }

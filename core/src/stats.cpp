@@ -19,12 +19,16 @@ double quantile_sorted(const std::vector<double>& sorted, double q)
 namespace {
 
 // The q-quantile by selection instead of a full sort (linear time; same rule as
-// quantile_sorted): reorders `v`.
-double quantile_select(std::vector<double>& v, double q)
+// quantile_sorted), looking only at v[first, end): the caller guarantees that the order
+// statistics it needs lie there, i.e. everything before `first` is <= everything from it on
+// (true after an earlier selection at first - 1). Reorders that range.
+double quantile_select(std::vector<double>& v, std::size_t first, double q)
 {
     const double pos = q * static_cast<double>(v.size() - 1);
     const auto lo = static_cast<std::size_t>(std::floor(pos));
-    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(lo), v.end());
+    // A rank at or before `first` is already in place (small inputs: equal ranks).
+    const auto begin = v.begin() + static_cast<std::ptrdiff_t>(std::min(first, lo));
+    std::nth_element(begin, v.begin() + static_cast<std::ptrdiff_t>(lo), v.end());
     const double a = v[lo];
     if (lo + 1 >= v.size()) {
         return a;
@@ -33,7 +37,12 @@ double quantile_select(std::vector<double>& v, double q)
     return a + (pos - static_cast<double>(lo)) * (b - a);
 }
 
-} // namespace
+std::size_t rank_of(std::size_t n, double q)
+{
+    return static_cast<std::size_t>(std::floor(q * static_cast<double>(n - 1)));
+}
+
+}  // namespace
 
 Stats summarize(const std::vector<double>& values, const std::vector<double>& weights,
                 double overflow_threshold, int bins)
@@ -85,9 +94,11 @@ Stats summarize(const std::vector<double>& values, const std::vector<double>& we
     const auto [lo, hi] = std::minmax_element(kept.begin(), kept.end());
     s.min = *lo;
     s.max = *hi;
-    s.median = quantile_select(kept, 0.5);
-    s.p95 = quantile_select(kept, 0.95);
-    s.p99 = quantile_select(kept, 0.99);
+    // Each selection leaves the larger values after its rank, so the next, higher quantile
+    // only searches those: about 1.55 passes over the values instead of 3.
+    s.median = quantile_select(kept, 0, 0.5);
+    s.p95 = quantile_select(kept, rank_of(kept.size(), 0.5) + 1, 0.95);
+    s.p99 = quantile_select(kept, rank_of(kept.size(), 0.95) + 1, 0.99);
 
     s.histogram.edges.resize(static_cast<std::size_t>(bins) + 1);
     for (int b = 0; b <= bins; ++b) {

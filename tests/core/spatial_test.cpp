@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "meshdiff/errors.h"
 #include "meshdiff/shapes.h"
 
 using namespace meshdiff;
@@ -31,6 +32,19 @@ double brute_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c
         if (u >= 0 && v >= 0 && w >= 0) {
             best = std::min(best, norm(p - q));
         }
+    }
+    return best;
+}
+
+// The smallest closest_point_on_triangle distance over every face: what the BVH must return
+// bit for bit, whatever it prunes.
+double brute_mesh_exact(const TriangleMesh& m, const Vec3& p)
+{
+    double best = HUGE_VAL;
+    for (const Face& f : m.faces) {
+        best = std::min(best, closest_point_on_triangle(p, m.positions[f[0]], m.positions[f[1]],
+                                                        m.positions[f[2]])
+                                  .distance);
     }
     return best;
 }
@@ -214,4 +228,56 @@ TEST(PointKdTree, NearestAndRadiusMatchBruteForce)
         EXPECT_EQ(tree.nearest(q), best);
         EXPECT_EQ(tree.within(q, 0.1), inside);
     }
+}
+
+TEST(TriangleBvh, FloatBoxesStayExactFarFromTheOrigin)
+{
+    // Float boxes around a small mesh far from the origin: rounding to float is coarser than the
+    // triangles there, so only the query's safety margin keeps the answer exact.
+    TriangleMesh m = shapes::icosphere(1e-3, 3);
+    for (Vec3& p : m.positions) {
+        p = p + Vec3{1e5, -2e5, 3e4};
+    }
+    const TriangleBvh bvh(m);
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> u(-2e-3, 2e-3);
+    for (int i = 0; i < 2000; ++i) {
+        const Vec3 p = Vec3{1e5, -2e5, 3e4} + Vec3{u(rng), u(rng), u(rng)};
+        EXPECT_EQ(bvh.closest(p).distance, brute_mesh_exact(m, p)) << i;
+    }
+}
+
+TEST(TriangleBvh, HintNeverChangesTheAnswer)
+{
+    const TriangleMesh m = shapes::plane_grid(8, 8, 1.0);
+    const TriangleBvh bvh(m);
+    std::mt19937_64 rng(3);
+    std::uniform_int_distribution<std::uint32_t> face(0,
+                                                      static_cast<std::uint32_t>(m.n_faces() - 1));
+    std::uniform_real_distribution<double> u(-0.2, 1.2);
+    for (int i = 0; i < 2000; ++i) {
+        // Half the queries above grid vertices, where several faces tie: the lowest index wins.
+        Vec3 p{u(rng), u(rng), u(rng)};
+        if (i % 2 == 0) {
+            p.x = std::round(p.x * 8) / 8;
+            p.y = std::round(p.y * 8) / 8;
+        }
+        const ClosestPoint plain = bvh.closest(p);
+        const ClosestPoint hinted = bvh.closest_from(p, face(rng));
+        ASSERT_EQ(plain.face, hinted.face) << i;
+        ASSERT_EQ(plain.distance, hinted.distance) << i;
+        ASSERT_EQ(plain.bary, hinted.bary) << i;
+        std::uint32_t lowest = no_face;
+        for (std::uint32_t f = 0; f < m.n_faces(); ++f) {
+            const Face& t = m.faces[f];
+            const auto c = closest_point_on_triangle(p, m.positions[t[0]], m.positions[t[1]],
+                                                     m.positions[t[2]]);
+            if (c.distance == plain.distance) {
+                lowest = std::min(lowest, f);
+            }
+        }
+        ASSERT_EQ(plain.face, lowest) << i;
+    }
+    EXPECT_THROW(bvh.closest_from({0, 0, 0}, static_cast<std::uint32_t>(m.n_faces())),
+                 InvalidInputError);
 }

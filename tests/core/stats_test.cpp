@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "meshdiff/stats.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include <gtest/gtest.h>
@@ -67,4 +69,26 @@ TEST(Stats, EmptyAndConstant)
     const auto c = summarize({2, 2, 2});
     EXPECT_EQ(c.stddev, 0);
     EXPECT_EQ(c.histogram.counts[0], 3u);
+}
+
+TEST(Stats, QuantilesEqualThoseOfAFullSortAtEverySize)
+{
+    // The selections reuse each other's partitions; a full sort is the independent answer.
+    std::uint64_t state = 12345;
+    auto next = [&] {
+        state = state * 6364136223846793005ull + 1442695040888963407ull;
+        return static_cast<double>(state >> 40) / static_cast<double>(1ull << 24);
+    };
+    for (std::size_t n : {1, 2, 3, 4, 5, 7, 19, 20, 21, 99, 100, 101, 1000, 4097}) {
+        std::vector<double> v(n);
+        for (double& x : v) {
+            x = std::floor(next() * 50);  // with ties
+        }
+        std::vector<double> sorted = v;
+        std::sort(sorted.begin(), sorted.end());
+        const auto s = summarize(v);
+        EXPECT_EQ(s.median, quantile_sorted(sorted, 0.5)) << n;
+        EXPECT_EQ(s.p95, quantile_sorted(sorted, 0.95)) << n;
+        EXPECT_EQ(s.p99, quantile_sorted(sorted, 0.99)) << n;
+    }
 }

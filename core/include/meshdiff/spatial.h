@@ -35,11 +35,13 @@ MESHDIFF_CORE_API ClosestPoint closest_point_on_triangle(const Vec3& p, const Ve
 //! \brief Bounding volume hierarchy over the triangles of a mesh for exact closest-point queries.
 //!
 //! Built once (binned surface-area heuristic over triangle centroids, leaves of up to 4
-//! triangles), then collapsed into 4-wide nodes whose child boxes are tested together. A query
-//! visits the nearest child first and prunes boxes farther than the best
-//! distance so far, so its answer is exact and depends only on the mesh and the query point —
-//! never on the thread that runs it. Ties between faces at the same distance go to the face
-//! found first in the fixed traversal order.
+//! triangles), then collapsed into 4-wide nodes whose four float child boxes (rounded outward,
+//! so they contain the exact triangles) are tested with one SSE instruction per bound. A query
+//! visits the nearest child first and prunes boxes farther than the best distance so far plus a
+//! margin that covers float rounding, so its answer is the exact double-precision closest point
+//! and depends only on the mesh and the query point — never on the thread that runs it, the
+//! hint or the visiting order. Ties between faces at the same distance go to the lowest face
+//! index.
 //! \pre the mesh outlives the index and passes check_mesh.
 class MESHDIFF_CORE_API TriangleBvh
 {
@@ -52,6 +54,11 @@ public:
     //! Closest point of the whole mesh; `face == no_face` if nothing is within max_distance.
     ClosestPoint closest(const Vec3& p,
                          double max_distance = std::numeric_limits<double>::infinity()) const;
+    //! Closest point of the whole mesh, with `hint` (a face, or no_face) tested first: a face
+    //! near the answer (the previous query's, for neighbouring queries) bounds the search from
+    //! the start. The answer is the same as closest(p) whatever the hint.
+    //! \throw InvalidInputError when hint is neither no_face nor a face of the mesh.
+    ClosestPoint closest_from(const Vec3& p, std::uint32_t hint) const;
     //! Closest point among the faces for which `accept(face)` is true.
     ClosestPoint closest_if(const Vec3& p, const std::function<bool(std::uint32_t)>& accept,
                             double max_distance = std::numeric_limits<double>::infinity()) const;
@@ -69,10 +76,18 @@ private:
     struct BinaryNode;
     std::uint32_t collapse(const std::vector<BinaryNode>& binary, std::uint32_t node);
     template <class Accept>
-    ClosestPoint query(const Vec3& p, double max_distance, const Accept& accept) const;
+    ClosestPoint query(const Vec3& p, double max_distance, const Accept& accept,
+                       std::uint32_t hint) const;
+    //! A face in leaf order: its corners (one load fewer per test) and its index.
+    struct LeafFace
+    {
+        Face v;
+        std::uint32_t face;
+    };
     const TriangleMesh* mesh_;
     std::vector<Node> nodes_;
-    std::vector<std::uint32_t> order_;  // faces in leaf order
+    std::vector<LeafFace> leaf_faces_;
+    double magnitude_ = 0;  //!< largest |coordinate| of the mesh: the scale of float rounding
 };
 
 //! \brief k-d tree over a point set (nanoflann) for nearest and radius queries.
