@@ -71,7 +71,7 @@ int main(int argc, char** argv)
     const TriangleMesh queries = load_mesh(reg, argv[2]);
 
     double t0 = cpu_now();
-    const TriangleBvh bvh(mesh);
+    const TriangleBvh bvh(mesh, 1);
     const double build_own = seconds(t0);
     // Each own-BVH loop runs three times and keeps the fastest (the machine is shared).
     double sum_own = 0, query_own = HUGE_VAL, query_hinted = HUGE_VAL, query_seeded = HUGE_VAL;

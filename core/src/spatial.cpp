@@ -252,49 +252,29 @@ inline void box_distances(const float (&lo)[3][4], const float (&hi)[3][4], cons
 
 }  // namespace
 
-TriangleBvh::TriangleBvh(const TriangleMesh& mesh) : mesh_(&mesh)
-{
-    const std::size_t nf = mesh.n_faces();
-    if (nf == 0) {
-        throw InvalidInputError("spatial index: the mesh has no faces");
-    }
-    if (nf >= no_face) {
-        throw InvalidInputError("spatial index: too many faces");
-    }
-    std::vector<Prim> prims(nf);
-    for (const Vec3& p : mesh.positions) {
-        magnitude_ = std::max({magnitude_, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
-    }
-    for (std::size_t f = 0; f < nf; ++f) {
-        Vec3 lo{HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
-        for (std::uint32_t v : mesh.faces[f]) {
-            const Vec3& q = mesh.positions[v];
-            for (int k = 0; k < 3; ++k) {
-                lo[k] = std::min(lo[k], q[k]);
-                hi[k] = std::max(hi[k], q[k]);
-            }
-        }
-        Prim& p = prims[f];
-        for (int k = 0; k < 3; ++k) {
-            p.lo[k] = round_down(lo[k]);
-            p.hi[k] = round_up(hi[k]);
-            p.c[k] = static_cast<float>((lo[k] + hi[k]) * 0.5);
-        }
-        p.face = static_cast<std::uint32_t>(f);
-    }
-    // A binary SAH tree first, then collapsed into 4-wide nodes.
-    std::vector<BinaryNode> bin;
-    bin.reserve(2 * nf / leaf_size + 2);
-    bin.emplace_back();
+namespace {
 
-    struct Task
-    {
-        std::uint32_t node, begin, end, depth;
-    };
-    std::vector<Task> stack{{0, 0, static_cast<std::uint32_t>(nf), 0}};
+//! A range of prims [begin, end) that becomes binary node `node`.
+struct BuildTask
+{
+    std::uint32_t node, begin, end, depth;
+};
+
+//! \brief Splits prims[root.begin, root.end) into the binary SAH tree below bin[root.node]
+//! (which must exist), appending nodes to `bin`. With `deferred`, ranges of at most `defer`
+//! prims are not split but listed there, in a fixed order, for the caller.
+template <class Node>
+void build_binary(std::vector<Prim>& prims, std::vector<Node>& bin, BuildTask root,
+                  std::uint32_t defer, std::vector<BuildTask>* deferred)
+{
+    std::vector<BuildTask> stack{root};
     while (!stack.empty()) {
-        const Task t = stack.back();
+        const BuildTask t = stack.back();
         stack.pop_back();
+        if (deferred && t.end - t.begin <= defer) {
+            deferred->push_back(t);
+            continue;
+        }
         FBox box;
         float clo[3] = {HUGE_VALF, HUGE_VALF, HUGE_VALF},
               chi[3] = {-HUGE_VALF, -HUGE_VALF, -HUGE_VALF};
@@ -392,10 +372,88 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh) : mesh_(&mesh)
         stack.push_back({left_index + 1, mid, t.end, t.depth + 1});
         stack.push_back({left_index, t.begin, mid, t.depth + 1});
     }
-    leaf_faces_.resize(nf);
-    for (std::size_t i = 0; i < nf; ++i) {
-        leaf_faces_[i] = {mesh.faces[prims[i].face], prims[i].face};
+}
+
+}  // namespace
+
+TriangleBvh::TriangleBvh(const TriangleMesh& mesh, int threads) : mesh_(&mesh)
+{
+    const std::size_t nf = mesh.n_faces();
+    if (nf == 0) {
+        throw InvalidInputError("spatial index: the mesh has no faces");
     }
+    if (nf >= no_face) {
+        throw InvalidInputError("spatial index: too many faces");
+    }
+    for (const Vec3& p : mesh.positions) {
+        magnitude_ = std::max({magnitude_, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+    }
+    std::vector<Prim> prims(nf);
+    parallel_for(
+        nf, threads,
+        [&](std::size_t begin, std::size_t end) {
+            for (std::size_t f = begin; f < end; ++f) {
+                Vec3 lo{HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+                for (std::uint32_t v : mesh.faces[f]) {
+                    const Vec3& q = mesh.positions[v];
+                    for (int k = 0; k < 3; ++k) {
+                        lo[k] = std::min(lo[k], q[k]);
+                        hi[k] = std::max(hi[k], q[k]);
+                    }
+                }
+                Prim& p = prims[f];
+                for (int k = 0; k < 3; ++k) {
+                    p.lo[k] = round_down(lo[k]);
+                    p.hi[k] = round_up(hi[k]);
+                    p.c[k] = static_cast<float>((lo[k] + hi[k]) * 0.5);
+                }
+                p.face = static_cast<std::uint32_t>(f);
+            }
+        },
+        4096);
+    // A binary SAH tree first, then collapsed into 4-wide nodes. The top levels are split here;
+    // ranges below `defer` faces become subtrees built in parallel into their own node arrays
+    // and appended in a fixed order, so the tree is the same at any thread count.
+    std::vector<BinaryNode> bin;
+    bin.reserve(2 * nf / leaf_size + 2);
+    bin.emplace_back();
+    const auto defer = static_cast<std::uint32_t>(std::max<std::size_t>(nf / 64, 8192));
+    std::vector<BuildTask> subtrees;
+    build_binary(prims, bin, {0, 0, static_cast<std::uint32_t>(nf), 0}, defer, &subtrees);
+    std::vector<std::vector<BinaryNode>> local(subtrees.size());
+    parallel_for(
+        subtrees.size(), threads,
+        [&](std::size_t begin, std::size_t end) {
+            for (std::size_t i = begin; i < end; ++i) {
+                local[i].reserve(2 * (subtrees[i].end - subtrees[i].begin) / leaf_size + 2);
+                local[i].emplace_back();
+                build_binary(prims, local[i],
+                             {0, subtrees[i].begin, subtrees[i].end, subtrees[i].depth}, 0,
+                             nullptr);
+            }
+        },
+        1);
+    for (std::size_t i = 0; i < subtrees.size(); ++i) {
+        // Local node j > 0 goes to bin[offset + j]; the local root replaces the placeholder.
+        const auto offset = static_cast<std::uint32_t>(bin.size() - 1);
+        for (BinaryNode& n : local[i]) {
+            if (n.count == 0) {
+                n.first += offset;
+            }
+        }
+        bin[subtrees[i].node] = local[i][0];
+        bin.insert(bin.end(), local[i].begin() + 1, local[i].end());
+        std::vector<BinaryNode>().swap(local[i]);
+    }
+    leaf_faces_.resize(nf);
+    parallel_for(
+        nf, threads,
+        [&](std::size_t begin, std::size_t end) {
+            for (std::size_t i = begin; i < end; ++i) {
+                leaf_faces_[i] = {mesh.faces[prims[i].face], prims[i].face};
+            }
+        },
+        4096);
     nodes_.reserve(bin.size() / 3 + 1);
     collapse(bin, 0);
 }

@@ -281,3 +281,20 @@ TEST(TriangleBvh, HintNeverChangesTheAnswer)
     EXPECT_THROW(bvh.closest_from({0, 0, 0}, static_cast<std::uint32_t>(m.n_faces())),
                  InvalidInputError);
 }
+
+TEST(TriangleBvh, ParallelBuildAgreesWithBruteForce)
+{
+    // 20480 faces: above the size where the build splits into subtrees built in parallel.
+    const TriangleMesh m = shapes::icosphere(1.0, 5);
+    const TriangleBvh one(m, 1), two(m, 2);
+    EXPECT_EQ(one.memory_bytes(), two.memory_bytes());
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> u(-1.3, 1.3);
+    for (int i = 0; i < 400; ++i) {
+        const Vec3 p{u(rng), u(rng), u(rng)};
+        const ClosestPoint a = one.closest(p), b = two.closest(p);
+        ASSERT_EQ(a.face, b.face);
+        ASSERT_EQ(a.distance, b.distance);
+        ASSERT_EQ(a.distance, brute_mesh_exact(m, p));
+    }
+}

@@ -46,7 +46,9 @@ MESHDIFF_CORE_API ClosestPoint closest_point_on_triangle(const Vec3& p, const Ve
 class MESHDIFF_CORE_API TriangleBvh
 {
 public:
-    explicit TriangleBvh(const TriangleMesh& mesh);
+    //! Builds the index on up to `threads` threads (0 = all cores); the tree is the same at
+    //! any thread count.
+    explicit TriangleBvh(const TriangleMesh& mesh, int threads = 0);
     ~TriangleBvh();
     TriangleBvh(TriangleBvh&&) noexcept;
     TriangleBvh& operator=(TriangleBvh&&) noexcept;
