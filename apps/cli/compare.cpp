@@ -72,12 +72,32 @@ json run_metrics(Registry& reg, const Comparison& cmp,
                  CompareOutput* out)
 {
     json result = json::object();
+    // The metrics run concurrently on the thread budget: several have long serial stretches
+    // (topology, the curvature neighbourhoods), and the Comparison computes each piece of
+    // shared data once, whichever metric asks first. Results are gathered in the fixed order
+    // below, so the report does not depend on which finished first.
+    std::vector<MetricResult> results(metrics.size());
+    std::vector<double> seconds(metrics.size(), 0.0);
+    std::vector<ParamSet> params;
     for (const ComponentInfo* info : metrics) {
-        const ParamSet params = Registry::params_for(*info, s.overrides);
-        const auto t0 = std::chrono::steady_clock::now();
-        MetricResult r = Registry::invoke(
-            *info, [&] { return reg.metric(*info).compute(cmp, params, progress); });
-        timings[timing_prefix + std::string(info->short_name())] = seconds_since(t0);
+        params.push_back(Registry::params_for(*info, s.overrides));
+    }
+    parallel_for(
+        metrics.size(), s.concurrent_metrics ? s.threads : 1,
+        [&](std::size_t b, std::size_t e) {
+            for (std::size_t i = b; i < e; ++i) {
+                const ComponentInfo& info = *metrics[i];
+                const auto t0 = std::chrono::steady_clock::now();
+                results[i] = Registry::invoke(
+                    info, [&] { return reg.metric(info).compute(cmp, params[i], progress); });
+                seconds[i] = seconds_since(t0);
+            }
+        },
+        1);
+    for (std::size_t m = 0; m < metrics.size(); ++m) {
+        const ComponentInfo* info = metrics[m];
+        MetricResult& r = results[m];
+        timings[timing_prefix + std::string(info->short_name())] = seconds[m];
         json obj = json::object();
         for (const auto& f : r.fields) {
             const std::size_t expected = f.field.location == Location::Vertex

@@ -28,6 +28,9 @@ struct CompareSettings
     bool full_summaries = true;
     //! Keep a copy of OTHER in CompareOutput::other (the pictures of --images need it).
     bool keep_other = false;
+    //! Run the metrics at the same time on the `threads` budget (the report is the same either
+    //! way); false runs them one after another, holding one metric's temporaries at a time.
+    bool concurrent_metrics = true;
 };
 
 //! Everything one run produced: the report and the per-vertex fields of BASE, in column order.

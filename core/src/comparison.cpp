@@ -73,9 +73,10 @@ const Comparison& Comparison::reversed() const
 
 namespace {
 
-const TriangleBvh& index_of(Side& s)
+const TriangleBvh& index_of(Side& s, int threads)
 {
-    std::call_once(s.index_once, [&] { s.index = std::make_unique<TriangleBvh>(*s.mesh); });
+    std::call_once(s.index_once,
+                   [&] { s.index = std::make_unique<TriangleBvh>(*s.mesh, threads); });
     return *s.index;
 }
 
@@ -83,11 +84,11 @@ const TriangleBvh& index_of(Side& s)
 
 const TriangleBvh& Comparison::other_index() const
 {
-    return index_of(shared_->sides[flipped_ ? 0 : 1]);
+    return index_of(shared_->sides[flipped_ ? 0 : 1], threads_);
 }
 const TriangleBvh& Comparison::base_index() const
 {
-    return index_of(shared_->sides[flipped_ ? 1 : 0]);
+    return index_of(shared_->sides[flipped_ ? 1 : 0], threads_);
 }
 
 const std::vector<Vec3>& Comparison::base_vertex_normals() const

@@ -20,8 +20,11 @@ Progress::~Progress() = default;
 
 bool Progress::report(double fraction, std::string_view stage)
 {
-    if (callback_ && !callback_(fraction, stage)) {
-        cancel();
+    if (callback_) {
+        const std::lock_guard<std::mutex> lock(callback_mutex_);
+        if (!callback_(fraction, stage)) {
+            cancel();
+        }
     }
     return !cancelled();
 }

@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <functional>
+#include <mutex>
 #include <string_view>
 
 #include "meshdiff/export.h"
@@ -13,7 +14,8 @@ namespace meshdiff {
 //! \brief Receives coarse progress from long computations and carries a cancellation request.
 //!
 //! Algorithms call check() every few thousand elements; it is cheap and thread-safe. The
-//! callback, if any, runs on the calling thread and returns false to request cancellation.
+//! callback, if any, runs on the calling thread, one call at a time (metrics may report from
+//! several threads at once), and returns false to request cancellation.
 class MESHDIFF_CORE_API Progress
 {
 public:
@@ -35,6 +37,7 @@ public:
 
 private:
     Callback callback_;
+    std::mutex callback_mutex_;  //!< one callback call at a time
     std::atomic<bool> cancelled_{false};
 };
 
