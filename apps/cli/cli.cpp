@@ -414,6 +414,7 @@ int cmd_compare(Registry& reg, const Options& o, std::ostream& out)
     s.threads = o.threads;
     s.bins = o.bins;
     s.full_summaries = !o.report.empty();
+    s.keep_fields = !o.csv.empty() || !o.fields.empty() || !o.images.empty();
     s.keep_other = !o.images.empty();
     Progress progress = make_progress(o);
     const CompareOutput r = run_compare(reg, s, progress);

@@ -77,20 +77,46 @@ json run_metrics(Registry& reg, const Comparison& cmp,
     // shared data once, whichever metric asks first. Results are gathered in the fixed order
     // below, so the report does not depend on which finished first.
     std::vector<MetricResult> results(metrics.size());
+    std::vector<std::vector<Stats>> stats(metrics.size());
     std::vector<double> seconds(metrics.size(), 0.0);
     std::vector<ParamSet> params;
     for (const ComponentInfo* info : metrics) {
         params.push_back(Registry::params_for(*info, s.overrides));
     }
+    const std::vector<double>& areas = cmp.base_vertex_areas();
+    const std::vector<double> no_weights;
+    const bool keep_fields = out != nullptr && s.keep_fields;
     parallel_for(
         metrics.size(), s.concurrent_metrics ? s.threads : 1,
         [&](std::size_t b, std::size_t e) {
             for (std::size_t i = b; i < e; ++i) {
                 const ComponentInfo& info = *metrics[i];
                 const auto t0 = std::chrono::steady_clock::now();
-                results[i] = Registry::invoke(
+                MetricResult& r = results[i];
+                r = Registry::invoke(
                     info, [&] { return reg.metric(info).compute(cmp, params[i], progress); });
                 seconds[i] = seconds_since(t0);
+                // Summarised as soon as the metric is done, so that fields nobody exports are
+                // freed while the other metrics still run.
+                for (auto& f : r.fields) {
+                    const std::size_t expected = f.field.location == Location::Vertex
+                                                     ? cmp.base().n_vertices()
+                                                     : cmp.base().n_faces();
+                    if (f.field.values.size() != expected) {
+                        throw Error(info.id + ": field '" + f.field.name + "' has " +
+                                    std::to_string(f.field.values.size()) + " values for " +
+                                    std::to_string(expected) + " elements");
+                    }
+                    stats[i].push_back(
+                        f.report_key.empty()
+                            ? Stats{}
+                            : summarize(f.field.values,
+                                        f.field.location == Location::Vertex ? areas : no_weights,
+                                        default_overflow_threshold, s.bins));
+                    if (!keep_fields) {
+                        std::vector<double>().swap(f.field.values);
+                    }
+                }
             }
         },
         1);
@@ -99,41 +125,12 @@ json run_metrics(Registry& reg, const Comparison& cmp,
         MetricResult& r = results[m];
         timings[timing_prefix + std::string(info->short_name())] = seconds[m];
         json obj = json::object();
-        for (const auto& f : r.fields) {
-            const std::size_t expected = f.field.location == Location::Vertex
-                                             ? cmp.base().n_vertices()
-                                             : cmp.base().n_faces();
-            if (f.field.values.size() != expected) {
-                throw Error(info->id + ": field '" + f.field.name + "' has " +
-                            std::to_string(f.field.values.size()) + " values for " +
-                            std::to_string(expected) + " elements");
-            }
-        }
-        // The statistics of a metric's fields are independent: one task per field (each one a
-        // few selections over a million values).
-        const std::vector<double>& areas = cmp.base_vertex_areas();
-        const std::vector<double> no_weights;
-        std::vector<Stats> stats(r.fields.size());
-        parallel_for(
-            r.fields.size(), s.threads,
-            [&](std::size_t b, std::size_t e) {
-                for (std::size_t i = b; i < e; ++i) {
-                    const auto& f = r.fields[i];
-                    if (!f.report_key.empty()) {
-                        stats[i] =
-                            summarize(f.field.values,
-                                      f.field.location == Location::Vertex ? areas : no_weights,
-                                      default_overflow_threshold, s.bins);
-                    }
-                }
-            },
-            1);
         for (std::size_t i = 0; i < r.fields.size(); ++i) {
             auto& f = r.fields[i];
             if (!f.report_key.empty()) {
-                obj[f.report_key] = stats_json(stats[i]);
+                obj[f.report_key] = stats_json(stats[m][i]);
             }
-            if (out) {
+            if (keep_fields) {
                 (f.field.location == Location::Vertex ? out->vertex_fields : out->face_fields)
                     .push_back(std::move(f.field));
             }

@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: MIT
 #include "meshdiff/comparison.h"
 
+#include <map>
 #include <mutex>
+#include <utility>
 
+#include "meshdiff/errors.h"
 #include "meshdiff/geometry.h"
 
 namespace meshdiff {
@@ -35,11 +38,21 @@ struct Side
     Lazy<std::vector<ClosestPoint>> pairs[2];
 };
 
+// One entry of Comparison::cached(): its own once_flag, so that a slow `make` blocks only the
+// callers of its key.
+struct CacheEntry
+{
+    std::once_flag once;
+    std::shared_ptr<const void> value;
+};
+
 }  // namespace
 
 struct Comparison::Shared
 {
-    Side sides[2];  // 0 = base of the unflipped comparison, 1 = other
+    Side sides[2];           // 0 = base of the unflipped comparison, 1 = other
+    std::mutex cache_mutex;  // guards the map, not the entries
+    std::map<std::pair<const TriangleMesh*, std::string>, std::shared_ptr<CacheEntry>> cache;
 };
 
 Comparison::Comparison(const TriangleMesh& base, const TriangleMesh& other, std::uint64_t seed,
@@ -128,6 +141,34 @@ const std::vector<ClosestPoint>& Comparison::pairs(NormalCheck check, Progress& 
         return comparison_pairs(*base_, other_index(), base_vertex_normals(), other_face_normals(),
                                 check, threads_, progress);
     });
+}
+
+std::shared_ptr<const void> Comparison::cached(
+    const TriangleMesh& mesh, const std::string& key,
+    const std::function<std::shared_ptr<const void>()>& make) const
+{
+    if (&mesh != base_ && &mesh != other_) {
+        throw InvalidInputError("Comparison::cached: '" + key +
+                                "' asked for a mesh that is not in the comparison");
+    }
+    std::shared_ptr<CacheEntry> entry;
+    {
+        const std::lock_guard lock(shared_->cache_mutex);
+        auto& slot = shared_->cache[{&mesh, key}];
+        if (!slot) {
+            slot = std::make_shared<CacheEntry>();
+        }
+        entry = slot;
+    }
+    // call_once outside the map lock: `make` may ask for other keys.
+    std::call_once(entry->once, [&] {
+        auto value = make();
+        if (!value) {
+            throw InvalidInputError("Comparison::cached: '" + key + "' made no value");
+        }
+        entry->value = std::move(value);
+    });
+    return entry->value;
 }
 
 }  // namespace meshdiff

@@ -4,8 +4,10 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
+#include <string>
 #include <vector>
 
 #include "meshdiff/correspondence.h"
@@ -46,6 +48,37 @@ public:
     //! Comparison pairs of every BASE vertex on OTHER. \throw Cancelled
     const std::vector<ClosestPoint>& pairs(NormalCheck check = NormalCheck::Count,
                                            Progress& progress = Progress::none()) const;
+
+    //! \brief A value derived from one mesh of the pair, computed at most once per comparison
+    //! and shared by every metric and by reversed() (the key is `key` and the mesh, not the
+    //! direction).
+    //!
+    //! The value is stored type-erased and handed to any later caller with the same key, which
+    //! may be code in another plugin library: `key` must therefore name the type (and the
+    //! version of its layout) that `make` returns, e.g. "curvature::MeshNeighbourhood/2", and
+    //! every caller must cast to exactly that type. Plugins stay loaded for the life of the
+    //! process, so a value (and its deleter) made in one plugin's library is safe to hold here.
+    //!
+    //! Thread-safe: callers with the same key wait for the first `make` and share its value;
+    //! other keys are computed concurrently, and `make` may itself call cached() with another key
+    //! (with its own key it would deadlock).
+    //! When `make` throws, nothing is stored, the exception propagates and the next caller runs
+    //! its own `make`.
+    //! \pre `mesh` is base() or other(); `make` returns a non-null pointer.
+    //! \throw InvalidInputError when `mesh` is neither; whatever `make` throws.
+    std::shared_ptr<const void> cached(
+        const TriangleMesh& mesh, const std::string& key,
+        const std::function<std::shared_ptr<const void>()>& make) const;
+
+    //! The typed form of cached(): `make` returns std::shared_ptr<const T> (or convertible).
+    template <class T, class F>
+    std::shared_ptr<const T> cached(const TriangleMesh& mesh, const std::string& key,
+                                    F&& make) const
+    {
+        return std::static_pointer_cast<const T>(cached(
+            mesh, key,
+            [&]() -> std::shared_ptr<const void> { return std::shared_ptr<const T>(make()); }));
+    }
 
 private:
     struct Shared;

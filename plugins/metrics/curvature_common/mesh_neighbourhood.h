@@ -7,11 +7,15 @@
 // purpose: it is not a plugin).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
+#include <span>
 #include <vector>
 
+#include "meshdiff/comparison.h"
 #include "meshdiff/mesh.h"
 
 namespace meshdiff::curvature {
@@ -63,18 +67,15 @@ struct CurvatureFlags
     std::size_t undefined() const { return degenerate + unreferenced + no_two_face_edge; }
 };
 
-//! An edge with exactly two faces: its endpoints (v[0] < v[1]) and the two faces.
-struct TwoFaceEdge
-{
-    std::uint32_t v[2];
-    std::uint32_t f[2];
-};
-
 //! \brief Interior angles at the corners a, b, c of a triangle, in radians, each in [0, π].
 //! Computed as atan2(|u × w|, u · w), which stays accurate for small and near-π angles and gives
 //! 0 (never NaN) for a corner with a zero-length side; for a collinear triangle the middle
 //! corner gets π and the others 0, so the angles still add up to π.
 std::array<double, 3> corner_angles(const Vec3& a, const Vec3& b, const Vec3& c);
+
+//! \brief corner_angles(a, b, c)[k], computed by the same expressions (bit-identical) without
+//! the other two arctangents. \pre k is 0, 1 or 2.
+double corner_angle(const Vec3& a, const Vec3& b, const Vec3& c, int k);
 
 //! \brief Whether a triangle counts as zero-area: a repeated corner index, |ab × ac| at most
 //! 1e-12 of its longest edge squared (zero up to rounding, independent of scale and position),
@@ -83,7 +84,11 @@ std::array<double, 3> corner_angles(const Vec3& a, const Vec3& b, const Vec3& c)
 bool is_degenerate_face(const TriangleMesh& mesh, const Face& face);
 
 //! \brief The neighbourhood of every vertex of one mesh, built once in O(V + F log d) time
-//! (d the largest vertex degree) and O(V + F) memory, with no per-vertex allocation.
+//! (d the largest vertex degree) and O(V + F) memory (about 13 bytes per face and 13 per
+//! vertex), with no per-vertex allocation: the faces of every vertex (its star), the vertex
+//! classification and incident areas. The metrics walk the stars vertex by vertex, so their
+//! passes run in parallel and add up each vertex's terms in face order, the order of a
+//! face-by-face pass (the same sums to the last bit).
 //!
 //! Classification (the definitions of metric.topology's non-manifold vertices and degenerate
 //! faces):
@@ -101,11 +106,12 @@ bool is_degenerate_face(const TriangleMesh& mesh, const Face& face);
 class MeshNeighbourhood
 {
 public:
+    //! \param threads as for parallel_for (0 = all cores); the result does not depend on it.
     //! \throw InvalidInputError when an index is out of range, a coordinate is not finite, or
     //!        the mesh has 2^32 / 3 faces or more.
-    explicit MeshNeighbourhood(const TriangleMesh& mesh);
+    explicit MeshNeighbourhood(const TriangleMesh& mesh, int threads = 1);
     //! A temporary mesh would dangle.
-    explicit MeshNeighbourhood(TriangleMesh&&) = delete;
+    explicit MeshNeighbourhood(TriangleMesh&&, int = 1) = delete;
 
     const TriangleMesh& mesh() const { return *mesh_; }
     //! Per vertex: Boundary | NonManifold | Degenerate | Unreferenced bits (never NoTwoFaceEdge).
@@ -113,8 +119,12 @@ public:
     //! Per vertex: A, the total area of the non-degenerate incident triangles (mesh units
     //! squared); A > 0 exactly when the vertex is neither degenerate nor unreferenced.
     const std::vector<double>& incident_area() const { return area_; }
-    //! Every edge with exactly two faces (degenerate faces included), sorted by (v[0], v[1]).
-    const std::vector<TwoFaceEdge>& two_face_edges() const { return two_face_edges_; }
+    //! The faces that use vertex v, in increasing order; a face that repeats v (collapsed) is
+    //! listed once per corner. \pre v < mesh().n_vertices().
+    std::span<const std::uint32_t> faces_of(std::size_t v) const
+    {
+        return {star_.get() + start_[v], star_.get() + start_[v + 1]};
+    }
     //! \return whether face f is degenerate (is_degenerate_face). \pre f < mesh().n_faces().
     bool face_degenerate(std::size_t f) const { return face_degenerate_[f] != 0; }
     //! \return whether face f has a repeated corner index. \pre f < mesh().n_faces().
@@ -127,8 +137,59 @@ private:
     const TriangleMesh* mesh_;
     std::vector<std::uint8_t> flags_;
     std::vector<double> area_;
-    std::vector<TwoFaceEdge> two_face_edges_;
     std::vector<std::uint8_t> face_degenerate_;  // 0 good, 1 zero area, collapsed_ repeated index
+    std::vector<std::uint32_t> start_;           // faces_of(v) is star_[start_[v], start_[v + 1])
+    std::unique_ptr<std::uint32_t[]> star_;
 };
+
+//! \brief Calls fn(w, halves, n) for every edge (v, w) of the non-collapsed faces of v, in
+//! increasing w: halves[0 .. n) are (w << 32 | face) of its n faces in increasing face order
+//! (n = 1 boundary, 2 two-face, more non-manifold). `scratch` is reused between calls.
+template <class Fn>
+void for_each_edge_of(const MeshNeighbourhood& nb, std::uint32_t v,
+                      std::vector<std::uint64_t>& scratch, Fn&& fn)
+{
+    scratch.clear();
+    for (std::uint32_t f : nb.faces_of(v)) {
+        if (nb.face_collapsed(f)) {
+            continue;
+        }
+        // A non-collapsed face uses v once: its two edges through v.
+        const Face& t = nb.mesh().faces[f];
+        const int k = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
+        scratch.push_back(std::uint64_t{t[(k + 1) % 3]} << 32 | f);
+        scratch.push_back(std::uint64_t{t[(k + 2) % 3]} << 32 | f);
+    }
+    if (scratch.size() > 48) {
+        std::sort(scratch.begin(), scratch.end());
+    } else {
+        // A vertex has a handful of edges: insertion sort.
+        for (std::size_t i = 1; i < scratch.size(); ++i) {
+            const std::uint64_t h = scratch[i];
+            std::size_t j = i;
+            while (j > 0 && scratch[j - 1] > h) {
+                scratch[j] = scratch[j - 1];
+                --j;
+            }
+            scratch[j] = h;
+        }
+    }
+    for (std::size_t i = 0; i < scratch.size();) {
+        const std::uint64_t w = scratch[i] >> 32;
+        std::size_t j = i + 1;
+        while (j < scratch.size() && (scratch[j] >> 32) == w) {
+            ++j;
+        }
+        fn(static_cast<std::uint32_t>(w), scratch.data() + i, j - i);
+        i = j;
+    }
+}
+
+//! \brief The neighbourhood of `mesh` (base() or other() of `cmp`), built at most once per
+//! comparison and shared by the curvature metrics of both directions (Comparison::cached),
+//! on cmp.threads() threads.
+//! \throw as the MeshNeighbourhood constructor.
+std::shared_ptr<const MeshNeighbourhood> shared_neighbourhood(const Comparison& cmp,
+                                                              const TriangleMesh& mesh);
 
 }  // namespace meshdiff::curvature

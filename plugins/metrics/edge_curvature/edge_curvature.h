@@ -29,10 +29,18 @@ namespace meshdiff::curvature {
 //!        non-degenerate vertex with m = 0.
 //! \return one value per vertex: NaN exactly at degenerate, unreferenced and NoTwoFaceEdge
 //!         vertices.
+//! \param threads as for parallel_for (0 = all cores); the values do not depend on it.
 //! \throw InvalidInputError when eta is not a positive finite number or face_normals has the
 //!        wrong size.
 std::vector<double> edge_curvature(const MeshNeighbourhood& neighbourhood, double eta,
-                                   const std::vector<Vec3>& face_normals, CurvatureFlags& flags);
+                                   const std::vector<Vec3>& face_normals, CurvatureFlags& flags,
+                                   int threads = 1);
+
+//! \brief As above with the unit face normals computed on the way, by the expression of
+//! meshdiff::face_normals (so the same values), without an array of one normal per face.
+//! \throw InvalidInputError when eta is not a positive finite number.
+std::vector<double> edge_curvature(const MeshNeighbourhood& neighbourhood, double eta,
+                                   CurvatureFlags& flags, int threads = 1);
 
 //! \brief As above for a mesh, building its neighbourhood; O(V + F log d).
 //! \param flags when not null, receives the classification of every vertex.

@@ -19,12 +19,14 @@ public:
         check_mesh(cmp.other(), "OTHER");
         const double eta = params.get<double>("eta");
         curvature::CurvatureFlags base_flags, other_flags;
-        // The comparison's cached face normals: the same ones every metric of the run uses.
-        const auto base =
-            curvature::edge_curvature(cmp.base(), eta, &base_flags, &cmp.base_face_normals());
+        // The neighbourhoods the three curvature metrics share (built by the first of them).
+        // The face normals are computed on the way, as meshdiff::face_normals computes them:
+        // no metric but this one reads BASE's, and an array of them is 24 bytes a face.
+        const auto base = curvature::edge_curvature(
+            *curvature::shared_neighbourhood(cmp, cmp.base()), eta, base_flags, cmp.threads());
         progress.check(0.25, "edge curvature of BASE");
-        const auto other =
-            curvature::edge_curvature(cmp.other(), eta, &other_flags, &cmp.other_face_normals());
+        const auto other = curvature::edge_curvature(
+            *curvature::shared_neighbourhood(cmp, cmp.other()), eta, other_flags, cmp.threads());
         progress.check(0.5, "edge curvature of OTHER");
         const curvature::FieldNaming naming{"edge_curvature", "Edge curvature", "", false};
         MetricResult r;

@@ -19,14 +19,16 @@ namespace meshdiff::curvature {
 //! On a closed mesh Σ Δθ = 2π χ exactly (discrete Gauss–Bonnet).
 //! \return one value per vertex; NaN for unreferenced vertices only (a degenerate vertex keeps
 //!         its deficit, which has no area to divide).
-std::vector<double> angle_deficit(const MeshNeighbourhood& neighbourhood);
+//! \param threads as for parallel_for (0 = all cores); the values do not depend on it.
+std::vector<double> angle_deficit(const MeshNeighbourhood& neighbourhood, int threads = 1);
 
 //! \brief Gaussian curvature per vertex, K = Δθ / (A/3) (eq. 3 with ρ = 3), in 1/length².
 //! A sphere of radius r gives K → 1/r². Boundary vertices use the boundary deficit and keep
 //! their value; non-manifold vertices keep a value over all incident faces.
 //! \return one value per vertex: NaN exactly at degenerate and unreferenced vertices (never
 //!         ±inf); finite but huge values at tiny areas are left as they are.
-std::vector<double> gaussian_curvature(const MeshNeighbourhood& neighbourhood);
+//! \param threads as for parallel_for (0 = all cores); the values do not depend on it.
+std::vector<double> gaussian_curvature(const MeshNeighbourhood& neighbourhood, int threads = 1);
 
 //! \brief As above for a mesh, building its neighbourhood; O(V + F log d).
 //! \param flags when not null, receives the classification of every vertex.

@@ -17,16 +17,18 @@ public:
     {
         check_mesh(cmp.base(), "BASE");
         check_mesh(cmp.other(), "OTHER");
-        curvature::CurvatureFlags base_flags, other_flags;
-        const auto base = curvature::gaussian_curvature(cmp.base(), &base_flags);
+        // The neighbourhoods the three curvature metrics share (built by the first of them).
+        const auto base_nb = curvature::shared_neighbourhood(cmp, cmp.base());
+        const auto base = curvature::gaussian_curvature(*base_nb, cmp.threads());
         progress.check(0.25, "gaussian curvature of BASE");
-        const auto other = curvature::gaussian_curvature(cmp.other(), &other_flags);
+        const auto other_nb = curvature::shared_neighbourhood(cmp, cmp.other());
+        const auto other = curvature::gaussian_curvature(*other_nb, cmp.threads());
         progress.check(0.5, "gaussian curvature of OTHER");
         const curvature::FieldNaming naming{"gaussian_curvature", "Gaussian curvature",
                                             "1/length^2", true};
         MetricResult r;
         curvature::append_paired_fields(r, cmp, params, progress, naming, base, other);
-        curvature::append_flags(r, naming, base_flags, other_flags);
+        curvature::append_flags(r, naming, base_nb->flags(), other_nb->flags());
         return r;
     }
 };

@@ -6,6 +6,7 @@
 
 #include "meshdiff/errors.h"
 #include "meshdiff/geometry.h"
+#include "meshdiff/parallel.h"
 
 namespace meshdiff::curvature {
 
@@ -21,7 +22,7 @@ Normalization normalization_from(std::string_view name)
 }
 
 std::vector<double> mean_curvature(const MeshNeighbourhood& nb, Normalization normalization,
-                                   const std::vector<Vec3>& normals)
+                                   const std::vector<Vec3>& normals, int threads)
 {
     const TriangleMesh& mesh = nb.mesh();
     if (normals.size() != mesh.n_vertices()) {
@@ -29,47 +30,49 @@ std::vector<double> mean_curvature(const MeshNeighbourhood& nb, Normalization no
                                 " vertex normals for " + std::to_string(mesh.n_vertices()) +
                                 " vertices");
     }
-    std::vector<Vec3> sum(mesh.n_vertices());
-    for (std::size_t f = 0; f < mesh.n_faces(); ++f) {
-        const Face& t = mesh.faces[f];
-        const Vec3* p[3] = {&mesh.positions[t[0]], &mesh.positions[t[1]], &mesh.positions[t[2]]};
-        if (nb.face_collapsed(f)) {
-            // A repeated corner: the face's area is zero wherever its vertices move.
-            continue;
-        }
-        if (nb.face_degenerate(f)) {
-            for (int i = 0; i < 3; ++i) {
-                const int j = (i + 1) % 3, k = (i + 2) % 3;
-                sum[t[i]] += cross(normals[t[i]], *p[k] - *p[j]);
-            }
-            continue;
-        }
-        // cot γ = (u · w) / |u × w|, and |u × w| is twice the area at every corner.
-        const double twice_area = norm(cross(*p[1] - *p[0], *p[2] - *p[0]));
-        double cot[3];
-        for (int i = 0; i < 3; ++i) {
-            const int j = (i + 1) % 3, k = (i + 2) % 3;
-            cot[i] = dot(*p[j] - *p[i], *p[k] - *p[i]) / twice_area;
-        }
-        for (int i = 0; i < 3; ++i) {
-            const int j = (i + 1) % 3, k = (i + 2) % 3;
-            // Edge ij is opposite corner k, edge ik opposite corner j (eq. 4, one face's share).
-            sum[t[i]] += cot[k] * (*p[i] - *p[j]) + cot[j] * (*p[i] - *p[k]);
-        }
-    }
     const auto& flags = nb.vertex_flags();
     const auto& area = nb.incident_area();
     // Standard divides by 4·A/3, the paper by 4A.
     const double scale = normalization == Normalization::Standard ? 0.75 : 0.25;
     std::vector<double> h(mesh.n_vertices());
-    for (std::size_t v = 0; v < h.size(); ++v) {
-        if (flags[v] & undefined_bits) {
-            h[v] = std::numeric_limits<double>::quiet_NaN();
-            continue;
-        }
-        const double magnitude = scale * norm(sum[v]) / area[v];
-        h[v] = dot(sum[v], normals[v]) < 0 ? -magnitude : magnitude;
-    }
+    parallel_for(
+        h.size(), threads,
+        [&](std::size_t begin, std::size_t end) {
+            for (std::size_t v = begin; v < end; ++v) {
+                if (flags[v] & undefined_bits) {
+                    h[v] = std::numeric_limits<double>::quiet_NaN();
+                    continue;
+                }
+                // The faces of v in face order: each term is added as a face-by-face pass adds
+                // it, so the sum is the same to the last bit.
+                Vec3 sum{};
+                for (std::uint32_t f : nb.faces_of(v)) {
+                    if (nb.face_collapsed(f)) {
+                        // A repeated corner: the face's area is zero wherever its vertices move.
+                        continue;
+                    }
+                    const Face& t = mesh.faces[f];
+                    const int i = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
+                    const int j = (i + 1) % 3, k = (i + 2) % 3;
+                    const Vec3* p[3] = {&mesh.positions[t[0]], &mesh.positions[t[1]],
+                                        &mesh.positions[t[2]]};
+                    if (nb.face_degenerate(f)) {
+                        sum += cross(normals[v], *p[k] - *p[j]);
+                        continue;
+                    }
+                    // cot γ = (u · w) / |u × w|, and |u × w| is twice the area at every corner.
+                    const double twice_area = norm(cross(*p[1] - *p[0], *p[2] - *p[0]));
+                    const double cot_j = dot(*p[k] - *p[j], *p[i] - *p[j]) / twice_area;
+                    const double cot_k = dot(*p[i] - *p[k], *p[j] - *p[k]) / twice_area;
+                    // Edge ij is opposite corner k, edge ik opposite corner j (eq. 4, one face's
+                    // share).
+                    sum += cot_k * (*p[i] - *p[j]) + cot_j * (*p[i] - *p[k]);
+                }
+                const double magnitude = scale * norm(sum) / area[v];
+                h[v] = dot(sum, normals[v]) < 0 ? -magnitude : magnitude;
+            }
+        },
+        1024);
     return h;
 }
 

@@ -39,10 +39,11 @@ Normalization normalization_from(std::string_view name);
 //! \param vertex_normals unit vertex normals (meshdiff::vertex_normals), one per vertex.
 //! \pre vertex_normals.size() == neighbourhood.mesh().n_vertices()
 //! \return one value per vertex: NaN exactly at degenerate and unreferenced vertices (never ±inf).
+//! \param threads as for parallel_for (0 = all cores); the values do not depend on it.
 //! \throw InvalidInputError when vertex_normals has the wrong size.
 std::vector<double> mean_curvature(const MeshNeighbourhood& neighbourhood,
                                    Normalization normalization,
-                                   const std::vector<Vec3>& vertex_normals);
+                                   const std::vector<Vec3>& vertex_normals, int threads = 1);
 
 //! \brief As above for a mesh, building its neighbourhood; O(V + F log d).
 //! \param flags when not null, receives the classification of every vertex.

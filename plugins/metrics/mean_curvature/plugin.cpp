@@ -29,13 +29,15 @@ public:
         check_mesh(cmp.other(), "OTHER");
         const auto normalization =
             curvature::normalization_from(params.get<std::string>("normalization"));
-        curvature::CurvatureFlags base_flags, other_flags;
-        // The comparison's cached vertex normals: the same ones every metric of the run uses.
-        const auto base = curvature::mean_curvature(cmp.base(), normalization, &base_flags,
-                                                    &cmp.base_vertex_normals());
+        // The neighbourhoods the three curvature metrics share (built by the first of them) and
+        // the comparison's cached vertex normals: the same ones every metric of the run uses.
+        const auto base_nb = curvature::shared_neighbourhood(cmp, cmp.base());
+        const auto base = curvature::mean_curvature(*base_nb, normalization,
+                                                    cmp.base_vertex_normals(), cmp.threads());
         progress.check(0.2, "mean curvature of BASE");
-        const auto other = curvature::mean_curvature(cmp.other(), normalization, &other_flags,
-                                                     &cmp.other_vertex_normals());
+        const auto other_nb = curvature::shared_neighbourhood(cmp, cmp.other());
+        const auto other = curvature::mean_curvature(*other_nb, normalization,
+                                                     cmp.other_vertex_normals(), cmp.threads());
         progress.check(0.4, "mean curvature of OTHER");
         const curvature::FieldNaming naming{"mean_curvature", "Mean curvature", "1/length", true};
         MetricResult r;
@@ -47,7 +49,7 @@ public:
         unsigned_naming.signed_values = false;
         curvature::append_paired_fields(r, cmp, params, progress, unsigned_naming, absolute(base),
                                         absolute(other), "_abs");
-        curvature::append_flags(r, naming, base_flags, other_flags);
+        curvature::append_flags(r, naming, base_nb->flags(), other_nb->flags());
         return r;
     }
 };

@@ -36,11 +36,13 @@ public:
     MetricResult compute(const Comparison& cmp, const ParamSet&, Progress&) const override
     {
         MetricResult r;
-        const auto base = topology::count_topology(cmp.base());
+        const auto base = topology::count_topology(cmp.base(), cmp.threads());
         add_counts(r, "base", base);
         // A mesh against itself (`info`, summaries) is counted once.
         add_counts(r, "other",
-                   &cmp.base() == &cmp.other() ? base : topology::count_topology(cmp.other()));
+                   &cmp.base() == &cmp.other()
+                       ? base
+                       : topology::count_topology(cmp.other(), cmp.threads()));
         return r;
     }
 };

@@ -30,7 +30,12 @@ struct TopologyCounts
     std::size_t inconsistent_edges = 0;  //!< two-face edges walked in the same direction
 };
 
-//! Counts everything in one pass over sorted half-edges: O(F log F).
-TopologyCounts count_topology(const TriangleMesh& mesh);
+//! \brief Counts everything in one pass over the vertex stars (the faces of each vertex):
+//! O(V + F) time for bounded vertex degree (O(d log d) at a vertex with over 24 faces), about
+//! 24 bytes per face of temporary memory (a closed mesh has V ~ F/2).
+//! \param threads as for parallel_for (0 = all cores); the counts are the same at any value.
+//! \pre every face index is a vertex of `mesh`.
+//! \throw InvalidInputError for 2^31 faces or more, or a vertex with more than 2^29 faces.
+TopologyCounts count_topology(const TriangleMesh& mesh, int threads = 1);
 
 }  // namespace meshdiff::topology

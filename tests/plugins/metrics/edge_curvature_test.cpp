@@ -17,6 +17,7 @@
 #include "meshdiff/shapes.h"
 #include "mesh_checks.h"
 #include "metric_checks.h"
+#include "curvature_test_meshes.h"
 #include "test_support.h"
 
 using namespace meshdiff;
@@ -263,4 +264,27 @@ TEST(EdgeCurvaturePlugin, EmptyMeshIsInvalidInput)
     const Comparison cmp(good, empty);
     EXPECT_THROW(reg.metric(info).compute(cmp, Registry::params_for(info, {}), Progress::none()),
                  InvalidInputError);
+}
+
+TEST(EdgeCurvature, SharedNeighbourhoodGivesTheUncachedValuesAtAnyThreadCount)
+{
+    const TriangleMesh base = test::defect_sphere();
+    const TriangleMesh other = shapes::icosphere(1, 3);
+    const Comparison cmp(base, other, 0, 4);
+    const auto nb = shared_neighbourhood(cmp, base);
+    CurvatureFlags flags;
+    const auto uncached = edge_curvature(base, 0.3, &flags);
+    for (int threads : {1, 2, 4}) {
+        CurvatureFlags cached_flags;
+        EXPECT_TRUE(test::same_bits(
+            edge_curvature(*nb, 0.3, cmp.base_face_normals(), cached_flags, threads), uncached))
+            << threads;
+        EXPECT_EQ(cached_flags.bits, flags.bits);
+        EXPECT_EQ(cached_flags.no_two_face_edge, flags.no_two_face_edge);
+        // The normals computed on the way are meshdiff::face_normals to the last bit.
+        CurvatureFlags own_flags;
+        EXPECT_TRUE(test::same_bits(edge_curvature(*nb, 0.3, own_flags, threads), uncached))
+            << threads;
+        EXPECT_EQ(own_flags.bits, flags.bits);
+    }
 }

@@ -16,6 +16,7 @@
 #include "mesh_checks.h"
 #include "metric_checks.h"
 #include "test_support.h"
+#include "curvature_test_meshes.h"
 
 using namespace meshdiff;
 using namespace meshdiff::curvature;
@@ -362,4 +363,31 @@ TEST(GaussianCurvaturePlugin, CountsFlaggedVerticesOfBothMeshes)
     EXPECT_EQ(unreferenced_other, 1.0);
     ASSERT_EQ(r.warnings.size(), 1u);
     EXPECT_NE(r.warnings[0].find("OTHER"), std::string::npos);
+}
+
+TEST(GaussianCurvature, SharedNeighbourhoodIsBuiltOnceAndGivesTheUncachedValues)
+{
+    const TriangleMesh base = test::defect_sphere();
+    const TriangleMesh other = shapes::icosphere(1, 3);
+    const Comparison cmp(base, other, 0, 4);
+    const auto nb = shared_neighbourhood(cmp, base);
+    EXPECT_EQ(shared_neighbourhood(cmp, base), nb);
+    // The reversed comparison has the same meshes: the same neighbourhoods.
+    EXPECT_EQ(shared_neighbourhood(cmp.reversed(), base), nb);
+    EXPECT_EQ(shared_neighbourhood(cmp.reversed(), other), shared_neighbourhood(cmp, other));
+    EXPECT_NE(shared_neighbourhood(cmp, other), nb);
+
+    CurvatureFlags flags;
+    const auto uncached = gaussian_curvature(base, &flags);
+    EXPECT_GT(flags.non_manifold, 0u);
+    EXPECT_GT(flags.unreferenced, 0u);
+    EXPECT_EQ(nb->vertex_flags(), flags.bits);
+    // Parallel over the vertices and serial: the same sums to the last bit.
+    for (int threads : {1, 2, 4}) {
+        EXPECT_TRUE(test::same_bits(gaussian_curvature(*nb, threads), uncached)) << threads;
+        EXPECT_TRUE(
+            test::same_bits(angle_deficit(*nb, threads), angle_deficit(MeshNeighbourhood(base))))
+            << threads;
+        EXPECT_EQ(MeshNeighbourhood(base, threads).incident_area(), nb->incident_area());
+    }
 }

@@ -14,6 +14,7 @@
 #include "meshdiff/shapes.h"
 #include "mesh_checks.h"
 #include "metric_checks.h"
+#include "curvature_test_meshes.h"
 #include "test_support.h"
 
 using namespace meshdiff;
@@ -291,4 +292,23 @@ TEST(MeanCurvaturePlugin, SignedDifferenceAndPaperNormalization)
         EXPECT_NEAR(field_of(r, "difference_abs")->field.values[v], 0, 1e-12);
     }
     EXPECT_EQ(field_of(r, "difference")->field.kind, FieldKind::Signed);
+}
+
+TEST(MeanCurvature, SharedNeighbourhoodGivesTheUncachedValuesAtAnyThreadCount)
+{
+    const TriangleMesh base = test::defect_sphere();
+    const TriangleMesh other = shapes::icosphere(1, 3);
+    const Comparison cmp(base, other, 0, 4);
+    const auto nb = shared_neighbourhood(cmp, base);
+    for (const auto normalization : {Normalization::Standard, Normalization::Paper}) {
+        CurvatureFlags flags;
+        const auto uncached = mean_curvature(base, normalization, &flags);
+        EXPECT_EQ(nb->vertex_flags(), flags.bits);
+        EXPECT_GT(flags.degenerate + flags.unreferenced, 0u);
+        for (int threads : {1, 2, 4}) {
+            EXPECT_TRUE(test::same_bits(
+                mean_curvature(*nb, normalization, cmp.base_vertex_normals(), threads), uncached))
+                << threads;
+        }
+    }
 }

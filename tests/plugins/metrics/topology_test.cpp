@@ -166,3 +166,47 @@ TEST(Topology, CowBurkardtHasTwelveFlippedEdges)
     reg.load_directory(test::plugin_dir());
     EXPECT_EQ(count_topology(load_mesh(reg, data_path_.string())).inconsistent_edges, 12u);
 }
+
+TEST(Topology, CountsDoNotDependOnTheThreadCount)
+{
+    // More vertices than one parallel chunk, with a pinch, a repeated corner, a three-face edge,
+    // a hole and an unreferenced vertex.
+    TriangleMesh m = shapes::icosphere(1, 4);
+    const TriangleMesh b = shapes::icosphere(0.5, 2);
+    const auto offset = static_cast<std::uint32_t>(m.positions.size());
+    for (const Vec3& p : b.positions) {
+        m.positions.push_back(p + Vec3{1.5, 0, 0});
+    }
+    for (Face f : b.faces) {
+        for (auto& v : f) {
+            v = v == 0 ? 0 : v + offset;
+        }
+        m.faces.push_back(f);
+    }
+    m.faces.push_back({m.faces[7][0], m.faces[7][0], m.faces[7][1]});
+    m.faces.push_back({m.faces[11][0], m.faces[11][1], offset + 5});
+    m.faces.erase(m.faces.begin() + 20);
+    const auto serial = count_topology(m, 1);
+    EXPECT_EQ(serial.unreferenced_vertices, 1u);
+    EXPECT_EQ(serial.degenerate_faces, 1u);
+    EXPECT_GE(serial.non_manifold_edges, 1u);
+    EXPECT_GE(serial.non_manifold_vertices, 3u);
+    // The hole, and the flap's two free edges (its third edge is the three-face one).
+    EXPECT_EQ(serial.boundary_loops, 2u);
+    EXPECT_EQ(serial.boundary_edges, 5u);
+    EXPECT_EQ(serial.components, 1u);
+    for (int threads : {0, 2, 4}) {
+        const auto t = count_topology(m, threads);
+        EXPECT_EQ(t.edges, serial.edges);
+        EXPECT_EQ(t.components, serial.components);
+        EXPECT_EQ(t.boundary_edges, serial.boundary_edges);
+        EXPECT_EQ(t.boundary_loops, serial.boundary_loops);
+        EXPECT_EQ(t.euler_characteristic, serial.euler_characteristic);
+        EXPECT_EQ(t.genus, serial.genus);
+        EXPECT_EQ(t.closed_components, serial.closed_components);
+        EXPECT_EQ(t.non_manifold_edges, serial.non_manifold_edges);
+        EXPECT_EQ(t.non_manifold_vertices, serial.non_manifold_vertices);
+        EXPECT_EQ(t.degenerate_faces, serial.degenerate_faces);
+        EXPECT_EQ(t.inconsistent_edges, serial.inconsistent_edges);
+    }
+}
