@@ -4,9 +4,10 @@
 # policies on a smooth gen:isosurface (~1M faces at resolution 400) reduced to TARGET faces.
 #   bench/simplify/run.sh [RESOLUTION] [TARGET_FACES]
 # Env: MESHDIFF_BENCH_BUILD (build folder, default build-bench), MESHDIFF_JOBS (default 2).
-# Prints one row per method: simplification wall and CPU time (in-process, without I/O; CPU
-# time is the fairer number on a shared machine), whole-process peak
-# RSS (/usr/bin/time, includes reading the input), faces reached, and the measured symmetric
+# Prints one row per method (simplifier.quadric with its defaults: passes on all cores; then on
+# one thread; then its heap schedule): simplification wall and CPU time (in-process, without
+# I/O; CPU time, of all threads together, is the fairer number on a shared machine), peak
+# whole-process RSS (/usr/bin/time, includes reading the input), faces reached, and the symmetric
 # Hausdorff distance to the input (metric.hausdorff's bounded algorithm, upper bound).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -32,9 +33,11 @@ fine="$dir/simplify_fine_$res.off"
 [ -f "$fine" ] || "$bin/bench_simplify" gen "$res" "$fine"
 echo "input: gen:isosurface?resolution=$res ($(head -2 "$fine" | tail -1 | awk '{print $2}') faces) -> $target faces"
 printf "%-26s %9s %9s %9s %9s %11s\n" method wall_s cpu_s rss_MB faces H_sym
-row() { # label, output, command...
-  local label=$1 out=$2; shift 2
-  /usr/bin/time -f "%M" -o /tmp/meshdiff_simplify_rss "$@" "$out" "$target" >/tmp/meshdiff_simplify_out
+row() { # label, output, extra arguments after the target (unquoted, may be empty), command...
+  local label=$1 out=$2 extra=$3; shift 3
+  # shellcheck disable=SC2086
+  /usr/bin/time -f "%M" -o /tmp/meshdiff_simplify_rss "$@" "$out" "$target" $extra \
+    >/tmp/meshdiff_simplify_out
   local secs cpu faces rss h
   secs=$(awk '{print $2}' /tmp/meshdiff_simplify_out)
   cpu=$(awk '{print $4}' /tmp/meshdiff_simplify_out)
@@ -43,7 +46,10 @@ row() { # label, output, command...
   h=$("$bin/bench_simplify" hsym "$fine" "$out" | awk '{print $2}')
   printf "%-26s %9s %9s %9s %9s %11s\n" "$label" "$secs" "$cpu" "$rss" "$faces" "$h"
 }
-row "simplifier.quadric" "$dir/simplify_quadric.off" "$bin/bench_simplify" quadric "$fine"
-row "meshoptimizer 0.18" "$dir/simplify_meshopt.off" "$bin/bench_simplify" meshopt "$fine"
-row "OpenMesh ModQuadric" "$dir/simplify_openmesh.off" "$bin/bench_simplify_openmesh" "$fine"
-row "CGAL 5.5 GH plane" "$dir/simplify_cgal.off" "$bin/bench_simplify_cgal" "$fine"
+row "simplifier.quadric" "$dir/simplify_quadric.off" "" "$bin/bench_simplify" quadric "$fine"
+row "quadric, 1 thread" "$dir/simplify_quadric_1.off" "1" "$bin/bench_simplify" quadric "$fine"
+row "quadric schedule=heap" "$dir/simplify_quadric_heap.off" "1 heap" "$bin/bench_simplify" quadric \
+  "$fine"
+row "meshoptimizer 0.18" "$dir/simplify_meshopt.off" "" "$bin/bench_simplify" meshopt "$fine"
+row "OpenMesh ModQuadric" "$dir/simplify_openmesh.off" "" "$bin/bench_simplify_openmesh" "$fine"
+row "CGAL 5.5 GH plane" "$dir/simplify_cgal.off" "" "$bin/bench_simplify_cgal" "$fine"

@@ -1,11 +1,15 @@
 // SPDX-License-Identifier: MIT
 // meshdiff side of the simplification benchmark (bench/simplify/run.sh):
 //   bench_simplify gen RESOLUTION FINE.off               the gen:isosurface workload
-//   bench_simplify quadric IN OUT.off TARGET_FACES       simplifier.quadric, default settings
+//   bench_simplify quadric IN OUT.off TARGET_FACES [THREADS [heap]]
+//                                                        simplifier.quadric, default settings
+//                                                        (THREADS 0 = all cores; heap: the
+//                                                        heap schedule instead of passes)
 //   bench_simplify meshopt IN OUT.off TARGET_FACES       meshoptimizer 0.18 meshopt_simplify
 //   bench_simplify hsym FINE COARSE                      symmetric Hausdorff (metric.hausdorff)
-// The simplifiers print "seconds S cpu C faces F": wall and CPU time of the simplification
-// alone (no reading/writing);
+// The simplifiers print "seconds S cpu C faces F": wall and CPU time (of the process, all
+// threads together) of the simplification alone (no reading/writing); quadric adds
+// "error E", its reported_error;
 // hsym prints "hsym H fine_to_coarse A coarse_to_fine B" (upper bounds, slack 1e-5 diag).
 #include <chrono>
 #include <ctime>
@@ -75,10 +79,10 @@ int main(int argc, char** argv)
 {
     const std::string mode = argc > 1 ? argv[1] : "";
     if (!((mode == "gen" && argc == 4) || (mode == "hsym" && argc == 4) ||
-          ((mode == "quadric" || mode == "meshopt") && argc == 5))) {
+          (mode == "meshopt" && argc == 5) || (mode == "quadric" && argc >= 5 && argc <= 7))) {
         std::fprintf(stderr,
-                     "usage: bench_simplify gen RES FINE.off | quadric|meshopt IN OUT.off "
-                     "TARGET | hsym FINE COARSE\n");
+                     "usage: bench_simplify gen RES FINE.off | quadric IN OUT.off TARGET "
+                     "[THREADS [heap]] | meshopt IN OUT.off TARGET | hsym FINE COARSE\n");
         return 2;
     }
     Registry reg;
@@ -108,19 +112,29 @@ int main(int argc, char** argv)
         const std::size_t target = std::strtoull(argv[4], nullptr, 10);
         double seconds = 0;
         TriangleMesh out;
+        double reported = -1;
         const std::clock_t c0 = std::clock();
         if (mode == "quadric") {
             const auto t0 = std::chrono::steady_clock::now();
+            quadric::Settings settings;
+            if (argc > 5)
+                settings.threads = std::atoi(argv[5]);
+            if (argc > 6 && std::string(argv[6]) == "heap")
+                settings.schedule = quadric::Schedule::Heap;
             SimplifyResult r = quadric::simplify(
-                in, {SimplifyTarget::Kind::FaceCount, static_cast<double>(target)}, {});
+                in, {SimplifyTarget::Kind::FaceCount, static_cast<double>(target)}, settings);
             seconds = seconds_since(t0);
             out = std::move(r.mesh);
+            reported = r.reported_error;
         } else {
             out = run_meshopt(in, target, seconds);
         }
         const double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
         save_mesh(reg, out, argv[3]);
-        std::printf("seconds %.3f cpu %.3f faces %zu\n", seconds, cpu, out.n_faces());
+        std::printf("seconds %.3f cpu %.3f faces %zu", seconds, cpu, out.n_faces());
+        if (reported >= 0)
+            std::printf(" error %.4g", reported);
+        std::printf("\n");
     } catch (const std::exception& e) {
         std::fprintf(stderr, "bench_simplify: %s\n", e.what());
         return 1;

@@ -24,6 +24,8 @@ public:
     {
         quadric::Settings s;
         s.placement = placement_from(params.get<std::string>("placement"));
+        s.schedule = params.get<std::string>("schedule") == "heap" ? quadric::Schedule::Heap
+                                                                   : quadric::Schedule::Passes;
         s.area_weighted = params.get<bool>("area_weighted");
         s.boundary_weight = params.get<double>("boundary_weight");
         s.preserve_boundary = params.get<bool>("preserve_boundary");
@@ -46,6 +48,16 @@ std::vector<ParamSpec> params()
          .type = ParamType::Choice,
          .default_value = std::string("optimal"),
          .choices = {"optimal", "memoryless", "endpoints"}},
+        {.key = "schedule",
+         .label = "Schedule",
+         .help =
+             "passes: each pass sorts every edge's collapse by cost and does them in that "
+             "order, skipping edges next to a collapse of the pass, then repeats (fast, "
+             "after meshoptimizer); heap: always the cheapest collapse next (Garland-Heckbert's "
+             "strict order, about 3x slower, somewhat smaller error).",
+         .type = ParamType::Choice,
+         .default_value = std::string("passes"),
+         .choices = {"passes", "heap"}},
         {.key = "area_weighted",
          .label = "Area-weighted quadrics",
          .help = "Weight each face plane by the face's area, so small faces do not count as much "
@@ -95,15 +107,17 @@ void register_components(Registrar& r)
         {.id = "simplifier.quadric",
          .display_name = "Quadric edge collapse (Garland-Heckbert)",
          .description =
-             "Edge collapse ordered by the quadric error metric of Garland & Heckbert 1997 "
-             "(area-weighted face planes, boundary constraint planes, optimal placement), with "
+             "Edge collapse by the quadric error metric of Garland & Heckbert 1997 "
+             "(area-weighted face planes, boundary constraint planes, optimal placement), in "
+             "batched passes of cost-sorted collapses (after meshoptimizer) or in strict heap "
+             "order, with "
              "link-condition, fold-over and needle checks, so a closed manifold stays closed, "
              "manifold and of the same genus. Non-manifold vertices are locked. reported_error "
              "is the largest sqrt(Q(p)/W) of the accepted collapses, in mesh units: the "
              "weighted RMS distance from the placed vertex to the input planes merged into it "
              "(an estimate, not a Hausdorff bound). vertex_origin is the surviving input vertex "
              "of each collapse chain.",
-         .version = "1.0",
+         .version = "1.1",
          .params = params()},
         [] { return std::unique_ptr<Simplifier>(new QuadricSimplifier); });
 }

@@ -5,12 +5,20 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
+#include <cstdlib>
 #include <limits>
 #include <numbers>
 #include <string>
+#include <new>
 #include <vector>
 
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
+
 #include "meshdiff/errors.h"
+#include "meshdiff/parallel.h"
 
 namespace meshdiff::quadric {
 namespace {
@@ -87,6 +95,65 @@ Quadric operator+(Quadric a, const Quadric& b)
     return a;
 }
 
+//! Allocator of the large arrays: on Linux, blocks of 4 MiB and more are 2 MiB aligned and
+//! marked for transparent huge pages (where THP is "madvise"), which halves the cost of first
+//! touching them: the page faults of ~150 MB of fresh arrays were a third of a 1M-face run.
+template <class T>
+struct BigAllocator
+{
+    using value_type = T;
+    BigAllocator() = default;
+    template <class U>
+    BigAllocator(const BigAllocator<U>&)
+    {
+    }
+    T* allocate(std::size_t n)
+    {
+        std::size_t bytes = n * sizeof(T);
+        void* p = nullptr;
+#ifdef __linux__
+        constexpr std::size_t huge = std::size_t{2} << 20;
+        if (bytes >= 2 * huge) {
+            bytes = (bytes + huge - 1) / huge * huge;
+            p = std::aligned_alloc(huge, bytes);
+            if (p)
+                madvise(p, bytes, MADV_HUGEPAGE);
+        }
+#endif
+        if (!p)
+            p = std::malloc(std::max<std::size_t>(bytes, 1));
+        if (!p)
+            throw std::bad_alloc();
+        return static_cast<T*>(p);
+    }
+    void deallocate(T* p, std::size_t)
+    {
+        std::free(p);
+    }
+    template <class U>
+    bool operator==(const BigAllocator<U>&) const
+    {
+        return true;
+    }
+};
+template <class T>
+using Big = std::vector<T, BigAllocator<T>>;
+
+//! A hint to fetch the cache line at p (no effect where the compiler has no such builtin).
+inline void prefetch_line(const void* p)
+{
+#if defined(__GNUC__) || defined(__clang__)
+    __builtin_prefetch(p);
+#else
+    (void)p;
+#endif
+}
+
+struct Edge
+{
+    std::uint32_t a, b;
+};
+
 struct EdgeEval
 {
     double cost = infinite;   //!< Q(p): the order of collapses (GH's summed weighted error)
@@ -129,7 +196,8 @@ public:
           n_vertices_(input.n_vertices())
     {
         vert_.resize(n_vertices_);
-        for (std::size_t v = 0; v < n_vertices_; ++v) vert_[v].pos = input.positions[v];
+        hot_.resize(n_vertices_);
+        for (std::size_t v = 0; v < n_vertices_; ++v) hot_[v].pos = input.positions[v];
         frec_.reserve(input.n_faces());
         for (const Face& f : input.faces) {
             if (f[0] == f[1] || f[1] == f[2] || f[0] == f[2]) {
@@ -138,8 +206,8 @@ public:
             }
             FaceRec r;
             r.v = f;
-            const Vec3 n = normalized(
-                cross(vert_[f[1]].pos - vert_[f[0]].pos, vert_[f[2]].pos - vert_[f[0]].pos));
+            const Vec3 n =
+                normalized(cross(hot_[f[1]].pos - hot_[f[0]].pos, hot_[f[2]].pos - hot_[f[0]].pos));
             if (is_finite(n))
                 r.n = {float(n.x), float(n.y), float(n.z)};
             frec_.push_back(r);
@@ -148,62 +216,35 @@ public:
         for (std::size_t f = 0; f < frec_.size(); ++f) {
             for (int k = 0; k < 3; ++k) {
                 const std::uint32_t c = static_cast<std::uint32_t>(3 * f + k);
-                frec_[f].next[k] = vert_[frec_[f].v[k]].head;
-                vert_[frec_[f].v[k]].head = c;
+                frec_[f].next[k] = hot_[frec_[f].v[k]].head;
+                hot_[frec_[f].v[k]].head = c;
             }
         }
         const std::size_t nv = n_vertices_;
         alive_.assign(nv, 0);
-        for (std::size_t v = 0; v < nv; ++v) alive_[v] = vert_[v].head != nil;
+        for (std::size_t v = 0; v < nv; ++v) alive_[v] = hot_[v].head != nil;
         locked_.assign(nv, 0);
         boundary_.assign(nv, 0);
+        twoway_.assign(nv, 0);
         stalled_.assign(nv, 0);
         count_.assign(nv, 0);
         local_.assign(nv, 0);
         if (memoryless_)
             boundary_quadric_.assign(nv, Quadric{});
-        heap_index_.assign(nv, nil);
         classify_vertices();
         for (std::size_t f = 0; f < frec_.size(); ++f) add_face_planes(f);
         if (memoryless_) {
             for (std::size_t v = 0; v < nv; ++v) vert_[v].q += boundary_quadric_[v];
         }
-        initial_costs();
     }
 
     void run(std::size_t face_target, double max_error, Progress& progress)
     {
         max_error_limit_ = max_error;
-        const std::size_t start = live_faces_;
-        const double span = start > face_target ? static_cast<double>(start - face_target) : 1.0;
-        std::size_t iteration = 0;
-        while (live_faces_ > face_target && !heap_.empty()) {
-            if ((++iteration & 4095u) == 0) {
-                progress.check(std::min(1.0, static_cast<double>(start - live_faces_) / span),
-                               "simplify");
-            }
-            const std::uint32_t v = heap_[0].v;
-            const std::uint32_t w = vert_[v].best;
-            if (w == nil || !alive_[w]) {
-                update_full(v);
-                continue;
-            }
-            // lazy update: a cost may have grown since it was queued (memoryless quadrics of the
-            // 2-ring change without notice); requeue with the true cost and look again.
-            const EdgeEval e = evaluate(v, w);
-            if (e.cost > heap_[0].cost) {
-                update_full(v);
-                continue;
-            }
-            std::uint32_t survivor = v;
-            if (e.error > max_error_limit_ || !acceptable(v, w, e.pos, survivor)) {
-                reconsider(v);
-                continue;
-            }
-            const std::uint32_t removed = survivor == v ? w : v;
-            collapse(survivor, removed, e.pos);
-            max_error_ = std::max(max_error_, e.error);
-            ++collapses_;
+        if (settings_.schedule == Schedule::Heap) {
+            run_heap(face_target, progress);
+        } else {
+            run_passes(face_target, progress);
         }
     }
 
@@ -220,8 +261,8 @@ public:
             if (remap[v] == nil)
                 continue;
             remap[v] = static_cast<std::uint32_t>(r.mesh.positions.size());
-            r.mesh.positions.push_back(vert_[v].pos);
-            r.vertex_origin.push_back(static_cast<std::uint32_t>(v));
+            r.mesh.positions.push_back(hot_[v].pos);
+            r.vertex_origin.push_back(origin_.empty() ? static_cast<std::uint32_t>(v) : origin_[v]);
         }
         r.mesh.faces.reserve(live_faces_);
         for (std::size_t f = 0; f < frec_.size(); ++f) {
@@ -248,11 +289,343 @@ public:
     std::size_t live_faces() const { return live_faces_; }
 
 private:
+    //! The heap schedule (Schedule::Heap): always the cheapest queued collapse next.
+    void run_heap(std::size_t face_target, Progress& progress)
+    {
+        heap_index_.assign(n_vertices_, nil);
+        best_.assign(n_vertices_, nil);
+        best_cost_.assign(n_vertices_, std::numeric_limits<float>::infinity());
+        initial_costs();
+        const std::size_t start = live_faces_;
+        const double span = start > face_target ? static_cast<double>(start - face_target) : 1.0;
+        std::size_t iteration = 0;
+        while (live_faces_ > face_target && !heap_.empty()) {
+            if ((++iteration & 4095u) == 0) {
+                progress.check(std::min(1.0, static_cast<double>(start - live_faces_) / span),
+                               "simplify");
+            }
+            const std::uint32_t v = heap_[0].v;
+            const std::uint32_t w = best_[v];
+            if (w == nil || !alive_[w]) {
+                update_full(v);
+                continue;
+            }
+            // lazy update: a cost may have grown since it was queued (memoryless quadrics of the
+            // 2-ring change without notice); requeue with the true cost and look again.
+            const EdgeEval e = evaluate(v, w);
+            if (e.cost > heap_[0].cost) {
+                update_full(v);
+                continue;
+            }
+            std::uint32_t survivor = v;
+            if (e.error > max_error_limit_ || !acceptable(v, w, e.pos, survivor)) {
+                reconsider(v);
+                continue;
+            }
+            const std::uint32_t removed = survivor == v ? w : v;
+            collapse(survivor, removed, e.pos);
+            max_error_ = std::max(max_error_, e.error);
+            ++collapses_;
+        }
+    }
+
+    //! One collapse candidate of a pass: a half-edge standing for its edge, and the edge's cost
+    //! rounded to float. The half-edge's face gives the ends as they are now (see run_passes).
+    struct Candidate
+    {
+        std::uint32_t key;  //!< the bits of the cost rounded to float; ~0 for no collapse
+        std::uint32_t he;   //!< half-edge 3·face + k: corner k to corner k + 1
+    };
+
+    //! Drops dead faces and vertices, keeping the order of the rest (so the output does not
+    //! change): the next passes then walk dense arrays, which stay in cache much better.
+    void compact()
+    {
+        if (origin_.empty()) {
+            origin_.resize(n_vertices_);
+            for (std::size_t v = 0; v < n_vertices_; ++v)
+                origin_[v] = static_cast<std::uint32_t>(v);
+        }
+        std::vector<std::uint32_t>& remap = count_;  // free after classify_vertices
+        std::uint32_t nn = 0;
+        for (std::size_t v = 0; v < n_vertices_; ++v) {
+            if (!alive_[v]) {
+                remap[v] = nil;
+                continue;
+            }
+            remap[v] = nn;
+            vert_[nn] = vert_[v];
+            hot_[nn].pos = hot_[v].pos;
+            hot_[nn].head = nil;
+            hot_[nn].mark = 0;
+            alive_[nn] = 1;
+            locked_[nn] = locked_[v];
+            boundary_[nn] = boundary_[v];
+            twoway_[nn] = twoway_[v];
+            stalled_[nn] = stalled_[v];
+            origin_[nn] = origin_[v];
+            if (memoryless_)
+                boundary_quadric_[nn] = boundary_quadric_[v];
+            ++nn;
+        }
+        std::size_t nf = 0;
+        for (std::size_t f = 0; f < frec_.size(); ++f) {
+            if (!frec_[f].alive)
+                continue;
+            FaceRec r = frec_[f];
+            for (std::uint32_t& x : r.v) x = remap[x];
+            frec_[nf++] = r;
+        }
+        n_vertices_ = nn;
+        for (auto* a : {&alive_, &locked_, &boundary_, &twoway_, &stalled_}) a->resize(nn);
+        vert_.resize(nn);
+        hot_.resize(nn);
+        origin_.resize(nn);
+        count_.resize(nn);
+        local_.resize(nn);
+        if (memoryless_)
+            boundary_quadric_.resize(nn);
+        frec_.resize(nf);
+        for (std::size_t f = 0; f < nf; ++f) {
+            for (int k = 0; k < 3; ++k) {
+                const std::uint32_t c = static_cast<std::uint32_t>(3 * f + k);
+                frec_[f].next[k] = hot_[frec_[f].v[k]].head;
+                hot_[frec_[f].v[k]].head = c;
+            }
+        }
+        token_ = 0;
+    }
+
+    //! The passes schedule (Schedule::Passes), after meshoptimizer's: see the header.
+    void run_passes(std::size_t face_target, Progress& progress)
+    {
+        const std::size_t start = live_faces_;
+        const double span = start > face_target ? static_cast<double>(start - face_target) : 1.0;
+        Big<Candidate> cand, scratch;
+        // the pass in which a vertex last survived a collapse: its edges' costs are stale then
+        std::vector<std::uint32_t> touched(n_vertices_, 0);
+        std::uint32_t pass = 0;
+        std::size_t iteration = 0;
+        while (live_faces_ > face_target) {
+            progress.check(std::min(1.0, static_cast<double>(start - live_faces_) / span),
+                           "simplify");
+            if (4 * live_faces_ < 3 * frec_.size()) {
+                compact();
+                touched.assign(n_vertices_, 0);
+                pass = 0;
+            }
+            collect_candidates(cand);
+            if (valid_candidates_ == 0)
+                break;
+            sort_candidates(cand, scratch);
+            cand.resize(valid_candidates_);
+            // goal: the collapses that would reach the target (2 faces each); the pass stops at
+            // 1.5x the cost of the goal-th cheapest once it did a sixth of them (many edges
+            // are skipped because they share a vertex with a collapse of this pass).
+            const std::size_t goal = std::max<std::size_t>(1, (live_faces_ - face_target) / 2);
+            const float cost_goal =
+                goal < cand.size() ? 1.5f * cost_of(cand[goal]) : std::numeric_limits<float>::max();
+            ++pass;
+            std::size_t done = 0;
+            for (std::size_t ci = 0; ci < cand.size(); ++ci) {
+                const Candidate& c = cand[ci];
+                prefetch(cand, ci);
+                if (live_faces_ <= face_target)
+                    break;
+                if (cost_of(c) > cost_goal && done > goal / 6)
+                    break;
+                // the face's corners now: a vertex replaced in this pass is a touched survivor,
+                // and a face that died in this pass holds one too (or the removed vertex)
+                const Face& g = frec_[c.he / 3].v;
+                const std::uint32_t x = g[c.he % 3];
+                const std::uint32_t y = g[(c.he % 3 + 1) % 3];
+                if (touched[x] == pass || touched[y] == pass || !alive_[x] || !alive_[y])
+                    continue;
+                const Edge ce{std::min(x, y), std::max(x, y)};
+                if ((++iteration & 4095u) == 0) {
+                    progress.check(std::min(1.0, static_cast<double>(start - live_faces_) / span),
+                                   "simplify");
+                }
+                // evaluated again: exact in double (and current when memoryless)
+                const EdgeEval e = evaluate(ce.a, ce.b);
+                std::uint32_t survivor = ce.a;
+                if (!(e.cost < infinite) || e.error > max_error_limit_ ||
+                    !acceptable(ce.a, ce.b, e.pos, survivor)) {
+                    continue;
+                }
+                const std::uint32_t removed = survivor == ce.a ? ce.b : ce.a;
+                merge(survivor, removed, e.pos, false);
+                touched[survivor] = pass;
+                max_error_ = std::max(max_error_, e.error);
+                ++collapses_;
+                ++done;
+            }
+            if (done == 0)
+                break;
+        }
+    }
+
+    //! The candidates' order is spatially random: fetch what the next ones read ahead of time
+    //! (their face now, their endpoints and those endpoints' first faces a little later).
+    void prefetch(const Big<Candidate>& cand, std::size_t i) const
+    {
+        constexpr std::size_t far = 16, near = 8;
+        if (i + far < cand.size())
+            prefetch_line(&frec_[cand[i + far].he / 3]);
+        if (i + near < cand.size()) {
+            const std::uint32_t he = cand[i + near].he;
+            const Face& g = frec_[he / 3].v;
+            const std::uint32_t x = g[he % 3];
+            const std::uint32_t y = g[(he % 3 + 1) % 3];
+            prefetch_line(&hot_[x]);
+            prefetch_line(&hot_[y]);
+            prefetch_line(&vert_[x]);
+            prefetch_line(&vert_[y]);
+            prefetch_line(reinterpret_cast<const char*>(&vert_[x]) + 64);
+            prefetch_line(reinterpret_cast<const char*>(&vert_[y]) + 64);
+        }
+        if (i + 4 < cand.size()) {
+            const std::uint32_t he = cand[i + 4].he;
+            const Face& g = frec_[he / 3].v;
+            const std::uint32_t hx = hot_[g[he % 3]].head;
+            const std::uint32_t hy = hot_[g[(he % 3 + 1) % 3]].head;
+            if (hx != nil)
+                prefetch_line(&frec_[hx / 3]);
+            if (hy != nil)
+                prefetch_line(&frec_[hy / 3]);
+        }
+    }
+
+    //! Every live edge with a finite cost and E(p) within the limit into `out`, once each, from
+    //! the live faces in order: half-edge a->b of a face stands for its edge when a < b, which
+    //! sees every edge of a consistently oriented manifold once; an edge between two two-way
+    //! vertices (boundary, non-manifold, or on an edge whose faces disagree in orientation) is
+    //! taken from its live face of lowest index. Faces are split into fixed blocks evaluated in
+    //! parallel, each writing its own slots (counted first), so the list does not depend on the
+    //! thread count.
+    void collect_candidates(Big<Candidate>& out)
+    {
+        constexpr std::size_t block = 4096;
+        const std::size_t n_faces = frec_.size();
+        const std::size_t n_blocks = (n_faces + block - 1) / block;
+        block_count_.assign(n_blocks + 1, 0);
+        block_valid_.assign(n_blocks, 0);
+        auto taken = [&](std::uint32_t a, std::uint32_t b, std::size_t f) {
+            if (locked_[a] && locked_[b])
+                return false;
+            if (!(twoway_[a] && twoway_[b]))
+                return a < b;
+            // the live face of lowest index on edge {a, b} stands for it (read only: the lists
+            // may hold dead corners, skipped here)
+            for (std::uint32_t c = hot_[a].head; c != nil; c = frec_[c / 3].next[c % 3]) {
+                const std::size_t g = c / 3;
+                if (g < f && frec_[g].alive) {
+                    const Face& h = frec_[g].v;
+                    if (h[0] == b || h[1] == b || h[2] == b)
+                        return false;
+                }
+            }
+            return true;
+        };
+        // half-edges per block, then each block writes its slots (no collapse: key ~0, which
+        // sorts last and is cut off)
+        parallel_for(
+            n_blocks, settings_.threads,
+            [&](std::size_t b0, std::size_t b1) {
+                for (std::size_t bi = b0; bi < b1; ++bi) {
+                    std::uint32_t n = 0;
+                    const std::size_t f1 = std::min(n_faces, (bi + 1) * block);
+                    for (std::size_t f = bi * block; f < f1; ++f) {
+                        const FaceRec& r = frec_[f];
+                        if (!r.alive)
+                            continue;
+                        n += taken(r.v[0], r.v[1], f) + taken(r.v[1], r.v[2], f) +
+                             taken(r.v[2], r.v[0], f);
+                    }
+                    block_count_[bi + 1] = n;
+                }
+            },
+            1);
+        for (std::size_t bi = 0; bi < n_blocks; ++bi) block_count_[bi + 1] += block_count_[bi];
+        out.resize(block_count_[n_blocks]);
+        parallel_for(
+            n_blocks, settings_.threads,
+            [&](std::size_t b0, std::size_t b1) {
+                for (std::size_t bi = b0; bi < b1; ++bi) {
+                    std::size_t at = block_count_[bi];
+                    std::uint32_t valid = 0;
+                    const std::size_t f1 = std::min(n_faces, (bi + 1) * block);
+                    for (std::size_t f = bi * block; f < f1; ++f) {
+                        const FaceRec& r = frec_[f];
+                        if (!r.alive)
+                            continue;
+                        for (std::uint32_t k = 0; k < 3; ++k) {
+                            const std::uint32_t a = r.v[k];
+                            const std::uint32_t b = r.v[(k + 1) % 3];
+                            if (!taken(a, b, f))
+                                continue;
+                            const EdgeEval e = evaluate(std::min(a, b), std::max(a, b));
+                            Candidate& c = out[at++];
+                            c.he = static_cast<std::uint32_t>(3 * f + k);
+                            c.key = ~std::uint32_t{0};
+                            if (e.cost < infinite && e.error <= max_error_limit_) {
+                                const float cost = rounded(e.cost);
+                                std::memcpy(&c.key, &cost, sizeof cost);
+                                ++valid;
+                            }
+                        }
+                    }
+                    block_valid_[bi] = valid;
+                }
+            },
+            1);
+        std::size_t valid = 0;
+        for (std::uint32_t v : block_valid_) valid += v;
+        valid_candidates_ = valid;
+    }
+
+    static float cost_of(const Candidate& c)
+    {
+        float cost;
+        std::memcpy(&cost, &c.key, sizeof cost);
+        return cost;
+    }
+
+    //! Stable LSD radix sort by cost (non-negative floats order as their bit patterns), so
+    //! equal costs keep the collection order: a total, thread-independent order.
+    static void sort_candidates(Big<Candidate>& c, Big<Candidate>& scratch)
+    {
+        constexpr int bits = 11;
+        constexpr std::uint32_t mask = (1u << bits) - 1;
+        std::array<std::array<std::uint32_t, 1u << bits>, 3> hist{};
+        auto key = [](const Candidate& x) { return x.key; };
+        for (const Candidate& x : c) {
+            const std::uint32_t k = key(x);
+            ++hist[0][k & mask];
+            ++hist[1][(k >> bits) & mask];
+            ++hist[2][k >> (2 * bits)];
+        }
+        scratch.resize(c.size());
+        for (int d = 0; d < 3; ++d) {
+            auto& h = hist[static_cast<std::size_t>(d)];
+            if (std::find(h.begin(), h.end(), static_cast<std::uint32_t>(c.size())) != h.end())
+                continue;  // one bucket holds everything: the pass would not move anything
+            std::uint32_t sum = 0;
+            for (std::uint32_t& x : h) {
+                const std::uint32_t n = x;
+                x = sum;
+                sum += n;
+            }
+            for (const Candidate& x : c) scratch[h[(key(x) >> (d * bits)) & mask]++] = x;
+            c.swap(scratch);
+        }
+    }
+
     //! Visits the live corners of v, unlinking the corners of dead faces on the way.
     template <class Fn>
     void for_corners(std::uint32_t v, Fn&& fn)
     {
-        std::uint32_t* link = &vert_[v].head;
+        std::uint32_t* link = &hot_[v].head;
         while (*link != nil) {
             const std::uint32_t c = *link;
             if (!frec_[c / 3].alive) {
@@ -270,7 +643,7 @@ private:
     std::uint32_t new_token()
     {
         if (++token_ == 0) {
-            for (Vertex& x : vert_) x.mark = 0;
+            for (Hot& x : hot_) x.mark = 0;
             token_ = 1;
         }
         return token_;
@@ -281,6 +654,7 @@ private:
     {
         std::vector<std::uint32_t> ring;
         std::vector<std::uint32_t> parent;
+        std::vector<std::uint32_t> outs(n_vertices_, 0);  // faces where the neighbour follows v
         for (std::uint32_t v = 0; v < n_vertices_; ++v) {
             if (!alive_[v])
                 continue;
@@ -289,13 +663,15 @@ private:
             for_corners(v, [&](std::uint32_t c) {
                 for (int o = 1; o <= 2; ++o) {
                     const std::uint32_t n = corner_vertex(c, o);
-                    if (vert_[n].mark != t) {
-                        vert_[n].mark = t;
+                    if (hot_[n].mark != t) {
+                        hot_[n].mark = t;
                         count_[n] = 0;
+                        outs[n] = 0;
                         local_[n] = static_cast<std::uint32_t>(ring.size());
                         ring.push_back(n);
                     }
                     ++count_[n];
+                    outs[n] += o == 1;
                 }
             });
             bool nonmanifold = false;
@@ -304,6 +680,8 @@ private:
                     boundary_[v] = 1;
                 if (count_[n] > 2)
                     nonmanifold = true;
+                if (count_[n] == 2 && outs[n] != 1)
+                    twoway_[v] = 1;  // the edge's two faces disagree in orientation
             }
             if (!nonmanifold) {
                 // one fan: the link (an edge between the two other corners of each face) must be
@@ -326,6 +704,8 @@ private:
                 });
                 nonmanifold = components > 1;
             }
+            if (nonmanifold || boundary_[v])
+                twoway_[v] = 1;
             if (nonmanifold) {
                 locked_[v] = 1;
                 ++nonmanifold_locked_;
@@ -346,15 +726,14 @@ private:
     void add_boundary_plane(std::uint32_t c, std::uint32_t v, std::uint32_t n)
     {
         const Face& f = frec_[c / 3].v;
-        const Vec3 normal =
-            cross(vert_[f[1]].pos - vert_[f[0]].pos, vert_[f[2]].pos - vert_[f[0]].pos);
-        const Vec3 e = vert_[n].pos - vert_[v].pos;
+        const Vec3 normal = cross(hot_[f[1]].pos - hot_[f[0]].pos, hot_[f[2]].pos - hot_[f[0]].pos);
+        const Vec3 e = hot_[n].pos - hot_[v].pos;
         const Vec3 m = cross(e, normal);
         const double len = norm(m);
         if (!(len > 0))
             return;
         const Vec3 u = m / len;
-        const double d = -dot(u, vert_[v].pos);
+        const double d = -dot(u, hot_[v].pos);
         const double weight =
             settings_.boundary_weight * (settings_.area_weighted ? squared_norm(e) : 1.0);
         (memoryless_ ? boundary_quadric_[v] : vert_[v].q).add_plane(u, d, weight);
@@ -372,12 +751,12 @@ private:
     bool face_plane(std::size_t f, Quadric& q) const
     {
         const Face& g = frec_[f].v;
-        const Vec3 n = cross(vert_[g[1]].pos - vert_[g[0]].pos, vert_[g[2]].pos - vert_[g[0]].pos);
+        const Vec3 n = cross(hot_[g[1]].pos - hot_[g[0]].pos, hot_[g[2]].pos - hot_[g[0]].pos);
         const double len = norm(n);
         if (!(len > 0))
             return false;
         const Vec3 u = n / len;
-        q.add_plane(u, -dot(u, vert_[g[0]].pos), settings_.area_weighted ? 0.5 * len : 1.0);
+        q.add_plane(u, -dot(u, hot_[g[0]].pos), settings_.area_weighted ? 0.5 * len : 1.0);
         return true;
     }
     //! Memoryless quadric of v: the current faces' planes plus the accumulated boundary planes.
@@ -399,8 +778,8 @@ private:
             return e;
         const Quadric q = vert_[a].q + vert_[b].q;
         const double norm_w = q.w > 0 ? 1.0 / q.w : 1.0;
-        const Vec3& pa = vert_[a].pos;
-        const Vec3& pb = vert_[b].pos;
+        const Vec3& pa = hot_[a].pos;
+        const Vec3& pb = hot_[b].pos;
         if (locked_[a] || locked_[b]) {
             e.pos = locked_[a] ? pa : pb;
             e.cost = std::max(0.0, q.eval(e.pos));
@@ -445,7 +824,7 @@ private:
         else if (locked_[w])
             survivor = w;
         else
-            survivor = squared_norm(vert_[w].pos - p) < squared_norm(vert_[v].pos - p) ? w : v;
+            survivor = squared_norm(hot_[w].pos - p) < squared_norm(hot_[v].pos - p) ? w : v;
 
         const std::uint32_t t = new_token();
         std::size_t shared = 0;
@@ -455,8 +834,8 @@ private:
                 const std::uint32_t n = corner_vertex(c, o);
                 if (n == w)
                     ++shared;
-                if (n != w && vert_[n].mark != t) {
-                    vert_[n].mark = t;
+                if (n != w && hot_[n].mark != t) {
+                    hot_[n].mark = t;
                     ++nv;
                 }
             }
@@ -467,13 +846,13 @@ private:
         for_corners(w, [&](std::uint32_t c) {
             for (int o = 1; o <= 2; ++o) {
                 const std::uint32_t n = corner_vertex(c, o);
-                if (n == v || vert_[n].mark == t2)
+                if (n == v || hot_[n].mark == t2)
                     continue;
-                if (vert_[n].mark == t)
+                if (hot_[n].mark == t)
                     ++common;
                 else
                     ++nw_only;
-                vert_[n].mark = t2;
+                hot_[n].mark = t2;
             }
         });
         if (shared == 0 || shared > 2 || common != shared)
@@ -499,9 +878,9 @@ private:
             if (f[0] == other || f[1] == other || f[2] == other)
                 return;
             const int k = static_cast<int>(c % 3);
-            const Vec3& q1 = vert_[f[(k + 1) % 3]].pos;
-            const Vec3& q2 = vert_[f[(k + 2) % 3]].pos;
-            const Vec3& q0 = vert_[x].pos;
+            const Vec3& q1 = hot_[f[(k + 1) % 3]].pos;
+            const Vec3& q2 = hot_[f[(k + 2) % 3]].pos;
+            const Vec3& q0 = hot_[x].pos;
             const Vec3 n_old = cross(q1 - q0, q2 - q0);
             const Vec3 n_new = cross(q1 - p, q2 - p);
             const double len_new = norm(n_new);
@@ -531,9 +910,12 @@ private:
         return ok;
     }
 
-    void collapse(std::uint32_t s, std::uint32_t r, const Vec3& p)
+    //! Collapses r into s at p: r's faces move to s (the two faces of the edge die), s takes
+    //! r's quadric and boundary flag. Fills ring_ with s's neighbours when `ring` is set or the
+    //! quadrics are memoryless (then s's and the ring's quadrics are rebuilt).
+    void merge(std::uint32_t s, std::uint32_t r, const Vec3& p, bool ring)
     {
-        std::uint32_t* link = &vert_[r].head;
+        std::uint32_t* link = &hot_[r].head;
         while (*link != nil) {
             const std::uint32_t c = *link;
             const std::uint32_t f = c / 3;
@@ -551,27 +933,28 @@ private:
             g[c % 3] = s;
             link = &frec_[(c) / 3].next[(c) % 3];
         }
-        *link = vert_[s].head;
-        vert_[s].head = vert_[r].head;
-        vert_[r].head = nil;
-        vert_[s].pos = p;
+        *link = hot_[s].head;
+        hot_[s].head = hot_[r].head;
+        hot_[r].head = nil;
+        hot_[s].pos = p;
         boundary_[s] = boundary_[s] || boundary_[r];
+        twoway_[s] = twoway_[s] || twoway_[r];
         alive_[r] = 0;
-        heap_remove(r);
-        vert_[r].best = nil;
         if (memoryless_) {
             boundary_quadric_[s] += boundary_quadric_[r];
         } else {
             vert_[s].q += vert_[r].q;
         }
+        if (!ring && !memoryless_)
+            return;
 
         const std::uint32_t t = new_token();
         ring_.clear();
         for_corners(s, [&](std::uint32_t c) {
             for (int o = 1; o <= 2; ++o) {
                 const std::uint32_t n = corner_vertex(c, o);
-                if (vert_[n].mark != t) {
-                    vert_[n].mark = t;
+                if (hot_[n].mark != t) {
+                    hot_[n].mark = t;
                     ring_.push_back(n);
                 }
             }
@@ -580,6 +963,14 @@ private:
             rebuild_quadric(s);
             for (std::uint32_t n : ring_) rebuild_quadric(n);
         }
+    }
+
+    //! The heap schedule's collapse: merge, then s's new cheapest edge and its ring's.
+    void collapse(std::uint32_t s, std::uint32_t r, const Vec3& p)
+    {
+        merge(s, r, p, true);
+        heap_remove(r);
+        best_[r] = nil;
         ring_eval_.resize(ring_.size());
         std::uint32_t best = nil;
         EdgeEval best_eval;
@@ -594,10 +985,9 @@ private:
         set_best(s, best, best_eval);
         for (std::size_t i = 0; i < ring_.size(); ++i) {
             const std::uint32_t n = ring_[i];
-            if (memoryless_ || stalled_[n] || vert_[n].best == s || vert_[n].best == r ||
-                vert_[n].best == nil) {
+            if (memoryless_ || stalled_[n] || best_[n] == s || best_[n] == r || best_[n] == nil) {
                 update_full(n);
-            } else if (rounded(ring_eval_[i].cost) < vert_[n].best_cost) {
+            } else if (rounded(ring_eval_[i].cost) < best_cost_[n]) {
                 set_best(n, s, ring_eval_[i]);
             }
         }
@@ -612,9 +1002,9 @@ private:
         for_corners(v, [&](std::uint32_t c) {
             for (int o = 1; o <= 2; ++o) {
                 const std::uint32_t n = corner_vertex(c, o);
-                if (vert_[n].mark == t)
+                if (hot_[n].mark == t)
                     continue;
-                vert_[n].mark = t;
+                hot_[n].mark = t;
                 const EdgeEval e = evaluate(v, n);
                 if (e.cost < best_eval.cost) {
                     best_eval = e;
@@ -635,9 +1025,9 @@ private:
         for_corners(v, [&](std::uint32_t c) {
             for (int o = 1; o <= 2; ++o) {
                 const std::uint32_t n = corner_vertex(c, o);
-                if (vert_[n].mark == t)
+                if (hot_[n].mark == t)
                     continue;
-                vert_[n].mark = t;
+                hot_[n].mark = t;
                 const EdgeEval e = evaluate(v, n);
                 if (e.cost < infinite)
                     candidates_.push_back({e, n});
@@ -668,17 +1058,17 @@ private:
             for_corners(v, [&](std::uint32_t c) {
                 for (int o = 1; o <= 2; ++o) {
                     const std::uint32_t n = corner_vertex(c, o);
-                    if (n < v || vert_[n].mark == t)
+                    if (n < v || hot_[n].mark == t)
                         continue;
-                    vert_[n].mark = t;
+                    hot_[n].mark = t;
                     const EdgeEval e = evaluate(v, n);
                     if (e.cost < cost[v]) {
                         cost[v] = e.cost;
-                        vert_[v].best = n;
+                        best_[v] = n;
                     }
                     if (e.cost < cost[n]) {
                         cost[n] = e.cost;
-                        vert_[n].best = v;
+                        best_[n] = v;
                     }
                 }
             });
@@ -690,17 +1080,17 @@ private:
             }
         }
         for (std::uint32_t v = 0; v < n_vertices_; ++v) {
-            vert_[v].best_cost = rounded(cost[v]);
+            best_cost_[v] = rounded(cost[v]);
         }
         for (std::size_t i = heap_.size() / 2; i-- > 0;) sift_down(i);
     }
 
     void set_best(std::uint32_t v, std::uint32_t target, const EdgeEval& e)
     {
-        vert_[v].best = target;
-        vert_[v].best_cost = rounded(e.cost);
+        best_[v] = target;
+        best_cost_[v] = rounded(e.cost);
         if (target == nil || !(e.cost < infinite)) {
-            vert_[v].best = nil;
+            best_[v] = nil;
             heap_remove(v);
             return;
         }
@@ -773,15 +1163,9 @@ private:
     Settings settings_;
     bool memoryless_;
     double cos_limit_;
-    //! Everything a collapse reads of a vertex, in two cache lines.
-    struct alignas(64) Vertex
+    struct Vertex
     {
         Quadric q;
-        Vec3 pos;
-        std::uint32_t head = nil;  //!< first corner (3·face + k) of the vertex's list
-        std::uint32_t mark = 0;    //!< visit token
-        std::uint32_t best = nil;  //!< the other end of the cheapest queued edge
-        float best_cost = std::numeric_limits<float>::infinity();  //!< its cost, rounded
     };
     //! A face, the next corner of each corner's vertex list, and the input normal (zero when
     //! degenerate; single precision to save memory).
@@ -793,17 +1177,36 @@ private:
         std::uint32_t alive = 1;
     };
     std::size_t n_vertices_;
-    std::vector<Vertex> vert_;
-    std::vector<FaceRec> frec_;
+    Big<Vertex> vert_;
+    //! What the checks' walks over neighbours read, apart from the quadrics (denser in cache).
+    struct Hot
+    {
+        Vec3 pos;
+        std::uint32_t head = nil;  //!< first corner (3·face + k) of the vertex's list
+        std::uint32_t mark = 0;    //!< visit token
+    };
+    Big<Hot> hot_;
+    Big<FaceRec> frec_;
     std::vector<char> alive_, locked_, boundary_, stalled_;
+    //! Edges between two two-way vertices are collected from their first face (not by index
+    //! order): set on boundary and non-manifold vertices, and on both ends of an edge whose
+    //! faces disagree in orientation (kept through collapses).
+    std::vector<char> twoway_;
     std::vector<std::uint32_t> count_, local_;
     std::uint32_t token_ = 0;
     std::vector<Quadric> boundary_quadric_;
+    //! The input vertex of each vertex once compact() renumbered them (empty before).
+    std::vector<std::uint32_t> origin_;
     std::vector<std::uint32_t> heap_index_;  //!< position of each vertex in heap_ (compact)
+    std::vector<std::uint32_t> best_;        //!< heap: the other end of each vertex's queued edge
+    std::vector<float> best_cost_;           //!< heap: its cost, rounded
     std::vector<HeapEntry> heap_;
     std::vector<std::uint32_t> ring_;
     std::vector<EdgeEval> ring_eval_;
     std::vector<std::pair<EdgeEval, std::uint32_t>> candidates_;
+    //! collect_candidates: slots before each face block, and each block's collapses
+    std::vector<std::uint32_t> block_count_, block_valid_;
+    std::size_t valid_candidates_ = 0;
     std::size_t live_faces_ = 0;
     std::size_t dropped_faces_ = 0;
     std::size_t locked_count_ = 0;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // simplifier.quadric: face targets on real meshes, closed topology kept, analytic cases (plane,
-// cube, sphere), determinism, untouched input, ratio / max-error targets, degenerate inputs.
+// cube, sphere), determinism (also across thread counts), untouched input, ratio / max-error
+// targets, degenerate inputs, both schedules (passes, heap).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -20,6 +21,7 @@ namespace {
 using namespace meshdiff;
 using test::expect_faces_near;
 using test::expect_same_closed_topology;
+using test::expect_same_result;
 using test::expect_valid_result;
 
 SimplifyTarget faces(double n)
@@ -242,6 +244,146 @@ TEST(Quadric, NonManifoldInputsGiveAResult)
         EXPECT_LT(r.mesh.n_faces(), in.n_faces()) << name;
         EXPECT_FALSE(r.warnings.empty()) << name;
     }
+}
+
+TEST(Quadric, PassesGiveTheSameResultAtAnyThreadCount)
+{
+    // 20480 faces: 5 blocks of the parallel edge evaluation
+    const TriangleMesh in = shapes::icosphere(1.0, 5);
+    quadric::Settings s;
+    s.threads = 1;
+    const SimplifyResult one = quadric::simplify(in, faces(1000), s);
+    s.threads = 2;
+    const SimplifyResult two = quadric::simplify(in, faces(1000), s);
+    s.threads = 0;
+    const SimplifyResult all = quadric::simplify(in, faces(1000), s);
+    expect_same_result(one, two);
+    expect_same_result(one, all);
+    expect_valid_result(in, one);
+    expect_faces_near(one, 1000);
+    expect_same_closed_topology(in, one.mesh);
+}
+
+class QuadricSchedule : public ::testing::TestWithParam<quadric::Schedule>
+{
+protected:
+    quadric::Settings settings() const
+    {
+        quadric::Settings s;
+        s.schedule = GetParam();
+        return s;
+    }
+};
+
+TEST_P(QuadricSchedule, CubeToTwelveTrianglesWithExactCorners)
+{
+    const TriangleMesh in = shapes::cube(2.0, 6);
+    const SimplifyResult r = quadric::simplify(in, faces(12), settings());
+    expect_valid_result(in, r);
+    ASSERT_EQ(r.mesh.n_faces(), 12u);
+    for (const Vec3& p : r.mesh.positions) {
+        EXPECT_EQ(std::abs(p.x), 1.0);
+        EXPECT_EQ(std::abs(p.y), 1.0);
+        EXPECT_EQ(std::abs(p.z), 1.0);
+    }
+    expect_same_closed_topology(in, r.mesh);
+}
+
+TEST_P(QuadricSchedule, PlanarGridKeepsZeroErrorAndItsArea)
+{
+    const TriangleMesh in = shapes::plane_grid(16, 16);
+    const SimplifyResult r = quadric::simplify(in, faces(20), settings());
+    expect_valid_result(in, r);
+    EXPECT_LE(r.mesh.n_faces(), 20u);
+    EXPECT_LE(r.reported_error, 1e-12);
+    EXPECT_NEAR(mesh_area(r.mesh), 1.0, 1e-9);
+}
+
+TEST_P(QuadricSchedule, TorusKeepsTopologyInEveryPlacement)
+{
+    const TriangleMesh in = shapes::torus(1.0, 0.3, 48, 24);
+    for (quadric::Placement p : {quadric::Placement::Optimal, quadric::Placement::Memoryless,
+                                 quadric::Placement::Endpoints}) {
+        quadric::Settings s = settings();
+        s.placement = p;
+        const SimplifyResult r = quadric::simplify(in, faces(300), s);
+        expect_valid_result(in, r);
+        expect_faces_near(r, 300);
+        expect_same_closed_topology(in, r.mesh);
+        EXPECT_LT(test::max_normal_deviation_deg(in, r.mesh), 90.0);
+        expect_same_result(r, quadric::simplify(in, faces(300), s));
+    }
+}
+
+TEST_P(QuadricSchedule, MaxErrorIsNeverExceeded)
+{
+    const TriangleMesh in = shapes::icosphere(1.0, 4);
+    for (quadric::Placement p : {quadric::Placement::Optimal, quadric::Placement::Memoryless}) {
+        quadric::Settings s = settings();
+        s.placement = p;
+        const SimplifyResult r = quadric::simplify(in, {SimplifyTarget::Kind::MaxError, 2e-3}, s);
+        expect_valid_result(in, r);
+        EXPECT_LE(r.reported_error, 2e-3);
+        EXPECT_LT(r.mesh.n_faces(), in.n_faces() / 2);
+    }
+}
+
+TEST_P(QuadricSchedule, PreserveBoundaryAndTetrahedron)
+{
+    quadric::Settings s = settings();
+    s.preserve_boundary = true;
+    const TriangleMesh grid = shapes::plane_grid(12, 12);
+    const SimplifyResult r = quadric::simplify(grid, faces(1), s);
+    EXPECT_EQ(topology::count_topology(r.mesh).boundary_edges, 48u);
+    TriangleMesh tet;
+    tet.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    tet.faces = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+    EXPECT_EQ(quadric::simplify(tet, faces(1), settings()).mesh.n_faces(), 4u);
+}
+
+// Faces of mixed orientation: the two faces of such an edge run it in the same direction (the
+// passes take an edge from its half-edge a -> b with a < b, so these are taken from both
+// sides). Quadrics, checks and placement do not depend on orientation, so flipping faces must
+// not change which vertices survive where.
+TEST_P(QuadricSchedule, FlippedFacesGiveTheSameVertices)
+{
+    // a torus with its vertices jittered, so no two edges cost the same (ties keep face order)
+    TriangleMesh in = shapes::torus(1.0, 0.3, 48, 24);
+    for (std::size_t v = 0; v < in.n_vertices(); ++v) {
+        const double t = static_cast<double>(v);
+        in.positions[v] +=
+            2e-3 * Vec3{std::sin(7.1 * t), std::sin(3.3 * t + 1), std::sin(5.7 * t + 2)};
+    }
+    TriangleMesh flipped = in;
+    for (std::size_t f = 0; f < flipped.n_faces(); f += 3)
+        std::swap(flipped.faces[f][1], flipped.faces[f][2]);
+    const SimplifyResult a = quadric::simplify(in, faces(300), settings());
+    const SimplifyResult b = quadric::simplify(flipped, faces(300), settings());
+    expect_valid_result(flipped, b);
+    EXPECT_EQ(a.mesh.positions, b.mesh.positions);
+    EXPECT_EQ(a.vertex_origin, b.vertex_origin);
+    EXPECT_EQ(a.mesh.n_faces(), b.mesh.n_faces());
+}
+
+INSTANTIATE_TEST_SUITE_P(Both, QuadricSchedule,
+                         ::testing::Values(quadric::Schedule::Passes, quadric::Schedule::Heap),
+                         [](const auto& info) {
+                             return std::string(info.param == quadric::Schedule::Passes ? "Passes"
+                                                                                        : "Heap");
+                         });
+
+TEST(Quadric, HeapScheduleOnARealMesh)
+{
+    MESHDIFF_REQUIRE_DATA("fandisk.off");
+    const TriangleMesh in = test::load_data_mesh("fandisk.off");
+    quadric::Settings s;
+    s.schedule = quadric::Schedule::Heap;
+    const std::size_t target = in.n_faces() / 5;
+    const SimplifyResult r = quadric::simplify(in, faces(static_cast<double>(target)), s);
+    expect_valid_result(in, r);
+    expect_faces_near(r, target);
+    expect_same_closed_topology(in, r.mesh);
+    EXPECT_LT(test::max_normal_deviation_deg(in, r.mesh), 90.0);
 }
 
 TEST(Quadric, BadInputThrows)
