@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <numeric>
 
 #include "meshdiff/errors.h"
 #include "meshdiff/mesh_io.h"
@@ -72,10 +73,9 @@ json run_metrics(Registry& reg, const Comparison& cmp,
                  CompareOutput* out)
 {
     json result = json::object();
-    // The metrics run concurrently on the thread budget: several have long serial stretches
-    // (topology, the curvature neighbourhoods), and the Comparison computes each piece of
-    // shared data once, whichever metric asks first. Results are gathered in the fixed order
-    // below, so the report does not depend on which finished first.
+    // One metric after another, each parallel inside: running them at the same time was
+    // measured no faster on a 1M-face pair (1.75-2.14 s against 1.51-1.80 s) and held the
+    // temporaries of two metrics at once (212 MB peak against 181 MB).
     std::vector<MetricResult> results(metrics.size());
     std::vector<std::vector<Stats>> stats(metrics.size());
     std::vector<double> seconds(metrics.size(), 0.0);
@@ -86,40 +86,54 @@ json run_metrics(Registry& reg, const Comparison& cmp,
     const std::vector<double>& areas = cmp.base_vertex_areas();
     const std::vector<double> no_weights;
     const bool keep_fields = out != nullptr && s.keep_fields;
-    parallel_for(
-        metrics.size(), s.concurrent_metrics ? s.threads : 1,
-        [&](std::size_t b, std::size_t e) {
-            for (std::size_t i = b; i < e; ++i) {
-                const ComponentInfo& info = *metrics[i];
-                const auto t0 = std::chrono::steady_clock::now();
-                MetricResult& r = results[i];
-                r = Registry::invoke(
-                    info, [&] { return reg.metric(info).compute(cmp, params[i], progress); });
-                seconds[i] = seconds_since(t0);
-                // Summarised as soon as the metric is done, so that fields nobody exports are
-                // freed while the other metrics still run.
-                for (auto& f : r.fields) {
-                    const std::size_t expected = f.field.location == Location::Vertex
-                                                     ? cmp.base().n_vertices()
-                                                     : cmp.base().n_faces();
-                    if (f.field.values.size() != expected) {
-                        throw Error(info.id + ": field '" + f.field.name + "' has " +
-                                    std::to_string(f.field.values.size()) + " values for " +
-                                    std::to_string(expected) + " elements");
+    // metric.hausdorff runs first: its temporaries are the largest of any metric (~55 bytes per
+    // triangle), and the curvature metrics leave their shared neighbourhoods in the Comparison's
+    // cache until the end of the run; in that order the two never add up (peak 154 MB instead of
+    // 183 MB on a 1M + 100k pair). The report keeps the registry's order.
+    std::vector<std::size_t> run_order(metrics.size());
+    std::iota(run_order.begin(), run_order.end(), std::size_t{0});
+    std::stable_partition(run_order.begin(), run_order.end(), [&](std::size_t i) {
+        return metrics[i]->id == "metric.hausdorff";
+    });
+    for (const std::size_t i : run_order) {
+        const ComponentInfo& info = *metrics[i];
+        const auto t0 = std::chrono::steady_clock::now();
+        MetricResult& r = results[i];
+        r = Registry::invoke(info,
+                             [&] { return reg.metric(info).compute(cmp, params[i], progress); });
+        seconds[i] = seconds_since(t0);
+        for (const auto& f : r.fields) {
+            const std::size_t expected = f.field.location == Location::Vertex
+                                             ? cmp.base().n_vertices()
+                                             : cmp.base().n_faces();
+            if (f.field.values.size() != expected) {
+                throw Error(info.id + ": field '" + f.field.name + "' has " +
+                            std::to_string(f.field.values.size()) + " values for " +
+                            std::to_string(expected) + " elements");
+            }
+        }
+        // Summarised as soon as the metric is done, one task per field (each a few selections
+        // over a million values), so that fields nobody exports are freed before the next
+        // metric runs.
+        stats[i].resize(r.fields.size());
+        parallel_for(
+            r.fields.size(), s.threads,
+            [&](std::size_t b, std::size_t e) {
+                for (std::size_t k = b; k < e; ++k) {
+                    auto& f = r.fields[k];
+                    if (!f.report_key.empty()) {
+                        stats[i][k] =
+                            summarize(f.field.values,
+                                      f.field.location == Location::Vertex ? areas : no_weights,
+                                      default_overflow_threshold, s.bins);
                     }
-                    stats[i].push_back(
-                        f.report_key.empty()
-                            ? Stats{}
-                            : summarize(f.field.values,
-                                        f.field.location == Location::Vertex ? areas : no_weights,
-                                        default_overflow_threshold, s.bins));
                     if (!keep_fields) {
                         std::vector<double>().swap(f.field.values);
                     }
                 }
-            }
-        },
-        1);
+            },
+            1);
+    }
     for (std::size_t m = 0; m < metrics.size(); ++m) {
         const ComponentInfo* info = metrics[m];
         MetricResult& r = results[m];

@@ -28,9 +28,6 @@ struct CompareSettings
     bool full_summaries = true;
     //! Keep a copy of OTHER in CompareOutput::other (the pictures of --images need it).
     bool keep_other = false;
-    //! Run the metrics at the same time on the `threads` budget (the report is the same either
-    //! way); false runs them one after another, holding one metric's temporaries at a time.
-    bool concurrent_metrics = true;
     //! Keep every field in CompareOutput (for --csv, --fields, --images and the GUI); false
     //! frees each field once its statistics are taken, and the output's field lists stay empty.
     bool keep_fields = true;
