@@ -5,9 +5,14 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <memory>
 #include <random>
 #include <sstream>
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <zlib.h>
 
 #include "meshdiff/errors.h"
@@ -18,6 +23,49 @@ namespace meshdiff {
 namespace fs = std::filesystem;
 
 namespace {
+
+//! \brief A regular file mapped read-only, or nothing (then the caller reads it).
+//!
+//! Loading a 1M-face PLY into a std::string wrote 25 MB of fresh anonymous memory, and every
+//! fresh MB costs ~2 ms of page clearing on the VMs this runs on; the mapping reads the page
+//! cache in place (populated in one call).
+class MappedFile
+{
+public:
+    explicit MappedFile(const fs::path& path)
+    {
+        const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+        if (fd < 0) {
+            return;
+        }
+        struct stat st
+        {
+        };
+        if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) {
+            void* p = ::mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ,
+                             MAP_PRIVATE | MAP_POPULATE, fd, 0);
+            if (p != MAP_FAILED) {
+                data_ = p;
+                size_ = static_cast<std::size_t>(st.st_size);
+            }
+        }
+        ::close(fd);
+    }
+    ~MappedFile()
+    {
+        if (data_) {
+            ::munmap(data_, size_);
+        }
+    }
+    MappedFile(const MappedFile&) = delete;
+    MappedFile& operator=(const MappedFile&) = delete;
+    bool mapped() const { return data_ != nullptr; }
+    std::string_view view() const { return {static_cast<const char*>(data_), size_}; }
+
+private:
+    void* data_ = nullptr;
+    std::size_t size_ = 0;
+};
 
 bool ends_with_gz(const fs::path& p)
 {
@@ -225,11 +273,23 @@ TriangleMesh load_mesh(Registry& registry, std::string_view path_or_uri,
                 rest = amp == std::string_view::npos ? std::string_view{} : rest.substr(amp + 1);
             }
         }
-    } else {
-        bytes = read_file(fs::path(source));
+    }
+    std::unique_ptr<MappedFile> mapped;
+    std::string_view view;
+    if (!uri) {
+        const fs::path path(source);
+        if (!ends_with_gz(path)) {
+            mapped = std::make_unique<MappedFile>(path);
+        }
+        if (mapped && mapped->mapped()) {
+            view = mapped->view();
+        } else {
+            bytes = read_file(path);  // compressed, empty or not mappable: read it whole
+            view = bytes;
+        }
     }
     TriangleMesh mesh = Registry::invoke(info, [&] {
-        return registry.reader(info).read(ReadInput{source, bytes}, params, progress);
+        return registry.reader(info).read(ReadInput{source, view}, params, progress);
     });
     check_mesh(mesh, source);
     return mesh;
