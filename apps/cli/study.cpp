@@ -484,6 +484,19 @@ std::string overrides_text(const ParamOverrides& p)
     return s;
 }
 
+//! The id, version and every effective parameter of a component, defaults included: a plugin
+//! update or a changed default must miss the cache, not reuse results made by the old code.
+std::string component_text(Registry& reg, ComponentKind kind, const std::string& name,
+                           const ParamOverrides& overrides)
+{
+    const ComponentInfo& info = reg.find(kind, name);
+    std::string s = info.id + "@" + info.version;
+    for (const auto& [k, v] : Registry::params_for(info, overrides).values()) {
+        std::visit([&](const auto& x) { s += ";" + k + "=" + json(x).dump(); }, v);
+    }
+    return s;
+}
+
 json read_json_file(const fs::path& p)
 {
     return json::parse(read_file(p));
@@ -938,6 +951,8 @@ StudyOutput run_study(Registry& reg, const StudySpec& spec, const fs::path& out_
                 h.text(reference_hash[di]);
                 h.text(c.method->id);
                 h.text(overrides_text(c.method->params));
+                h.text(
+                    component_text(reg, ComponentKind::Simplifier, c.method->id, c.method->params));
                 h.text(std::to_string(static_cast<int>(c.level->target.kind)) + ":" +
                        fmt_num(c.level->target.value, "%.17g") +
                        (c.level->target.percent_of_diagonal ? "%" : ""));
@@ -977,6 +992,14 @@ StudyOutput run_study(Registry& reg, const StudySpec& spec, const fs::path& out_
             h.text(spec.base);
             for (const auto& m : spec.metrics) h.text(m);
             h.text(overrides_text(metric_overrides));
+            if (spec.metrics.empty()) {
+                for (const ComponentInfo* info : reg.components(ComponentKind::Metric)) {
+                    h.text(component_text(reg, ComponentKind::Metric, info->id, metric_overrides));
+                }
+            }
+            for (const auto& m : spec.metrics) {
+                h.text(component_text(reg, ComponentKind::Metric, m, metric_overrides));
+            }
             h.text(std::to_string(spec.seed));
             h.text(std::string(version()));
             const fs::path report_path = out_dir / "cache" / (h.hex() + ".report.json");
