@@ -41,7 +41,12 @@ public:
         struct stat st
         {
         };
-        if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) {
+        // A size that is a whole number of pages is read instead: then the mapping ends exactly
+        // at the data, while otherwise the kernel zero-fills the last page past the end, as the
+        // NUL after a std::string's data (no reader relies on it, but nothing can fault there).
+        const long page = ::sysconf(_SC_PAGESIZE);
+        if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0 && page > 0 &&
+            st.st_size % page != 0) {
             void* p = ::mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ,
                              MAP_PRIVATE | MAP_POPULATE, fd, 0);
             if (p != MAP_FAILED) {

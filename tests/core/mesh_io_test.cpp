@@ -95,3 +95,30 @@ TEST(MeshFields, SizesAreChecked)
     EXPECT_THROW(m.set_face_field("c", std::vector<double>(8)), InvalidInputError);
     EXPECT_EQ(m.vertex_field("zzz"), nullptr);
 }
+
+TEST(LoadMesh, MappedAndReadFilesGiveTheSameMesh)
+{
+    // Plain files are mapped, except whole-page sizes, empty files and .gz (read whole): every
+    // path must give the mesh the bytes describe.
+    Registry reg;
+    reg.load_directory(test::plugin_dir());
+    const fs::path dir = test::temp_dir();
+    const std::string off = "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n3 0 1 2\n3 1 3 2\n";
+    for (std::size_t size :
+         {off.size(), std::size_t{4095}, std::size_t{4096}, std::size_t{4097}, std::size_t{8192}}) {
+        std::string bytes = off;
+        if (size > off.size()) {
+            bytes += std::string(size - off.size() - 1, '#') + "\n";
+        }
+        ASSERT_EQ(bytes.size(), size);
+        const fs::path p = dir / ("pad" + std::to_string(size) + ".off");
+        write_file_atomic(p, bytes);
+        const TriangleMesh m = load_mesh(reg, p.string());
+        EXPECT_EQ(m.n_vertices(), 4u) << size;
+        ASSERT_EQ(m.n_faces(), 2u) << size;
+        EXPECT_EQ(m.faces[1], (Face{1, 3, 2})) << size;
+        EXPECT_EQ(m.positions[3], (Vec3{1, 1, 0})) << size;
+    }
+    write_file_atomic(dir / "empty.off", "");
+    EXPECT_THROW(load_mesh(reg, (dir / "empty.off").string()), IOError);
+}
