@@ -163,9 +163,13 @@ struct alignas(64) TriangleBvh::Node
 //! A node of the binary SAH tree the 4-wide tree is collapsed from.
 struct TriangleBvh::BinaryNode
 {
+    //! Leaves every member unset: the build sizes its node array for the worst case up front
+    //! and writes each node it uses, so the slots it never uses are never touched (no page of
+    //! memory is faulted in for them).
+    BinaryNode() {}
     float lo[3], hi[3];
-    std::uint32_t first = 0;  // internal: index of the left child (right = first + 1)
-    std::uint32_t count = 0;  // leaf: number of faces in [first, first + count); 0: internal
+    std::uint32_t first;  // internal: index of the left child (right = first + 1)
+    std::uint32_t count;  // leaf: number of faces in [first, first + count); 0: internal
     double half_area() const
     {
         const double dx = double(hi[0]) - lo[0], dy = double(hi[1]) - lo[1],
@@ -187,6 +191,9 @@ constexpr std::uint32_t no_child = 0xffffffffu;
 //! cache misses).
 struct Prim
 {
+    //! Unset: every record is written by the parallel pass that makes them, which also faults
+    //! their pages in (on both threads, where a zero-filling constructor did it on one).
+    Prim() {}
     float lo[3], hi[3], c[3];
     std::uint32_t face;
 };
@@ -254,19 +261,32 @@ inline void box_distances(const float (&lo)[3][4], const float (&hi)[3][4], cons
 
 namespace {
 
-//! A range of prims [begin, end) that becomes binary node `node`.
+//! A range of prims [begin, end) that becomes binary node `node`, with the bounds of its prim
+//! boxes and centroids when the parent's bins already gave them (`known`).
 struct BuildTask
 {
     std::uint32_t node, begin, end, depth;
+    bool known = false;
+    FBox box{};
+    FBox centroids{};
 };
 
 //! \brief Splits prims[root.begin, root.end) into the binary SAH tree below bin[root.node]
-//! (which must exist), appending nodes to `bin`. With `deferred`, ranges of at most `defer`
-//! prims are not split but listed there, in a fixed order, for the caller.
+//! (which must exist), writing new nodes at bin[next], bin[next + 1], ... below `limit`. With
+//! `deferred`, ranges of at most `defer` prims are not split but listed there, in a fixed
+//! order, for the caller.
 template <class Node>
-void build_binary(std::vector<Prim>& prims, std::vector<Node>& bin, BuildTask root,
-                  std::uint32_t defer, std::vector<BuildTask>* deferred)
+void build_binary(std::vector<Prim>& prims, std::vector<Node>& bin, std::uint32_t next,
+                  std::uint32_t limit, BuildTask root, std::uint32_t defer,
+                  std::vector<BuildTask>* deferred)
 {
+    auto allocate_pair = [&] {
+        if (limit - next < 2) {
+            throw Error("spatial index: node budget exceeded");
+        }
+        next += 2;
+        return next - 2;
+    };
     std::vector<BuildTask> stack{root};
     while (!stack.empty()) {
         const BuildTask t = stack.back();
@@ -275,16 +295,16 @@ void build_binary(std::vector<Prim>& prims, std::vector<Node>& bin, BuildTask ro
             deferred->push_back(t);
             continue;
         }
-        FBox box;
-        float clo[3] = {HUGE_VALF, HUGE_VALF, HUGE_VALF},
-              chi[3] = {-HUGE_VALF, -HUGE_VALF, -HUGE_VALF};
-        for (std::uint32_t i = t.begin; i < t.end; ++i) {
-            box.grow(prims[i].lo, prims[i].hi);
-            for (int k = 0; k < 3; ++k) {
-                clo[k] = std::min(clo[k], prims[i].c[k]);
-                chi[k] = std::max(chi[k], prims[i].c[k]);
+        // One pass less per level: a child's bounds are the union of its parent's bins.
+        FBox box = t.box, cbox = t.centroids;
+        if (!t.known) {
+            for (std::uint32_t i = t.begin; i < t.end; ++i) {
+                box.grow(prims[i].lo, prims[i].hi);
+                cbox.grow(prims[i].c, prims[i].c);
             }
         }
+        const float* clo = cbox.lo;
+        const float* chi = cbox.hi;
         for (int k = 0; k < 3; ++k) {
             bin[t.node].lo[k] = box.lo[k];
             bin[t.node].hi[k] = box.hi[k];
@@ -309,7 +329,7 @@ void build_binary(std::vector<Prim>& prims, std::vector<Node>& bin, BuildTask ro
         // Past depth 48 splits are medians, so the tree stays under ~90 levels whatever the
         // input (the query stack holds 256).
         if (extent[axis] > 0 && t.depth < 48) {
-            FBox bin_box[sah_bins];
+            FBox bin_box[sah_bins], bin_centroids[sah_bins];
             std::uint32_t bin_count[sah_bins] = {};
             const float lo_axis = clo[axis];
             const float scale = sah_bins / extent[axis];
@@ -319,6 +339,7 @@ void build_binary(std::vector<Prim>& prims, std::vector<Node>& bin, BuildTask ro
             for (std::uint32_t i = t.begin; i < t.end; ++i) {
                 const int b = bin_of(prims[i]);
                 bin_box[b].grow(prims[i].lo, prims[i].hi);
+                bin_centroids[b].grow(prims[i].c, prims[i].c);
                 ++bin_count[b];
             }
             double right_area[sah_bins];
@@ -351,6 +372,21 @@ void build_binary(std::vector<Prim>& prims, std::vector<Node>& bin, BuildTask ro
                 auto it = std::partition(prims.begin() + t.begin, prims.begin() + t.end,
                                          [&](const Prim& p) { return bin_of(p) < best_split; });
                 mid = static_cast<std::uint32_t>(it - prims.begin());
+                BuildTask left_task{0, t.begin, mid, t.depth + 1, true};
+                BuildTask right_task{0, mid, t.end, t.depth + 1, true};
+                for (int b = 0; b < sah_bins; ++b) {
+                    BuildTask& side = b < best_split ? left_task : right_task;
+                    side.box.grow(bin_box[b]);
+                    side.centroids.grow(bin_centroids[b]);
+                }
+                const std::uint32_t left_index = allocate_pair();
+                bin[t.node].first = left_index;
+                bin[t.node].count = 0;
+                left_task.node = left_index;
+                right_task.node = left_index + 1;
+                stack.push_back(right_task);
+                stack.push_back(left_task);
+                continue;
             } else {
                 median = true;
             }
@@ -364,9 +400,7 @@ void build_binary(std::vector<Prim>& prims, std::vector<Node>& bin, BuildTask ro
                                         (a.c[axis] == b.c[axis] && a.face < b.face);
                              });
         }
-        const auto left_index = static_cast<std::uint32_t>(bin.size());
-        bin.emplace_back();
-        bin.emplace_back();
+        const std::uint32_t left_index = allocate_pair();
         bin[t.node].first = left_index;
         bin[t.node].count = 0;
         stack.push_back({left_index + 1, mid, t.end, t.depth + 1});
@@ -414,37 +448,28 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh, int threads) : mesh_(&mesh)
     // A binary SAH tree first, then collapsed into 4-wide nodes. The top levels are split here;
     // ranges below `defer` faces become subtrees built in parallel into their own node arrays
     // and appended in a fixed order, so the tree is the same at any thread count.
-    std::vector<BinaryNode> bin;
-    bin.reserve(2 * nf / leaf_size + 2);
-    bin.emplace_back();
+    // Node slots: a binary tree over m prims has fewer than 2m nodes, so the serial top levels
+    // write in [1, 2F) and subtree i in its own slots [2F + 2·begin, 2F + 2·end): no merging,
+    // and the slots a build never uses are never written, so they cost address space only.
     const auto defer = static_cast<std::uint32_t>(std::max<std::size_t>(nf / 64, 8192));
+    const std::size_t serial = 2 * nf;
+    if (serial + 2 * nf >= no_child) {
+        throw InvalidInputError("spatial index: too many faces");
+    }
+    std::vector<BinaryNode> bin(serial + 2 * nf);
     std::vector<BuildTask> subtrees;
-    build_binary(prims, bin, {0, 0, static_cast<std::uint32_t>(nf), 0}, defer, &subtrees);
-    std::vector<std::vector<BinaryNode>> local(subtrees.size());
+    build_binary(prims, bin, 1, static_cast<std::uint32_t>(serial),
+                 {0, 0, static_cast<std::uint32_t>(nf), 0}, defer, &subtrees);
     parallel_for(
         subtrees.size(), threads,
         [&](std::size_t begin, std::size_t end) {
             for (std::size_t i = begin; i < end; ++i) {
-                local[i].reserve(2 * (subtrees[i].end - subtrees[i].begin) / leaf_size + 2);
-                local[i].emplace_back();
-                build_binary(prims, local[i],
-                             {0, subtrees[i].begin, subtrees[i].end, subtrees[i].depth}, 0,
-                             nullptr);
+                const BuildTask& t = subtrees[i];
+                build_binary(prims, bin, static_cast<std::uint32_t>(serial + 2 * t.begin),
+                             static_cast<std::uint32_t>(serial + 2 * t.end), t, 0, nullptr);
             }
         },
         1);
-    for (std::size_t i = 0; i < subtrees.size(); ++i) {
-        // Local node j > 0 goes to bin[offset + j]; the local root replaces the placeholder.
-        const auto offset = static_cast<std::uint32_t>(bin.size() - 1);
-        for (BinaryNode& n : local[i]) {
-            if (n.count == 0) {
-                n.first += offset;
-            }
-        }
-        bin[subtrees[i].node] = local[i][0];
-        bin.insert(bin.end(), local[i].begin() + 1, local[i].end());
-        std::vector<BinaryNode>().swap(local[i]);
-    }
     leaf_faces_.resize(nf);
     parallel_for(
         nf, threads,
@@ -454,7 +479,7 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh, int threads) : mesh_(&mesh)
             }
         },
         4096);
-    nodes_.reserve(bin.size() / 3 + 1);
+    nodes_.reserve(nf / 6 + 1);
     collapse(bin, 0);
 }
 
