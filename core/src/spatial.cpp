@@ -163,9 +163,7 @@ struct alignas(64) TriangleBvh::Node
 //! A node of the binary SAH tree the 4-wide tree is collapsed from.
 struct TriangleBvh::BinaryNode
 {
-    //! Leaves every member unset: the build sizes its node array for the worst case up front
-    //! and writes each node it uses, so the slots it never uses are never touched (no page of
-    //! memory is faulted in for them).
+    //! Leaves every member unset: the build writes every node it appends.
     BinaryNode() {}
     float lo[3], hi[3];
     std::uint32_t first;  // internal: index of the left child (right = first + 1)
@@ -272,20 +270,17 @@ struct BuildTask
 };
 
 //! \brief Splits prims[root.begin, root.end) into the binary SAH tree below bin[root.node]
-//! (which must exist), writing new nodes at bin[next], bin[next + 1], ... below `limit`. With
-//! `deferred`, ranges of at most `defer` prims are not split but listed there, in a fixed
-//! order, for the caller.
+//! (which must exist), appending nodes to `bin`. With `deferred`, ranges of at most `defer`
+//! prims are not split but listed there, in a fixed order, for the caller.
 template <class Node>
-void build_binary(std::vector<Prim>& prims, std::vector<Node>& bin, std::uint32_t next,
-                  std::uint32_t limit, BuildTask root, std::uint32_t defer,
-                  std::vector<BuildTask>* deferred)
+void build_binary(std::vector<Prim>& prims, std::vector<Node>& bin, BuildTask root,
+                  std::uint32_t defer, std::vector<BuildTask>* deferred)
 {
     auto allocate_pair = [&] {
-        if (limit - next < 2) {
-            throw Error("spatial index: node budget exceeded");
-        }
-        next += 2;
-        return next - 2;
+        const auto index = static_cast<std::uint32_t>(bin.size());
+        bin.emplace_back();
+        bin.emplace_back();
+        return index;
     };
     std::vector<BuildTask> stack{root};
     while (!stack.empty()) {
@@ -448,28 +443,47 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh, int threads) : mesh_(&mesh)
     // A binary SAH tree first, then collapsed into 4-wide nodes. The top levels are split here;
     // ranges below `defer` faces become subtrees built in parallel into their own node arrays
     // and appended in a fixed order, so the tree is the same at any thread count.
-    // Node slots: a binary tree over m prims has fewer than 2m nodes, so the serial top levels
-    // write in [1, 2F) and subtree i in its own slots [2F + 2·begin, 2F + 2·end): no merging,
-    // and the slots a build never uses are never written, so they cost address space only.
+    // A binary SAH tree first, then collapsed into 4-wide nodes. The top levels are split here;
+    // ranges below `defer` faces become subtrees built in parallel into their own node arrays
+    // and appended in a fixed order, so the tree is the same at any thread count. (Writing the
+    // subtrees in place into worst-case-sized slots of one array was tried: with huge pages
+    // every sparsely used slot range became resident, +22 MB on a 1M-face mesh.)
     const auto defer = static_cast<std::uint32_t>(std::max<std::size_t>(nf / 64, 8192));
-    const std::size_t serial = 2 * nf;
-    if (serial + 2 * nf >= no_child) {
-        throw InvalidInputError("spatial index: too many faces");
-    }
-    std::vector<BinaryNode> bin(serial + 2 * nf);
+    std::vector<BinaryNode> bin;
+    bin.reserve(4 * (nf / defer + 1) + 3);
+    bin.emplace_back();
     std::vector<BuildTask> subtrees;
-    build_binary(prims, bin, 1, static_cast<std::uint32_t>(serial),
-                 {0, 0, static_cast<std::uint32_t>(nf), 0}, defer, &subtrees);
+    build_binary(prims, bin, {0, 0, static_cast<std::uint32_t>(nf), 0}, defer, &subtrees);
+    std::vector<std::vector<BinaryNode>> local(subtrees.size());
     parallel_for(
         subtrees.size(), threads,
         [&](std::size_t begin, std::size_t end) {
             for (std::size_t i = begin; i < end; ++i) {
-                const BuildTask& t = subtrees[i];
-                build_binary(prims, bin, static_cast<std::uint32_t>(serial + 2 * t.begin),
-                             static_cast<std::uint32_t>(serial + 2 * t.end), t, 0, nullptr);
+                local[i].reserve(2 * (subtrees[i].end - subtrees[i].begin) / leaf_size + 2);
+                local[i].emplace_back();
+                BuildTask task = subtrees[i];
+                task.node = 0;
+                build_binary(prims, local[i], task, 0, nullptr);
             }
         },
         1);
+    std::size_t total = bin.size();
+    for (const auto& l : local) {
+        total += l.size() - 1;
+    }
+    bin.reserve(total);
+    for (std::size_t i = 0; i < subtrees.size(); ++i) {
+        // Local node j > 0 goes to bin[offset + j]; the local root replaces the placeholder.
+        const auto offset = static_cast<std::uint32_t>(bin.size() - 1);
+        for (BinaryNode& n : local[i]) {
+            if (n.count == 0) {
+                n.first += offset;
+            }
+        }
+        bin[subtrees[i].node] = local[i][0];
+        bin.insert(bin.end(), local[i].begin() + 1, local[i].end());
+        std::vector<BinaryNode>().swap(local[i]);
+    }
     leaf_faces_.resize(nf);
     parallel_for(
         nf, threads,
