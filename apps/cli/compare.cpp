@@ -66,23 +66,24 @@ std::vector<const ComponentInfo*> selected_metrics(const Registry& reg,
     return out;
 }
 
-// Runs every metric on one direction; appends the fields of the forward direction to `out`.
+// Runs every metric on one direction; appends the fields of the forward direction to `out`
+// and, when `scalars` is given, each metric's scalars under its id (for the input summaries).
 json run_metrics(Registry& reg, const Comparison& cmp,
                  const std::vector<const ComponentInfo*>& metrics, const CompareSettings& s,
                  Progress& progress, json& timings, const std::string& timing_prefix,
-                 CompareOutput* out)
+                 CompareOutput* out, KnownScalars* scalars)
 {
     json result = json::object();
     // One metric after another, each parallel inside: running them at the same time was
     // measured no faster on a 1M-face pair (1.75-2.14 s against 1.51-1.80 s) and held the
     // temporaries of two metrics at once (212 MB peak against 181 MB).
-    std::vector<MetricResult> results(metrics.size());
-    std::vector<std::vector<Stats>> stats(metrics.size());
-    std::vector<double> seconds(metrics.size(), 0.0);
-    std::vector<ParamSet> params;
-    for (const ComponentInfo* info : metrics) {
-        params.push_back(Registry::params_for(*info, s.overrides));
-    }
+    struct Run
+    {
+        MetricResult result;
+        std::vector<Stats> stats;  //!< per field (empty Stats where the report key is "")
+        double seconds = 0;
+    };
+    std::vector<Run> runs(metrics.size());
     const std::vector<double>& areas = cmp.base_vertex_areas();
     const std::vector<double> no_weights;
     const bool keep_fields = out != nullptr && s.keep_fields;
@@ -92,16 +93,15 @@ json run_metrics(Registry& reg, const Comparison& cmp,
     // 183 MB on a 1M + 100k pair). The report keeps the registry's order.
     std::vector<std::size_t> run_order(metrics.size());
     std::iota(run_order.begin(), run_order.end(), std::size_t{0});
-    std::stable_partition(run_order.begin(), run_order.end(), [&](std::size_t i) {
-        return metrics[i]->id == "metric.hausdorff";
-    });
+    std::stable_partition(run_order.begin(), run_order.end(),
+                          [&](std::size_t i) { return metrics[i]->id == "metric.hausdorff"; });
     for (const std::size_t i : run_order) {
         const ComponentInfo& info = *metrics[i];
         const auto t0 = std::chrono::steady_clock::now();
-        MetricResult& r = results[i];
-        r = Registry::invoke(info,
-                             [&] { return reg.metric(info).compute(cmp, params[i], progress); });
-        seconds[i] = seconds_since(t0);
+        const ParamSet params = Registry::params_for(info, s.overrides);
+        MetricResult& r = runs[i].result;
+        r = Registry::invoke(info, [&] { return reg.metric(info).compute(cmp, params, progress); });
+        runs[i].seconds = seconds_since(t0);
         for (const auto& f : r.fields) {
             const std::size_t expected = f.field.location == Location::Vertex
                                              ? cmp.base().n_vertices()
@@ -115,14 +115,14 @@ json run_metrics(Registry& reg, const Comparison& cmp,
         // Summarised as soon as the metric is done, one task per field (each a few selections
         // over a million values), so that fields nobody exports are freed before the next
         // metric runs.
-        stats[i].resize(r.fields.size());
+        runs[i].stats.resize(r.fields.size());
         parallel_for(
             r.fields.size(), s.threads,
             [&](std::size_t b, std::size_t e) {
                 for (std::size_t k = b; k < e; ++k) {
                     auto& f = r.fields[k];
                     if (!f.report_key.empty()) {
-                        stats[i][k] =
+                        runs[i].stats[k] =
                             summarize(f.field.values,
                                       f.field.location == Location::Vertex ? areas : no_weights,
                                       default_overflow_threshold, s.bins);
@@ -136,13 +136,16 @@ json run_metrics(Registry& reg, const Comparison& cmp,
     }
     for (std::size_t m = 0; m < metrics.size(); ++m) {
         const ComponentInfo* info = metrics[m];
-        MetricResult& r = results[m];
-        timings[timing_prefix + std::string(info->short_name())] = seconds[m];
+        MetricResult& r = runs[m].result;
+        timings[timing_prefix + std::string(info->short_name())] = runs[m].seconds;
+        if (scalars) {
+            (*scalars)[info->id] = r.scalars;
+        }
         json obj = json::object();
         for (std::size_t i = 0; i < r.fields.size(); ++i) {
             auto& f = r.fields[i];
             if (!f.report_key.empty()) {
-                obj[f.report_key] = stats_json(stats[m][i]);
+                obj[f.report_key] = stats_json(runs[m].stats[i]);
             }
             if (keep_fields) {
                 (f.field.location == Location::Vertex ? out->vertex_fields : out->face_fields)
@@ -191,10 +194,19 @@ CompareOutput compare_meshes(Registry& reg, TriangleMesh base, const TriangleMes
     }
     timings["index"] = seconds_since(t0);
 
+    // The metrics first: the input summaries reuse what metric.topology and metric.area_volume
+    // reported for both meshes instead of running them again.
+    KnownScalars known;
+    json metrics_json = run_metrics(reg, cmp, metrics, s, progress, timings, "", &out, &known);
+    if (s.both_directions) {
+        metrics_json["reverse"] = run_metrics(reg, cmp.reversed(), metrics, s, progress, timings,
+                                              "reverse.", nullptr, nullptr);
+    }
     json report;
     report["tool"] = {{"name", "meshdiff"}, {"version", std::string(version())}};
-    report["inputs"] = {{"base", mesh_summary(reg, out.base, s.base, s.full_summaries)},
-                        {"other", mesh_summary(reg, other, s.other, s.full_summaries)}};
+    report["inputs"] = {
+        {"base", mesh_summary(reg, out.base, s.base, s.full_summaries, &known, "base")},
+        {"other", mesh_summary(reg, other, s.other, s.full_summaries, &known, "other")}};
     json settings;
     settings["seed"] = s.seed;
     settings["threads"] = s.threads;
@@ -213,11 +225,7 @@ CompareOutput compare_meshes(Registry& reg, TriangleMesh base, const TriangleMes
     settings["versions"] = versions;
     settings["params"] = params;
     report["settings"] = settings;
-    report["metrics"] = run_metrics(reg, cmp, metrics, s, progress, timings, "", &out);
-    if (s.both_directions) {
-        report["metrics"]["reverse"] =
-            run_metrics(reg, cmp.reversed(), metrics, s, progress, timings, "reverse.", nullptr);
-    }
+    report["metrics"] = std::move(metrics_json);
     report["timings_s"] = timings;
     out.report = std::move(report);
     return out;

@@ -34,23 +34,39 @@ void set_path(json& j, const std::string& path, const json& v)
 namespace {
 
 // Runs a metric plugin on the mesh against itself and returns its "base.*" numbers.
+// The scalars of metric `id` for one mesh: from `known` when the run already has them, else by
+// running the metric on the mesh against itself.
 std::vector<std::pair<std::string, double>> self_scalars(Registry& reg, const char* id,
-                                                         const TriangleMesh& mesh)
+                                                         const TriangleMesh& mesh,
+                                                         const KnownScalars* known,
+                                                         const std::string& side)
 {
     const ComponentInfo* info = reg.try_find(ComponentKind::Metric, id);
     if (!info) {
         return {};
     }
-    const Comparison cmp(mesh, mesh);
-    const ParamSet params(info->params);
-    const MetricResult r = Registry::invoke(
-        *info, [&] { return reg.metric(*info).compute(cmp, params, Progress::none()); });
+    std::vector<std::pair<std::string, double>> computed;
+    const std::vector<std::pair<std::string, double>>* scalars = nullptr;
+    std::string prefix = side + ".", suffix = "." + side;
+    if (known && known->count(info->id) > 0) {
+        scalars = &known->at(info->id);
+    } else {
+        const Comparison cmp(mesh, mesh);
+        const ParamSet params(info->params);
+        computed = Registry::invoke(*info, [&] {
+                       return reg.metric(*info).compute(cmp, params, Progress::none());
+                   }).scalars;
+        scalars = &computed;
+        prefix = "base.";
+        suffix = ".base";
+    }
     std::vector<std::pair<std::string, double>> out;
-    for (const auto& [k, v] : r.scalars) {
-        if (k.rfind("base.", 0) == 0) {
-            out.emplace_back(k.substr(5), v);
-        } else if (k.size() > 5 && k.compare(k.size() - 5, 5, ".base") == 0) {
-            out.emplace_back(k.substr(0, k.size() - 5), v);
+    for (const auto& [k, v] : *scalars) {
+        if (k.rfind(prefix, 0) == 0) {
+            out.emplace_back(k.substr(prefix.size()), v);
+        } else if (k.size() > suffix.size() &&
+                   k.compare(k.size() - suffix.size(), suffix.size(), suffix) == 0) {
+            out.emplace_back(k.substr(0, k.size() - suffix.size()), v);
         }
     }
     return out;
@@ -58,14 +74,15 @@ std::vector<std::pair<std::string, double>> self_scalars(Registry& reg, const ch
 
 }  // namespace
 
-json mesh_summary(Registry& reg, const TriangleMesh& mesh, const std::string& path, bool full)
+json mesh_summary(Registry& reg, const TriangleMesh& mesh, const std::string& path, bool full,
+                  const KnownScalars* known, const std::string& side)
 {
     const Aabb box = bounding_box(mesh);
     json j;
     j["path"] = path;
     j["vertices"] = mesh.n_vertices();
     j["faces"] = mesh.n_faces();
-    for (const auto& [k, v] : full ? self_scalars(reg, "metric.topology", mesh)
+    for (const auto& [k, v] : full ? self_scalars(reg, "metric.topology", mesh, known, side)
                                    : std::vector<std::pair<std::string, double>>{}) {
         if (k == "edges" || k == "components" || k == "boundary_loops" ||
             k == "euler_characteristic" || k == "genus" || k == "non_manifold_edges" ||
@@ -75,7 +92,7 @@ json mesh_summary(Registry& reg, const TriangleMesh& mesh, const std::string& pa
             j[k] = static_cast<long long>(v);
         }
     }
-    for (const auto& [k, v] : full ? self_scalars(reg, "metric.area_volume", mesh)
+    for (const auto& [k, v] : full ? self_scalars(reg, "metric.area_volume", mesh, known, side)
                                    : std::vector<std::pair<std::string, double>>{}) {
         j[k] = number(v);
     }

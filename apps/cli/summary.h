@@ -7,6 +7,11 @@
 #include <nlohmann/json.hpp>
 
 #include "meshdiff/mesh.h"
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "meshdiff/registry.h"
 
 namespace meshdiff::cli {
@@ -15,8 +20,15 @@ namespace meshdiff::cli {
 //! and metric.area_volume plugins when they are loaded (and are left out when not); counts,
 //! bounding box and diagonal always come from core.
 //! With `full` false only the core part is filled.
+//! `known`: per metric id, the scalars that metric already reported in this run, for both
+//! meshes (keys "base.X" / "X.base" and "other.X" / "X.other"); the summary of the mesh that
+//! `side` ("base" or "other") names takes its numbers from there instead of running the metric
+//! again.
+using KnownScalars = std::map<std::string, std::vector<std::pair<std::string, double>>>;
 nlohmann::ordered_json mesh_summary(Registry& registry, const TriangleMesh& mesh,
-                                    const std::string& path, bool full = true);
+                                    const std::string& path, bool full = true,
+                                    const KnownScalars* known = nullptr,
+                                    const std::string& side = "base");
 
 //! Human-readable form of a summary, one "key: value" per line.
 std::string format_summary(const nlohmann::ordered_json& summary);

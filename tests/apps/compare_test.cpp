@@ -194,3 +194,41 @@ TEST(Compare, RealMultiresolutionPairGivesSensibleNumbers)
     EXPECT_EQ(m["distance"]["field"]["nonfinite"], 0);
     EXPECT_LT(std::abs(m["area_volume"]["area"]["change_pct"].get<double>()), 5);
 }
+
+TEST(Compare, InputSummariesEqualThoseOfInfoWhetherOrNotTheirMetricsRan)
+{
+    // The summaries reuse metric.topology's and metric.area_volume's numbers when the run has
+    // them; `info` computes its own. A torus (genus 1) against a sphere catches swapped sides.
+    const std::string base = "gen:torus?major=1&minor=0.3";
+    const std::string other = "gen:icosphere?subdivisions=2";
+    const auto dir = test::temp_dir();
+    auto info = [&](const std::string& mesh) {
+        const auto r = run({"info", mesh, "--json", "--quiet"});
+        EXPECT_EQ(r.status, 0) << r.err;
+        return json::parse(r.out);
+    };
+    const json expected[2] = {info(base), info(other)};
+    for (const std::string metrics : {"", "distance"}) {
+        std::vector<std::string> args = {
+            "compare", base, other, "--report", (dir / "s.json").string(), "--quiet"};
+        if (!metrics.empty()) {
+            args.insert(args.end(), {"--metrics", metrics});
+        }
+        const auto r = run(args);
+        ASSERT_EQ(r.status, 0) << r.err;
+        const json j = json::parse(test::read_bytes(dir / "s.json"));
+        int i = 0;
+        for (const char* side : {"base", "other"}) {
+            for (const char* k :
+                 {"edges", "components", "boundary_loops", "euler_characteristic", "genus",
+                  "non_manifold_edges", "non_manifold_vertices", "degenerate_faces",
+                  "unreferenced_vertices", "area", "volume", "volume_paper"}) {
+                EXPECT_EQ(j["inputs"][side][k], expected[i][k])
+                    << metrics << " " << side << " " << k;
+            }
+            ++i;
+        }
+        EXPECT_EQ(j["inputs"]["base"]["genus"], 1);
+        EXPECT_EQ(j["inputs"]["other"]["genus"], 0);
+    }
+}
