@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <mutex>
 
 #include <nanoflann.hpp>
 #if defined(__SSE2__)
@@ -150,14 +152,15 @@ ClosestPoint closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3&
 //! side by side (one array per bound), so one SSE instruction per bound tests all four. The boxes
 //! are rounded outward from the exact triangles, so they always contain them; the query prunes
 //! with a margin that covers the float arithmetic (see TriangleBvh::query), so the answer is the
-//! exact double-precision one. A child is a node (count 0), a leaf of `count` faces at
-//! leaf_faces_[child], or empty (count 0 and child == no_child, an inverted box).
+//! exact double-precision one. A child reference is a node index · 8, or a leaf: the index of
+//! its first face in leaf_faces_ · 8 + its face count (1-4); `valid` has bit i set for every
+//! child that exists (the others have inverted boxes).
 struct alignas(64) TriangleBvh::Node
 {
     float lo[3][4];
     float hi[3][4];
     std::uint32_t child[4];
-    std::uint8_t count[4];
+    std::uint8_t valid;
 };
 
 //! A node of the binary SAH tree the 4-wide tree is collapsed from.
@@ -180,43 +183,67 @@ namespace {
 
 constexpr std::uint32_t leaf_size = 4;
 constexpr int sah_bins = 12;
-constexpr std::uint32_t no_child = 0xffffffffu;
+//! Child references keep a leaf's face count in their low 3 bits (see TriangleBvh::Node).
+constexpr std::size_t max_faces = std::size_t{1} << 29;
+
+//! Four floats in one register (GCC/Clang vector extension: one minps/maxps/addps on x86).
+using F4 = float __attribute__((vector_size(16)));
+using U4 = std::uint32_t __attribute__((vector_size(16)));
+
+inline F4 min4(F4 a, F4 b)
+{
+    return a < b ? a : b;
+}
+
+inline F4 max4(F4 a, F4 b)
+{
+    return a > b ? a : b;
+}
+
+inline F4 load4(const float* p)
+{
+    F4 v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+}
 
 //! \brief One triangle while the tree is built: its box rounded outward to float (so every
-//! node box built from it still contains the exact triangle), its centroid and its face, in
-//! one contiguous record. The build partitions these records in place, so every pass reads
-//! memory in order (the index-into-arrays version spent two thirds of a 1M-face build on
-//! cache misses).
-struct Prim
+//! node box built from it still contains the exact triangle) and its face, in one 32-byte
+//! record whose halves load as two registers. The build partitions these records in place, so
+//! every pass reads memory in order (the index-into-arrays version spent two thirds of a
+//! 1M-face build on cache misses). The centroid is not stored: lo + hi (twice the centroid)
+//! orders the triangles the same.
+struct alignas(16) Prim
 {
     //! Unset: every record is written by the parallel pass that makes them, which also faults
     //! their pages in (on both threads, where a zero-filling constructor did it on one).
     Prim() {}
-    float lo[3], hi[3], c[3];
-    std::uint32_t face;
+    float lo[3];
+    std::uint32_t face;  //!< the fourth lane of lo: masked off before any arithmetic
+    float hi[3];
+    float zero;  //!< 0, so the fourth lane of every box and centroid stays 0
+    //! The lower corner with the face's lane cleared (a face index read as a float is a
+    //! denormal, which some CPUs add slowly).
+    F4 lo4() const
+    {
+        U4 bits;
+        std::memcpy(&bits, lo, sizeof bits);
+        const U4 xyz = {~0u, ~0u, ~0u, 0u};
+        return reinterpret_cast<F4>(bits & xyz);
+    }
+    F4 hi4() const { return load4(hi); }
+    float centroid2(int axis) const { return lo[axis] + hi[axis]; }
 };
+static_assert(sizeof(Prim) == 32);
 
-float round_down(double x)
-{
-    float f = static_cast<float>(x);
-    return static_cast<double>(f) > x ? std::nextafter(f, -HUGE_VALF) : f;
-}
-
-float round_up(double x)
-{
-    float f = static_cast<float>(x);
-    return static_cast<double>(f) < x ? std::nextafter(f, HUGE_VALF) : f;
-}
-
+//! An axis-aligned float box in two registers (the fourth lanes are unused and stay 0).
 struct FBox
 {
-    float lo[3] = {HUGE_VALF, HUGE_VALF, HUGE_VALF}, hi[3] = {-HUGE_VALF, -HUGE_VALF, -HUGE_VALF};
-    void grow(const float* l, const float* h)
+    F4 lo = {HUGE_VALF, HUGE_VALF, HUGE_VALF, 0}, hi = {-HUGE_VALF, -HUGE_VALF, -HUGE_VALF, 0};
+    void grow(F4 l, F4 h)
     {
-        for (int k = 0; k < 3; ++k) {
-            lo[k] = std::min(lo[k], l[k]);
-            hi[k] = std::max(hi[k], h[k]);
-        }
+        lo = min4(lo, l);
+        hi = max4(hi, h);
     }
     void grow(const FBox& b) { grow(b.lo, b.hi); }
     double half_area() const
@@ -227,21 +254,42 @@ struct FBox
     }
 };
 
+//! \brief x rounded to a float that is <= x (lower) or >= x (upper), without branches: the
+//! nearest float moved outward by at least one unit in the last place (|f|·2^-23 is at least
+//! an ulp of f for normal floats; 2^-126 covers zero and denormals). Inputs beyond the float
+//! range give ±FLT_MAX or ±inf on the safe side.
+inline F4 round_outward(double x, double y, double z, bool upper)
+{
+    const float big = 3.4028234663852886e38f;
+    auto cvt = [&](double v) {
+        return static_cast<float>(upper ? std::max(v, -double(big)) : std::min(v, double(big)));
+    };
+    const F4 f = {cvt(x), cvt(y), cvt(z), 0};
+    const F4 a = f < 0 ? -f : f;
+    const F4 pad = a * 0x1p-23f + F4{0x1p-126f, 0x1p-126f, 0x1p-126f, 0};
+    return upper ? f + pad : f - pad;
+}
+
 //! Squared distances from q to the four float boxes of a node, in float.
+#if defined(__SSE2__)
+inline void box_distances(const float (&lo)[3][4], const float (&hi)[3][4], __m128 qx, __m128 qy,
+                          __m128 qz, float* out)
+{
+    const __m128 zero = _mm_setzero_ps();
+    const __m128 q[3] = {qx, qy, qz};
+    __m128 sum = zero;
+    for (int k = 0; k < 3; ++k) {
+        const __m128 below = _mm_sub_ps(_mm_load_ps(lo[k]), q[k]);
+        const __m128 above = _mm_sub_ps(q[k], _mm_load_ps(hi[k]));
+        const __m128 g = _mm_max_ps(_mm_max_ps(below, above), zero);
+        sum = _mm_add_ps(sum, _mm_mul_ps(g, g));
+    }
+    _mm_store_ps(out, sum);
+}
+#else
 inline void box_distances(const float (&lo)[3][4], const float (&hi)[3][4], const float* q,
                           float* out)
 {
-#if defined(__SSE2__)
-    __m128 sum = _mm_setzero_ps();
-    for (int k = 0; k < 3; ++k) {
-        const __m128 p = _mm_set1_ps(q[k]);
-        const __m128 below = _mm_sub_ps(_mm_load_ps(lo[k]), p);
-        const __m128 above = _mm_sub_ps(p, _mm_load_ps(hi[k]));
-        const __m128 g = _mm_max_ps(_mm_max_ps(below, above), _mm_setzero_ps());
-        sum = _mm_add_ps(sum, _mm_mul_ps(g, g));
-    }
-    _mm_storeu_ps(out, sum);
-#else
     for (int i = 0; i < 4; ++i) {
         float sum = 0;
         for (int k = 0; k < 3; ++k) {
@@ -252,15 +300,15 @@ inline void box_distances(const float (&lo)[3][4], const float (&hi)[3][4], cons
         }
         out[i] = sum;
     }
-#endif
 }
+#endif
 
 }  // namespace
 
 namespace {
 
 //! A range of prims [begin, end) that becomes binary node `node`, with the bounds of its prim
-//! boxes and centroids when the parent's bins already gave them (`known`).
+//! boxes and centroids (lo + hi) when the parent's bins already gave them (`known`).
 struct BuildTask
 {
     std::uint32_t node, begin, end, depth;
@@ -269,12 +317,85 @@ struct BuildTask
     FBox centroids{};
 };
 
+//! The SAH bins of one range: box, centroid (lo + hi) bounds and count per bin.
+struct Bins
+{
+    FBox box[sah_bins], centroids[sah_bins];
+    std::uint32_t count[sah_bins] = {};
+    void merge(const Bins& o)
+    {
+        for (int b = 0; b < sah_bins; ++b) {
+            box[b].grow(o.box[b]);
+            centroids[b].grow(o.centroids[b]);
+            count[b] += o.count[b];
+        }
+    }
+};
+
+//! Ranges of at least `parallel_range` prims are binned and partitioned in fixed pieces of
+//! `piece` prims on several threads. Binning is min, max and counts, and a partition's sides
+//! are sets, so the tree does not depend on how the pieces are spread over threads.
+constexpr std::uint32_t parallel_range = 1u << 17;
+constexpr std::uint32_t piece = 1u << 15;
+
+template <class BinOf>
+void bin_prims(const Prim* prims, std::uint32_t begin, std::uint32_t end, const BinOf& bin_of,
+               Bins& out)
+{
+    for (std::uint32_t i = begin; i < end; ++i) {
+        const Prim& p = prims[i];
+        const F4 lo = p.lo4(), hi = p.hi4(), c = lo + hi;
+        const int b = bin_of(p);
+        out.box[b].grow(lo, hi);
+        out.centroids[b].grow(c, c);
+        ++out.count[b];
+    }
+}
+
+//! Partitions prims[begin, end) by pred and returns the first prim of the second side. Long
+//! ranges are partitioned piece by piece in parallel, then each piece's first side is swapped
+//! into place ([L R][L' R'] -> [L L' R' R]: min(|R|, |L'|) swaps).
+template <class Pred>
+std::uint32_t partition_prims(Prim* prims, std::uint32_t begin, std::uint32_t end, const Pred& pred,
+                              int threads)
+{
+    if (end - begin < parallel_range) {
+        return static_cast<std::uint32_t>(std::partition(prims + begin, prims + end, pred) - prims);
+    }
+    const std::uint32_t pieces = (end - begin + piece - 1) / piece;
+    std::vector<std::uint32_t> mids(pieces);
+    parallel_for(
+        pieces, threads,
+        [&](std::size_t b, std::size_t e) {
+            for (std::size_t k = b; k < e; ++k) {
+                const std::uint32_t pb = begin + static_cast<std::uint32_t>(k) * piece;
+                const std::uint32_t pe = std::min(end, pb + piece);
+                mids[k] = static_cast<std::uint32_t>(std::partition(prims + pb, prims + pe, pred) -
+                                                     prims);
+            }
+        },
+        1);
+    std::uint32_t mid = mids[0];
+    for (std::uint32_t k = 1; k < pieces; ++k) {
+        const std::uint32_t pb = begin + k * piece;
+        const std::uint32_t n_swap = std::min(pb - mid, mids[k] - pb);
+        Prim* const from = prims + mid;
+        Prim* const to = prims + mids[k] - n_swap;
+        parallel_for(
+            n_swap, n_swap >= piece ? threads : 1,
+            [&](std::size_t b, std::size_t e) { std::swap_ranges(from + b, from + e, to + b); },
+            piece);
+        mid += mids[k] - pb;
+    }
+    return mid;
+}
+
 //! \brief Splits prims[root.begin, root.end) into the binary SAH tree below bin[root.node]
 //! (which must exist), appending nodes to `bin`. With `deferred`, ranges of at most `defer`
 //! prims are not split but listed there, in a fixed order, for the caller.
 template <class Node>
 void build_binary(std::vector<Prim>& prims, std::vector<Node>& bin, BuildTask root,
-                  std::uint32_t defer, std::vector<BuildTask>* deferred)
+                  std::uint32_t defer, std::vector<BuildTask>* deferred, int threads)
 {
     auto allocate_pair = [&] {
         const auto index = static_cast<std::uint32_t>(bin.size());
@@ -294,12 +415,11 @@ void build_binary(std::vector<Prim>& prims, std::vector<Node>& bin, BuildTask ro
         FBox box = t.box, cbox = t.centroids;
         if (!t.known) {
             for (std::uint32_t i = t.begin; i < t.end; ++i) {
-                box.grow(prims[i].lo, prims[i].hi);
-                cbox.grow(prims[i].c, prims[i].c);
+                const F4 lo = prims[i].lo4(), hi = prims[i].hi4(), c = lo + hi;
+                box.grow(lo, hi);
+                cbox.grow(c, c);
             }
         }
-        const float* clo = cbox.lo;
-        const float* chi = cbox.hi;
         for (int k = 0; k < 3; ++k) {
             bin[t.node].lo[k] = box.lo[k];
             bin[t.node].hi[k] = box.hi[k];
@@ -312,7 +432,8 @@ void build_binary(std::vector<Prim>& prims, std::vector<Node>& bin, BuildTask ro
         }
         // Binned SAH over the centroid box's widest axis.
         int axis = 0;
-        const float extent[3] = {chi[0] - clo[0], chi[1] - clo[1], chi[2] - clo[2]};
+        const float extent[3] = {cbox.hi[0] - cbox.lo[0], cbox.hi[1] - cbox.lo[1],
+                                 cbox.hi[2] - cbox.lo[2]};
         if (extent[1] > extent[axis]) {
             axis = 1;
         }
@@ -324,26 +445,40 @@ void build_binary(std::vector<Prim>& prims, std::vector<Node>& bin, BuildTask ro
         // Past depth 48 splits are medians, so the tree stays under ~90 levels whatever the
         // input (the query stack holds 256).
         if (extent[axis] > 0 && t.depth < 48) {
-            FBox bin_box[sah_bins], bin_centroids[sah_bins];
-            std::uint32_t bin_count[sah_bins] = {};
-            const float lo_axis = clo[axis];
+            const float lo_axis = cbox.lo[axis];
             const float scale = sah_bins / extent[axis];
             auto bin_of = [&](const Prim& p) {
-                return std::min(sah_bins - 1, static_cast<int>((p.c[axis] - lo_axis) * scale));
+                return std::min(sah_bins - 1,
+                                static_cast<int>((p.centroid2(axis) - lo_axis) * scale));
             };
-            for (std::uint32_t i = t.begin; i < t.end; ++i) {
-                const int b = bin_of(prims[i]);
-                bin_box[b].grow(prims[i].lo, prims[i].hi);
-                bin_centroids[b].grow(prims[i].c, prims[i].c);
-                ++bin_count[b];
+            Bins bins;
+            if (n >= parallel_range) {
+                const std::uint32_t pieces = (n + piece - 1) / piece;
+                std::vector<Bins> part(pieces);
+                parallel_for(
+                    pieces, threads,
+                    [&](std::size_t b, std::size_t e) {
+                        for (std::size_t k = b; k < e; ++k) {
+                            const std::uint32_t pb =
+                                t.begin + static_cast<std::uint32_t>(k) * piece;
+                            bin_prims(prims.data(), pb, std::min(t.end, pb + piece), bin_of,
+                                      part[k]);
+                        }
+                    },
+                    1);
+                for (const Bins& b : part) {
+                    bins.merge(b);
+                }
+            } else {
+                bin_prims(prims.data(), t.begin, t.end, bin_of, bins);
             }
             double right_area[sah_bins];
             std::uint32_t right_count[sah_bins];
             FBox acc;
             std::uint32_t cnt = 0;
             for (int b = sah_bins - 1; b > 0; --b) {
-                acc.grow(bin_box[b]);
-                cnt += bin_count[b];
+                acc.grow(bins.box[b]);
+                cnt += bins.count[b];
                 right_area[b] = acc.half_area();
                 right_count[b] = cnt;
             }
@@ -352,8 +487,8 @@ void build_binary(std::vector<Prim>& prims, std::vector<Node>& bin, BuildTask ro
             double best = HUGE_VAL;
             int best_split = -1;
             for (int b = 1; b < sah_bins; ++b) {
-                left.grow(bin_box[b - 1]);
-                lcount += bin_count[b - 1];
+                left.grow(bins.box[b - 1]);
+                lcount += bins.count[b - 1];
                 if (lcount == 0 || right_count[b] == 0) {
                     continue;
                 }
@@ -364,15 +499,15 @@ void build_binary(std::vector<Prim>& prims, std::vector<Node>& bin, BuildTask ro
                 }
             }
             if (best_split > 0 && best < HUGE_VAL) {
-                auto it = std::partition(prims.begin() + t.begin, prims.begin() + t.end,
-                                         [&](const Prim& p) { return bin_of(p) < best_split; });
-                mid = static_cast<std::uint32_t>(it - prims.begin());
+                mid = partition_prims(
+                    prims.data(), t.begin, t.end,
+                    [&](const Prim& p) { return bin_of(p) < best_split; }, threads);
                 BuildTask left_task{0, t.begin, mid, t.depth + 1, true};
                 BuildTask right_task{0, mid, t.end, t.depth + 1, true};
                 for (int b = 0; b < sah_bins; ++b) {
                     BuildTask& side = b < best_split ? left_task : right_task;
-                    side.box.grow(bin_box[b]);
-                    side.centroids.grow(bin_centroids[b]);
+                    side.box.grow(bins.box[b]);
+                    side.centroids.grow(bins.centroids[b]);
                 }
                 const std::uint32_t left_index = allocate_pair();
                 bin[t.node].first = left_index;
@@ -391,8 +526,8 @@ void build_binary(std::vector<Prim>& prims, std::vector<Node>& bin, BuildTask ro
         if (median) {
             std::nth_element(prims.begin() + t.begin, prims.begin() + mid, prims.begin() + t.end,
                              [&](const Prim& a, const Prim& b) {
-                                 return a.c[axis] < b.c[axis] ||
-                                        (a.c[axis] == b.c[axis] && a.face < b.face);
+                                 const float ca = a.centroid2(axis), cb = b.centroid2(axis);
+                                 return ca < cb || (ca == cb && a.face < b.face);
                              });
         }
         const std::uint32_t left_index = allocate_pair();
@@ -411,49 +546,48 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh, int threads) : mesh_(&mesh)
     if (nf == 0) {
         throw InvalidInputError("spatial index: the mesh has no faces");
     }
-    if (nf >= no_face) {
-        throw InvalidInputError("spatial index: too many faces");
-    }
-    for (const Vec3& p : mesh.positions) {
-        magnitude_ = std::max({magnitude_, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+    if (nf >= max_faces) {
+        throw InvalidInputError("spatial index: " + std::to_string(nf) +
+                                " faces; at most 2^29 - 1 are supported");
     }
     std::vector<Prim> prims(nf);
+    std::mutex magnitude_mutex;
     parallel_for(
         nf, threads,
         [&](std::size_t begin, std::size_t end) {
+            double magnitude = 0;
             for (std::size_t f = begin; f < end; ++f) {
-                Vec3 lo{HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
-                for (std::uint32_t v : mesh.faces[f]) {
-                    const Vec3& q = mesh.positions[v];
-                    for (int k = 0; k < 3; ++k) {
-                        lo[k] = std::min(lo[k], q[k]);
-                        hi[k] = std::max(hi[k], q[k]);
-                    }
-                }
+                const Face& t = mesh.faces[f];
+                const Vec3 &a = mesh.positions[t[0]], &b = mesh.positions[t[1]],
+                           &c = mesh.positions[t[2]];
+                const Vec3 lo{std::min({a.x, b.x, c.x}), std::min({a.y, b.y, c.y}),
+                              std::min({a.z, b.z, c.z})};
+                const Vec3 hi{std::max({a.x, b.x, c.x}), std::max({a.y, b.y, c.y}),
+                              std::max({a.z, b.z, c.z})};
+                magnitude = std::max({magnitude, -lo.x, -lo.y, -lo.z, hi.x, hi.y, hi.z});
+                const F4 l = round_outward(lo.x, lo.y, lo.z, false);
+                const F4 h = round_outward(hi.x, hi.y, hi.z, true);
                 Prim& p = prims[f];
-                for (int k = 0; k < 3; ++k) {
-                    p.lo[k] = round_down(lo[k]);
-                    p.hi[k] = round_up(hi[k]);
-                    p.c[k] = static_cast<float>((lo[k] + hi[k]) * 0.5);
-                }
+                std::memcpy(p.lo, &l, sizeof p.lo);
                 p.face = static_cast<std::uint32_t>(f);
+                std::memcpy(p.hi, &h, sizeof h);
             }
+            const std::lock_guard<std::mutex> lock(magnitude_mutex);
+            magnitude_ = std::max(magnitude_, magnitude);
         },
         4096);
-    // A binary SAH tree first, then collapsed into 4-wide nodes. The top levels are split here;
-    // ranges below `defer` faces become subtrees built in parallel into their own node arrays
-    // and appended in a fixed order, so the tree is the same at any thread count.
-    // A binary SAH tree first, then collapsed into 4-wide nodes. The top levels are split here;
-    // ranges below `defer` faces become subtrees built in parallel into their own node arrays
-    // and appended in a fixed order, so the tree is the same at any thread count. (Writing the
-    // subtrees in place into worst-case-sized slots of one array was tried: with huge pages
-    // every sparsely used slot range became resident, +22 MB on a 1M-face mesh.)
+    // A binary SAH tree first, then collapsed into 4-wide nodes. The top levels are split here
+    // (long ranges binned and partitioned in parallel pieces); ranges below `defer` faces
+    // become subtrees built in parallel into their own node arrays and appended in a fixed
+    // order, so the tree is the same at any thread count. (Writing the subtrees in place into
+    // worst-case-sized slots of one array was tried: with huge pages every sparsely used slot
+    // range became resident, +22 MB on a 1M-face mesh.)
     const auto defer = static_cast<std::uint32_t>(std::max<std::size_t>(nf / 64, 8192));
     std::vector<BinaryNode> bin;
     bin.reserve(4 * (nf / defer + 1) + 3);
     bin.emplace_back();
     std::vector<BuildTask> subtrees;
-    build_binary(prims, bin, {0, 0, static_cast<std::uint32_t>(nf), 0}, defer, &subtrees);
+    build_binary(prims, bin, {0, 0, static_cast<std::uint32_t>(nf), 0}, defer, &subtrees, threads);
     std::vector<std::vector<BinaryNode>> local(subtrees.size());
     parallel_for(
         subtrees.size(), threads,
@@ -463,7 +597,7 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh, int threads) : mesh_(&mesh)
                 local[i].emplace_back();
                 BuildTask task = subtrees[i];
                 task.node = 0;
-                build_binary(prims, local[i], task, 0, nullptr);
+                build_binary(prims, local[i], task, 0, nullptr, 1);
             }
         },
         1);
@@ -527,6 +661,7 @@ std::uint32_t TriangleBvh::collapse(const std::vector<BinaryNode>& bin, std::uin
     }
     const auto index = static_cast<std::uint32_t>(nodes_.size());
     nodes_.emplace_back();
+    nodes_[index].valid = 0;
     for (int i = 0; i < 4; ++i) {
         Node& node = nodes_[index];
         if (i >= n) {
@@ -534,8 +669,7 @@ std::uint32_t TriangleBvh::collapse(const std::vector<BinaryNode>& bin, std::uin
                 node.lo[k][i] = HUGE_VALF;
                 node.hi[k][i] = -HUGE_VALF;
             }
-            node.child[i] = no_child;
-            node.count[i] = 0;
+            node.child[i] = 0;
             continue;
         }
         const BinaryNode& c = bin[kids[i]];
@@ -543,13 +677,13 @@ std::uint32_t TriangleBvh::collapse(const std::vector<BinaryNode>& bin, std::uin
             node.lo[k][i] = c.lo[k];
             node.hi[k][i] = c.hi[k];
         }
-        node.count[i] = static_cast<std::uint8_t>(c.count);
-        node.child[i] = c.count > 0 ? c.first : 0;
+        node.valid |= static_cast<std::uint8_t>(1u << i);
+        node.child[i] = c.count > 0 ? c.first * 8 + c.count : 0;
     }
     for (int i = 0; i < n; ++i) {
         if (bin[kids[i]].count == 0) {
             const std::uint32_t child = collapse(bin, kids[i]);
-            nodes_[index].child[i] = child;  // nodes_ may have moved: index again
+            nodes_[index].child[i] = child * 8;  // nodes_ may have moved: index again
         }
     }
     return index;
@@ -619,52 +753,70 @@ ClosestPoint TriangleBvh::query(const Vec3& p, double max_distance, const Accept
     }
     float limit = limit_of(best2);
     const float q[3] = {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)};
-    // Entries are nodes or leaves, each with the squared float distance of its box.
+#if defined(__SSE2__)
+    const __m128 qx = _mm_set1_ps(q[0]), qy = _mm_set1_ps(q[1]), qz = _mm_set1_ps(q[2]);
+#endif
+    // Children still to visit, each with the squared float distance of its box: 8 bytes, so a
+    // pop is one load. A reference is a node index · 8 or a leaf (see Node).
     struct Entry
     {
         float d2;
         std::uint32_t ref;
-        std::uint32_t count;  // 0: node ref; else a leaf of `count` faces at leaf_faces_[ref]
     };
     constexpr int stack_size = 256;
     Entry stack[stack_size];
     int top = 0;
-    stack[top++] = {0.0f, 0, 0};
-    while (top > 0) {
-        const Entry e = stack[--top];
-        if (e.d2 > limit) {
-            continue;
-        }
-        if (e.count > 0) {
-            for (std::uint32_t i = e.ref; i < e.ref + e.count; ++i) {
+    std::uint32_t ref = 0;  // the root
+    for (;;) {
+        if ((ref & 7) != 0) {
+            const std::uint32_t first = ref >> 3, end = first + (ref & 7);
+            for (std::uint32_t i = first; i < end; ++i) {
                 test_face(leaf_faces_[i].v, leaf_faces_[i].face);
             }
             limit = limit_of(best2);
-            continue;
-        }
-        const Node& node = nodes_[e.ref];
-        alignas(16) float d2[4];
-        box_distances(node.lo, node.hi, q, d2);
-        // Push the children that can still hold a closer point, farthest first, so the nearest
-        // is visited next. Insertion sort of at most four.
-        int order[4];
-        int m = 0;
-        for (int i = 0; i < 4; ++i) {
-            if (node.child[i] != no_child && d2[i] <= limit) {
-                int j = m++;
-                while (j > 0 && d2[order[j - 1]] < d2[i]) {
-                    order[j] = order[j - 1];
-                    --j;
+        } else {
+            const Node& node = nodes_[ref >> 3];
+            alignas(16) float d2[4];
+#if defined(__SSE2__)
+            box_distances(node.lo, node.hi, qx, qy, qz, d2);
+#else
+            box_distances(node.lo, node.hi, q, d2);
+#endif
+            unsigned hits = 0;
+            for (int i = 0; i < 4; ++i) {
+                hits |= (d2[i] <= limit ? 1u : 0u) << i;
+            }
+            hits &= node.valid;
+            if (hits != 0) {
+                // Visit the nearest child next; the others wait on the stack.
+                int nearest = __builtin_ctz(hits);
+                for (unsigned h = hits & (hits - 1); h != 0; h &= h - 1) {
+                    const int i = __builtin_ctz(h);
+                    if (d2[i] < d2[nearest]) {
+                        nearest = i;
+                    }
                 }
-                order[j] = i;
+                if (top + 4 > stack_size) {
+                    throw Error("spatial index: tree too deep");
+                }
+                for (unsigned h = hits & ~(1u << nearest); h != 0; h &= h - 1) {
+                    const int i = __builtin_ctz(h);
+                    stack[top++] = {d2[i], node.child[i]};
+                }
+                ref = node.child[nearest];
+                continue;
             }
         }
-        if (top + m > stack_size) {
-            throw Error("spatial index: tree too deep");
-        }
-        for (int j = 0; j < m; ++j) {
-            const int i = order[j];
-            stack[top++] = {d2[i], node.child[i], node.count[i]};
+        // Next: the most recently pushed child still within the (possibly shrunk) limit.
+        for (;;) {
+            if (top == 0) {
+                return best;
+            }
+            const Entry e = stack[--top];
+            if (e.d2 <= limit) {
+                ref = e.ref;
+                break;
+            }
         }
     }
     return best;
