@@ -298,3 +298,35 @@ TEST(TriangleBvh, ParallelBuildAgreesWithBruteForce)
         ASSERT_EQ(a.distance, brute_mesh_exact(m, p));
     }
 }
+
+TEST(TriangleBvh, LongRangesBinnedAndPartitionedInPiecesAgreeWithBruteForce)
+{
+    // 327680 faces: the top levels (ranges of 2^17 faces and more) are binned and partitioned
+    // in parallel pieces, and the tree must not depend on the thread count.
+    const TriangleMesh m = shapes::icosphere(1.0, 7);
+    const TriangleBvh one(m, 1), two(m, 2);
+    EXPECT_EQ(one.memory_bytes(), two.memory_bytes());
+    std::mt19937_64 rng(12);
+    std::uniform_real_distribution<double> u(-1.2, 1.2);
+    for (int i = 0; i < 40; ++i) {
+        const Vec3 p{u(rng), u(rng), u(rng)};
+        const ClosestPoint a = one.closest(p), b = two.closest(p);
+        ASSERT_EQ(a.face, b.face);
+        ASSERT_EQ(a.distance, b.distance);
+        ASSERT_EQ(a.distance, brute_mesh_exact(m, p));
+    }
+    // Vertices of the mesh itself: distance 0, the lowest of the tied faces around them.
+    for (std::size_t v = 0; v < m.n_vertices(); v += 9973) {
+        const ClosestPoint a = two.closest(m.positions[v]);
+        EXPECT_EQ(a.distance, 0.0);
+        std::uint32_t lowest = no_face;
+        for (std::size_t f = 0; f < m.n_faces() && lowest == no_face; ++f) {
+            for (const std::uint32_t c : m.faces[f]) {
+                if (c == v) {
+                    lowest = static_cast<std::uint32_t>(f);
+                }
+            }
+        }
+        EXPECT_EQ(a.face, lowest);
+    }
+}
