@@ -91,7 +91,12 @@ ClosestPoint thin_closest(const Vec3& p, const Vec3& a, const Vec3& b, const Vec
 
 }  // namespace
 
-ClosestPoint closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c)
+namespace {
+
+//! The body of closest_point_on_triangle, inlined into the BVH's leaf tests (the exported
+//! function can be interposed, so the compiler may not inline it).
+[[gnu::always_inline]] inline ClosestPoint closest_on_triangle(const Vec3& p, const Vec3& a,
+                                                               const Vec3& b, const Vec3& c)
 {
     // Ericson, Real-Time Collision Detection, §5.1.5: classify p against the Voronoi regions of
     // the corners, then the edges, then the face.
@@ -143,6 +148,13 @@ ClosestPoint closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3&
     }
     const double v = vb / denom, w = vc / denom;
     return vertex_result(p, a + v * ab + w * ac, 1 - v - w, v, w);
+}
+
+}  // namespace
+
+ClosestPoint closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c)
+{
+    return closest_on_triangle(p, a, b, c);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -272,8 +284,8 @@ inline F4 round_outward(double x, double y, double z, bool upper)
 
 //! Squared distances from q to the four float boxes of a node, in float.
 #if defined(__SSE2__)
-inline void box_distances(const float (&lo)[3][4], const float (&hi)[3][4], __m128 qx, __m128 qy,
-                          __m128 qz, float* out)
+inline __m128 box_distances(const float (&lo)[3][4], const float (&hi)[3][4], __m128 qx, __m128 qy,
+                            __m128 qz)
 {
     const __m128 zero = _mm_setzero_ps();
     const __m128 q[3] = {qx, qy, qz};
@@ -284,7 +296,7 @@ inline void box_distances(const float (&lo)[3][4], const float (&hi)[3][4], __m1
         const __m128 g = _mm_max_ps(_mm_max_ps(below, above), zero);
         sum = _mm_add_ps(sum, _mm_mul_ps(g, g));
     }
-    _mm_store_ps(out, sum);
+    return sum;
 }
 #else
 inline void box_distances(const float (&lo)[3][4], const float (&hi)[3][4], const float* q,
@@ -738,7 +750,7 @@ ClosestPoint TriangleBvh::query(const Vec3& p, double max_distance, const Accept
         if (box2 > best2 * (1 + 0x1p-40)) {
             return;
         }
-        ClosestPoint c = closest_point_on_triangle(p, a, b, t);
+        ClosestPoint c = closest_on_triangle(p, a, b, t);
         const double d2 = c.distance * c.distance;
         // Ties go to the lowest face index, so the answer does not depend on the visiting
         // order (nor on the hint).
@@ -778,14 +790,17 @@ ClosestPoint TriangleBvh::query(const Vec3& p, double max_distance, const Accept
             const Node& node = nodes_[ref >> 3];
             alignas(16) float d2[4];
 #if defined(__SSE2__)
-            box_distances(node.lo, node.hi, qx, qy, qz, d2);
+            const __m128 sum = box_distances(node.lo, node.hi, qx, qy, qz);
+            _mm_store_ps(d2, sum);
+            unsigned hits =
+                static_cast<unsigned>(_mm_movemask_ps(_mm_cmple_ps(sum, _mm_set1_ps(limit))));
 #else
             box_distances(node.lo, node.hi, q, d2);
-#endif
             unsigned hits = 0;
             for (int i = 0; i < 4; ++i) {
                 hits |= (d2[i] <= limit ? 1u : 0u) << i;
             }
+#endif
             hits &= node.valid;
             if (hits != 0) {
                 // Visit the nearest child next; the others wait on the stack.
