@@ -75,7 +75,7 @@ int main(int argc, char** argv)
     const double build_own = seconds(t0);
     // Each own-BVH loop runs three times and keeps the fastest (the machine is shared).
     double sum_own = 0, query_own = HUGE_VAL, query_hinted = HUGE_VAL, query_seeded = HUGE_VAL;
-    std::vector<ClosestPoint> seeded;
+    ClosestPoints seeded;
     for (int rep = 0; rep < 3; ++rep) {
         t0 = cpu_now();
         sum_own = 0;

@@ -355,8 +355,7 @@ std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const 
             base.set_colors({});
             if (r.other.n_faces() > 0) {
                 const TriangleBvh other_index(r.other);
-                const std::vector<ClosestPoint> pairs =
-                    other_index.closest_all(r.base.positions, 0);
+                const ClosestPoints pairs = other_index.closest_all(r.base.positions, 0);
                 ParamOverrides blend = s.overrides;
                 blend[info->id + ".mode"] = "blend";
                 const MappingOutput moved = apply_mapping(

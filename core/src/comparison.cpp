@@ -35,7 +35,7 @@ struct Side
     Lazy<std::vector<Vec3>> vertex_normals, face_normals;
     Lazy<std::vector<double>> vertex_areas;
     // Pairs of this side's vertices on the other side, per NormalCheck.
-    Lazy<std::vector<ClosestPoint>> pairs[2];
+    Lazy<ClosestPoints> pairs[2];
 };
 
 // One entry of Comparison::cached(): its own once_flag, so that a slow `make` blocks only the
@@ -130,7 +130,7 @@ const std::vector<double>& Comparison::base_vertex_areas() const
     return s.vertex_areas.get([&] { return vertex_areas(*s.mesh); });
 }
 
-const std::vector<ClosestPoint>& Comparison::pairs(NormalCheck check, Progress& progress) const
+const ClosestPoints& Comparison::pairs(NormalCheck check, Progress& progress) const
 {
     Side& s = shared_->sides[flipped_ ? 1 : 0];
     return s.pairs[check == NormalCheck::Count ? 0 : 1].get([&] {

@@ -10,10 +10,10 @@
 
 namespace meshdiff {
 
-std::vector<ClosestPoint> comparison_pairs(const TriangleMesh& base, const TriangleBvh& other_index,
-                                           const std::vector<Vec3>& base_normals,
-                                           const std::vector<Vec3>& other_face_normals,
-                                           NormalCheck check, int threads, Progress& progress)
+ClosestPoints comparison_pairs(const TriangleMesh& base, const TriangleBvh& other_index,
+                               const std::vector<Vec3>& base_normals,
+                               const std::vector<Vec3>& other_face_normals, NormalCheck check,
+                               int threads, Progress& progress)
 {
     if (check == NormalCheck::Count) {
         return other_index.closest_all(base.positions, threads, progress);
@@ -22,7 +22,7 @@ std::vector<ClosestPoint> comparison_pairs(const TriangleMesh& base, const Trian
         other_face_normals.size() != other_index.mesh().n_faces()) {
         throw InvalidInputError("comparison pairs: normals do not match the meshes");
     }
-    std::vector<ClosestPoint> out(base.n_vertices());
+    ClosestPoints out(base.n_vertices());
     std::atomic<bool> stop{false};
     parallel_for(base.n_vertices(), threads, [&](std::size_t b, std::size_t e) {
         for (std::size_t v = b; v < e && !stop; ++v) {
@@ -43,7 +43,7 @@ std::vector<ClosestPoint> comparison_pairs(const TriangleMesh& base, const Trian
     return out;
 }
 
-std::size_t count_normals_opposite(const std::vector<ClosestPoint>& pairs,
+std::size_t count_normals_opposite(const ClosestPoints& pairs,
                                    const std::vector<Vec3>& base_normals,
                                    const std::vector<Vec3>& other_face_normals)
 {
@@ -58,8 +58,7 @@ std::size_t count_normals_opposite(const std::vector<ClosestPoint>& pairs,
 }
 
 std::vector<double> transfer(const std::vector<double>& values, const TriangleMesh& other,
-                             const std::vector<ClosestPoint>& pairs, Transfer mode,
-                             double influence_radius)
+                             const ClosestPoints& pairs, Transfer mode, double influence_radius)
 {
     if (values.size() != other.n_vertices()) {
         throw InvalidInputError("transfer: the field does not have one value per vertex");

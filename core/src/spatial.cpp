@@ -860,10 +860,10 @@ ClosestPoint TriangleBvh::closest_if(const Vec3& p,
     return query(p, max_distance, accept, no_face);
 }
 
-std::vector<ClosestPoint> TriangleBvh::closest_all(const std::vector<Vec3>& points, int threads,
-                                                   Progress& progress) const
+ClosestPoints TriangleBvh::closest_all(const std::vector<Vec3>& points, int threads,
+                                       Progress& progress) const
 {
-    std::vector<ClosestPoint> out(points.size());
+    ClosestPoints out(points.size());
     // Chunks of 4096 queries: coarse enough to keep progress and cancellation cheap.
     const std::size_t chunk = 4096;
     const std::size_t chunks = (points.size() + chunk - 1) / chunk;

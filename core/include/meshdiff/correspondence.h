@@ -25,13 +25,15 @@ enum class NormalCheck { Count, Reject };
 //! \param base_normals vertex normals of base (vertex_normals), used by Reject only.
 //! \param other_face_normals face normals of the other mesh, used by Reject only.
 //! \throw Cancelled
-MESHDIFF_CORE_API std::vector<ClosestPoint> comparison_pairs(
-    const TriangleMesh& base, const TriangleBvh& other_index, const std::vector<Vec3>& base_normals,
-    const std::vector<Vec3>& other_face_normals, NormalCheck check, int threads,
-    Progress& progress = Progress::none());
+MESHDIFF_CORE_API ClosestPoints comparison_pairs(const TriangleMesh& base,
+                                                 const TriangleBvh& other_index,
+                                                 const std::vector<Vec3>& base_normals,
+                                                 const std::vector<Vec3>& other_face_normals,
+                                                 NormalCheck check, int threads,
+                                                 Progress& progress = Progress::none());
 
 //! Number of pairs with n(p) · n'(q) < 0 (base vertex normal against the face normal at q).
-MESHDIFF_CORE_API std::size_t count_normals_opposite(const std::vector<ClosestPoint>& pairs,
+MESHDIFF_CORE_API std::size_t count_normals_opposite(const ClosestPoints& pairs,
                                                      const std::vector<Vec3>& base_normals,
                                                      const std::vector<Vec3>& other_face_normals);
 
@@ -45,8 +47,8 @@ enum class Transfer { Influence, Barycentric };
 //! \pre values.size() == other.n_vertices(); every pair has a face.
 MESHDIFF_CORE_API std::vector<double> transfer(const std::vector<double>& values,
                                                const TriangleMesh& other,
-                                               const std::vector<ClosestPoint>& pairs,
-                                               Transfer mode, double influence_radius);
+                                               const ClosestPoints& pairs, Transfer mode,
+                                               double influence_radius);
 
 //! \brief The parameters every metric that compares per-vertex values through comparison pairs
 //! declares (so they are declared once): `normal_check` (count|reject), `transfer`

@@ -32,7 +32,7 @@ struct MappingInput
     //! The other mesh of the comparison (overlay, animation blend).
     const TriangleMesh* other = nullptr;
     //! Comparison pair on `other` of every vertex of `mesh` (animation blend).
-    const std::vector<ClosestPoint>* pairs = nullptr;
+    const ClosestPoints* pairs = nullptr;
 };
 
 //! One line of the legend next to the colour bar: a colour and what it means.

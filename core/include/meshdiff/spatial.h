@@ -7,6 +7,8 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "meshdiff/export.h"
@@ -25,6 +27,43 @@ struct ClosestPoint
     std::uint32_t face = no_face;         //!< face the point lies on (no_face: none found)
     std::array<double, 3> bary{1, 0, 0};  //!< point = Σ bary[i] · corner i of `face`
 };
+
+//! \brief std::allocator whose argument-less construct() leaves the element as the allocation
+//! made it, so a vector of n elements is not written once, on one thread, before the parallel
+//! loop that fills it: each page is first touched (and cleared by the kernel) on the thread
+//! that computes its elements. On a 515k-query run that is 33 MB less written serially.
+//! \pre T is an implicit-lifetime type, and whoever sizes a vector with it assigns every
+//! element before reading it (vector(n, value) and resize(n, value) still initialise).
+template <class T>
+struct UninitializedAllocator : std::allocator<T>
+{
+    template <class U>
+    struct rebind
+    {
+        using other = UninitializedAllocator<U>;
+    };
+    UninitializedAllocator() = default;
+    template <class U>
+    UninitializedAllocator(const UninitializedAllocator<U>&) noexcept
+    {
+    }
+    template <class U>
+    void construct(U*) noexcept
+    {
+    }
+    template <class U, class... Args>
+    void construct(U* p, Args&&... args)
+    {
+        ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+    }
+};
+
+static_assert(std::is_aggregate_v<ClosestPoint> && std::is_trivially_copyable_v<ClosestPoint> &&
+              std::is_trivially_destructible_v<ClosestPoint>);
+
+//! Closest points of many queries (comparison pairs): filled in parallel, see
+//! UninitializedAllocator.
+using ClosestPoints = std::vector<ClosestPoint, UninitializedAllocator<ClosestPoint>>;
 
 //! \brief Exact closest point of triangle (a, b, c) to p (Ericson, Real-Time Collision Detection,
 //! §5.1.5), with barycentric coordinates. Zero-area and needle triangles are handled by falling
@@ -66,8 +105,8 @@ public:
                             double max_distance = std::numeric_limits<double>::infinity()) const;
     //! Closest points of many queries, in parallel (0 threads = all cores).
     //! \throw Cancelled when progress asks for it.
-    std::vector<ClosestPoint> closest_all(const std::vector<Vec3>& points, int threads,
-                                          Progress& progress = Progress::none()) const;
+    ClosestPoints closest_all(const std::vector<Vec3>& points, int threads,
+                              Progress& progress = Progress::none()) const;
 
     const TriangleMesh& mesh() const { return *mesh_; }
     //! Bytes held by the index itself (not the mesh).

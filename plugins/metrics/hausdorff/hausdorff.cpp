@@ -95,7 +95,7 @@ class Refiner
 {
 public:
     Refiner(const TriangleMesh& s, const TriangleMesh& other, const Index& index,
-            const std::vector<ClosestPoint>* pairs, const Settings& settings, Progress& progress)
+            const ClosestPoints* pairs, const Settings& settings, Progress& progress)
         : s_(s),
           other_(other),
           index_(index),
@@ -213,7 +213,7 @@ private:
     const TriangleMesh& s_;
     const TriangleMesh& other_;
     const Index& index_;
-    const std::vector<ClosestPoint>* pairs_;
+    const ClosestPoints* pairs_;
     const Settings& settings_;
     Progress& progress_;
     Adjacency adjacency_;
@@ -560,8 +560,7 @@ OneSided Refiner<Index>::run()
 }  // namespace
 
 OneSided one_sided(const TriangleMesh& s, const TriangleBvh& other_index,
-                   const std::vector<ClosestPoint>* vertex_pairs, const Settings& settings,
-                   Progress& progress)
+                   const ClosestPoints* vertex_pairs, const Settings& settings, Progress& progress)
 {
     if (vertex_pairs && vertex_pairs->size() != s.n_vertices()) {
         throw InvalidInputError("hausdorff: " + std::to_string(vertex_pairs->size()) +

@@ -106,7 +106,7 @@ struct OneSided
 //! \note Where neither bound is tight (S' folded or with holes under a coarse T, a T steep
 //!       to S') the refinement falls back to plain subdivision and costs more.
 OneSided one_sided(const TriangleMesh& s, const TriangleBvh& other_index,
-                   const std::vector<ClosestPoint>* vertex_pairs, const Settings& settings,
+                   const ClosestPoints* vertex_pairs, const Settings& settings,
                    Progress& progress = Progress::none());
 
 //! \brief The same with an index of `other` of its own (MortonBvh, built in a fraction of a

@@ -94,7 +94,7 @@ TEST(Animation, BlendTargetsAreThePairPoints)
     const TriangleMesh mesh = shapes::icosphere(1.0, 2);
     const TriangleMesh other = shapes::icosphere(1.2, 1);
     const TriangleBvh bvh(other);
-    std::vector<ClosestPoint> pairs;
+    ClosestPoints pairs;
     for (const Vec3& p : mesh.positions) {
         pairs.push_back(bvh.closest(p));
     }
@@ -120,6 +120,6 @@ TEST(Animation, BlendWithoutPairsIsInvalidInput)
     const std::string msg =
         test::error_message<InvalidInputError>([&] { animate({.mesh = mesh, .field = f}, s); });
     EXPECT_NE(msg.find("MappingInput::pairs"), std::string::npos) << msg;
-    const std::vector<ClosestPoint> two(2);
+    const ClosestPoints two(2, ClosestPoint{});
     EXPECT_THROW(animate({.mesh = mesh, .field = f, .pairs = &two}, s), InvalidInputError);
 }

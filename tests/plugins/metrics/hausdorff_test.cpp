@@ -298,7 +298,7 @@ TEST(Hausdorff, LocatedVerticesAgreeWithExactPairs)
     const TriangleMesh fine = radial_noise(shapes::icosphere(1.0, 4), 0.01, 21);
     const TriangleMesh coarse = shapes::icosphere(1.02, 2);
     const TriangleBvh index(coarse);
-    const std::vector<ClosestPoint> pairs = index.closest_all(fine.positions, 1);
+    const ClosestPoints pairs = index.closest_all(fine.positions, 1);
     const hausdorff::Settings s{.tolerance = 1e-5, .threads = 2};
     const hausdorff::OneSided exact = hausdorff::one_sided(fine, index, &pairs, s);
     const hausdorff::OneSided located = hausdorff::one_sided(fine, index, nullptr, s);
@@ -325,7 +325,7 @@ TEST(Hausdorff, PendingLimitStopsWithValidBounds)
     const TriangleMesh coarse = shapes::icosphere(1.0, 1);
     const TriangleMesh bumpy = radial_noise(shapes::icosphere(1.0, 3), 0.05, 4);
     const TriangleBvh index(bumpy);
-    const std::vector<ClosestPoint> pairs = index.closest_all(coarse.positions, 1);
+    const ClosestPoints pairs = index.closest_all(coarse.positions, 1);
     hausdorff::Settings s{.tolerance = 1e-9, .threads = 1, .max_pending = 8};
     const hausdorff::OneSided h = hausdorff::one_sided(coarse, index, &pairs, s);
     EXPECT_FALSE(h.converged);
@@ -339,7 +339,7 @@ TEST(Hausdorff, RejectsMismatchedPairs)
 {
     const TriangleMesh a = shapes::icosphere(1.0, 1);
     const TriangleBvh index(a);
-    const std::vector<ClosestPoint> too_few(3);
+    const ClosestPoints too_few(3, ClosestPoint{});
     EXPECT_THROW(hausdorff::one_sided(a, index, &too_few, {.tolerance = 1e-3}), InvalidInputError);
     const Comparison cmp(a, a);
     EXPECT_THROW(hausdorff::compute(cmp, -1.0), InvalidInputError);
