@@ -2,6 +2,7 @@
 #include "distance.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <random>
 
@@ -31,16 +32,23 @@ DistanceFields exact_distance(const Comparison& cmp, NormalCheck check, Progress
 {
     const auto& pairs = cmp.pairs(check, progress);
     const auto& fn = cmp.other_face_normals();
+    const auto& bn = cmp.base_vertex_normals();
     const auto& base = cmp.base();
     DistanceFields out;
     out.unsigned_distance.resize(pairs.size());
     out.signed_distance.resize(pairs.size());
-    for (std::size_t v = 0; v < pairs.size(); ++v) {
-        out.unsigned_distance[v] = pairs[v].distance;
-        out.signed_distance[v] =
-            pairs[v].distance * sign_of(base.positions[v], pairs[v].point, fn[pairs[v].face]);
-    }
-    out.normals_opposite = count_normals_opposite(pairs, cmp.base_vertex_normals(), fn);
+    std::atomic<std::size_t> opposite{0};
+    parallel_for(pairs.size(), cmp.threads(), [&](std::size_t b, std::size_t e) {
+        std::size_t n = 0;
+        for (std::size_t v = b; v < e; ++v) {
+            const ClosestPoint& c = pairs[v];
+            out.unsigned_distance[v] = c.distance;
+            out.signed_distance[v] = c.distance * sign_of(base.positions[v], c.point, fn[c.face]);
+            n += dot(bn[v], fn[c.face]) < 0 ? 1 : 0;
+        }
+        opposite += n;
+    });
+    out.normals_opposite = opposite;
     return out;
 }
 
