@@ -121,11 +121,14 @@ json run_metrics(Registry& reg, const Comparison& cmp,
             [&](std::size_t b, std::size_t e) {
                 for (std::size_t k = b; k < e; ++k) {
                     auto& f = r.fields[k];
+                    const auto& weights = f.field.location == Location::Vertex ? areas : no_weights;
                     if (!f.report_key.empty()) {
-                        runs[i].stats[k] =
-                            summarize(f.field.values,
-                                      f.field.location == Location::Vertex ? areas : no_weights,
-                                      default_overflow_threshold, s.bins);
+                        // A field nobody exports lends its storage to its own statistics.
+                        runs[i].stats[k] = keep_fields
+                                               ? summarize(f.field.values, weights,
+                                                           default_overflow_threshold, s.bins)
+                                               : summarize(std::move(f.field.values), weights,
+                                                           default_overflow_threshold, s.bins);
                     }
                     if (!keep_fields) {
                         std::vector<double>().swap(f.field.values);

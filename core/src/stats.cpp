@@ -44,8 +44,13 @@ std::size_t rank_of(std::size_t n, double q)
 
 }  // namespace
 
-Stats summarize(const std::vector<double>& values, const std::vector<double>& weights,
-                double overflow_threshold, int bins)
+namespace {
+
+//! The work of summarize: `values` is read in its order and becomes the finite, in-range
+//! values (compacted in place, then reordered by the quantile selections). `kept` may alias
+//! `values`: every value is read before anything is written at or after its index.
+Stats summarize_into(const std::vector<double>& values, std::vector<double>& kept,
+                     const std::vector<double>& weights, double overflow_threshold, int bins)
 {
     if (!weights.empty() && weights.size() != values.size()) {
         throw InvalidInputError("summarize: " + std::to_string(weights.size()) + " weights for " +
@@ -55,11 +60,14 @@ Stats summarize(const std::vector<double>& values, const std::vector<double>& we
         throw InvalidInputError("summarize: bins must be >= 1");
     }
     Stats s;
-    std::vector<double> kept;
-    kept.reserve(values.size());
+    const std::size_t n_values = values.size();
+    std::size_t n_kept = 0;
+    if (&kept != &values) {
+        kept.resize(n_values);
+    }
     // Kahan-free but stable enough: sums in long double keep 1e-15 relative on millions of values.
     long double sum = 0, sum_sq = 0, wsum = 0, wvsum = 0;
-    for (std::size_t i = 0; i < values.size(); ++i) {
+    for (std::size_t i = 0; i < n_values; ++i) {
         const double v = values[i];
         if (!std::isfinite(v)) {
             ++s.nonfinite;
@@ -69,13 +77,14 @@ Stats summarize(const std::vector<double>& values, const std::vector<double>& we
             ++s.overflow;
             continue;
         }
-        kept.push_back(v);
+        kept[n_kept++] = v;
         sum += v;
         sum_sq += static_cast<long double>(v) * v;
         const double w = weights.empty() ? 1.0 : weights[i];
         wsum += w;
         wvsum += static_cast<long double>(w) * v;
     }
+    kept.resize(n_kept);
     s.count = kept.size();
     if (kept.empty()) {
         s.histogram.edges = {0.0, 0.0};
@@ -113,6 +122,22 @@ Stats summarize(const std::vector<double>& values, const std::vector<double>& we
         ++s.histogram.counts[b];
     }
     return s;
+}
+
+}  // namespace
+
+Stats summarize(const std::vector<double>& values, const std::vector<double>& weights,
+                double overflow_threshold, int bins)
+{
+    std::vector<double> kept;
+    return summarize_into(values, kept, weights, overflow_threshold, bins);
+}
+
+Stats summarize(std::vector<double>&& values, const std::vector<double>& weights,
+                double overflow_threshold, int bins)
+{
+    std::vector<double> kept = std::move(values);
+    return summarize_into(kept, kept, weights, overflow_threshold, bins);
 }
 
 }  // namespace meshdiff

@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <limits>
 
+#include <random>
+
 #include <gtest/gtest.h>
 
 #include "meshdiff/errors.h"
@@ -90,5 +92,35 @@ TEST(Stats, QuantilesEqualThoseOfAFullSortAtEverySize)
         EXPECT_EQ(s.median, quantile_sorted(sorted, 0.5)) << n;
         EXPECT_EQ(s.p95, quantile_sorted(sorted, 0.95)) << n;
         EXPECT_EQ(s.p99, quantile_sorted(sorted, 0.99)) << n;
+    }
+}
+
+TEST(Stats, SummarizingInPlaceGivesTheSameStatsAsACopy)
+{
+    std::mt19937_64 rng(5);
+    std::normal_distribution<double> g(0.0, 3.0);
+    for (const std::size_t n : {1u, 2u, 7u, 100u, 4097u}) {
+        std::vector<double> v(n), w(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            v[i] = i % 13 == 5 ? std::nan("") : i % 17 == 3 ? 1e12 : g(rng);
+            w[i] = 0.5 + (i % 7);
+        }
+        const Stats copy = summarize(v, w, default_overflow_threshold, 9);
+        std::vector<double> moved = v;
+        const Stats in_place = summarize(std::move(moved), w, default_overflow_threshold, 9);
+        EXPECT_EQ(copy.count, in_place.count);
+        EXPECT_EQ(copy.nonfinite, in_place.nonfinite);
+        EXPECT_EQ(copy.overflow, in_place.overflow);
+        EXPECT_EQ(copy.min, in_place.min);
+        EXPECT_EQ(copy.max, in_place.max);
+        EXPECT_EQ(copy.mean, in_place.mean);
+        EXPECT_EQ(copy.rms, in_place.rms);
+        EXPECT_EQ(copy.stddev, in_place.stddev);
+        EXPECT_EQ(copy.median, in_place.median);
+        EXPECT_EQ(copy.p95, in_place.p95);
+        EXPECT_EQ(copy.p99, in_place.p99);
+        EXPECT_EQ(copy.area_weighted_mean, in_place.area_weighted_mean);
+        EXPECT_EQ(copy.histogram.edges, in_place.histogram.edges);
+        EXPECT_EQ(copy.histogram.counts, in_place.histogram.counts);
     }
 }

@@ -40,6 +40,12 @@ MESHDIFF_CORE_API Stats summarize(const std::vector<double>& values,
                                   const std::vector<double>& weights = {},
                                   double overflow_threshold = default_overflow_threshold,
                                   int bins = 64);
+//! \brief summarize() that takes the values over as its working storage instead of copying
+//! them (the same Stats; the values are consumed): for fields nobody reads afterwards.
+MESHDIFF_CORE_API Stats summarize(std::vector<double>&& values,
+                                  const std::vector<double>& weights = {},
+                                  double overflow_threshold = default_overflow_threshold,
+                                  int bins = 64);
 
 //! \return the q-quantile (q in [0,1]) of sorted finite values, linear between order statistics
 //! (the "type 7" rule of R and numpy). \pre sorted is non-empty and ascending.
