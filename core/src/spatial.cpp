@@ -193,7 +193,6 @@ struct TriangleBvh::BinaryNode
 
 namespace {
 
-constexpr std::uint32_t leaf_size = 4;
 constexpr int sah_bins = 12;
 //! Child references keep a leaf's face count in their low 3 bits (see TriangleBvh::Node).
 constexpr std::size_t max_faces = std::size_t{1} << 29;
@@ -407,7 +406,8 @@ std::uint32_t partition_prims(Prim* prims, std::uint32_t begin, std::uint32_t en
 //! prims are not split but listed there, in a fixed order, for the caller.
 template <class Node>
 void build_binary(std::vector<Prim>& prims, std::vector<Node>& bin, BuildTask root,
-                  std::uint32_t defer, std::vector<BuildTask>* deferred, int threads)
+                  std::uint32_t leaf_size, std::uint32_t defer, std::vector<BuildTask>* deferred,
+                  int threads)
 {
     auto allocate_pair = [&] {
         const auto index = static_cast<std::uint32_t>(bin.size());
@@ -552,8 +552,13 @@ void build_binary(std::vector<Prim>& prims, std::vector<Node>& bin, BuildTask ro
 
 }  // namespace
 
-TriangleBvh::TriangleBvh(const TriangleMesh& mesh, int threads) : mesh_(&mesh)
+TriangleBvh::TriangleBvh(const TriangleMesh& mesh, int threads, int leaf_size) : mesh_(&mesh)
 {
+    if (leaf_size < 1 || leaf_size > 7) {
+        throw InvalidInputError("spatial index: leaf size " + std::to_string(leaf_size) +
+                                " is outside 1-7");
+    }
+    const auto leaf = static_cast<std::uint32_t>(leaf_size);
     const std::size_t nf = mesh.n_faces();
     if (nf == 0) {
         throw InvalidInputError("spatial index: the mesh has no faces");
@@ -599,17 +604,18 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh, int threads) : mesh_(&mesh)
     bin.reserve(4 * (nf / defer + 1) + 3);
     bin.emplace_back();
     std::vector<BuildTask> subtrees;
-    build_binary(prims, bin, {0, 0, static_cast<std::uint32_t>(nf), 0}, defer, &subtrees, threads);
+    build_binary(prims, bin, {0, 0, static_cast<std::uint32_t>(nf), 0}, leaf, defer, &subtrees,
+                 threads);
     std::vector<std::vector<BinaryNode>> local(subtrees.size());
     parallel_for(
         subtrees.size(), threads,
         [&](std::size_t begin, std::size_t end) {
             for (std::size_t i = begin; i < end; ++i) {
-                local[i].reserve(2 * (subtrees[i].end - subtrees[i].begin) / leaf_size + 2);
+                local[i].reserve(2 * (subtrees[i].end - subtrees[i].begin) / leaf + 2);
                 local[i].emplace_back();
                 BuildTask task = subtrees[i];
                 task.node = 0;
-                build_binary(prims, local[i], task, 0, nullptr, 1);
+                build_binary(prims, local[i], task, leaf, 0, nullptr, 1);
             }
         },
         1);
@@ -639,7 +645,7 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh, int threads) : mesh_(&mesh)
             }
         },
         4096);
-    nodes_.reserve(nf / 6 + 1);
+    nodes_.reserve(nf / (leaf + 2) + 1);
     collapse(bin, 0);
 }
 

@@ -330,3 +330,29 @@ TEST(TriangleBvh, LongRangesBinnedAndPartitionedInPiecesAgreeWithBruteForce)
         EXPECT_EQ(a.face, lowest);
     }
 }
+
+TEST(TriangleBvh, EveryLeafSizeGivesTheSameAnswers)
+{
+    const TriangleMesh m = shapes::torus(1.0, 0.3, 40, 24);
+    std::mt19937_64 rng(13);
+    std::uniform_real_distribution<double> u(-1.4, 1.4);
+    std::vector<Vec3> q(300);
+    for (Vec3& p : q) {
+        p = {u(rng), u(rng), 0.5 * u(rng)};
+    }
+    q.insert(q.end(), m.positions.begin(), m.positions.begin() + 200);  // ties on vertices
+    const ClosestPoints want = TriangleBvh(m, 1, 4).closest_all(q, 1);
+    for (int leaf = 1; leaf <= 7; ++leaf) {
+        const TriangleBvh bvh(m, 2, leaf);
+        const ClosestPoints got = bvh.closest_all(q, 2);
+        for (std::size_t i = 0; i < q.size(); ++i) {
+            ASSERT_EQ(got[i].face, want[i].face) << "leaf size " << leaf << ", query " << i;
+            ASSERT_EQ(got[i].distance, want[i].distance);
+            if (i < 40) {
+                ASSERT_EQ(got[i].distance, brute_mesh_exact(m, q[i]));
+            }
+        }
+    }
+    EXPECT_THROW(TriangleBvh(m, 1, 0), InvalidInputError);
+    EXPECT_THROW(TriangleBvh(m, 1, 8), InvalidInputError);
+}

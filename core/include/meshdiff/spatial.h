@@ -73,7 +73,7 @@ MESHDIFF_CORE_API ClosestPoint closest_point_on_triangle(const Vec3& p, const Ve
 
 //! \brief Bounding volume hierarchy over the triangles of a mesh for exact closest-point queries.
 //!
-//! Built once (binned surface-area heuristic over triangle centroids, leaves of up to 4
+//! Built once (binned surface-area heuristic over triangle centroids, leaves of up to `leaf_size`
 //! triangles), then collapsed into 4-wide nodes whose four float child boxes (rounded outward,
 //! so they contain the exact triangles) are tested with one SSE instruction per bound. A query
 //! visits the nearest child first and prunes boxes farther than the best distance so far plus a
@@ -86,8 +86,13 @@ class MESHDIFF_CORE_API TriangleBvh
 {
 public:
     //! Builds the index on up to `threads` threads (0 = all cores); the tree is the same at
-    //! any thread count.
-    explicit TriangleBvh(const TriangleMesh& mesh, int threads = 0);
+    //! any thread count. `leaf_size` (1-7) is the most faces per leaf: smaller leaves answer
+    //! queries faster (about 10% at 2 than at 4, on 515k queries into 100k faces) for a tree
+    //! that is larger and slower to build (+30% at 2); 4 suits a tree queried about as often as
+    //! it has faces or less. Answers do not depend on it.
+    //! \throw InvalidInputError when the mesh has no faces or 2^29 or more, or leaf_size is
+    //! outside 1-7.
+    explicit TriangleBvh(const TriangleMesh& mesh, int threads = 0, int leaf_size = 4);
     ~TriangleBvh();
     TriangleBvh(TriangleBvh&&) noexcept;
     TriangleBvh& operator=(TriangleBvh&&) noexcept;
