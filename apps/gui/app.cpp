@@ -210,6 +210,7 @@ struct PickInfo
     std::uint32_t vertex = 0;
     Vec3 position;
     ClosestPoint partner;  //!< the comparison pair on the other mesh
+    Vec3 partner_point;    //!< its point
 };
 
 //! The worker thread and what it shares with the UI thread.
@@ -912,6 +913,7 @@ void App::pick(const ViewSlot& v, double px, double py)
         bvh = std::make_unique<TriangleBvh>(on_base ? h.other : h.out.base);
     }
     p.partner = bvh->closest(p.position);
+    p.partner_point = p.partner.point(bvh->mesh());
     pick_ = p;
     std::ostringstream line;
     line.precision(9);
@@ -996,9 +998,9 @@ void App::draw_views()
             const ViewCamera cam = orbit_camera(scene_box(), orbit_, double(v.w) / v.h);
             Vec3 p = pick_->position;
             if (v.kind == ViewKind::Other && pick_->on_base) {
-                p = pick_->partner.point;
+                p = pick_->partner_point;
             } else if (v.kind != ViewKind::Other && !pick_->on_base) {
-                p = pick_->partner.point;
+                p = pick_->partner_point;
             }
             if (v.kind == ViewKind::Difference) {
                 p = p + mapped_.mesh_offset;
@@ -1228,7 +1230,7 @@ void App::draw_inspect()
     ImGui::Text("%s vertex %u at (%.5g, %.5g, %.5g)", p.on_base ? "BASE" : "OTHER", p.vertex,
                 p.position.x, p.position.y, p.position.z);
     ImGui::Text("pair on %s: (%.5g, %.5g, %.5g), face %u", p.on_base ? "OTHER" : "BASE",
-                p.partner.point.x, p.partner.point.y, p.partner.point.z, p.partner.face);
+                p.partner_point.x, p.partner_point.y, p.partner_point.z, p.partner.face);
     ImGui::Text("|pair - vertex| = %.6g", p.partner.distance);
     if (p.on_base) {
         for (const auto& f : h.out.vertex_fields) {

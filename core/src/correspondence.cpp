@@ -70,6 +70,7 @@ std::vector<double> transfer(const std::vector<double>& values, const TriangleMe
             throw InvalidInputError("transfer: pair " + std::to_string(i) + " has no face");
         }
         const Face& f = other.faces[q.face];
+        const Vec3 point = q.point(other);
         double w[3] = {q.bary[0], q.bary[1], q.bary[2]};
         if (mode == Transfer::Influence) {
             // The paper's sphere of influence: corners outside it do not contribute.
@@ -77,7 +78,7 @@ std::vector<double> transfer(const std::vector<double>& values, const TriangleMe
             int nearest = 0;
             double nearest_d = HUGE_VAL;
             for (int k = 0; k < 3; ++k) {
-                const double d = norm(other.positions[f[k]] - q.point);
+                const double d = norm(other.positions[f[k]] - point);
                 if (d < nearest_d) {
                     nearest_d = d;
                     nearest = k;

@@ -24,8 +24,7 @@ ClosestPoint on_segment(const Vec3& p, const Vec3& a, const Vec3& b)
     const double len2 = squared_norm(ab);
     const double t = len2 > 0 ? std::clamp(dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
     ClosestPoint c;
-    c.point = a + t * ab;
-    c.distance = norm(p - c.point);
+    c.distance = norm(p - (a + t * ab));
     c.bary = {1 - t, t, 0};
     return c;
 }
@@ -50,7 +49,6 @@ ClosestPoint degenerate_closest(const Vec3& p, const Vec3& a, const Vec3& b, con
 ClosestPoint vertex_result(const Vec3& p, const Vec3& q, double u, double v, double w)
 {
     ClosestPoint c;
-    c.point = q;
     c.distance = norm(p - q);
     c.bary = {u, v, w};
     return c;
@@ -80,7 +78,6 @@ ClosestPoint thin_closest(const Vec3& p, const Vec3& a, const Vec3& b, const Vec
             // Barycentric weights from the edge functions (each proportional to the opposite
             // sub-triangle's area).
             const double sum = ea + eb + ec;
-            best.point = q;
             best.distance = d;
             best.bary = sum > 0 ? std::array<double, 3>{eb / sum, ec / sum, ea / sum}
                                 : std::array<double, 3>{1, 0, 0};

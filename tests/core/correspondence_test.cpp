@@ -24,7 +24,6 @@ ClosestPoint pair_at(double u, double v)
     ClosestPoint c;
     c.face = 0;
     c.bary = {1 - u - v, u, v};
-    c.point = {u, v, 0};
     c.distance = 0;
     return c;
 }

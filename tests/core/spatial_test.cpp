@@ -74,15 +74,15 @@ TEST(ClosestPointOnTriangle, RegionsAndBarycentrics)
     EXPECT_DOUBLE_EQ(r.bary[1], 0.25);
     EXPECT_DOUBLE_EQ(r.bary[2], 0.25);
     r = closest_point_on_triangle({-1, -1, 0}, a, b, c);
-    EXPECT_EQ(r.point, a);
+    EXPECT_EQ(r.point(a, b, c), a);  // exact at a corner
     r = closest_point_on_triangle({0.5, -3, 4}, a, b, c);
     EXPECT_DOUBLE_EQ(r.distance, 5);
     EXPECT_DOUBLE_EQ(r.bary[1], 0.5);
     r = closest_point_on_triangle({1, 1, 0}, a, b, c);
     EXPECT_NEAR(r.distance, std::sqrt(0.5), 1e-15);
-    // Barycentrics reproduce the point.
-    const Vec3 q = r.bary[0] * a + r.bary[1] * b + r.bary[2] * c;
-    EXPECT_NEAR(norm(q - r.point), 0, 1e-15);
+    // The point from the barycentrics is the one the distance was measured to.
+    EXPECT_NEAR(norm(r.point(a, b, c) - Vec3{0.5, 0.5, 0}), 0, 1e-15);
+    EXPECT_NEAR(norm(r.point(a, b, c) - Vec3{1, 1, 0}), r.distance, 1e-15);
 }
 
 TEST(ClosestPointOnTriangle, DegenerateTrianglesAreNeverNaN)
@@ -153,10 +153,8 @@ TEST(TriangleBvh, AgreesWithBruteForceOnRandomQueries)
         const auto r = bvh.closest(p);
         expect_rel(r.distance, brute_mesh(m, p));
         ASSERT_NE(r.face, no_face);
-        const Face& f = m.faces[r.face];
-        const Vec3 q = r.bary[0] * m.positions[f[0]] + r.bary[1] * m.positions[f[1]] +
-                       r.bary[2] * m.positions[f[2]];
-        EXPECT_NEAR(norm(q - r.point), 0, 1e-12);
+        // The point from the barycentrics lies at the measured distance.
+        EXPECT_NEAR(norm(r.point(m) - p), r.distance, 1e-12);
     }
     // Far away and exactly on vertices.
     expect_rel(bvh.closest({1000, 0, 0}).distance, brute_mesh(m, {1000, 0, 0}));

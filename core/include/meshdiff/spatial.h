@@ -20,12 +20,25 @@ namespace meshdiff {
 constexpr std::uint32_t no_face = std::numeric_limits<std::uint32_t>::max();
 
 //! \brief The closest point of a triangle mesh to a query point.
+//! 40 bytes: the point itself is not stored (a 1M-vertex comparison keeps 1M of these), it is
+//! Σ bary[i] · corner i of `face`, see point().
 struct ClosestPoint
 {
-    Vec3 point;                                                 //!< on the surface
     double distance = std::numeric_limits<double>::infinity();  //!< |query - point|, mesh units
     std::uint32_t face = no_face;         //!< face the point lies on (no_face: none found)
-    std::array<double, 3> bary{1, 0, 0};  //!< point = Σ bary[i] · corner i of `face`
+    std::array<double, 3> bary{1, 0, 0};  //!< the point = Σ bary[i] · corner i of `face`
+    //! The closest point, from the corners of `face`: exact at a corner, within rounding of
+    //! the point the distance was measured to elsewhere.
+    Vec3 point(const Vec3& a, const Vec3& b, const Vec3& c) const
+    {
+        return bary[0] * a + bary[1] * b + bary[2] * c;
+    }
+    //! The closest point on `mesh`, the mesh that was queried. \pre face is a face of mesh.
+    Vec3 point(const TriangleMesh& mesh) const
+    {
+        const Face& f = mesh.faces[face];
+        return point(mesh.positions[f[0]], mesh.positions[f[1]], mesh.positions[f[2]]);
+    }
 };
 
 //! \brief std::allocator whose argument-less construct() leaves the element as the allocation
@@ -58,7 +71,8 @@ struct UninitializedAllocator : std::allocator<T>
     }
 };
 
-static_assert(std::is_aggregate_v<ClosestPoint> && std::is_trivially_copyable_v<ClosestPoint> &&
+static_assert(sizeof(ClosestPoint) == 40 && std::is_aggregate_v<ClosestPoint> &&
+              std::is_trivially_copyable_v<ClosestPoint> &&
               std::is_trivially_destructible_v<ClosestPoint>);
 
 //! Closest points of many queries (comparison pairs): filled in parallel, see

@@ -49,6 +49,11 @@ MappingOutput animate(const MappingInput& input, const AnimationSettings& settin
             throw InvalidInputError(
                 "mapping.animation: mode=blend needs the comparison pairs (MappingInput::pairs)");
         }
+        if (!input.other) {
+            throw InvalidInputError(
+                "mapping.animation: mode=blend needs the mesh the pairs lie "
+                "on (MappingInput::other)");
+        }
         if (input.pairs->size() != n) {
             throw InvalidInputError("mapping.animation: " + std::to_string(input.pairs->size()) +
                                     " comparison pairs, but the mesh has " + std::to_string(n) +
@@ -66,7 +71,13 @@ MappingOutput animate(const MappingInput& input, const AnimationSettings& settin
         out.blend_target.reserve(n);
         for (std::size_t i = 0; i < n; ++i) {
             const ClosestPoint& q = (*input.pairs)[i];
-            out.blend_target.push_back(q.face == no_face ? input.mesh.positions[i] : q.point);
+            if (q.face != no_face && q.face >= input.other->n_faces()) {
+                throw InvalidInputError("mapping.animation: pair " + std::to_string(i) +
+                                        " lies on face " + std::to_string(q.face) +
+                                        ", which OTHER does not have");
+            }
+            out.blend_target.push_back(q.face == no_face ? input.mesh.positions[i]
+                                                         : q.point(*input.other));
         }
     }
     return out;

@@ -34,6 +34,7 @@ DistanceFields exact_distance(const Comparison& cmp, NormalCheck check, Progress
     const auto& fn = cmp.other_face_normals();
     const auto& bn = cmp.base_vertex_normals();
     const auto& base = cmp.base();
+    const auto& other = cmp.other();
     DistanceFields out;
     out.unsigned_distance.resize(pairs.size());
     out.signed_distance.resize(pairs.size());
@@ -43,7 +44,10 @@ DistanceFields exact_distance(const Comparison& cmp, NormalCheck check, Progress
         for (std::size_t v = b; v < e; ++v) {
             const ClosestPoint& c = pairs[v];
             out.unsigned_distance[v] = c.distance;
-            out.signed_distance[v] = c.distance * sign_of(base.positions[v], c.point, fn[c.face]);
+            // A vertex on OTHER is +0, whatever the rounding of its pair's point.
+            out.signed_distance[v] =
+                c.distance > 0 ? c.distance * sign_of(base.positions[v], c.point(other), fn[c.face])
+                               : c.distance;
             n += dot(bn[v], fn[c.face]) < 0 ? 1 : 0;
         }
         opposite += n;

@@ -106,7 +106,13 @@ TEST(Animation, BlendTargetsAreThePairPoints)
         animate({.mesh = mesh, .field = f, .other = &other, .pairs = &pairs}, s);
     ASSERT_EQ(out.blend_target.size(), mesh.n_vertices());
     for (std::size_t i = 0; i < mesh.n_vertices(); ++i) {
-        EXPECT_EQ(out.blend_target[i], i == 3 ? mesh.positions[i] : pairs[i].point);
+        if (i == 3) {
+            EXPECT_EQ(out.blend_target[i], mesh.positions[i]);
+            continue;
+        }
+        // On OTHER's surface: at the pair's distance from the vertex, on the pair's face.
+        EXPECT_NEAR(norm(out.blend_target[i] - mesh.positions[i]), pairs[i].distance, 1e-12);
+        EXPECT_EQ(out.blend_target[i], pairs[i].point(other));
     }
     EXPECT_TRUE(out.reveal.empty());
 }
@@ -121,5 +127,12 @@ TEST(Animation, BlendWithoutPairsIsInvalidInput)
         test::error_message<InvalidInputError>([&] { animate({.mesh = mesh, .field = f}, s); });
     EXPECT_NE(msg.find("MappingInput::pairs"), std::string::npos) << msg;
     const ClosestPoints two(2, ClosestPoint{});
-    EXPECT_THROW(animate({.mesh = mesh, .field = f, .pairs = &two}, s), InvalidInputError);
+    EXPECT_THROW(animate({.mesh = mesh, .field = f, .other = &mesh, .pairs = &two}, s),
+                 InvalidInputError);
+    // Pairs without the mesh they lie on, or on a face that mesh does not have.
+    ClosestPoints four(4, ClosestPoint{});
+    EXPECT_THROW(animate({.mesh = mesh, .field = f, .pairs = &four}, s), InvalidInputError);
+    four[1].face = 7;
+    EXPECT_THROW(animate({.mesh = mesh, .field = f, .other = &mesh, .pairs = &four}, s),
+                 InvalidInputError);
 }
