@@ -90,26 +90,23 @@ ClosestPoint thin_closest(const Vec3& p, const Vec3& a, const Vec3& b, const Vec
 
 namespace {
 
-//! The body of closest_point_on_triangle, inlined into the BVH's leaf tests (the exported
-//! function can be interposed, so the compiler may not inline it).
-[[gnu::always_inline]] inline ClosestPoint closest_on_triangle(const Vec3& p, const Vec3& a,
-                                                               const Vec3& b, const Vec3& c)
+//! Whether Ericson's region tests are exact enough for (a, b, c): not zero-area, and not thin.
+//! Ericson's tests cancel when the triangle is thin: |ab×ac|² below 1e-6 of the longest edge's
+//! |e|⁴ (an angle under 0.06° at a, or a cap) goes the robust way.
+inline bool is_regular(const Vec3& a, const Vec3& b, const Vec3& c)
 {
-    // Ericson, Real-Time Collision Detection, §5.1.5: classify p against the Voronoi regions of
-    // the corners, then the edges, then the face.
+    const Vec3 ab = b - a, ac = c - a;
+    const double cross2 = squared_norm(cross(ab, ac));
+    const double longest2 = std::max({squared_norm(ab), squared_norm(ac), squared_norm(c - b)});
+    return cross2 > 0 && !(cross2 <= 1e-6 * longest2 * longest2);
+}
+
+//! Ericson, Real-Time Collision Detection, §5.1.5: classify p against the Voronoi regions of
+//! the corners, then the edges, then the face. \pre is_regular(a, b, c).
+[[gnu::always_inline]] inline ClosestPoint closest_on_regular(const Vec3& p, const Vec3& a,
+                                                              const Vec3& b, const Vec3& c)
+{
     const Vec3 ab = b - a, ac = c - a, ap = p - a;
-    const Vec3 normal = cross(ab, ac);
-    const double cross2 = squared_norm(normal);
-    if (!(cross2 > 0)) {
-        return degenerate_closest(p, a, b, c);
-    }
-    // Ericson's tests cancel when the triangle is thin: |ab×ac|² below 1e-6 of |ab|²|ac|²
-    // (an angle under 0.06° at a, or a cap) goes the robust way.
-    const double ab2 = squared_norm(ab), ac2 = squared_norm(ac), bc2 = squared_norm(c - b);
-    const double longest2 = std::max({ab2, ac2, bc2});
-    if (cross2 <= 1e-6 * longest2 * longest2) {
-        return thin_closest(p, a, b, c, normal);
-    }
     const double d1 = dot(ab, ap), d2 = dot(ac, ap);
     if (d1 <= 0 && d2 <= 0) {
         return vertex_result(p, a, 1, 0, 0);
@@ -145,6 +142,21 @@ namespace {
     }
     const double v = vb / denom, w = vc / denom;
     return vertex_result(p, a + v * ab + w * ac, 1 - v - w, v, w);
+}
+
+//! The body of closest_point_on_triangle, inlined into the BVH's leaf tests (the exported
+//! function can be interposed, so the compiler may not inline it).
+[[gnu::always_inline]] inline ClosestPoint closest_on_triangle(const Vec3& p, const Vec3& a,
+                                                               const Vec3& b, const Vec3& c)
+{
+    if (is_regular(a, b, c)) {
+        return closest_on_regular(p, a, b, c);
+    }
+    const Vec3 normal = cross(b - a, c - a);
+    if (!(squared_norm(normal) > 0)) {
+        return degenerate_closest(p, a, b, c);
+    }
+    return thin_closest(p, a, b, c, normal);
 }
 
 }  // namespace
@@ -193,6 +205,8 @@ namespace {
 constexpr int sah_bins = 12;
 //! Child references keep a leaf's face count in their low 3 bits (see TriangleBvh::Node).
 constexpr std::size_t max_faces = std::size_t{1} << 29;
+//! Set in LeafFace::face for a triangle that is_regular (faces stay below 2^29).
+constexpr std::uint32_t regular_bit = 0x80000000u;
 
 //! Four floats in one register (GCC/Clang vector extension: one minps/maxps/addps on x86).
 using F4 = float __attribute__((vector_size(16)));
@@ -638,7 +652,10 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh, int threads, int leaf_size) :
         nf, threads,
         [&](std::size_t begin, std::size_t end) {
             for (std::size_t i = begin; i < end; ++i) {
-                leaf_faces_[i] = {mesh.faces[prims[i].face], prims[i].face};
+                const Face& f = mesh.faces[prims[i].face];
+                const bool regular =
+                    is_regular(mesh.positions[f[0]], mesh.positions[f[1]], mesh.positions[f[2]]);
+                leaf_faces_[i] = {f, prims[i].face | (regular ? regular_bit : 0u)};
             }
         },
         4096);
@@ -735,7 +752,10 @@ ClosestPoint TriangleBvh::query(const Vec3& p, double max_distance, const Accept
         const double l = (b + scale + b * 0x1p-19);
         return static_cast<float>(l * l * (1 + 0x1p-19));
     };
-    auto test_face = [&](const Face& v, std::uint32_t face) {
+    // `tagged`: the face, with regular_bit set where the build found the triangle regular (its
+    // closest point then skips that test).
+    auto test_face = [&](const Face& v, std::uint32_t tagged) {
+        const std::uint32_t face = tagged & ~regular_bit;
         if (!accept(face)) {
             return;
         }
@@ -753,7 +773,8 @@ ClosestPoint TriangleBvh::query(const Vec3& p, double max_distance, const Accept
         if (box2 > best2 * (1 + 0x1p-40)) {
             return;
         }
-        ClosestPoint c = closest_on_triangle(p, a, b, t);
+        ClosestPoint c = (tagged & regular_bit) != 0 ? closest_on_regular(p, a, b, t)
+                                                     : closest_on_triangle(p, a, b, t);
         const double d2 = c.distance * c.distance;
         // Ties go to the lowest face index, so the answer does not depend on the visiting
         // order (nor on the hint).

@@ -354,3 +354,45 @@ TEST(TriangleBvh, EveryLeafSizeGivesTheSameAnswers)
     EXPECT_THROW(TriangleBvh(m, 1, 0), InvalidInputError);
     EXPECT_THROW(TriangleBvh(m, 1, 8), InvalidInputError);
 }
+
+TEST(TriangleBvh, RegularThinAndZeroAreaFacesInLeavesMatchTheTriangleRoutine)
+{
+    // Leaves mark regular triangles so that their test skips the classification: a mesh of
+    // regular, needle, cap and zero-area faces must give closest_point_on_triangle's answers
+    // bit for bit.
+    std::mt19937_64 rng(21);
+    std::uniform_real_distribution<double> u(-1, 1);
+    TriangleMesh m;
+    for (int i = 0; i < 600; ++i) {
+        const Vec3 a{u(rng), u(rng), u(rng)};
+        Vec3 b{u(rng), u(rng), u(rng)}, c{u(rng), u(rng), u(rng)};
+        switch (i % 4) {
+            case 1:  // needle: c a hair off the segment ab
+                c = a + 0.5 * (b - a) + Vec3{1e-9, 0, 0};
+                break;
+            case 2:  // zero area: c on the segment ab
+                c = a + 0.25 * (b - a);
+                break;
+            case 3:  // cap: c nearly on the line through a and b, beyond b
+                c = a + 2.0 * (b - a) + Vec3{0, 1e-8, 0};
+                break;
+            default:
+                break;
+        }
+        const auto base = static_cast<std::uint32_t>(m.positions.size());
+        m.positions.insert(m.positions.end(), {a, b, c});
+        m.faces.push_back({base, base + 1, base + 2});
+    }
+    std::vector<Vec3> q(400);
+    for (Vec3& p : q) {
+        p = {1.5 * u(rng), 1.5 * u(rng), 1.5 * u(rng)};
+    }
+    const ClosestPoints got = TriangleBvh(m, 2, 2).closest_all(q, 2);
+    for (std::size_t i = 0; i < q.size(); ++i) {
+        ASSERT_EQ(got[i].distance, brute_mesh_exact(m, q[i])) << "query " << i;
+        const Face& f = m.faces[got[i].face];
+        const ClosestPoint want = closest_point_on_triangle(q[i], m.positions[f[0]],
+                                                            m.positions[f[1]], m.positions[f[2]]);
+        ASSERT_EQ(got[i].bary, want.bary);
+    }
+}

@@ -138,7 +138,8 @@ private:
     template <class Accept>
     ClosestPoint query(const Vec3& p, double max_distance, const Accept& accept,
                        std::uint32_t hint) const;
-    //! A face in leaf order: its corners (one load fewer per test) and its index.
+    //! A face in leaf order: its corners (one load fewer per test) and its index, whose top
+    //! bit says the triangle is regular (neither zero-area nor thin: see spatial.cpp).
     struct LeafFace
     {
         Face v;
