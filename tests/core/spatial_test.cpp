@@ -59,6 +59,23 @@ double brute_mesh(const TriangleMesh& m, const Vec3& p)
     return best;
 }
 
+// Two trees of m built on different thread counts: the same size, the same answers at `n`
+// random points in [-extent, extent]^3, and those answers bit-equal to brute force.
+void expect_same_trees_exact(const TriangleMesh& m, const TriangleBvh& one, const TriangleBvh& two,
+                             std::uint64_t seed, double extent, int n)
+{
+    EXPECT_EQ(one.memory_bytes(), two.memory_bytes());
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(-extent, extent);
+    for (int i = 0; i < n; ++i) {
+        const Vec3 p{u(rng), u(rng), u(rng)};
+        const ClosestPoint a = one.closest(p), b = two.closest(p);
+        ASSERT_EQ(a.face, b.face);
+        ASSERT_EQ(a.distance, b.distance);
+        ASSERT_EQ(a.distance, brute_mesh_exact(m, p));
+    }
+}
+
 void expect_rel(double got, double want)
 {
     EXPECT_LE(std::abs(got - want), 1e-12 * std::max(1.0, std::abs(want))) << got << " vs " << want;
@@ -285,16 +302,7 @@ TEST(TriangleBvh, ParallelBuildAgreesWithBruteForce)
     // 20480 faces: above the size where the build splits into subtrees built in parallel.
     const TriangleMesh m = shapes::icosphere(1.0, 5);
     const TriangleBvh one(m, 1), two(m, 2);
-    EXPECT_EQ(one.memory_bytes(), two.memory_bytes());
-    std::mt19937_64 rng(11);
-    std::uniform_real_distribution<double> u(-1.3, 1.3);
-    for (int i = 0; i < 400; ++i) {
-        const Vec3 p{u(rng), u(rng), u(rng)};
-        const ClosestPoint a = one.closest(p), b = two.closest(p);
-        ASSERT_EQ(a.face, b.face);
-        ASSERT_EQ(a.distance, b.distance);
-        ASSERT_EQ(a.distance, brute_mesh_exact(m, p));
-    }
+    expect_same_trees_exact(m, one, two, 11, 1.3, 400);
 }
 
 TEST(TriangleBvh, LongRangesBinnedAndPartitionedInPiecesAgreeWithBruteForce)
@@ -303,16 +311,7 @@ TEST(TriangleBvh, LongRangesBinnedAndPartitionedInPiecesAgreeWithBruteForce)
     // in parallel pieces, and the tree must not depend on the thread count.
     const TriangleMesh m = shapes::icosphere(1.0, 7);
     const TriangleBvh one(m, 1), two(m, 2);
-    EXPECT_EQ(one.memory_bytes(), two.memory_bytes());
-    std::mt19937_64 rng(12);
-    std::uniform_real_distribution<double> u(-1.2, 1.2);
-    for (int i = 0; i < 40; ++i) {
-        const Vec3 p{u(rng), u(rng), u(rng)};
-        const ClosestPoint a = one.closest(p), b = two.closest(p);
-        ASSERT_EQ(a.face, b.face);
-        ASSERT_EQ(a.distance, b.distance);
-        ASSERT_EQ(a.distance, brute_mesh_exact(m, p));
-    }
+    expect_same_trees_exact(m, one, two, 12, 1.2, 40);
     // Vertices of the mesh itself: distance 0, the lowest of the tied faces around them.
     for (std::size_t v = 0; v < m.n_vertices(); v += 9973) {
         const ClosestPoint a = two.closest(m.positions[v]);
