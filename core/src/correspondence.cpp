@@ -45,16 +45,20 @@ ClosestPoints comparison_pairs(const TriangleMesh& base, const TriangleBvh& othe
 
 std::size_t count_normals_opposite(const ClosestPoints& pairs,
                                    const std::vector<Vec3>& base_normals,
-                                   const std::vector<Vec3>& other_face_normals)
+                                   const std::vector<Vec3>& other_face_normals, int threads)
 {
-    std::size_t n = 0;
-    for (std::size_t v = 0; v < pairs.size(); ++v) {
-        if (pairs[v].face != no_face &&
-            dot(base_normals[v], other_face_normals[pairs[v].face]) < 0) {
-            ++n;
+    std::atomic<std::size_t> total{0};
+    parallel_for(pairs.size(), threads, [&](std::size_t b, std::size_t e) {
+        std::size_t n = 0;
+        for (std::size_t v = b; v < e; ++v) {
+            if (pairs[v].face != no_face &&
+                dot(base_normals[v], other_face_normals[pairs[v].face]) < 0) {
+                ++n;
+            }
         }
-    }
-    return n;
+        total += n;
+    });
+    return total;
 }
 
 std::vector<double> transfer(const std::vector<double>& values, const TriangleMesh& other,

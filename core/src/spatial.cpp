@@ -174,8 +174,8 @@ ClosestPoint closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3&
 //! are rounded outward from the exact triangles, so they always contain them; the query prunes
 //! with a margin that covers the float arithmetic (see TriangleBvh::query), so the answer is the
 //! exact double-precision one. A child reference is a node index · 8, or a leaf: the index of
-//! its first face in leaf_faces_ · 8 + its face count (1-4); `valid` has bit i set for every
-//! child that exists (the others have inverted boxes).
+//! its first face in leaf_faces_ · 8 + its face count (1-7, the leaf size at most); `valid` has bit
+//! i set for every child that exists (the others have inverted boxes).
 struct alignas(64) TriangleBvh::Node
 {
     float lo[3][4];
@@ -324,10 +324,6 @@ inline void box_distances(const float (&lo)[3][4], const float (&hi)[3][4], cons
     }
 }
 #endif
-
-}  // namespace
-
-namespace {
 
 //! A range of prims [begin, end) that becomes binary node `node`, with the bounds of its prim
 //! boxes and centroids (lo + hi) when the parent's bins already gave them (`known`).
@@ -858,7 +854,6 @@ ClosestPoint TriangleBvh::query(const Vec3& p, double max_distance, const Accept
             }
         }
     }
-    return best;
 }
 
 ClosestPoint TriangleBvh::closest(const Vec3& p, double max_distance) const

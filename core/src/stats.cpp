@@ -46,29 +46,26 @@ std::size_t rank_of(std::size_t n, double q)
 
 namespace {
 
-//! The work of summarize: `values` is read in its order and becomes the finite, in-range
-//! values (compacted in place, then reordered by the quantile selections). `kept` may alias
-//! `values`: every value is read before anything is written at or after its index.
-Stats summarize_into(const std::vector<double>& values, std::vector<double>& kept,
-                     const std::vector<double>& weights, double overflow_threshold, int bins)
+//! The work of summarize: `kept` is read in its order and becomes its finite, in-range values
+//! (compacted in place: each value is read before anything is written at its index or after,
+//! then reordered by the quantile selections).
+Stats summarize_in_place(std::vector<double>& kept, const std::vector<double>& weights,
+                         double overflow_threshold, int bins)
 {
-    if (!weights.empty() && weights.size() != values.size()) {
+    if (!weights.empty() && weights.size() != kept.size()) {
         throw InvalidInputError("summarize: " + std::to_string(weights.size()) + " weights for " +
-                                std::to_string(values.size()) + " values");
+                                std::to_string(kept.size()) + " values");
     }
     if (bins < 1) {
         throw InvalidInputError("summarize: bins must be >= 1");
     }
     Stats s;
-    const std::size_t n_values = values.size();
+    const std::size_t n_values = kept.size();
     std::size_t n_kept = 0;
-    if (&kept != &values) {
-        kept.resize(n_values);
-    }
     // Kahan-free but stable enough: sums in long double keep 1e-15 relative on millions of values.
     long double sum = 0, sum_sq = 0, wsum = 0, wvsum = 0;
     for (std::size_t i = 0; i < n_values; ++i) {
-        const double v = values[i];
+        const double v = kept[i];
         if (!std::isfinite(v)) {
             ++s.nonfinite;
             continue;
@@ -129,15 +126,15 @@ Stats summarize_into(const std::vector<double>& values, std::vector<double>& kep
 Stats summarize(const std::vector<double>& values, const std::vector<double>& weights,
                 double overflow_threshold, int bins)
 {
-    std::vector<double> kept;
-    return summarize_into(values, kept, weights, overflow_threshold, bins);
+    std::vector<double> kept = values;
+    return summarize_in_place(kept, weights, overflow_threshold, bins);
 }
 
 Stats summarize(std::vector<double>&& values, const std::vector<double>& weights,
                 double overflow_threshold, int bins)
 {
     std::vector<double> kept = std::move(values);
-    return summarize_into(kept, kept, weights, overflow_threshold, bins);
+    return summarize_in_place(kept, weights, overflow_threshold, bins);
 }
 
 }  // namespace meshdiff

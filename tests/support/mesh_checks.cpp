@@ -4,7 +4,26 @@
 #include <cmath>
 #include <map>
 
+#include "meshdiff/shapes.h"
+
 namespace meshdiff::test {
+
+TriangleMesh pinched_spheres(int small_subdivisions)
+{
+    TriangleMesh m = shapes::icosphere(1, 4);
+    const TriangleMesh b = shapes::icosphere(0.5, small_subdivisions);
+    const auto offset = static_cast<std::uint32_t>(m.positions.size());
+    for (const Vec3& p : b.positions) {
+        m.positions.push_back(p + Vec3{1.5, 0, 0});
+    }
+    for (Face f : b.faces) {
+        for (auto& v : f) {
+            v = v == 0 ? 0 : v + offset;
+        }
+        m.faces.push_back(f);
+    }
+    return m;
+}
 
 bool closed_and_oriented(const TriangleMesh& m)
 {

@@ -15,6 +15,10 @@ double enclosed_volume(const TriangleMesh& m);
 //! Σ triangle areas.
 double total_area(const TriangleMesh& m);
 
+//! A unit icosphere (4 subdivisions) and a 0.5 one (`small_subdivisions`) centred at
+//! (1.5, 0, 0) that shares the first one's vertex 0: one pinched, non-manifold vertex.
+TriangleMesh pinched_spheres(int small_subdivisions);
+
 //! A rigid motion: rotation about the axis (1, 2, 3) by 0.7 rad, then translation (3, -2, 5).
 TriangleMesh rigidly_moved(TriangleMesh m);
 

@@ -32,10 +32,12 @@ MESHDIFF_CORE_API ClosestPoints comparison_pairs(const TriangleMesh& base,
                                                  NormalCheck check, int threads,
                                                  Progress& progress = Progress::none());
 
-//! Number of pairs with n(p) · n'(q) < 0 (base vertex normal against the face normal at q).
+//! Number of pairs with n(p) · n'(q) < 0 (base vertex normal against the face normal at q),
+//! counted on up to `threads` threads (0 = all cores).
 MESHDIFF_CORE_API std::size_t count_normals_opposite(const ClosestPoints& pairs,
                                                      const std::vector<Vec3>& base_normals,
-                                                     const std::vector<Vec3>& other_face_normals);
+                                                     const std::vector<Vec3>& other_face_normals,
+                                                     int threads = 0);
 
 //! How a per-vertex field of the other mesh is read at q.
 enum class Transfer { Influence, Barycentric };

@@ -148,7 +148,7 @@ private:
     const TriangleMesh* mesh_;
     std::vector<Node> nodes_;
     std::vector<LeafFace> leaf_faces_;
-    double magnitude_ = 0;  //!< largest |coordinate| of the mesh: the scale of float rounding
+    double magnitude_ = 0;  //!< largest |coordinate| of a face corner: the scale of float rounding
 };
 
 //! \brief k-d tree over a point set (nanoflann) for nearest and radius queries.

@@ -2,10 +2,10 @@
 #include "distance.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <random>
 
+#include "meshdiff/correspondence.h"
 #include "meshdiff/errors.h"
 #include "meshdiff/parallel.h"
 #include "meshdiff/spatial.h"
@@ -32,15 +32,12 @@ DistanceFields exact_distance(const Comparison& cmp, NormalCheck check, Progress
 {
     const auto& pairs = cmp.pairs(check, progress);
     const auto& fn = cmp.other_face_normals();
-    const auto& bn = cmp.base_vertex_normals();
     const auto& base = cmp.base();
     const auto& other = cmp.other();
     DistanceFields out;
     out.unsigned_distance.resize(pairs.size());
     out.signed_distance.resize(pairs.size());
-    std::atomic<std::size_t> opposite{0};
     parallel_for(pairs.size(), cmp.threads(), [&](std::size_t b, std::size_t e) {
-        std::size_t n = 0;
         for (std::size_t v = b; v < e; ++v) {
             const ClosestPoint& c = pairs[v];
             out.unsigned_distance[v] = c.distance;
@@ -48,11 +45,10 @@ DistanceFields exact_distance(const Comparison& cmp, NormalCheck check, Progress
             out.signed_distance[v] =
                 c.distance > 0 ? c.distance * sign_of(base.positions[v], c.point(other), fn[c.face])
                                : c.distance;
-            n += dot(bn[v], fn[c.face]) < 0 ? 1 : 0;
         }
-        opposite += n;
     });
-    out.normals_opposite = opposite;
+    out.normals_opposite =
+        count_normals_opposite(pairs, cmp.base_vertex_normals(), fn, cmp.threads());
     return out;
 }
 

@@ -10,6 +10,7 @@
 
 #include "meshdiff/mesh.h"
 #include "meshdiff/shapes.h"
+#include "mesh_checks.h"
 
 namespace meshdiff::test {
 
@@ -18,18 +19,7 @@ namespace meshdiff::test {
 // unreferenced vertex.
 inline TriangleMesh defect_sphere()
 {
-    TriangleMesh m = shapes::icosphere(1, 4);
-    const TriangleMesh b = shapes::icosphere(0.5, 1);
-    const auto offset = static_cast<std::uint32_t>(m.positions.size());
-    for (const Vec3& p : b.positions) {
-        m.positions.push_back(p + Vec3{1.5, 0, 0});
-    }
-    for (Face f : b.faces) {
-        for (auto& v : f) {
-            v = v == 0 ? 0 : v + offset;
-        }
-        m.faces.push_back(f);
-    }
+    TriangleMesh m = pinched_spheres(1);
     const auto n = static_cast<std::uint32_t>(m.positions.size());
     m.positions.push_back((m.positions[m.faces[5][0]] + m.positions[m.faces[5][1]]) * 0.5);
     m.faces.push_back({m.faces[5][0], m.faces[5][1], n});

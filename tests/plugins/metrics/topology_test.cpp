@@ -6,6 +6,7 @@
 #include "meshdiff/mesh_io.h"
 #include "meshdiff/registry.h"
 #include "meshdiff/shapes.h"
+#include "mesh_checks.h"
 #include "test_support.h"
 
 using namespace meshdiff;
@@ -171,18 +172,8 @@ TEST(Topology, CountsDoNotDependOnTheThreadCount)
 {
     // More vertices than one parallel chunk, with a pinch, a repeated corner, a three-face edge,
     // a hole and an unreferenced vertex.
-    TriangleMesh m = shapes::icosphere(1, 4);
-    const TriangleMesh b = shapes::icosphere(0.5, 2);
-    const auto offset = static_cast<std::uint32_t>(m.positions.size());
-    for (const Vec3& p : b.positions) {
-        m.positions.push_back(p + Vec3{1.5, 0, 0});
-    }
-    for (Face f : b.faces) {
-        for (auto& v : f) {
-            v = v == 0 ? 0 : v + offset;
-        }
-        m.faces.push_back(f);
-    }
+    TriangleMesh m = test::pinched_spheres(2);
+    const auto offset = static_cast<std::uint32_t>(shapes::icosphere(1, 4).positions.size());
     m.faces.push_back({m.faces[7][0], m.faces[7][0], m.faces[7][1]});
     m.faces.push_back({m.faces[11][0], m.faces[11][1], offset + 5});
     m.faces.erase(m.faces.begin() + 20);
