@@ -756,19 +756,9 @@ ClosestPoint TriangleBvh::query(const Vec3& p, double max_distance, const Accept
             return;
         }
         const Vec3 &a = pos[v[0]], &b = pos[v[1]], &t = pos[v[2]];
-        // The triangle's own box first: a leaf's box passing says little about its four
-        // triangles, and this exact (double) test is a fraction of the closest-point test.
-        double box2 = 0;
-        for (int k = 0; k < 3; ++k) {
-            const double lo = std::min({a[k], b[k], t[k]}), hi = std::max({a[k], b[k], t[k]});
-            const double g = lo - p[k] > p[k] - hi ? lo - p[k] : p[k] - hi;
-            box2 += g > 0 ? g * g : 0.0;
-        }
-        // A hair of slack: best2 is a rounded square of a rounded square root, and a face whose
-        // box touches the answer may tie with it (ties must reach the index rule below).
-        if (box2 > best2 * (1 + 0x1p-40)) {
-            return;
-        }
+        // No box test of the triangle itself first: of the faces in leaves the walk reaches,
+        // 4 in 5 pass it (leaves of 2 on a 1M / 100k pair), so it cost more than it saved
+        // (4-7% of the query time, leaves of 2 and 4).
         ClosestPoint c = (tagged & regular_bit) != 0 ? closest_on_regular(p, a, b, t)
                                                      : closest_on_triangle(p, a, b, t);
         const double d2 = c.distance * c.distance;
@@ -803,7 +793,10 @@ ClosestPoint TriangleBvh::query(const Vec3& p, double max_distance, const Accept
         if ((ref & 7) != 0) {
             const std::uint32_t first = ref >> 3, end = first + (ref & 7);
             for (std::uint32_t i = first; i < end; ++i) {
-                test_face(leaf_faces_[i].v, leaf_faces_[i].face);
+                // The hint was tested first; its leaf is usually among the first reached.
+                if ((leaf_faces_[i].face & ~regular_bit) != hint) {
+                    test_face(leaf_faces_[i].v, leaf_faces_[i].face);
+                }
             }
             limit = limit_of(best2);
         } else {

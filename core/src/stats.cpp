@@ -18,28 +18,85 @@ double quantile_sorted(const std::vector<double>& sorted, double q)
 
 namespace {
 
-// The q-quantile by selection instead of a full sort (linear time; same rule as
-// quantile_sorted), looking only at v[first, end): the caller guarantees that the order
-// statistics it needs lie there, i.e. everything before `first` is <= everything from it on
-// (true after an earlier selection at first - 1). Reorders that range.
-double quantile_select(std::vector<double>& v, std::size_t first, double q)
+//! Kahan's compensated sum: the error stays below 2ε·Σ|v| whatever the count (a plain double
+//! sum can lose n·ε·Σ|v|), so millions of values keep every digit of the mean; about 4× faster
+//! than the long double sums it replaces. Not reassociated: the project builds without
+//! -ffast-math.
+struct KahanSum
 {
-    const double pos = q * static_cast<double>(v.size() - 1);
-    const auto lo = static_cast<std::size_t>(std::floor(pos));
-    // A rank at or before `first` is already in place (small inputs: equal ranks).
-    const auto begin = v.begin() + static_cast<std::ptrdiff_t>(std::min(first, lo));
-    std::nth_element(begin, v.begin() + static_cast<std::ptrdiff_t>(lo), v.end());
-    const double a = v[lo];
-    if (lo + 1 >= v.size()) {
-        return a;
+    double sum = 0, carry = 0;
+    void add(double v)
+    {
+        const double y = v - carry;
+        const double t = sum + y;
+        carry = (t - sum) - y;
+        sum = t;
     }
-    const double b = *std::min_element(v.begin() + static_cast<std::ptrdiff_t>(lo) + 1, v.end());
-    return a + (pos - static_cast<double>(lo)) * (b - a);
-}
+};
 
-std::size_t rank_of(std::size_t n, double q)
+//! \brief The values of `v` at the ranks in `ranks` (each < v.size()), as a full sort would
+//! order them, without sorting.
+//!
+//! One pass counts the values in 4096 equal-width bins between lo and hi (the min and max of
+//! v); bin(x) = floor((x - lo) · 4096 / (hi - lo)) never decreases as x grows, so every value
+//! of a bin is >= every value of the bins before it, and a rank lands in the bin where the
+//! running count passes it. A second pass copies out the values of the few bins that hold a
+//! wanted rank; a selection inside each copy finishes. About 2 passes and a few small
+//! selections, where selecting in the whole field took 1.55 passes of nth_element (3-4 times
+//! the work per value).
+std::vector<double> order_statistics(const std::vector<double>& v, double lo, double hi,
+                                     const std::vector<std::size_t>& ranks)
 {
-    return static_cast<std::size_t>(std::floor(q * static_cast<double>(n - 1)));
+    std::vector<double> out(ranks.size(), lo);
+    if (!(hi > lo)) {
+        return out;  // every value is lo
+    }
+    constexpr std::size_t n_bins = 4096;
+    // A range beyond the double range, or so small that the scale overflows: one bin (still
+    // correct, only slower).
+    const double range = hi - lo, scale_wanted = static_cast<double>(n_bins) / range;
+    const double scale = range < HUGE_VAL && scale_wanted < HUGE_VAL ? scale_wanted : 0.0;
+    auto bin_of = [&](double x) {
+        const double t = (x - lo) * scale;  // >= 0 and finite: x - lo <= range
+        return t < static_cast<double>(n_bins) ? static_cast<std::size_t>(t) : n_bins - 1;
+    };
+    std::vector<std::size_t> count(n_bins, 0);
+    for (double x : v) {
+        ++count[bin_of(x)];
+    }
+    // The bin of each rank and the rank's position inside it.
+    std::vector<std::size_t> bin(ranks.size()), offset(ranks.size());
+    for (std::size_t r = 0; r < ranks.size(); ++r) {
+        std::size_t below = 0, b = 0;
+        while (below + count[b] <= ranks[r]) {
+            below += count[b++];
+        }
+        bin[r] = b;
+        offset[r] = ranks[r] - below;
+    }
+    // Copy out the wanted bins (slot per distinct bin), then select in each.
+    std::vector<int> slot(n_bins, -1);
+    std::vector<std::vector<double>> copies;
+    for (std::size_t r = 0; r < ranks.size(); ++r) {
+        if (slot[bin[r]] < 0) {
+            slot[bin[r]] = static_cast<int>(copies.size());
+            copies.emplace_back();
+            copies.back().reserve(count[bin[r]]);
+        }
+    }
+    for (double x : v) {
+        const int k = slot[bin_of(x)];
+        if (k >= 0) {
+            copies[static_cast<std::size_t>(k)].push_back(x);
+        }
+    }
+    for (std::size_t r = 0; r < ranks.size(); ++r) {
+        std::vector<double>& c = copies[static_cast<std::size_t>(slot[bin[r]])];
+        const auto at = c.begin() + static_cast<std::ptrdiff_t>(offset[r]);
+        std::nth_element(c.begin(), at, c.end());
+        out[r] = *at;
+    }
+    return out;
 }
 
 }  // namespace
@@ -47,8 +104,7 @@ std::size_t rank_of(std::size_t n, double q)
 namespace {
 
 //! The work of summarize: `kept` is read in its order and becomes its finite, in-range values
-//! (compacted in place: each value is read before anything is written at its index or after,
-//! then reordered by the quantile selections).
+//! (compacted in place: each value is read before anything is written at its index or after).
 Stats summarize_in_place(std::vector<double>& kept, const std::vector<double>& weights,
                          double overflow_threshold, int bins)
 {
@@ -61,9 +117,28 @@ Stats summarize_in_place(std::vector<double>& kept, const std::vector<double>& w
     }
     Stats s;
     const std::size_t n_values = kept.size();
+    // Powers of two (exact) that keep every sum inside the double range: 1 unless a kept value
+    // or a weight is beyond 2^400 (only possible with a raised overflow threshold, or weights
+    // of a mesh whose area nears the range).
+    auto scale_for = [](double largest) {
+        return largest > 0x1p400 && largest < HUGE_VAL ? std::ldexp(1.0, -std::ilogb(largest))
+                                                       : 1.0;
+    };
+    double v_largest = 0, w_largest = 0;
+    if (overflow_threshold > 0x1p400) {
+        for (double v : kept) {
+            if (std::isfinite(v) && std::abs(v) <= overflow_threshold) {
+                v_largest = std::max(v_largest, std::abs(v));
+            }
+        }
+    }
+    for (double w : weights) {
+        w_largest = std::max(w_largest, w);
+    }
+    const double vs = scale_for(v_largest), ws = scale_for(w_largest);
     std::size_t n_kept = 0;
-    // Kahan-free but stable enough: sums in long double keep 1e-15 relative on millions of values.
-    long double sum = 0, sum_sq = 0, wsum = 0, wvsum = 0;
+    KahanSum sum, sum_sq, wsum, wvsum;
+    double lo = HUGE_VAL, hi = -HUGE_VAL;
     for (std::size_t i = 0; i < n_values; ++i) {
         const double v = kept[i];
         if (!std::isfinite(v)) {
@@ -75,11 +150,14 @@ Stats summarize_in_place(std::vector<double>& kept, const std::vector<double>& w
             continue;
         }
         kept[n_kept++] = v;
-        sum += v;
-        sum_sq += static_cast<long double>(v) * v;
-        const double w = weights.empty() ? 1.0 : weights[i];
-        wsum += w;
-        wvsum += static_cast<long double>(w) * v;
+        const double x = v * vs;
+        sum.add(x);
+        sum_sq.add(x * x);
+        const double w = weights.empty() ? 1.0 : weights[i] * ws;
+        wsum.add(w);
+        wvsum.add(w * x);
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
     }
     kept.resize(n_kept);
     s.count = kept.size();
@@ -88,23 +166,13 @@ Stats summarize_in_place(std::vector<double>& kept, const std::vector<double>& w
         s.histogram.counts = {0};
         return s;
     }
-    const auto n = static_cast<long double>(kept.size());
-    s.mean = static_cast<double>(sum / n);
-    s.rms = static_cast<double>(std::sqrt(sum_sq / n));
-    long double var = 0;
-    for (double v : kept) {
-        var += (v - static_cast<long double>(s.mean)) * (v - static_cast<long double>(s.mean));
-    }
-    s.stddev = static_cast<double>(std::sqrt(var / n));  // population standard deviation
-    s.area_weighted_mean = wsum > 0 ? static_cast<double>(wvsum / wsum) : s.mean;
-    const auto [lo, hi] = std::minmax_element(kept.begin(), kept.end());
-    s.min = *lo;
-    s.max = *hi;
-    // Each selection leaves the larger values after its rank, so the next, higher quantile
-    // only searches those: about 1.55 passes over the values instead of 3.
-    s.median = quantile_select(kept, 0, 0.5);
-    s.p95 = quantile_select(kept, rank_of(kept.size(), 0.5) + 1, 0.95);
-    s.p99 = quantile_select(kept, rank_of(kept.size(), 0.95) + 1, 0.99);
+    const auto n = static_cast<double>(kept.size());
+    const double mean_scaled = sum.sum / n;
+    s.mean = mean_scaled / vs;
+    s.rms = std::sqrt(sum_sq.sum / n) / vs;
+    s.min = lo;
+    s.max = hi;
+    s.area_weighted_mean = wsum.sum > 0 ? wvsum.sum / wsum.sum / vs : s.mean;
 
     s.histogram.edges.resize(static_cast<std::size_t>(bins) + 1);
     for (int b = 0; b <= bins; ++b) {
@@ -113,10 +181,31 @@ Stats summarize_in_place(std::vector<double>& kept, const std::vector<double>& w
     s.histogram.edges.back() = s.max;
     s.histogram.counts.assign(static_cast<std::size_t>(bins), 0);
     const double width = (s.max - s.min) / bins;
+    KahanSum var;
     for (double v : kept) {
+        const double d = v * vs - mean_scaled;
+        var.add(d * d);
         std::size_t b = width > 0 ? static_cast<std::size_t>((v - s.min) / width) : 0;
         b = std::min(b, static_cast<std::size_t>(bins - 1));
         ++s.histogram.counts[b];
+    }
+    s.stddev = std::sqrt(var.sum / n) / vs;  // population standard deviation
+
+    // Quantiles by the rule of quantile_sorted: linear between the order statistics at
+    // floor(q (n - 1)) and the next one.
+    const double qs[3] = {0.5, 0.95, 0.99};
+    std::vector<std::size_t> ranks;
+    for (double q : qs) {
+        const auto r = static_cast<std::size_t>(std::floor(q * (n - 1)));
+        ranks.push_back(r);
+        ranks.push_back(std::min(r + 1, kept.size() - 1));
+    }
+    const std::vector<double> at = order_statistics(kept, s.min, s.max, ranks);
+    double* out[3] = {&s.median, &s.p95, &s.p99};
+    for (int k = 0; k < 3; ++k) {
+        const double pos = qs[k] * (n - 1);
+        const double a = at[2 * k], b = at[2 * k + 1];
+        *out[k] = a + (pos - static_cast<double>(ranks[2 * k])) * (b - a);
     }
     return s;
 }

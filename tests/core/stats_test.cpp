@@ -95,6 +95,52 @@ TEST(Stats, QuantilesEqualThoseOfAFullSortAtEverySize)
     }
 }
 
+TEST(Stats, QuantilesOfLargeTiedNarrowAndWideFieldsEqualAFullSort)
+{
+    // The selection bins the values first: fields where most values share a bin, where the
+    // range is a few ulps, or where it spans the double range must still give a full sort's
+    // order statistics.
+    std::mt19937_64 rng(9);
+    std::uniform_real_distribution<double> u(0, 1);
+    const double inf = std::numeric_limits<double>::infinity();
+    std::vector<std::vector<double>> fields(4, std::vector<double>(100003));
+    for (std::size_t i = 0; i < fields[0].size(); ++i) {
+        fields[0][i] = u(rng) * u(rng);                         // smooth, skewed
+        fields[1][i] = i % 10 == 0 ? u(rng) : 0.0;              // 90% zeros
+        fields[2][i] = 1.0 + std::floor(u(rng) * 7) * 0x1p-52;  // 7 neighbouring doubles
+        fields[3][i] = (u(rng) - 0.5) * 1e308 * (i % 3 == 0 ? 1.0 : 1e-300);  // wide
+    }
+    for (std::size_t k = 0; k < fields.size(); ++k) {
+        std::vector<double> sorted = fields[k];
+        std::sort(sorted.begin(), sorted.end());
+        const auto s = summarize(fields[k], {}, inf);
+        EXPECT_EQ(s.median, quantile_sorted(sorted, 0.5)) << k;
+        EXPECT_EQ(s.p95, quantile_sorted(sorted, 0.95)) << k;
+        EXPECT_EQ(s.p99, quantile_sorted(sorted, 0.99)) << k;
+        EXPECT_EQ(s.min, sorted.front()) << k;
+        EXPECT_EQ(s.max, sorted.back()) << k;
+    }
+}
+
+TEST(Stats, SumsKeepEveryDigitOverMillionsOfValuesAndStayInRange)
+{
+    // 0.1 a million times: a plain double sum drifts by ~1e-12 relative; the compensated sums
+    // give the mean exactly and a zero spread.
+    const auto s = summarize(std::vector<double>(1000000, 0.1));
+    EXPECT_EQ(s.mean, 0.1);
+    EXPECT_EQ(s.stddev, 0.0);
+    EXPECT_DOUBLE_EQ(s.rms, 0.1);
+    EXPECT_EQ(s.area_weighted_mean, 0.1);
+    // Values and weights whose squares and products leave the double range: the sums are
+    // scaled, not infinite.
+    const double inf = std::numeric_limits<double>::infinity();
+    const auto big = summarize({1e300, -1e300, 3e300}, {1e300, 1e300, 2e300}, inf);
+    EXPECT_DOUBLE_EQ(big.mean, 1e300);
+    EXPECT_DOUBLE_EQ(big.rms, std::sqrt(11.0 / 3.0) * 1e300);
+    EXPECT_DOUBLE_EQ(big.stddev, std::sqrt(8.0 / 3.0) * 1e300);
+    EXPECT_DOUBLE_EQ(big.area_weighted_mean, 1.5e300);  // (1 - 1 + 6) / 4
+}
+
 TEST(Stats, SummarizingInPlaceGivesTheSameStatsAsACopy)
 {
     std::mt19937_64 rng(5);
