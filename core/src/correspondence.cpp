@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "meshdiff/correspondence.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 
@@ -59,6 +60,30 @@ std::size_t count_normals_opposite(const ClosestPoints& pairs,
         total += n;
     });
     return total;
+}
+
+std::size_t count_normals_opposite(const TriangleMesh& base, const ClosestPoints& pairs,
+                                   const std::vector<Vec3>& other_face_normals,
+                                   std::vector<double>& scratch)
+{
+    if (pairs.size() != base.n_vertices()) {
+        throw InvalidInputError("normal check: " + std::to_string(pairs.size()) + " pairs for " +
+                                std::to_string(base.n_vertices()) + " vertices");
+    }
+    scratch.assign(base.n_vertices(), 0.0);
+    // Faces in order, as vertex_normals sums them: the same sums at any thread count.
+    for (const Face& t : base.faces) {
+        const Vec3& a = base.positions[t[0]];
+        const Vec3 c = cross(base.positions[t[1]] - a, base.positions[t[2]] - a);
+        for (std::uint32_t v : t) {
+            const std::uint32_t f = pairs[v].face;
+            if (f != no_face) {
+                scratch[v] += dot(c, other_face_normals[f]);
+            }
+        }
+    }
+    return static_cast<std::size_t>(
+        std::count_if(scratch.begin(), scratch.end(), [](double s) { return s < 0; }));
 }
 
 std::vector<double> transfer(const std::vector<double>& values, const TriangleMesh& other,

@@ -1,9 +1,13 @@
 // SPDX-License-Identifier: MIT
 #include "meshdiff/correspondence.h"
 
+#include <utility>
+
 #include <gtest/gtest.h>
 
 #include "meshdiff/comparison.h"
+#include "meshdiff/errors.h"
+#include "meshdiff/geometry.h"
 #include "meshdiff/shapes.h"
 
 using namespace meshdiff;
@@ -88,4 +92,29 @@ TEST(Comparison, ReversedSharesTheMeshesTheOtherWayRound)
     for (const auto& p : rev.pairs()) {
         EXPECT_NEAR(p.distance, 0.1, 0.02);
     }
+}
+
+TEST(NormalCheck, CountWithoutStoredNormalsEqualsTheCountFromVertexNormals)
+{
+    // A torus against a rotated, slightly larger one whose faces in one half are flipped: about
+    // half of the pairs face away. The count that never stores the base's normals must be the
+    // one from vertex_normals, and its scratch must not decide anything (it starts dirty).
+    const TriangleMesh base = shapes::torus(1.0, 0.3, 40, 24);
+    TriangleMesh other = shapes::torus(1.02, 0.31, 37, 21);
+    for (std::size_t f = 0; f < other.n_faces(); ++f) {
+        if (other.positions[other.faces[f][0]].x > 0.05) {
+            std::swap(other.faces[f][1], other.faces[f][2]);
+        }
+    }
+    const TriangleBvh index(other, 1);
+    const ClosestPoints pairs = index.closest_all(base.positions, 2);
+    const std::vector<Vec3> fn = face_normals(other);
+    const std::size_t want = count_normals_opposite(pairs, vertex_normals(base), fn, 2);
+    std::vector<double> scratch(7, -1.0);
+    EXPECT_EQ(count_normals_opposite(base, pairs, fn, scratch), want);
+    EXPECT_GT(want, base.n_vertices() / 3);
+    EXPECT_LT(want, 2 * base.n_vertices() / 3);
+    EXPECT_EQ(scratch.size(), base.n_vertices());
+    ClosestPoints short_pairs(pairs.begin(), pairs.begin() + 5);
+    EXPECT_THROW(count_normals_opposite(base, short_pairs, fn, scratch), InvalidInputError);
 }

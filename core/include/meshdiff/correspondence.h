@@ -39,6 +39,19 @@ MESHDIFF_CORE_API std::size_t count_normals_opposite(const ClosestPoints& pairs,
                                                      const std::vector<Vec3>& other_face_normals,
                                                      int threads = 0);
 
+//! \brief count_normals_opposite with base vertex normals that are never stored: n(p) is the
+//! normalised area-weighted sum of the normals of p's faces (vertex_normals), so the sign of
+//! n(p) · n'(q) is that of Σ_g ((b − a) × (c − a)) · n'(q) over the faces g = (a, b, c) around p,
+//! which one serial scatter over base's faces sums into one double per vertex (a third of the
+//! memory of the normals: 12 MB less on a 515k-vertex base). Equal to the count from
+//! vertex_normals up to rounding where the product is within rounding of 0.
+//! \param scratch resized to base.n_vertices() and overwritten (the caller's field storage).
+//! \pre pairs holds one pair per base vertex, each with no_face or a face of other_face_normals.
+MESHDIFF_CORE_API std::size_t count_normals_opposite(const TriangleMesh& base,
+                                                     const ClosestPoints& pairs,
+                                                     const std::vector<Vec3>& other_face_normals,
+                                                     std::vector<double>& scratch);
+
 //! How a per-vertex field of the other mesh is read at q.
 enum class Transfer { Influence, Barycentric };
 

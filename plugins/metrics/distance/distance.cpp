@@ -35,6 +35,12 @@ DistanceFields exact_distance(const Comparison& cmp, NormalCheck check, Progress
     const auto& base = cmp.base();
     const auto& other = cmp.other();
     DistanceFields out;
+    // Count: the normal check sums into the signed field's storage before the field is
+    // written, and the base's vertex normals are never made. Reject made them for the pairs.
+    out.normals_opposite =
+        check == NormalCheck::Count
+            ? count_normals_opposite(base, pairs, fn, out.signed_distance)
+            : count_normals_opposite(pairs, cmp.base_vertex_normals(), fn, cmp.threads());
     out.unsigned_distance.resize(pairs.size());
     out.signed_distance.resize(pairs.size());
     parallel_for(pairs.size(), cmp.threads(), [&](std::size_t b, std::size_t e) {
@@ -47,8 +53,6 @@ DistanceFields exact_distance(const Comparison& cmp, NormalCheck check, Progress
                                : c.distance;
         }
     });
-    out.normals_opposite =
-        count_normals_opposite(pairs, cmp.base_vertex_normals(), fn, cmp.threads());
     return out;
 }
 
