@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include "meshdiff/errors.h"
 
@@ -34,28 +35,38 @@ struct KahanSum
     }
 };
 
-//! \brief The values of `v` at the ranks in `ranks` (each < v.size()), as a full sort would
-//! order them, without sorting.
+//! \brief Writes to out[k] the value of rank ranks[k] in `v` (its index in a full ascending sort),
+//! for every k in `which`. \pre every value of v lies in [lo, hi]; every rank < v.size().
 //!
-//! One pass counts the values in 4096 equal-width bins between lo and hi (the min and max of
-//! v); bin(x) = floor((x - lo) · 4096 / (hi - lo)) never decreases as x grows, so every value
-//! of a bin is >= every value of the bins before it, and a rank lands in the bin where the
-//! running count passes it. A second pass copies out the values of the few bins that hold a
-//! wanted rank; a selection inside each copy finishes. About 2 passes and a few small
-//! selections, where selecting in the whole field took 1.55 passes of nth_element (3-4 times
-//! the work per value).
-std::vector<double> order_statistics(const std::vector<double>& v, double lo, double hi,
-                                     const std::vector<std::size_t>& ranks)
+//! One pass counts the values in 4096 equal-width bins over [lo, hi]: bin(x) = floor((x − lo) ·
+//! 4096 / (hi − lo)) never decreases as x grows, so every value of a bin is >= every value of
+//! the bins before it, and a rank lands in the bin where the running count passes it. A second
+//! pass copies out the few bins that hold a wanted rank, with their own min and max, and each
+//! copy is searched the same way: a heavy-tailed field (curvature near a needle triangle) whose
+//! bulk falls into one bin is spread over 4096 bins of that bin's own range one level down.
+//! Small copies go to nth_element. About 2 passes over the values and a few short ones, where
+//! selecting in the whole field took 1.55 passes of nth_element at 3-4 times the work per value.
+void select_ranks(std::vector<double>& v, double lo, double hi,
+                  const std::vector<std::size_t>& ranks, const std::vector<std::size_t>& which,
+                  std::vector<double>& out)
 {
-    std::vector<double> out(ranks.size(), lo);
-    if (!(hi > lo)) {
-        return out;  // every value is lo
-    }
     constexpr std::size_t n_bins = 4096;
-    // A range beyond the double range, or so small that the scale overflows: one bin (still
-    // correct, only slower).
-    const double range = hi - lo, scale_wanted = static_cast<double>(n_bins) / range;
-    const double scale = range < HUGE_VAL && scale_wanted < HUGE_VAL ? scale_wanted : 0.0;
+    // A range beyond the double range, or so small that the scale overflows: nth_element.
+    const double range = hi - lo, scale = static_cast<double>(n_bins) / range;
+    if (!(hi > lo)) {
+        for (std::size_t k : which) {
+            out[k] = lo;  // every value is lo
+        }
+        return;
+    }
+    if (v.size() <= 4 * n_bins || !(range < HUGE_VAL) || !(scale < HUGE_VAL)) {
+        for (std::size_t k : which) {
+            const auto at = v.begin() + static_cast<std::ptrdiff_t>(ranks[k]);
+            std::nth_element(v.begin(), at, v.end());
+            out[k] = *at;
+        }
+        return;
+    }
     auto bin_of = [&](double x) {
         const double t = (x - lo) * scale;  // >= 0 and finite: x - lo <= range
         return t < static_cast<double>(n_bins) ? static_cast<std::size_t>(t) : n_bins - 1;
@@ -64,39 +75,42 @@ std::vector<double> order_statistics(const std::vector<double>& v, double lo, do
     for (double x : v) {
         ++count[bin_of(x)];
     }
-    // The bin of each rank and the rank's position inside it.
-    std::vector<std::size_t> bin(ranks.size()), offset(ranks.size());
-    for (std::size_t r = 0; r < ranks.size(); ++r) {
+    // Each wanted rank's bin and its rank inside that bin; one copy per distinct bin.
+    struct Part
+    {
+        std::vector<double> values;
+        double lo = HUGE_VAL, hi = -HUGE_VAL;
+        std::vector<std::size_t> ranks, which;
+    };
+    std::vector<int> slot(n_bins, -1);
+    std::vector<Part> parts;
+    for (std::size_t k : which) {
         std::size_t below = 0, b = 0;
-        while (below + count[b] <= ranks[r]) {
+        while (below + count[b] <= ranks[k]) {
             below += count[b++];
         }
-        bin[r] = b;
-        offset[r] = ranks[r] - below;
-    }
-    // Copy out the wanted bins (slot per distinct bin), then select in each.
-    std::vector<int> slot(n_bins, -1);
-    std::vector<std::vector<double>> copies;
-    for (std::size_t r = 0; r < ranks.size(); ++r) {
-        if (slot[bin[r]] < 0) {
-            slot[bin[r]] = static_cast<int>(copies.size());
-            copies.emplace_back();
-            copies.back().reserve(count[bin[r]]);
+        if (slot[b] < 0) {
+            slot[b] = static_cast<int>(parts.size());
+            parts.emplace_back();
+            parts.back().values.reserve(count[b]);
         }
+        Part& part = parts[static_cast<std::size_t>(slot[b])];
+        part.which.push_back(k);
+        part.ranks.resize(out.size());
+        part.ranks[k] = ranks[k] - below;
     }
     for (double x : v) {
         const int k = slot[bin_of(x)];
         if (k >= 0) {
-            copies[static_cast<std::size_t>(k)].push_back(x);
+            Part& part = parts[static_cast<std::size_t>(k)];
+            part.values.push_back(x);
+            part.lo = std::min(part.lo, x);
+            part.hi = std::max(part.hi, x);
         }
     }
-    for (std::size_t r = 0; r < ranks.size(); ++r) {
-        std::vector<double>& c = copies[static_cast<std::size_t>(slot[bin[r]])];
-        const auto at = c.begin() + static_cast<std::ptrdiff_t>(offset[r]);
-        std::nth_element(c.begin(), at, c.end());
-        out[r] = *at;
+    for (Part& part : parts) {
+        select_ranks(part.values, part.lo, part.hi, part.ranks, part.which, out);
     }
-    return out;
 }
 
 }  // namespace
@@ -200,7 +214,10 @@ Stats summarize_in_place(std::vector<double>& kept, const std::vector<double>& w
         ranks.push_back(r);
         ranks.push_back(std::min(r + 1, kept.size() - 1));
     }
-    const std::vector<double> at = order_statistics(kept, s.min, s.max, ranks);
+    std::vector<double> at(ranks.size());
+    std::vector<std::size_t> all(ranks.size());
+    std::iota(all.begin(), all.end(), std::size_t{0});
+    select_ranks(kept, s.min, s.max, ranks, all, at);
     double* out[3] = {&s.median, &s.p95, &s.p99};
     for (int k = 0; k < 3; ++k) {
         const double pos = qs[k] * (n - 1);

@@ -97,14 +97,19 @@ TEST(Stats, QuantilesEqualThoseOfAFullSortAtEverySize)
 
 TEST(Stats, QuantilesOfLargeTiedNarrowAndWideFieldsEqualAFullSort)
 {
-    // The selection bins the values first: fields where most values share a bin, where the
-    // range is a few ulps, or where it spans the double range must still give a full sort's
-    // order statistics.
+    // The selection bins the values first: fields where most values share a bin (heavy tails,
+    // several scales), where the range is a few ulps, or where it spans the double range must
+    // still give a full sort's order statistics.
     std::mt19937_64 rng(9);
     std::uniform_real_distribution<double> u(0, 1);
     const double inf = std::numeric_limits<double>::infinity();
-    std::vector<std::vector<double>> fields(4, std::vector<double>(100003));
+    std::normal_distribution<double> g(0, 1);
+    std::vector<std::vector<double>> fields(6, std::vector<double>(100003));
     for (std::size_t i = 0; i < fields[0].size(); ++i) {
+        // heavy tails: the bulk falls in one bin of the whole range, then in many of its own
+        fields[4][i] = u(rng) < 0.001 ? 1e9 * g(rng) : g(rng);
+        // three scales, three levels of bins
+        fields[5][i] = i % 997 == 0 ? 1e12 * g(rng) : i % 89 == 0 ? 1e6 * g(rng) : g(rng);
         fields[0][i] = u(rng) * u(rng);                         // smooth, skewed
         fields[1][i] = i % 10 == 0 ? u(rng) : 0.0;              // 90% zeros
         fields[2][i] = 1.0 + std::floor(u(rng) * 7) * 0x1p-52;  // 7 neighbouring doubles
