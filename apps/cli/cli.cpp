@@ -602,6 +602,42 @@ int cmd_demo(Registry& reg, const Options& o, std::ostream& out)
 
 }  // namespace
 
+//! The component kinds a command uses, so that plugins of other kinds are not even loaded
+//! (empty: every kind). --set on a component of another kind adds that kind; on a short name,
+//! whose kind is unknown, every kind loads.
+std::vector<ComponentKind> kinds_for(const Options& o)
+{
+    using K = ComponentKind;
+    std::vector<K> kinds;
+    if (o.command == "info") {
+        kinds = {K::Reader, K::Writer, K::Metric};
+    } else if (o.command == "compare") {
+        kinds = {K::Reader, K::Writer, K::Metric};
+        if (!o.images.empty()) {
+            kinds.push_back(K::Mapping);
+        }
+    } else if (o.command == "render") {
+        kinds = {K::Reader, K::Writer, K::Mapping};
+    } else if (o.command == "simplify") {
+        kinds = {K::Reader, K::Writer, K::Metric, K::Simplifier};
+    } else {
+        return {};  // plugins, study, demo
+    }
+    for (const auto& [key, value] : o.overrides) {
+        const std::string prefix = key.substr(0, key.find('.'));
+        const std::string id = key.substr(0, key.rfind('.'));
+        if (id.find('.') == std::string::npos) {
+            return {};
+        }
+        for (K k : {K::Reader, K::Writer, K::Metric, K::Mapping, K::Simplifier}) {
+            if (id_prefix(k) == prefix && std::find(kinds.begin(), kinds.end(), k) == kinds.end()) {
+                kinds.push_back(k);
+            }
+        }
+    }
+    return kinds;
+}
+
 int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err)
 {
     try {
@@ -626,8 +662,9 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
         }
         Registry reg;
         std::vector<fs::path> extra(o.plugin_dirs.begin(), o.plugin_dirs.end());
+        const std::vector<ComponentKind> kinds = kinds_for(o);
         for (const auto& dir : Registry::default_plugin_dirs(extra)) {
-            reg.load_directory(dir);
+            reg.load_directory(dir, kinds);
         }
         for (const auto& d : o.plugin_dirs) {
             if (!fs::is_directory(d)) {

@@ -102,15 +102,29 @@ std::vector<fs::path> Registry::default_plugin_dirs(const std::vector<fs::path>&
     return dirs;
 }
 
-void Registry::load_directory(const fs::path& dir)
+void Registry::load_directory(const fs::path& dir, const std::vector<ComponentKind>& kinds)
 {
     std::error_code ec;
     if (!fs::is_directory(dir, ec)) {
         return;
     }
+    // Whether a file name says it holds a component of a kind nobody asked for.
+    auto unwanted = [&](const std::string& name) {
+        if (kinds.empty()) {
+            return false;
+        }
+        const std::string_view prefix = std::string_view(name).substr(0, name.find('.'));
+        for (ComponentKind k : {ComponentKind::Reader, ComponentKind::Writer, ComponentKind::Metric,
+                                ComponentKind::Mapping, ComponentKind::Simplifier}) {
+            if (id_prefix(k) == prefix) {
+                return std::find(kinds.begin(), kinds.end(), k) == kinds.end();
+            }
+        }
+        return false;
+    };
     std::vector<fs::path> files;
     for (const auto& e : fs::directory_iterator(dir, ec)) {
-        if (e.path().extension() == ".so") {
+        if (e.path().extension() == ".so" && !unwanted(e.path().filename().string())) {
             files.push_back(e.path());
         }
     }

@@ -89,3 +89,16 @@ TEST(Cli, HelpAndVersionSucceed)
     EXPECT_EQ(v.status, 0);
     EXPECT_NE(v.out.find("meshdiff 0."), std::string::npos);
 }
+
+TEST(Cli, SetOnAComponentOfAKindTheCommandDoesNotLoadIsStillChecked)
+{
+    // info loads readers and metrics only; --set on a simplifier loads simplifiers too, so a
+    // good key passes and a bad one is still named, by full id and by short name.
+    const std::string tet = (test::test_data_dir() / "tetrahedron.off").string();
+    EXPECT_EQ(run({"info", tet, "--set", "simplifier.quadric.schedule=heap"}).status, 0);
+    EXPECT_EQ(run({"info", tet, "--set", "quadric.schedule=heap"}).status, 0);
+    const auto bad = run({"info", tet, "--set", "simplifier.quadric.nosuch=1"});
+    EXPECT_EQ(bad.status, 1);
+    EXPECT_NE(bad.err.find("nosuch"), std::string::npos);
+    EXPECT_EQ(run({"info", tet, "--set", "simplifier.nosuch.key=1"}).status, 1);
+}

@@ -144,3 +144,24 @@ TEST(Registry, ParamsForAppliesOnlyThisComponentsOverrides)
     EXPECT_THROW(Registry::params_for(info, {{"demo.samples", "0"}}), ParamError);
     EXPECT_THROW(Registry::params_for(info, {{"demo.nokey", "1"}}), ParamError);
 }
+
+TEST(Registry, KindFilterSkipsFilesNamedForOtherKindsOnly)
+{
+    // A compare loads readers, writers and metrics only: simplifier.* and mapping.* files are
+    // not even opened; files named otherwise (the fixtures) still load and report their errors.
+    Registry reg;
+    reg.load_directory(test::plugin_dir(),
+                       {ComponentKind::Reader, ComponentKind::Writer, ComponentKind::Metric});
+    reg.load_directory(test::fixture_dir(), {ComponentKind::Reader});
+    EXPECT_NE(reg.try_find(ComponentKind::Reader, "ply"), nullptr);
+    EXPECT_NE(reg.try_find(ComponentKind::Metric, "distance"), nullptr);
+    EXPECT_TRUE(reg.components(ComponentKind::Simplifier).empty());
+    EXPECT_TRUE(reg.components(ComponentKind::Mapping).empty());
+    EXPECT_TRUE(has_error(reg, "fixture.not_a_library.so", "not a loadable library"));
+    Registry all;
+    all.load_directory(test::plugin_dir());
+    EXPECT_FALSE(all.components(ComponentKind::Simplifier).empty());
+    EXPECT_FALSE(all.components(ComponentKind::Mapping).empty());
+    EXPECT_EQ(all.components(ComponentKind::Metric).size(),
+              reg.components(ComponentKind::Metric).size());
+}

@@ -53,8 +53,13 @@ public:
     static std::vector<std::filesystem::path> default_plugin_dirs(
         const std::vector<std::filesystem::path>& extra = {});
 
-    //! Loads every `*.so` of `dir` in name order. A missing folder is not an error.
-    void load_directory(const std::filesystem::path& dir);
+    //! \brief Loads every `*.so` of `dir` in name order. A missing folder is not an error.
+    //! \param kinds empty: every file. Otherwise a file named after a component id of another
+    //!        kind (`simplifier.draco.so` when Simplifier is not listed) is skipped; a file of
+    //!        any other name loads. Libraries plugins pull in cost start-up time (OpenMesh and
+    //!        Draco for the simplifiers: ~10 ms of a compare).
+    void load_directory(const std::filesystem::path& dir,
+                        const std::vector<ComponentKind>& kinds = {});
     //! Loads one library; failures are recorded in load_errors().
     void load_library(const std::filesystem::path& path);
     //! Registers components linked into the program itself (tests, static builds).
