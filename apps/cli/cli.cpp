@@ -4,10 +4,12 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <optional>
 #include <sstream>
+#include <string_view>
 #include <tuple>
 
 #include <boost/program_options.hpp>
@@ -416,6 +418,10 @@ int cmd_compare(Registry& reg, const Options& o, std::ostream& out)
     s.full_summaries = !o.report.empty();
     s.keep_fields = !o.csv.empty() || !o.fields.empty() || !o.images.empty();
     s.keep_other = !o.images.empty();
+    // Only where freed heap stays in the process (the executable's re-exec sets this).
+    const char* tunables = std::getenv("GLIBC_TUNABLES");
+    s.prefault = tunables != nullptr && std::string_view(tunables).find(
+                                            "glibc.malloc.mmap_max=0") != std::string_view::npos;
     Progress progress = make_progress(o);
     const CompareOutput r = run_compare(reg, s, progress);
     if (!o.report.empty()) {

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "compare.h"
 
+#include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <cstdio>
 #include <numeric>
 
@@ -13,6 +15,8 @@
 #include "summary.h"
 
 namespace meshdiff::cli {
+
+namespace fs = std::filesystem;
 
 using json = nlohmann::ordered_json;
 
@@ -171,6 +175,18 @@ json run_metrics(Registry& reg, const Comparison& cmp,
 CompareOutput run_compare(Registry& reg, const CompareSettings& s, Progress& progress)
 {
     const auto t0 = std::chrono::steady_clock::now();
+    if (s.prefault) {
+        // The meshes, pairs and fields of a run take about 2-3 times the input files' bytes
+        // (a 26 MB PLY pair peaks near 75 MB of heap), most of it filled on one thread.
+        std::uintmax_t bytes = 0;
+        for (const std::string& path : {s.base, s.other}) {
+            std::error_code ec;
+            const std::uintmax_t size = fs::file_size(path, ec);
+            bytes += ec ? 0 : size;
+        }
+        prefault_heap(static_cast<std::size_t>(std::min<std::uintmax_t>(2 * bytes, 1ull << 32)),
+                      s.threads);
+    }
     TriangleMesh base = load_mesh(reg, s.base, s.overrides, progress);
     const TriangleMesh other = load_mesh(reg, s.other, s.overrides, progress);
     return compare_meshes(reg, std::move(base), other, s, progress, seconds_since(t0));

@@ -31,6 +31,9 @@ struct CompareSettings
     //! Keep every field in CompareOutput (for --csv, --fields, --images and the GUI); false
     //! frees each field once its statistics are taken, and the output's field lists stay empty.
     bool keep_fields = true;
+    //! Before loading, touch about twice the input files' size of heap on `threads` threads
+    //! (prefault_heap): only where malloc keeps freed memory, as in the meshdiff executable.
+    bool prefault = false;
 };
 
 //! Everything one run produced: the report and the per-vertex fields of BASE, in column order.

@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: MIT
+#include "meshdiff/parallel.h"
+
+#include <atomic>
+#include <cstdint>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+using namespace meshdiff;
+
+TEST(ParallelFor, VisitsEveryIndexOnceAtAnyThreadCount)
+{
+    for (int threads : {1, 2, 3, 0}) {
+        std::vector<std::atomic<int>> seen(100003);
+        parallel_for(seen.size(), threads, [&](std::size_t b, std::size_t e) {
+            for (std::size_t i = b; i < e; ++i) {
+                ++seen[i];
+            }
+        });
+        for (std::size_t i = 0; i < seen.size(); ++i) {
+            ASSERT_EQ(seen[i].load(), 1) << "index " << i << ", " << threads << " threads";
+        }
+    }
+}
+
+TEST(PrefaultHeap, AnySizeIsSafeAndLeavesTheHeapUsable)
+{
+    // Sizes that are not a whole number of pages, and nothing, on one and two threads. (A
+    // failing allocation returns at once; sanitizers abort on one, so it is not tried here.)
+    for (int threads : {1, 2}) {
+        for (std::size_t bytes :
+             {std::size_t{0}, std::size_t{1}, std::size_t{4097}, std::size_t{3} << 20}) {
+            prefault_heap(bytes, threads);
+        }
+        std::vector<std::uint8_t> after(std::size_t{3} << 20, 7);
+        EXPECT_EQ(after.back(), 7);
+    }
+}
