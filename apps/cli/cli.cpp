@@ -378,7 +378,7 @@ int cmd_plugins(Registry& reg, const Options& o, std::ostream& out)
 int cmd_info(Registry& reg, const Options& o, std::ostream& out)
 {
     expect_args(o, 1, "one MESH");
-    const TriangleMesh mesh = load_mesh(reg, o.args[0], o.overrides);
+    const TriangleMesh mesh = load_mesh(reg, o.args[0], o.overrides, Progress::none(), o.threads);
     const json s = mesh_summary(reg, mesh, o.args[0]);
     out << (o.json ? s.dump(2) + "\n" : format_summary(s));
     return Success;
@@ -509,8 +509,8 @@ int cmd_simplify(Registry& reg, const Options& o, std::ostream& out)
     }
     // The writer is found before the work starts, so a bad OUT extension fails fast.
     reg.writer_for(o.args[1]);
-    const TriangleMesh input = load_mesh(reg, o.args[0], o.overrides);
     Progress progress = make_progress(o);
+    const TriangleMesh input = load_mesh(reg, o.args[0], o.overrides, progress, o.threads);
     const SimplifyRun run =
         run_simplify(reg, input, o.args[0], o.method, *o.target, o.overrides, progress);
     save_mesh(reg, run.result.mesh, o.args[1], o.overrides);

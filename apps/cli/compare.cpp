@@ -187,8 +187,8 @@ CompareOutput run_compare(Registry& reg, const CompareSettings& s, Progress& pro
         prefault_heap(static_cast<std::size_t>(std::min<std::uintmax_t>(2 * bytes, 1ull << 32)),
                       s.threads);
     }
-    TriangleMesh base = load_mesh(reg, s.base, s.overrides, progress);
-    const TriangleMesh other = load_mesh(reg, s.other, s.overrides, progress);
+    TriangleMesh base = load_mesh(reg, s.base, s.overrides, progress, s.threads);
+    const TriangleMesh other = load_mesh(reg, s.other, s.overrides, progress, s.threads);
     return compare_meshes(reg, std::move(base), other, s, progress, seconds_since(t0));
 }
 

@@ -251,7 +251,7 @@ bool is_uri(std::string_view s)
 }
 
 TriangleMesh load_mesh(Registry& registry, std::string_view path_or_uri,
-                       const ParamOverrides& overrides, Progress& progress)
+                       const ParamOverrides& overrides, Progress& progress, int threads)
 {
     const std::string source(path_or_uri);
     const ComponentInfo& info = registry.reader_for(source);
@@ -294,7 +294,7 @@ TriangleMesh load_mesh(Registry& registry, std::string_view path_or_uri,
         }
     }
     TriangleMesh mesh = Registry::invoke(info, [&] {
-        return registry.reader(info).read(ReadInput{source, view}, params, progress);
+        return registry.reader(info).read(ReadInput{source, view, threads}, params, progress);
     });
     check_mesh(mesh, source);
     return mesh;

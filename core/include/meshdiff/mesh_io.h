@@ -34,9 +34,10 @@ MESHDIFF_CORE_API bool is_uri(std::string_view path_or_uri);
 //! URI query values ("gen:torus?minor=0.2") override the reader's parameters after `overrides`.
 //! The result passes check_mesh. \throw IOError, InvalidInputError, ParamError, Cancelled; each
 //! message names the file and, where there is one, the line or element.
+//! \param threads for the reader (ReadInput::threads; 0 = all cores): the same mesh at any count.
 MESHDIFF_CORE_API TriangleMesh load_mesh(Registry& registry, std::string_view path_or_uri,
                                          const ParamOverrides& overrides = {},
-                                         Progress& progress = Progress::none());
+                                         Progress& progress = Progress::none(), int threads = 1);
 
 //! Saves a mesh with the writer for the extension of `path`, atomically. \throw IOError.
 MESHDIFF_CORE_API void save_mesh(Registry& registry, const TriangleMesh& mesh,

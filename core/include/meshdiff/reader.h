@@ -17,6 +17,9 @@ struct ReadInput
 {
     std::string source;      //!< the path or URI as the user gave it: name it in every message
     std::string_view bytes;  //!< the whole (decompressed) file; empty for URI schemes
+    //! Threads a reader may use (0 = all cores). The mesh, and any error it reports, must be
+    //! the same at every count.
+    int threads = 1;
 };
 
 //! \brief Parses one file format into a TriangleMesh.

@@ -2,6 +2,7 @@
 #include "ply_reader.h"
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <charconv>
 #include <cmath>
@@ -14,6 +15,7 @@
 
 #include "meshdiff/byte_reader.h"
 #include "meshdiff/errors.h"
+#include "meshdiff/parallel.h"
 #include "meshdiff/text_scanner.h"
 
 namespace meshdiff::ply {
@@ -630,7 +632,20 @@ struct Builder
     std::size_t polygons = 0;
     std::size_t strip_triangles = 0;
     bool any_polygon = false;
+    int threads = 1;  //!< for the fixed-layout fast paths (ReadInput::threads)
 };
+
+//! Records the fixed-layout paths decode between two progress reports, in parallel where
+//! ReadInput::threads allows (1/4 of a 1M-face file).
+constexpr std::uint64_t decode_block = 1u << 18;
+
+//! Lowers `target` to `value` if that is smaller (the first bad record found by any thread).
+void lower_to(std::atomic<std::uint64_t>& target, std::uint64_t value)
+{
+    std::uint64_t seen = target.load();
+    while (value < seen && !target.compare_exchange_weak(seen, value)) {
+    }
+}
 
 template <class Source>
 void skip_list(Source& in, const Slot& s)
@@ -689,25 +704,47 @@ bool read_vertices_fixed(Source& in, const Element& e, const Layout& layout, Bui
     auto& positions = b.mesh.positions;
     positions.resize(e.count);
     const char* base = in.raw();
-    for (std::uint64_t v = 0; v < e.count; ++v) {
-        if (v % progress_every == 0) {
-            progress.check(in.fraction(), "reading PLY");
-        }
+    auto decode = [&](std::uint64_t v) {
         const char* rec = base + v * stride;
         Vec3 p;
         for (int k = 0; k < 3; ++k) {
             p[k] = is_double[k] ? load<double>(rec + offset[k], Source::little)
                                 : static_cast<double>(load<float>(rec + offset[k], Source::little));
         }
-        if (!is_finite(p)) {
-            in.advance(v * stride);
-            in.start(e, v);
-            in.invalid("non-finite coordinate (" + std::to_string(p.x) + ", " +
-                       std::to_string(p.y) + ", " + std::to_string(p.z) + ")");
+        return p;
+    };
+    std::uint64_t start = 0;  // the first record of the block; `in` stands there
+    auto refuse = [&](std::uint64_t v, const Vec3& p) {
+        in.advance((v - start) * stride);
+        in.start(e, v);
+        in.invalid("non-finite coordinate (" + std::to_string(p.x) + ", " + std::to_string(p.y) +
+                   ", " + std::to_string(p.z) + ")");
+    };
+    // Blocks of records, progress between them; inside a block each record on its own, on
+    // b.threads threads: any split gives the same positions, and the first non-finite vertex
+    // (the lowest index any thread saw) is the one reported.
+    for (; start < e.count; start += decode_block) {
+        progress.check(in.fraction(), "reading PLY");
+        const std::uint64_t end = std::min(e.count, start + decode_block);
+        std::atomic<std::uint64_t> first_bad{end};
+        parallel_for(
+            end - start, b.threads,
+            [&](std::size_t lo, std::size_t hi) {
+                for (std::size_t v = start + lo; v < start + hi; ++v) {
+                    const Vec3 p = decode(v);
+                    if (!is_finite(p)) {
+                        lower_to(first_bad, v);
+                        return;
+                    }
+                    positions[v] = p;
+                }
+            },
+            4096);
+        if (first_bad < end) {
+            refuse(first_bad, decode(first_bad));
         }
-        positions[v] = p;
+        in.advance((end - start) * stride);
     }
-    in.advance(e.count * stride);
     return true;
 }
 
@@ -728,35 +765,82 @@ std::uint64_t read_triangles_fixed(Source& in, const Element& e, const Layout& l
     const bool is_signed = s.type == Type::Int32;
     constexpr std::size_t record = 13;
     auto& faces = b.mesh.faces;
-    faces.reserve(faces.size() + std::min<std::uint64_t>(e.count, in.remaining() / record));
-    const char* p = in.raw();
-    std::size_t left = in.remaining();
-    std::uint64_t f = 0;
-    for (; f < e.count && left >= record && static_cast<unsigned char>(*p) == 3; ++f) {
-        if (f % progress_every == 0) {
-            progress.check(in.fraction(), "reading PLY");
+    const std::uint64_t most = std::min<std::uint64_t>(e.count, in.remaining() / record);
+    const char* base = in.raw();
+    auto is_triangle = [&](std::uint64_t f) {
+        return static_cast<unsigned char>(base[f * record]) == 3;
+    };
+    auto index = [&](std::uint64_t f, int k) {
+        const char* q = base + f * record + 1 + 4 * k;
+        return is_signed ? static_cast<std::int64_t>(load<std::int32_t>(q, Source::little))
+                         : static_cast<std::int64_t>(load<std::uint32_t>(q, Source::little));
+    };
+    auto valid = [&](std::int64_t i) {
+        return i >= 0 && static_cast<std::uint64_t>(i) < b.vertex_count;
+    };
+    std::uint64_t n = 0;  // records read; `in` stands at record n
+    // The first corner of face f that is out of range, reported at its face.
+    auto refuse = [&](std::uint64_t f) {
+        int k = 0;
+        while (k < 2 && valid(index(f, k))) {
+            ++k;
         }
-        Face t;
-        for (int k = 0; k < 3; ++k) {
-            const char* q = p + 1 + 4 * k;
-            const std::int64_t i =
-                is_signed ? static_cast<std::int64_t>(load<std::int32_t>(q, Source::little))
-                          : static_cast<std::int64_t>(load<std::uint32_t>(q, Source::little));
-            if (i < 0 || static_cast<std::uint64_t>(i) >= b.vertex_count) {
-                in.advance(static_cast<std::size_t>(p - in.raw()));
-                in.start(e, f);
-                in.invalid("uses vertex " + std::to_string(i) + ", but there are " +
-                           std::to_string(b.vertex_count) + " vertices");
-            }
-            t[k] = static_cast<std::uint32_t>(i);
+        in.advance(static_cast<std::size_t>((f - n) * record));
+        in.start(e, f);
+        in.invalid("uses vertex " + std::to_string(index(f, k)) + ", but there are " +
+                   std::to_string(b.vertex_count) + " vertices");
+    };
+    const std::size_t first = faces.size();
+    faces.reserve(first + most);
+    // Blocks of records, progress between them. In each: where the run of triangle records
+    // ends (the first other record), then each face on its own on b.threads threads; the
+    // lowest bad face is the one reported. The same at any split.
+    while (n < most) {
+        progress.check(in.fraction(), "reading PLY");
+        const std::uint64_t start = n, end = std::min(most, start + decode_block);
+        std::atomic<std::uint64_t> run_end{end};
+        parallel_for(
+            end - start, b.threads,
+            [&](std::size_t lo, std::size_t hi) {
+                for (std::size_t f = start + lo; f < start + hi; ++f) {
+                    if (!is_triangle(f)) {
+                        lower_to(run_end, f);
+                        return;
+                    }
+                }
+            },
+            16384);
+        const std::uint64_t stop = run_end;
+        faces.resize(first + stop);
+        std::atomic<std::uint64_t> first_bad{stop};
+        parallel_for(
+            stop - start, b.threads,
+            [&](std::size_t lo, std::size_t hi) {
+                for (std::size_t f = start + lo; f < start + hi; ++f) {
+                    Face t;
+                    for (int k = 0; k < 3; ++k) {
+                        const std::int64_t i = index(f, k);
+                        if (!valid(i)) {
+                            lower_to(first_bad, f);
+                            return;
+                        }
+                        t[k] = static_cast<std::uint32_t>(i);
+                    }
+                    faces[first + f] = t;
+                }
+            },
+            4096);
+        if (first_bad < stop) {
+            refuse(first_bad);
         }
-        faces.push_back(t);
-        p += record;
-        left -= record;
+        in.advance(static_cast<std::size_t>((stop - start) * record));
+        n = stop;
+        if (stop < end) {
+            break;  // a record that is not a triangle: the general loop goes on from there
+        }
     }
-    in.advance(f * record);
-    b.polygons += f;
-    return f;
+    b.polygons += n;
+    return n;
 }
 
 template <class Source>
@@ -973,9 +1057,11 @@ void skip_element(Source& in, const Element& e, Progress& progress)
 }
 
 template <class Source>
-TriangleMesh read_body(Source& in, const Header& h, const std::string& source, Progress& progress)
+TriangleMesh read_body(Source& in, const Header& h, const std::string& source, Progress& progress,
+                       int threads)
 {
     Builder b;
+    b.threads = threads;
     const Element* vertex = nullptr;
     const Element* face = nullptr;
     for (const Element& e : h.elements) {
@@ -1095,15 +1181,15 @@ TriangleMesh read_ply(const ReadInput& input, Progress& progress)
     switch (h.format) {
         case Format::Ascii: {
             AsciiSource src(in);
-            return read_body(src, h, input.source, progress);
+            return read_body(src, h, input.source, progress, input.threads);
         }
         case Format::BinaryLittle: {
             BinarySource<true> src(input.bytes, in.offset(), input.source);
-            return read_body(src, h, input.source, progress);
+            return read_body(src, h, input.source, progress, input.threads);
         }
         case Format::BinaryBig: {
             BinarySource<false> src(input.bytes, in.offset(), input.source);
-            return read_body(src, h, input.source, progress);
+            return read_body(src, h, input.source, progress, input.threads);
         }
     }
     return {};

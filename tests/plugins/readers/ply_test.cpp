@@ -2,6 +2,7 @@
 #include "ply_reader.h"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstring>
@@ -702,3 +703,80 @@ TEST(PlyBadCorpus, EveryFileFailsWithNameAndPosition)
 }
 
 }  // namespace
+
+namespace {
+
+//! A binary little-endian grid of n × n vertices (float) and 2 (n − 1)² triangles, with a
+//! quad in place of the triangle pair at `quad_at` (none when past the end).
+std::string big_grid(int n, std::size_t quad_at, std::size_t nan_vertex, std::size_t bad_face)
+{
+    const std::size_t nv = static_cast<std::size_t>(n) * n;
+    std::vector<std::array<std::uint32_t, 4>> cells;
+    for (int y = 0; y + 1 < n; ++y) {
+        for (int x = 0; x + 1 < n; ++x) {
+            const auto v = static_cast<std::uint32_t>(y * n + x);
+            cells.push_back({v, v + 1, v + 1 + static_cast<std::uint32_t>(n),
+                             v + static_cast<std::uint32_t>(n)});
+        }
+    }
+    Bytes b(true);
+    for (std::size_t v = 0; v < nv; ++v) {
+        b.put(static_cast<float>(v % n)).put(static_cast<float>(v / n));
+        b.put(v == nan_vertex ? std::numeric_limits<float>::quiet_NaN() : 0.5f);
+    }
+    std::size_t faces = 0, polygons = 0;
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+        const auto& q = cells[c];
+        if (c == quad_at) {
+            b.put(std::uint8_t{4}).put(q[0]).put(q[1]).put(q[2]).put(q[3]);
+            ++polygons;
+            continue;
+        }
+        for (const auto& t : {std::array<std::uint32_t, 3>{q[0], q[1], q[2]},
+                              std::array<std::uint32_t, 3>{q[0], q[2], q[3]}}) {
+            b.put(std::uint8_t{3}).put(t[0]).put(faces == bad_face ? std::uint32_t(nv + 7) : t[1]);
+            b.put(t[2]);
+            ++faces;
+            ++polygons;
+        }
+    }
+    return "ply\nformat binary_little_endian 1.0\nelement vertex " + std::to_string(nv) +
+           "\nproperty float x\nproperty float y\nproperty float z\nelement face " +
+           std::to_string(polygons) + "\nproperty list uchar uint vertex_indices\nend_header\n" +
+           b.str();
+}
+
+}  // namespace
+
+TEST(PlyEncodings, ParallelDecodeGivesTheSameMeshAndErrorsAtAnyThreadCount)
+{
+    // 300 × 300 vertices and ~180k faces: past the size where the fixed-layout paths go
+    // parallel. A quad in the middle ends the run of triangle records (the rest is read by the
+    // general loop); a NaN or a bad index deep inside is reported at the same element.
+    const std::size_t none = std::numeric_limits<std::size_t>::max();
+    const std::string plain = big_grid(300, none, none, none);
+    const std::string quad = big_grid(300, 50000, none, none);
+    for (const std::string* bytes : {&plain, &quad}) {
+        const TriangleMesh one = ply::read_ply({"g.ply", *bytes, 1});
+        for (int threads : {2, 3, 0}) {
+            expect_same(ply::read_ply({"g.ply", *bytes, threads}), one);
+        }
+        EXPECT_EQ(one.n_vertices(), 90000u);
+        EXPECT_EQ(one.n_faces(), 2u * 299 * 299);
+    }
+    const std::pair<std::string, std::string> cases[] = {
+        {big_grid(300, none, 70001, none), "g.ply: vertex 70001 (byte "},
+        {big_grid(300, none, none, 123457), "g.ply: face 123457 (byte "}};
+    for (const auto& [bad, where] : cases) {
+        const std::string want = test::error_message<InvalidInputError>([&] {
+            ply::read_ply({"g.ply", bad, 1});
+        });
+        EXPECT_EQ(want.rfind(where, 0), 0u) << want;
+        for (int threads : {2, 3}) {
+            EXPECT_EQ(test::error_message<InvalidInputError>([&] {
+                          ply::read_ply({"g.ply", bad, threads});
+                      }),
+                      want);
+        }
+    }
+}
