@@ -112,7 +112,7 @@ const TriangleBvh& Comparison::base_index() const
 const std::vector<Vec3>& Comparison::base_vertex_normals() const
 {
     Side& s = shared_->sides[flipped_ ? 1 : 0];
-    return s.vertex_normals.get([&] { return vertex_normals(*s.mesh); });
+    return s.vertex_normals.get([&] { return vertex_normals(*s.mesh, threads_); });
 }
 const std::vector<Vec3>& Comparison::base_face_normals() const
 {
@@ -122,7 +122,7 @@ const std::vector<Vec3>& Comparison::base_face_normals() const
 const std::vector<Vec3>& Comparison::other_vertex_normals() const
 {
     Side& s = shared_->sides[flipped_ ? 0 : 1];
-    return s.vertex_normals.get([&] { return vertex_normals(*s.mesh); });
+    return s.vertex_normals.get([&] { return vertex_normals(*s.mesh, threads_); });
 }
 const std::vector<Vec3>& Comparison::other_face_normals() const
 {
@@ -132,7 +132,7 @@ const std::vector<Vec3>& Comparison::other_face_normals() const
 const std::vector<double>& Comparison::base_vertex_areas() const
 {
     Side& s = shared_->sides[flipped_ ? 1 : 0];
-    return s.vertex_areas.get([&] { return vertex_areas(*s.mesh); });
+    return s.vertex_areas.get([&] { return vertex_areas(*s.mesh, threads_); });
 }
 
 const ClosestPoints& Comparison::pairs(NormalCheck check, Progress& progress) const

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cmath>
 
+#include "corner_scatter.h"
 #include "meshdiff/comparison.h"
 #include "meshdiff/errors.h"
 #include "meshdiff/parallel.h"
@@ -64,7 +65,7 @@ std::size_t count_normals_opposite(const ClosestPoints& pairs,
 
 std::size_t count_normals_opposite(const TriangleMesh& base, const ClosestPoints& pairs,
                                    const std::vector<Vec3>& other_face_normals,
-                                   std::vector<double>& scratch)
+                                   std::vector<double>& scratch, int threads)
 {
     if (pairs.size() != base.n_vertices()) {
         throw InvalidInputError("normal check: " + std::to_string(pairs.size()) + " pairs for " +
@@ -72,16 +73,18 @@ std::size_t count_normals_opposite(const TriangleMesh& base, const ClosestPoints
     }
     scratch.assign(base.n_vertices(), 0.0);
     // Faces in order, as vertex_normals sums them: the same sums at any thread count.
-    for (const Face& t : base.faces) {
-        const Vec3& a = base.positions[t[0]];
-        const Vec3 c = cross(base.positions[t[1]] - a, base.positions[t[2]] - a);
-        for (std::uint32_t v : t) {
-            const std::uint32_t f = pairs[v].face;
-            if (f != no_face) {
-                scratch[v] += dot(c, other_face_normals[f]);
+    detail::for_faces_by_vertex_range(
+        base, threads, [&](std::size_t g, std::uint32_t lo, std::uint32_t hi) {
+            const Face& t = base.faces[g];
+            const Vec3& a = base.positions[t[0]];
+            const Vec3 c = cross(base.positions[t[1]] - a, base.positions[t[2]] - a);
+            for (std::uint32_t v : t) {
+                const std::uint32_t f = pairs[v].face;
+                if (v - lo < hi - lo && f != no_face) {
+                    scratch[v] += dot(c, other_face_normals[f]);
+                }
             }
-        }
-    }
+        });
     return static_cast<std::size_t>(
         std::count_if(scratch.begin(), scratch.end(), [](double s) { return s < 0; }));
 }

@@ -99,7 +99,7 @@ TEST(NormalCheck, CountWithoutStoredNormalsEqualsTheCountFromVertexNormals)
     // A torus against a rotated, slightly larger one whose faces in one half are flipped: about
     // half of the pairs face away. The count that never stores the base's normals must be the
     // one from vertex_normals, and its scratch must not decide anything (it starts dirty).
-    const TriangleMesh base = shapes::torus(1.0, 0.3, 40, 24);
+    const TriangleMesh base = shapes::torus(1.0, 0.3, 400, 200);  // 80k: split by vertex range
     TriangleMesh other = shapes::torus(1.02, 0.31, 37, 21);
     for (std::size_t f = 0; f < other.n_faces(); ++f) {
         if (other.positions[other.faces[f][0]].x > 0.05) {
@@ -111,7 +111,9 @@ TEST(NormalCheck, CountWithoutStoredNormalsEqualsTheCountFromVertexNormals)
     const std::vector<Vec3> fn = face_normals(other);
     const std::size_t want = count_normals_opposite(pairs, vertex_normals(base), fn, 2);
     std::vector<double> scratch(7, -1.0);
-    EXPECT_EQ(count_normals_opposite(base, pairs, fn, scratch), want);
+    for (int threads : {1, 2, 0}) {
+        EXPECT_EQ(count_normals_opposite(base, pairs, fn, scratch, threads), want) << threads;
+    }
     EXPECT_GT(want, base.n_vertices() / 3);
     EXPECT_LT(want, 2 * base.n_vertices() / 3);
     EXPECT_EQ(scratch.size(), base.n_vertices());

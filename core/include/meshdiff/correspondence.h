@@ -46,11 +46,12 @@ MESHDIFF_CORE_API std::size_t count_normals_opposite(const ClosestPoints& pairs,
 //! memory of the normals: 12 MB less on a 515k-vertex base). Equal to the count from
 //! vertex_normals up to rounding where the product is within rounding of 0.
 //! \param scratch resized to base.n_vertices() and overwritten (the caller's field storage).
+//! \param threads 0 = all cores; the sums, and so the count, are the same at any count.
 //! \pre pairs holds one pair per base vertex, each with no_face or a face of other_face_normals.
 MESHDIFF_CORE_API std::size_t count_normals_opposite(const TriangleMesh& base,
                                                      const ClosestPoints& pairs,
                                                      const std::vector<Vec3>& other_face_normals,
-                                                     std::vector<double>& scratch);
+                                                     std::vector<double>& scratch, int threads = 1);
 
 //! How a per-vertex field of the other mesh is read at q.
 enum class Transfer { Influence, Barycentric };

@@ -39,7 +39,7 @@ DistanceFields exact_distance(const Comparison& cmp, NormalCheck check, Progress
     // written, and the base's vertex normals are never made. Reject made them for the pairs.
     out.normals_opposite =
         check == NormalCheck::Count
-            ? count_normals_opposite(base, pairs, fn, out.signed_distance)
+            ? count_normals_opposite(base, pairs, fn, out.signed_distance, cmp.threads())
             : count_normals_opposite(pairs, cmp.base_vertex_normals(), fn, cmp.threads());
     out.unsigned_distance.resize(pairs.size());
     out.signed_distance.resize(pairs.size());
