@@ -418,10 +418,10 @@ int cmd_compare(Registry& reg, const Options& o, std::ostream& out)
     s.full_summaries = !o.report.empty();
     s.keep_fields = !o.csv.empty() || !o.fields.empty() || !o.images.empty();
     s.keep_other = !o.images.empty();
-    // Only where freed heap stays in the process (the executable's re-exec sets this).
+    // Only where freed heap stays in the process: the executable's restart sets these.
     const char* tunables = std::getenv("GLIBC_TUNABLES");
-    s.prefault = tunables != nullptr && std::string_view(tunables).find(
-                                            "glibc.malloc.mmap_max=0") != std::string_view::npos;
+    s.prefault = tunables != nullptr &&
+                 std::string_view(tunables).find(malloc_tunables) != std::string_view::npos;
     Progress progress = make_progress(o);
     const CompareOutput r = run_compare(reg, s, progress);
     if (!o.report.empty()) {
@@ -606,8 +606,6 @@ int cmd_demo(Registry& reg, const Options& o, std::ostream& out)
     return Success;
 }
 
-}  // namespace
-
 //! The component kinds a command uses, so that plugins of other kinds are not even loaded
 //! (empty: every kind). --set on a component of another kind adds that kind; on a short name,
 //! whose kind is unknown, every kind loads.
@@ -630,19 +628,19 @@ std::vector<ComponentKind> kinds_for(const Options& o)
         return {};  // plugins, study, demo
     }
     for (const auto& [key, value] : o.overrides) {
-        const std::string prefix = key.substr(0, key.find('.'));
-        const std::string id = key.substr(0, key.rfind('.'));
-        if (id.find('.') == std::string::npos) {
+        // key is ID.param; a short ID ("quadric.schedule") may name any kind.
+        const std::optional<K> kind = kind_of_id(key);
+        if (!kind) {
             return {};
         }
-        for (K k : {K::Reader, K::Writer, K::Metric, K::Mapping, K::Simplifier}) {
-            if (id_prefix(k) == prefix && std::find(kinds.begin(), kinds.end(), k) == kinds.end()) {
-                kinds.push_back(k);
-            }
+        if (std::find(kinds.begin(), kinds.end(), *kind) == kinds.end()) {
+            kinds.push_back(*kind);
         }
     }
     return kinds;
 }
+
+}  // namespace
 
 int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err)
 {

@@ -8,6 +8,12 @@
 
 namespace meshdiff::cli {
 
+//! The glibc malloc settings the executable restarts itself with (main.cpp): transparent huge
+//! pages, no block with a mapping of its own, the heap top never given back. With the last two,
+//! freed memory stays in the process, which compare's heap prefault relies on.
+inline constexpr const char* malloc_tunables =
+    "glibc.malloc.hugetlb=1:glibc.malloc.mmap_max=0:glibc.malloc.trim_threshold=4294967296";
+
 //! Exit statuses of DESIGN §2.
 enum ExitCode : int { Success = 0, Failure = 1, Usage = 2 };
 

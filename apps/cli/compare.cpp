@@ -177,7 +177,8 @@ CompareOutput run_compare(Registry& reg, const CompareSettings& s, Progress& pro
     const auto t0 = std::chrono::steady_clock::now();
     if (s.prefault) {
         // The meshes, pairs and fields of a run take about 2-3 times the input files' bytes
-        // (a 26 MB PLY pair peaks near 75 MB of heap), most of it filled on one thread.
+        // (the 28 MB 1M/100k PLY pair: 71 MB of heap at the peak of a distance run, measured
+        // with heaptrack), most of it filled on one thread.
         std::uintmax_t bytes = 0;
         for (const std::string& path : {s.base, s.other}) {
             std::error_code ec;

@@ -35,8 +35,7 @@ void reexec_with_huge_pages(char** argv)
         old.find("glibc.malloc.hugetlb") != std::string::npos) {
         return;
     }
-    const std::string ours =
-        "glibc.malloc.hugetlb=1:glibc.malloc.mmap_max=0:glibc.malloc.trim_threshold=4294967296";
+    const std::string ours = meshdiff::cli::malloc_tunables;
     const std::string value = old.empty() ? ours : old + ":" + ours;
     if (setenv("GLIBC_TUNABLES", value.c_str(), 1) != 0) {
         return;

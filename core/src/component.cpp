@@ -29,6 +29,21 @@ std::string_view id_prefix(ComponentKind kind)
     return to_string(kind);
 }
 
+std::optional<ComponentKind> kind_of_id(std::string_view id)
+{
+    const auto dot = id.find('.');
+    if (dot == std::string_view::npos) {
+        return std::nullopt;
+    }
+    for (ComponentKind k : {ComponentKind::Reader, ComponentKind::Writer, ComponentKind::Metric,
+                            ComponentKind::Mapping, ComponentKind::Simplifier}) {
+        if (id.substr(0, dot) == id_prefix(k)) {
+            return k;
+        }
+    }
+    return std::nullopt;
+}
+
 std::string_view ComponentInfo::short_name() const
 {
     const auto dot = id.find('.');

@@ -73,16 +73,12 @@ std::size_t count_normals_opposite(const TriangleMesh& base, const ClosestPoints
     }
     scratch.assign(base.n_vertices(), 0.0);
     // Faces in order, as vertex_normals sums them: the same sums at any thread count.
-    detail::for_faces_by_vertex_range(
-        base, threads, [&](std::size_t g, std::uint32_t lo, std::uint32_t hi) {
-            const Face& t = base.faces[g];
-            const Vec3& a = base.positions[t[0]];
-            const Vec3 c = cross(base.positions[t[1]] - a, base.positions[t[2]] - a);
-            for (std::uint32_t v : t) {
-                const std::uint32_t f = pairs[v].face;
-                if (v - lo < hi - lo && f != no_face) {
-                    scratch[v] += dot(c, other_face_normals[f]);
-                }
+    detail::for_corners_by_vertex_range(
+        base, threads, [](const Vec3& c) { return c; },
+        [&](const Vec3& c, std::uint32_t v) {
+            const std::uint32_t f = pairs[v].face;
+            if (f != no_face) {
+                scratch[v] += dot(c, other_face_normals[f]);
             }
         });
     return static_cast<std::size_t>(

@@ -18,20 +18,11 @@ std::vector<Vec3> face_normals(const TriangleMesh& mesh)
 
 std::vector<Vec3> vertex_normals(const TriangleMesh& mesh, int threads)
 {
+    // The doubled-area normal is twice the area times the unit normal: area weighting.
     std::vector<Vec3> n(mesh.n_vertices());
-    detail::for_faces_by_vertex_range(
-        mesh, threads, [&](std::size_t f, std::uint32_t lo, std::uint32_t hi) {
-            const Face& t = mesh.faces[f];
-            const Vec3& a = mesh.positions[t[0]];
-            // The unnormalised cross product is twice the area times the normal: area
-            // weighting.
-            const Vec3 c = cross(mesh.positions[t[1]] - a, mesh.positions[t[2]] - a);
-            for (std::uint32_t v : t) {
-                if (v - lo < hi - lo) {
-                    n[v] += c;
-                }
-            }
-        });
+    detail::for_corners_by_vertex_range(
+        mesh, threads, [](const Vec3& c) { return c; },
+        [&](const Vec3& c, std::uint32_t v) { n[v] += c; });
     parallel_for(n.size(), threads, [&](std::size_t b, std::size_t e) {
         for (std::size_t v = b; v < e; ++v) {
             n[v] = normalized(n[v]);
@@ -42,16 +33,11 @@ std::vector<Vec3> vertex_normals(const TriangleMesh& mesh, int threads)
 
 std::vector<double> vertex_areas(const TriangleMesh& mesh, int threads)
 {
+    // 0.5 |c| is face_area, the same expression.
     std::vector<double> a(mesh.n_vertices(), 0.0);
-    detail::for_faces_by_vertex_range(mesh, threads,
-                                      [&](std::size_t f, std::uint32_t lo, std::uint32_t hi) {
-                                          const double third = face_area(mesh, f) / 3;
-                                          for (std::uint32_t v : mesh.faces[f]) {
-                                              if (v - lo < hi - lo) {
-                                                  a[v] += third;
-                                              }
-                                          }
-                                      });
+    detail::for_corners_by_vertex_range(
+        mesh, threads, [](const Vec3& c) { return 0.5 * norm(c) / 3; },
+        [&](double third, std::uint32_t v) { a[v] += third; });
     return a;
 }
 

@@ -110,17 +110,9 @@ void Registry::load_directory(const fs::path& dir, const std::vector<ComponentKi
     }
     // Whether a file name says it holds a component of a kind nobody asked for.
     auto unwanted = [&](const std::string& name) {
-        if (kinds.empty()) {
-            return false;
-        }
-        const std::string_view prefix = std::string_view(name).substr(0, name.find('.'));
-        for (ComponentKind k : {ComponentKind::Reader, ComponentKind::Writer, ComponentKind::Metric,
-                                ComponentKind::Mapping, ComponentKind::Simplifier}) {
-            if (id_prefix(k) == prefix) {
-                return std::find(kinds.begin(), kinds.end(), k) == kinds.end();
-            }
-        }
-        return false;
+        const std::optional<ComponentKind> kind = kind_of_id(name);
+        return !kinds.empty() && kind &&
+               std::find(kinds.begin(), kinds.end(), *kind) == kinds.end();
     };
     std::vector<fs::path> files;
     for (const auto& e : fs::directory_iterator(dir, ec)) {

@@ -3,18 +3,34 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 #include "meshdiff/errors.h"
 
 namespace meshdiff {
 
+namespace {
+
+//! The q-quantile of n ordered values whose order statistics at floor(q (n − 1)) and the next
+//! rank are a and b: linear between them (the "type 7" rule of R and numpy).
+double interpolate(double q, std::size_t n, double a, double b)
+{
+    const double pos = q * static_cast<double>(n - 1);
+    return a + (pos - std::floor(pos)) * (b - a);
+}
+
+//! The rank of the lower order statistic of the q-quantile of n values.
+std::size_t lower_rank(double q, std::size_t n)
+{
+    return static_cast<std::size_t>(std::floor(q * static_cast<double>(n - 1)));
+}
+
+}  // namespace
+
 double quantile_sorted(const std::vector<double>& sorted, double q)
 {
-    const double pos = q * static_cast<double>(sorted.size() - 1);
-    const auto lo = static_cast<std::size_t>(std::floor(pos));
+    const std::size_t lo = lower_rank(q, sorted.size());
     const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
-    return sorted[lo] + (pos - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
+    return interpolate(q, sorted.size(), sorted[lo], sorted[hi]);
 }
 
 namespace {
@@ -35,8 +51,15 @@ struct KahanSum
     }
 };
 
-//! \brief Writes to out[k] the value of rank ranks[k] in `v` (its index in a full ascending sort),
-//! for every k in `which`. \pre every value of v lies in [lo, hi]; every rank < v.size().
+//! One order statistic wanted: the value of rank `rank` (its index in an ascending sort).
+struct RankRequest
+{
+    std::size_t rank;
+    double* out;
+};
+
+//! \brief Writes the value of each requested rank of `v` to its `out`, without sorting.
+//! \pre every value of v lies in [lo, hi]; every rank < v.size().
 //!
 //! One pass counts the values in 4096 equal-width bins over [lo, hi]: bin(x) = floor((x − lo) ·
 //! 4096 / (hi − lo)) never decreases as x grows, so every value of a bin is >= every value of
@@ -47,23 +70,22 @@ struct KahanSum
 //! Small copies go to nth_element. About 2 passes over the values and a few short ones, where
 //! selecting in the whole field took 1.55 passes of nth_element at 3-4 times the work per value.
 void select_ranks(std::vector<double>& v, double lo, double hi,
-                  const std::vector<std::size_t>& ranks, const std::vector<std::size_t>& which,
-                  std::vector<double>& out)
+                  const std::vector<RankRequest>& requests)
 {
-    constexpr std::size_t n_bins = 4096;
-    // A range beyond the double range, or so small that the scale overflows: nth_element.
-    const double range = hi - lo, scale = static_cast<double>(n_bins) / range;
     if (!(hi > lo)) {
-        for (std::size_t k : which) {
-            out[k] = lo;  // every value is lo
+        for (const RankRequest& r : requests) {
+            *r.out = lo;  // every value is lo
         }
         return;
     }
+    constexpr std::size_t n_bins = 4096;
+    const double range = hi - lo, scale = static_cast<double>(n_bins) / range;
+    // Few values, or a range beyond the double range or so small that the scale overflows.
     if (v.size() <= 4 * n_bins || !(range < HUGE_VAL) || !(scale < HUGE_VAL)) {
-        for (std::size_t k : which) {
-            const auto at = v.begin() + static_cast<std::ptrdiff_t>(ranks[k]);
+        for (const RankRequest& r : requests) {
+            const auto at = v.begin() + static_cast<std::ptrdiff_t>(r.rank);
             std::nth_element(v.begin(), at, v.end());
-            out[k] = *at;
+            *r.out = *at;
         }
         return;
     }
@@ -75,18 +97,18 @@ void select_ranks(std::vector<double>& v, double lo, double hi,
     for (double x : v) {
         ++count[bin_of(x)];
     }
-    // Each wanted rank's bin and its rank inside that bin; one copy per distinct bin.
+    // Each request moves to its bin, with its rank inside that bin; one copy per distinct bin.
     struct Part
     {
         std::vector<double> values;
         double lo = HUGE_VAL, hi = -HUGE_VAL;
-        std::vector<std::size_t> ranks, which;
+        std::vector<RankRequest> requests;
     };
     std::vector<int> slot(n_bins, -1);
     std::vector<Part> parts;
-    for (std::size_t k : which) {
+    for (const RankRequest& r : requests) {
         std::size_t below = 0, b = 0;
-        while (below + count[b] <= ranks[k]) {
+        while (below + count[b] <= r.rank) {
             below += count[b++];
         }
         if (slot[b] < 0) {
@@ -94,10 +116,7 @@ void select_ranks(std::vector<double>& v, double lo, double hi,
             parts.emplace_back();
             parts.back().values.reserve(count[b]);
         }
-        Part& part = parts[static_cast<std::size_t>(slot[b])];
-        part.which.push_back(k);
-        part.ranks.resize(out.size());
-        part.ranks[k] = ranks[k] - below;
+        parts[static_cast<std::size_t>(slot[b])].requests.push_back({r.rank - below, r.out});
     }
     for (double x : v) {
         const int k = slot[bin_of(x)];
@@ -109,13 +128,9 @@ void select_ranks(std::vector<double>& v, double lo, double hi,
         }
     }
     for (Part& part : parts) {
-        select_ranks(part.values, part.lo, part.hi, part.ranks, part.which, out);
+        select_ranks(part.values, part.lo, part.hi, part.requests);
     }
 }
-
-}  // namespace
-
-namespace {
 
 //! The work of summarize: `kept` is read in its order and becomes its finite, in-range values
 //! (compacted in place: each value is read before anything is written at its index or after).
@@ -205,24 +220,19 @@ Stats summarize_in_place(std::vector<double>& kept, const std::vector<double>& w
     }
     s.stddev = std::sqrt(var.sum / n) / vs;  // population standard deviation
 
-    // Quantiles by the rule of quantile_sorted: linear between the order statistics at
-    // floor(q (n - 1)) and the next one.
+    // Quantiles by the rule of quantile_sorted, from the two order statistics around each.
     const double qs[3] = {0.5, 0.95, 0.99};
-    std::vector<std::size_t> ranks;
-    for (double q : qs) {
-        const auto r = static_cast<std::size_t>(std::floor(q * (n - 1)));
-        ranks.push_back(r);
-        ranks.push_back(std::min(r + 1, kept.size() - 1));
-    }
-    std::vector<double> at(ranks.size());
-    std::vector<std::size_t> all(ranks.size());
-    std::iota(all.begin(), all.end(), std::size_t{0});
-    select_ranks(kept, s.min, s.max, ranks, all, at);
-    double* out[3] = {&s.median, &s.p95, &s.p99};
+    double* quantile[3] = {&s.median, &s.p95, &s.p99};
+    double at[3][2];
+    std::vector<RankRequest> requests;
     for (int k = 0; k < 3; ++k) {
-        const double pos = qs[k] * (n - 1);
-        const double a = at[2 * k], b = at[2 * k + 1];
-        *out[k] = a + (pos - static_cast<double>(ranks[2 * k])) * (b - a);
+        const std::size_t r = lower_rank(qs[k], kept.size());
+        requests.push_back({r, &at[k][0]});
+        requests.push_back({std::min(r + 1, kept.size() - 1), &at[k][1]});
+    }
+    select_ranks(kept, s.min, s.max, requests);
+    for (int k = 0; k < 3; ++k) {
+        *quantile[k] = interpolate(qs[k], kept.size(), at[k][0], at[k][1]);
     }
     return s;
 }

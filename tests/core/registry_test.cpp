@@ -165,3 +165,14 @@ TEST(Registry, KindFilterSkipsFilesNamedForOtherKindsOnly)
     EXPECT_EQ(all.components(ComponentKind::Metric).size(),
               reg.components(ComponentKind::Metric).size());
 }
+
+TEST(Registry, KindOfIdReadsTheKindPrefixOnly)
+{
+    EXPECT_EQ(kind_of_id("simplifier.draco.so"), ComponentKind::Simplifier);
+    EXPECT_EQ(kind_of_id("metric.distance.mode"), ComponentKind::Metric);
+    EXPECT_EQ(kind_of_id("writer.ply"), ComponentKind::Writer);
+    EXPECT_EQ(kind_of_id("quadric.schedule"), std::nullopt);  // a short name
+    EXPECT_EQ(kind_of_id("fixture.bad_abi.so"), std::nullopt);
+    EXPECT_EQ(kind_of_id("metric"), std::nullopt);
+    EXPECT_EQ(kind_of_id("metrics.x"), std::nullopt);
+}

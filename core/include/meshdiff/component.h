@@ -2,6 +2,7 @@
 // What every component declares about itself: one descriptor, written next to its implementation.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -17,6 +18,9 @@ enum class ComponentKind { Reader, Writer, Metric, Mapping, Simplifier };
 MESHDIFF_CORE_API std::string_view to_string(ComponentKind kind);
 //! The id prefix of a kind: "reader", "writer", "metric", "mapping", "simplifier".
 MESHDIFF_CORE_API std::string_view id_prefix(ComponentKind kind);
+//! The kind whose prefix starts a dotted name ("simplifier.draco", "metric.distance.mode",
+//! a plugin file "mapping.glyph.so"); none for a short name or another prefix.
+MESHDIFF_CORE_API std::optional<ComponentKind> kind_of_id(std::string_view id);
 
 //! \brief Self-description of one component.
 struct MESHDIFF_CORE_API ComponentInfo

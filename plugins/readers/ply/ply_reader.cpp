@@ -639,12 +639,28 @@ struct Builder
 //! ReadInput::threads allows (1/4 of a 1M-face file).
 constexpr std::uint64_t decode_block = 1u << 18;
 
-//! Lowers `target` to `value` if that is smaller (the first bad record found by any thread).
-void lower_to(std::atomic<std::uint64_t>& target, std::uint64_t value)
+//! \brief Calls step(i) for the records i of [begin, end) on `threads` threads, each thread
+//! stopping at its first record whose step returns false. \return the lowest such record (end
+//! when there is none): every record before it was stepped, at any split, so it is the one a
+//! serial loop would stop at.
+template <class Step>
+std::uint64_t first_failing(std::uint64_t begin, std::uint64_t end, int threads, const Step& step)
 {
-    std::uint64_t seen = target.load();
-    while (value < seen && !target.compare_exchange_weak(seen, value)) {
-    }
+    std::atomic<std::uint64_t> first{end};
+    parallel_for(
+        end - begin, threads,
+        [&](std::size_t lo, std::size_t hi) {
+            for (std::uint64_t i = begin + lo; i < begin + hi; ++i) {
+                if (!step(i)) {
+                    std::uint64_t seen = first.load();
+                    while (i < seen && !first.compare_exchange_weak(seen, i)) {
+                    }
+                    return;
+                }
+            }
+        },
+        4096);
+    return first;
 }
 
 template <class Source>
@@ -726,22 +742,12 @@ bool read_vertices_fixed(Source& in, const Element& e, const Layout& layout, Bui
     for (; start < e.count; start += decode_block) {
         progress.check(in.fraction(), "reading PLY");
         const std::uint64_t end = std::min(e.count, start + decode_block);
-        std::atomic<std::uint64_t> first_bad{end};
-        parallel_for(
-            end - start, b.threads,
-            [&](std::size_t lo, std::size_t hi) {
-                for (std::size_t v = start + lo; v < start + hi; ++v) {
-                    const Vec3 p = decode(v);
-                    if (!is_finite(p)) {
-                        lower_to(first_bad, v);
-                        return;
-                    }
-                    positions[v] = p;
-                }
-            },
-            4096);
-        if (first_bad < end) {
-            refuse(first_bad, decode(first_bad));
+        const std::uint64_t bad = first_failing(start, end, b.threads, [&](std::uint64_t v) {
+            positions[v] = decode(v);
+            return is_finite(positions[v]);
+        });
+        if (bad < end) {
+            refuse(bad, positions[bad]);
         }
         in.advance((end - start) * stride);
     }
@@ -791,54 +797,38 @@ std::uint64_t read_triangles_fixed(Source& in, const Element& e, const Layout& l
                    std::to_string(b.vertex_count) + " vertices");
     };
     const std::size_t first = faces.size();
-    faces.reserve(first + most);
-    // Blocks of records, progress between them. In each: where the run of triangle records
-    // ends (the first other record), then each face on its own on b.threads threads; the
-    // lowest bad face is the one reported. The same at any split.
+    // Blocks of records, progress between them; inside a block each face on its own, on
+    // b.threads threads. The lowest record that is not a triangle with good indices is where a
+    // serial loop stops: a bad index is reported there, another record ends the run (the
+    // general loop goes on from it). The same at any split.
+    faces.resize(first + most);
     while (n < most) {
         progress.check(in.fraction(), "reading PLY");
         const std::uint64_t start = n, end = std::min(most, start + decode_block);
-        std::atomic<std::uint64_t> run_end{end};
-        parallel_for(
-            end - start, b.threads,
-            [&](std::size_t lo, std::size_t hi) {
-                for (std::size_t f = start + lo; f < start + hi; ++f) {
-                    if (!is_triangle(f)) {
-                        lower_to(run_end, f);
-                        return;
-                    }
+        const std::uint64_t stop = first_failing(start, end, b.threads, [&](std::uint64_t f) {
+            if (!is_triangle(f)) {
+                return false;
+            }
+            Face& t = faces[first + f];
+            for (int k = 0; k < 3; ++k) {
+                const std::int64_t i = index(f, k);
+                if (!valid(i)) {
+                    return false;
                 }
-            },
-            16384);
-        const std::uint64_t stop = run_end;
-        faces.resize(first + stop);
-        std::atomic<std::uint64_t> first_bad{stop};
-        parallel_for(
-            stop - start, b.threads,
-            [&](std::size_t lo, std::size_t hi) {
-                for (std::size_t f = start + lo; f < start + hi; ++f) {
-                    Face t;
-                    for (int k = 0; k < 3; ++k) {
-                        const std::int64_t i = index(f, k);
-                        if (!valid(i)) {
-                            lower_to(first_bad, f);
-                            return;
-                        }
-                        t[k] = static_cast<std::uint32_t>(i);
-                    }
-                    faces[first + f] = t;
-                }
-            },
-            4096);
-        if (first_bad < stop) {
-            refuse(first_bad);
+                t[k] = static_cast<std::uint32_t>(i);
+            }
+            return true;
+        });
+        if (stop < end && is_triangle(stop)) {
+            refuse(stop);
         }
         in.advance(static_cast<std::size_t>((stop - start) * record));
         n = stop;
         if (stop < end) {
-            break;  // a record that is not a triangle: the general loop goes on from there
+            break;
         }
     }
+    faces.resize(first + n);
     b.polygons += n;
     return n;
 }
