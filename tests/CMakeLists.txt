@@ -33,7 +33,14 @@ file(GLOB core_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.c
 meshdiff_add_test(core_tests SOURCES ${core_tests})
 
 file(GLOB app_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/*_test.cpp)
-meshdiff_add_test(app_tests SOURCES ${app_tests} LIBS meshdiff_cli_lib meshdiff_render)
+meshdiff_add_test(app_tests SOURCES ${app_tests} LIBS meshdiff_cli_lib)
+
+# The engine; its tests also drive the commands over it through cli::run.
+file(GLOB engine_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/engine/*_test.cpp)
+meshdiff_add_test(engine_tests SOURCES ${engine_tests} LIBS meshdiff_engine meshdiff_cli_lib)
+
+file(GLOB render_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*_test.cpp)
+meshdiff_add_test(render_tests SOURCES ${render_tests} LIBS meshdiff_engine)
 
 # The GUI host (apps/gui): widget model, camera and session, and the xvfb-run smoke tests.
 add_subdirectory(gui)

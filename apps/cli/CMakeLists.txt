@@ -1,10 +1,9 @@
 # SPDX-License-Identifier: MIT
-add_library(meshdiff_cli_lib STATIC cli.cpp summary.cpp compare.cpp simplify.cpp
-  study.cpp study_images.cpp plot.cpp plot_png.cpp render_cmd.cpp images.cpp)
+# meshdiff: argument parsing and printing over the engine, one file per command.
+add_library(meshdiff_cli_lib STATIC cli.cpp heap_prefault.cpp cmd_plugins.cpp cmd_info.cpp
+  cmd_compare.cpp cmd_simplify.cpp cmd_study.cpp cmd_render.cpp)
 target_include_directories(meshdiff_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-find_package(TBB REQUIRED)
-target_link_libraries(meshdiff_cli_lib PUBLIC meshdiff_core meshdiff_render Boost::program_options
-  nlohmann_json::nlohmann_json TBB::tbb)
+target_link_libraries(meshdiff_cli_lib PUBLIC meshdiff_engine Boost::program_options)
 
 add_executable(meshdiff main.cpp)
 target_link_libraries(meshdiff PRIVATE meshdiff_cli_lib)

@@ -2,10 +2,9 @@
 # meshdiff-gui: the interactive host (paper Figure 5). The widget model, the camera and the
 # session file are a plain library (meshdiff_gui_lib, unit tested without a window); Dear ImGui,
 # GLFW and the window live only in the executable.
-add_library(meshdiff_gui_lib STATIC widget_model.cpp view_camera.cpp session.cpp)
+add_library(meshdiff_gui_lib STATIC widget_model.cpp view_camera.cpp session.cpp numbers_model.cpp)
 target_include_directories(meshdiff_gui_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(meshdiff_gui_lib PUBLIC meshdiff_core meshdiff_render
-  nlohmann_json::nlohmann_json)
+target_link_libraries(meshdiff_gui_lib PUBLIC meshdiff_engine nlohmann_json::nlohmann_json)
 
 find_package(glfw3 REQUIRED)
 set(OpenGL_GL_PREFERENCE GLVND)
@@ -18,7 +17,7 @@ add_executable(meshdiff-gui main.cpp app.cpp
   ${imgui_backends}/imgui_impl_glfw.cpp ${imgui_backends}/imgui_impl_opengl3.cpp)
 target_include_directories(meshdiff-gui SYSTEM PRIVATE /usr/include/imgui
   /usr/include/imgui/backends)
-target_link_libraries(meshdiff-gui PRIVATE meshdiff_gui_lib meshdiff_cli_lib glfw
+target_link_libraries(meshdiff-gui PRIVATE meshdiff_gui_lib glfw
   OpenGL::OpenGL ${MESHDIFF_IMGUI_LIBRARY} ${MESHDIFF_STB_LIBRARY} Threads::Threads)
 # Third-party code, built as Debian ships it: no warnings, and no UBSan in the sanitizer build
 # (imgui 1.86's GL loader fills a 53-entry array from 54 names through a union; it is harmless

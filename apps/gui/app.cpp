@@ -26,16 +26,17 @@
 #include <imgui_impl_opengl3.h>
 #include <imgui_stdlib.h>
 
-#include "compare.h"
-#include "images.h"
+#include "meshdiff/engine/compare.h"
+#include "meshdiff/engine/compare_images.h"
 #include "meshdiff/errors.h"
 #include "meshdiff/mesh_io.h"
 #include "meshdiff/render/headless_context.h"
 #include "meshdiff/render/image.h"
 #include "meshdiff/render/renderer.h"
 #include "meshdiff/spatial.h"
+#include "numbers_model.h"
 #include "session.h"
-#include "simplify.h"
+#include "meshdiff/engine/simplify.h"
 #include "view_camera.h"
 #include "widget_model.h"
 
@@ -177,7 +178,7 @@ Rgba ramp_at(const std::vector<Rgba>& ramp, double t)
 //! One comparison: the CLI's output plus what the views and the inspector need.
 struct CompareOutputHolder
 {
-    cli::CompareOutput out;
+    engine::CompareOutput out;
     TriangleMesh other;
     std::string base_name, other_name;
     std::string simplify_line;  //!< the simplifier's summary line when OTHER came from one
@@ -337,6 +338,7 @@ private:
     Session current_session() const;
     const ComponentInfo& active_mapping() const;
     const ScalarField* current_field() const;
+    void draw_numbers();
     // --- drawing
     void layout_views(float w, float h);
     void render_views();
@@ -382,7 +384,7 @@ private:
     const void* uploaded_other_ = nullptr;
     bool remap_ = false, recolour_ = false;
     MappingOutput mapped_;
-    std::vector<std::size_t> histogram_;  //!< 48 bins of the field over mapped_.range
+    Histogram histogram_;  //!< the report's histogram of the current field (empty: none)
     std::vector<ViewSlot> views_;
     std::optional<PickInfo> pick_;
     ImVec2 press_pos_{0, 0};
@@ -576,7 +578,7 @@ void App::request_compare()
         set_error("give both BASE and OTHER");
         return;
     }
-    cli::CompareSettings s;
+    engine::CompareSettings s;
     s.base = base_path_;
     s.other = other_path_;
     s.metrics = selected_metrics();
@@ -597,7 +599,7 @@ void App::request_compare()
         const double load_s =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         auto h = std::make_shared<CompareOutputHolder>();
-        h->out = cli::compare_meshes(reg_, std::move(base), other, s, progress, load_s);
+        h->out = engine::compare_meshes(reg_, std::move(base), other, s, progress, load_s);
         h->other = std::move(other);
         h->base_name = s.base;
         h->other_name = s.other;
@@ -621,7 +623,7 @@ void App::request_simplify()
         set_error("give BASE first");
         return;
     }
-    cli::CompareSettings s;
+    engine::CompareSettings s;
     s.base = base_path_;
     s.metrics = selected_metrics();
     if (s.metrics.empty()) {
@@ -640,18 +642,18 @@ void App::request_simplify()
         "simplify",
         [this, s, cached, method, ratio](Progress& progress) mutable -> std::function<void()> {
             TriangleMesh base = cached ? *cached : load_mesh(reg_, s.base, s.overrides, progress);
-            cli::TargetSpec target;
+            engine::TargetSpec target;
             target.kind = SimplifyTarget::Kind::Ratio;
             target.value = ratio;
-            cli::SimplifyRun run =
-                cli::run_simplify(reg_, base, s.base, method, target, s.overrides, progress);
+            engine::SimplifyRun run =
+                engine::run_simplify(reg_, base, s.base, method, target, s.overrides, progress);
             auto h = std::make_shared<CompareOutputHolder>();
-            h->simplify_line = cli::format_simplify_line(run.summary);
+            h->simplify_line = engine::format_simplify_line(run.summary);
             h->other = std::move(run.result.mesh);
             char pct[32];
             std::snprintf(pct, sizeof pct, "%g%%", ratio * 100);
             s.other = method + " " + pct + " of " + s.base;
-            h->out = cli::compare_meshes(reg_, base, h->other, s, progress);
+            h->out = engine::compare_meshes(reg_, base, h->other, s, progress);
             h->base_name = s.base;
             h->other_name = s.other;
             return [this, h, path = s.base, base = std::move(base)]() mutable {
@@ -707,7 +709,7 @@ const ComponentInfo& App::active_mapping() const
         return reg_.find(ComponentKind::Mapping, "overlay");
     }
     const ScalarField* f = current_field();
-    return cli::choose_mapping(reg_, mapping_id_, f ? f->kind : FieldKind::Magnitude);
+    return engine::choose_mapping(reg_, mapping_id_, f ? f->kind : FieldKind::Magnitude);
 }
 
 Aabb App::scene_box() const
@@ -751,21 +753,19 @@ void App::remap()
         const ComponentInfo& info = active_mapping();
         MappingInput in{h.out.base, *f};
         in.other = &h.other;
-        mapped_ = cli::apply_mapping(reg_, info, editors_.at(info.id).overrides(), in);
+        mapped_ = engine::apply_mapping(reg_, info, editors_.at(info.id).overrides(), in);
         map_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
                       .count();
         if (!mapped_.geometry.faces.empty()) {
             gpu_extra_ = std::make_unique<GpuMesh>(mapped_.geometry, mapped_.geometry.colors);
         }
         gpu_diff_->set_offset(mapped_.mesh_offset);
-        histogram_.assign(48, 0);
-        const double lo = mapped_.range.lo, hi = mapped_.range.hi;
-        const double span = hi > lo ? hi - lo : 1;
-        for (double v : f->values) {
-            if (std::isfinite(v) && v >= lo && v <= hi) {
-                histogram_[std::min<std::size_t>(47, std::size_t((v - lo) / span * 48))]++;
-            }
-        }
+        // The report's own histogram of the field (the Stats of the run), not a second count.
+        const auto& fields = h.out.vertex_fields;
+        const std::size_t index = static_cast<std::size_t>(f - fields.data());
+        histogram_ = index < h.out.vertex_stats.size() && h.out.vertex_stats[index]
+                         ? h.out.vertex_stats[index]->histogram
+                         : Histogram{};
         if (mapped_.reveal.empty()) {
             playing_ = false;
             anim_t_ = 1;
@@ -1132,6 +1132,31 @@ bool App::draw_editor(ParamEditor& ed)
     return changed;
 }
 
+void App::draw_numbers()
+{
+    const auto rows = numbers_model(results_[current_].holder->out.report);
+    if (!ImGui::BeginTable("numbers", 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
+        return;
+    }
+    std::string metric;
+    for (const NumberRow& r : rows) {
+        if (r.metric != metric) {
+            metric = r.metric;
+            ImGui::TableNextRow();
+            ImGui::TableNextColumn();
+            ImGui::TextDisabled("%s", metric.c_str());
+        }
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(r.label.c_str());
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(r.value.c_str());
+        ImGui::TableNextColumn();
+        ImGui::TextDisabled("%s", r.unit.c_str());
+    }
+    ImGui::EndTable();
+}
+
 void App::draw_color_bar()
 {
     const ScalarField* f = current_field();
@@ -1158,13 +1183,18 @@ void App::draw_color_bar()
     std::snprintf(hi, sizeof hi, "%.4g", mapped_.range.hi);
     ImGui::SameLine(w - ImGui::CalcTextSize(hi).x);
     ImGui::TextUnformatted(hi);
-    // Histogram of the finite values over the mapped range, each bin in its colour.
-    // Counted once per mapping (remap), not per frame: a 1M-vertex field costs milliseconds.
-    const std::vector<std::size_t>& counts = histogram_;
+    // The report's histogram of the field (its data range), each bin in the colour of its
+    // middle value on the mapped range.
+    const std::vector<std::size_t>& counts = histogram_.counts;
     const int bins = int(counts.size());
-    if (bins == 0) {
+    if (bins == 0 || histogram_.edges.size() != counts.size() + 1) {
         return;
     }
+    const double lo = mapped_.range.lo, hi = mapped_.range.hi;
+    auto ramp_position = [&](int b) {
+        const double mid = 0.5 * (histogram_.edges[b] + histogram_.edges[b + 1]);
+        return hi > lo ? std::clamp((mid - lo) / (hi - lo), 0.0, 1.0) : 0.5;
+    };
     const std::size_t top = *std::max_element(counts.begin(), counts.end());
     p = ImGui::GetCursorScreenPos();
     const float hist_h = 70;
@@ -1173,7 +1203,7 @@ void App::draw_color_bar()
         const float bh = top ? hist_h * float(counts[b]) / float(top) : 0;
         const float x0 = p.x + w * float(b) / bins, x1 = p.x + w * float(b + 1) / bins;
         dl->AddRectFilled(ImVec2(x0, p.y + hist_h - bh), ImVec2(x1 - 1, p.y + hist_h),
-                          to_imgui(ramp_at(mapped_.ramp, (b + 0.5) / bins)));
+                          to_imgui(ramp_at(mapped_.ramp, ramp_position(b))));
     }
     dl->AddRect(p, ImVec2(p.x + w, p.y + hist_h), IM_COL32(60, 60, 60, 255));
     ImGui::Dummy(ImVec2(w, hist_h));
@@ -1194,9 +1224,9 @@ void App::export_file(const std::string& what, const std::string& path)
         const auto& r = results_[current_].holder->out;
         // The same calls as `meshdiff compare --report/--csv/--fields`, byte for byte.
         if (what == "report") {
-            write_file_atomic(path, r.report.dump(2) + "\n");
+            write_file_atomic(path, engine::to_json(r.report).dump(2) + "\n");
         } else if (what == "csv") {
-            write_file_atomic(path, cli::fields_csv(r.base, r.vertex_fields));
+            write_file_atomic(path, engine::fields_csv(r.base, r.vertex_fields));
         } else {
             TriangleMesh m = r.base;
             for (const auto& f : r.vertex_fields) {
@@ -1307,6 +1337,9 @@ void App::draw_panel()
             }
             ImGui::PopID();
         }
+    }
+    if (ImGui::CollapsingHeader("Numbers", ImGuiTreeNodeFlags_DefaultOpen) && !results_.empty()) {
+        draw_numbers();
     }
     if (ImGui::CollapsingHeader("Simplify BASE")) {
         if (ImGui::BeginCombo("Simplifier", simplifier_id_.c_str())) {

@@ -176,4 +176,12 @@ std::shared_ptr<const void> Comparison::cached(
     return entry->value;
 }
 
+void Comparison::release(const std::string& key) const
+{
+    const std::lock_guard lock(shared_->cache_mutex);
+    for (const Side& side : shared_->sides) {
+        shared_->cache.erase({side.mesh, key});
+    }
+}
+
 }  // namespace meshdiff

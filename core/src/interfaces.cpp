@@ -12,6 +12,10 @@ namespace meshdiff {
 Reader::~Reader() = default;
 Writer::~Writer() = default;
 Metric::~Metric() = default;
+MetricContributions Metric::contributions(const ParamSet&) const
+{
+    return {};
+}
 Mapping::~Mapping() = default;
 Simplifier::~Simplifier() = default;
 

@@ -1,10 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "meshdiff/parallel.h"
 
-#include <unistd.h>
-
-#include <cstdlib>
-
 #include <tbb/blocked_range.h>
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
@@ -34,28 +30,6 @@ void parallel_for(std::size_t n, int threads,
             tbb::blocked_range<std::size_t>(0, n, grain),
             [&](const tbb::blocked_range<std::size_t>& r) { body(r.begin(), r.end()); });
     });
-}
-
-void prefault_heap(std::size_t bytes, int threads)
-{
-    const int t = threads > 0 ? threads : hardware_threads();
-    const long page = ::sysconf(_SC_PAGESIZE);
-    if (t == 1 || bytes == 0 || page <= 0) {
-        return;
-    }
-    auto* p = static_cast<volatile char*>(std::malloc(bytes));
-    if (p == nullptr) {
-        return;
-    }
-    const auto step = static_cast<std::size_t>(page);
-    parallel_for((bytes + step - 1) / step, t,
-                 [&](std::size_t b, std::size_t e) {
-                     for (std::size_t i = b; i < e; ++i) {
-                         p[i * step] = 0;
-                     }
-                 },
-                 256);
-    std::free(const_cast<char*>(p));
 }
 
 }  // namespace meshdiff

@@ -39,6 +39,10 @@ fs::path fixture_dir()
 {
     return MESHDIFF_TEST_FIXTURE_DIR;
 }
+fs::path fixture_metric_dir()
+{
+    return fs::path(MESHDIFF_TEST_FIXTURE_DIR).parent_path() / "metric_plugins";
+}
 fs::path cli_path()
 {
     return MESHDIFF_TEST_CLI;

@@ -19,6 +19,8 @@ std::filesystem::path plugin_dir();
 std::filesystem::path test_data_dir();
 //! The folder of the deliberately broken fixture plugins.
 std::filesystem::path fixture_dir();
+//! The folder of the working fixture metric (metric.fixture_normal_deviation).
+std::filesystem::path fixture_metric_dir();
 //! The built `meshdiff` executable.
 std::filesystem::path cli_path();
 //! A fresh empty temporary folder, unique per test.

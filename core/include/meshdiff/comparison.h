@@ -70,6 +70,11 @@ public:
         const TriangleMesh& mesh, const std::string& key,
         const std::function<std::shared_ptr<const void>()>& make) const;
 
+    //! Drops the cached values of `key` for both meshes; a later cached() with that key makes
+    //! its value again, and holders of the old value keep it. Thread-safe; not while a `make`
+    //! of that key runs.
+    void release(const std::string& key) const;
+
     //! The typed form of cached(): `make` returns std::shared_ptr<const T> (or convertible).
     template <class T, class F>
     std::shared_ptr<const T> cached(const TriangleMesh& mesh, const std::string& key,

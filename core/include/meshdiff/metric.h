@@ -9,6 +9,7 @@
 #include "meshdiff/comparison.h"
 #include "meshdiff/export.h"
 #include "meshdiff/field.h"
+#include "meshdiff/metric_contributions.h"
 #include "meshdiff/params.h"
 #include "meshdiff/progress.h"
 
@@ -45,6 +46,11 @@ public:
     //! \throw InvalidInputError, ParamError, Cancelled
     virtual MetricResult compute(const Comparison& comparison, const ParamSet& params,
                                  Progress& progress) const = 0;
+    //! What the metric contributes to summaries, tables and the GUI, and how to schedule it,
+    //! for these parameters (a mode parameter may change it). The default declares nothing:
+    //! the metric's numbers still reach the report and the CSV.
+    //! \throw ParamError
+    virtual MetricContributions contributions(const ParamSet& params) const;
 };
 
 }  // namespace meshdiff

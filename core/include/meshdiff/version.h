@@ -9,8 +9,8 @@
 //! Bump on ANY change to a core interface header (mesh.h, params.h, component.h, the four kind
 //! headers, plugin.h, registry.h, and the types they pass: spatial.h's ClosestPoint): a plugin
 //! built against another value is refused at load time. 2: ClosestPoint without its point. 3:
-//! ReadInput::threads.
-#define MESHDIFF_API_VERSION 3u
+//! ReadInput::threads. 4: Metric::contributions.
+#define MESHDIFF_API_VERSION 4u
 
 namespace meshdiff {
 //! \return the tool version, "X.Y.Z", written into every report.

@@ -10,6 +10,22 @@ using namespace meshdiff;
 class AreaVolumeMetric final : public Metric
 {
 public:
+    //! Paper Table 2 (area and both volumes with their change), the changes in the console and
+    //! the GUI, and the three values of each mesh in its MeshSummary.
+    MetricContributions contributions(const ParamSet&) const override
+    {
+        MetricContributions c;
+        c.measures = {{"area", "area", "length^2"},
+                      {"volume", "volume", "length^3"},
+                      {"volume_paper", "volume (eq. 6)", "length^3"}};
+        for (const auto& m : c.measures) {
+            c.summary.push_back({m.key + ".change_pct", m.label + " change", "%", Better::Neither});
+        }
+        c.gui = c.summary;
+        c.mesh_summary = {{"area"}, {"volume"}, {"volume_paper"}};
+        return c;
+    }
+
     MetricResult compute(const Comparison& cmp, const ParamSet&, Progress&) const override
     {
         const auto b = area_volume::measure(cmp.base());

@@ -100,4 +100,16 @@ void append_flags(MetricResult& result, const FieldNaming& naming, const Curvatu
     add_warning(result, "OTHER", naming, other);
 }
 
+MetricContributions curvature_contributions(const FieldNaming& naming,
+                                            const std::string& short_title)
+{
+    MetricContributions c;
+    c.summary = {{"difference", naming.title + " difference", naming.unit, Better::Lower}};
+    c.quality = {{"difference.mean", short_title + " avg", naming.unit, Better::Lower},
+                 {"difference.max", short_title + " max", naming.unit, Better::Lower}};
+    c.gui = c.quality;
+    c.cached_keys = {neighbourhood_cache_key()};
+    return c;
+}
+
 }  // namespace meshdiff::curvature

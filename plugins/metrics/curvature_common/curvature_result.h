@@ -47,4 +47,11 @@ void append_paired_fields(MetricResult& result, const Comparison& cmp, const Par
 void append_flags(MetricResult& result, const FieldNaming& naming, const CurvatureFlags& base,
                   const CurvatureFlags& other, bool with_no_two_face_edge = false);
 
+//! \brief What a curvature metric contributes: the Stats line of its difference field in the
+//! console summary, its average and maximum difference in the study's quality table and in the
+//! GUI (labelled "<short_title> avg" / "<short_title> max", as the paper's Tables 1 and 3), and
+//! the shared neighbourhoods as a cached key.
+MetricContributions curvature_contributions(const FieldNaming& naming,
+                                            const std::string& short_title);
+
 }  // namespace meshdiff::curvature

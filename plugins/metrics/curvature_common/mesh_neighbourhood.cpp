@@ -185,6 +185,11 @@ MeshNeighbourhood::MeshNeighbourhood(const TriangleMesh& mesh, int threads) : me
         1024);
 }
 
+const std::string& neighbourhood_cache_key()
+{
+    return cache_key;
+}
+
 std::shared_ptr<const MeshNeighbourhood> shared_neighbourhood(const Comparison& cmp,
                                                               const TriangleMesh& mesh)
 {

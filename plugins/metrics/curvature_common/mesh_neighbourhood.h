@@ -192,4 +192,9 @@ void for_each_edge_of(const MeshNeighbourhood& nb, std::uint32_t v,
 std::shared_ptr<const MeshNeighbourhood> shared_neighbourhood(const Comparison& cmp,
                                                               const TriangleMesh& mesh);
 
+//! The Comparison::cached key of shared_neighbourhood(): a curvature metric declares it
+//! (MetricContributions::cached_keys) so that the engine frees the neighbourhoods after the
+//! last one.
+const std::string& neighbourhood_cache_key();
+
 }  // namespace meshdiff::curvature

@@ -23,6 +23,22 @@ ScalarField field(std::string name, std::string label, FieldKind kind, std::vect
 class DistanceMetric final : public Metric
 {
 public:
+    MetricContributions contributions(const ParamSet&) const override
+    {
+        MetricContributions c;
+        c.summary = {{"field", "distance", "length"},
+                     {"normals_opposite", "pairs with opposite normals", ""}};
+        c.quality = {{"field.mean", "distance avg", "length"},
+                     {"field.max", "distance max", "length"}};
+        c.gui = {{"field.mean", "distance mean", "length"},
+                 {"field.rms", "distance RMS", "length"},
+                 {"field.max", "distance max", "length"},
+                 {"normals_opposite", "opposite normals", ""}};
+        c.plot = {{"field.mean", "mean distance", "length"}};
+        c.plot_rank = 2;
+        return c;
+    }
+
     MetricResult compute(const Comparison& cmp, const ParamSet& params,
                          Progress& progress) const override
     {

@@ -9,9 +9,16 @@ namespace {
 
 using namespace meshdiff;
 
+const curvature::FieldNaming naming{"edge_curvature", "Edge curvature", "", false};
+
 class EdgeCurvatureMetric final : public Metric
 {
 public:
+    MetricContributions contributions(const ParamSet&) const override
+    {
+        return curvature::curvature_contributions(naming, "edge");
+    }
+
     MetricResult compute(const Comparison& cmp, const ParamSet& params,
                          Progress& progress) const override
     {
@@ -28,7 +35,6 @@ public:
         const auto other = curvature::edge_curvature(
             *curvature::shared_neighbourhood(cmp, cmp.other()), eta, other_flags, cmp.threads());
         progress.check(0.5, "edge curvature of OTHER");
-        const curvature::FieldNaming naming{"edge_curvature", "Edge curvature", "", false};
         MetricResult r;
         curvature::append_paired_fields(r, cmp, params, progress, naming, base, other);
         curvature::append_flags(r, naming, base_flags, other_flags, true);

@@ -9,9 +9,17 @@ namespace {
 
 using namespace meshdiff;
 
+const curvature::FieldNaming naming{"gaussian_curvature", "Gaussian curvature", "1/length^2",
+                                    true};
+
 class GaussianCurvatureMetric final : public Metric
 {
 public:
+    MetricContributions contributions(const ParamSet&) const override
+    {
+        return curvature::curvature_contributions(naming, "Gaussian");
+    }
+
     MetricResult compute(const Comparison& cmp, const ParamSet& params,
                          Progress& progress) const override
     {
@@ -24,8 +32,6 @@ public:
         const auto other_nb = curvature::shared_neighbourhood(cmp, cmp.other());
         const auto other = curvature::gaussian_curvature(*other_nb, cmp.threads());
         progress.check(0.5, "gaussian curvature of OTHER");
-        const curvature::FieldNaming naming{"gaussian_curvature", "Gaussian curvature",
-                                            "1/length^2", true};
         MetricResult r;
         curvature::append_paired_fields(r, cmp, params, progress, naming, base, other);
         curvature::append_flags(r, naming, base_nb->flags(), other_nb->flags());

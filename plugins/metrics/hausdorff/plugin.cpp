@@ -24,6 +24,28 @@ void add_direction(MetricResult& r, const std::string& key, const hausdorff::One
 class HausdorffMetric final : public Metric
 {
 public:
+    MetricContributions contributions(const ParamSet&) const override
+    {
+        MetricContributions c;
+        for (const char* dir : {"base_to_other", "other_to_base", "symmetric"}) {
+            for (const char* bound : {"lower", "upper"}) {
+                const std::string path = std::string(dir) + "." + bound;
+                c.summary.push_back({path, "Hausdorff " + path, "length"});
+            }
+        }
+        c.quality = {{"symmetric.upper", "Hausdorff (sym., upper)", "length"}};
+        c.gui = {{"symmetric.lower", "Hausdorff (sym.) lower", "length"},
+                 {"symmetric.upper", "Hausdorff (sym.) upper", "length"},
+                 {"base_to_other.upper", "BASE to OTHER upper", "length"},
+                 {"other_to_base.upper", "OTHER to BASE upper", "length"}};
+        c.plot = {{"symmetric.upper", "symmetric Hausdorff distance (upper bound)", "length"}};
+        c.plot_rank = 1;
+        // Its subdivision queues and the other side's light index (measured with heaptrack on
+        // a 1M + 100k pair): the largest temporaries of any metric.
+        c.temporary_bytes_per_face = 55;
+        return c;
+    }
+
     MetricResult compute(const Comparison& cmp, const ParamSet& params,
                          Progress& progress) const override
     {

@@ -19,9 +19,16 @@ std::vector<double> absolute(std::vector<double> v)
     return v;
 }
 
+const curvature::FieldNaming naming{"mean_curvature", "Mean curvature", "1/length", true};
+
 class MeanCurvatureMetric final : public Metric
 {
 public:
+    MetricContributions contributions(const ParamSet&) const override
+    {
+        return curvature::curvature_contributions(naming, "mean");
+    }
+
     MetricResult compute(const Comparison& cmp, const ParamSet& params,
                          Progress& progress) const override
     {
@@ -39,7 +46,6 @@ public:
         const auto other = curvature::mean_curvature(*other_nb, normalization,
                                                      cmp.other_vertex_normals(), cmp.threads());
         progress.check(0.4, "mean curvature of OTHER");
-        const curvature::FieldNaming naming{"mean_curvature", "Mean curvature", "1/length", true};
         MetricResult r;
         curvature::append_paired_fields(r, cmp, params, progress, naming, base, other);
         // The unsigned view (the magnitude of eq. 4's mean curvature normal), compared the same

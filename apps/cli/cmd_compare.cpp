@@ -1,0 +1,151 @@
+// SPDX-License-Identifier: MIT
+// `meshdiff compare BASE OTHER [options]`: the paper's comparison (DESIGN §2, §4).
+#include <tuple>
+
+#include <boost/tokenizer.hpp>
+
+#include "meshdiff/engine/compare.h"
+#include "meshdiff/engine/compare_images.h"
+#include "meshdiff/mesh_io.h"
+#include "meshdiff/render/renderer.h"
+#include "command.h"
+#include "heap_prefault.h"
+
+namespace meshdiff::cli {
+
+namespace {
+
+std::vector<std::string> metric_list(const Invocation& in)
+{
+    std::vector<std::string> names;
+    const auto text = string_option(in, "metrics");
+    if (!text) {
+        return names;
+    }
+    const boost::char_separator<char> comma(",");
+    for (const std::string& name : boost::tokenizer<boost::char_separator<char>>(*text, comma)) {
+        names.push_back(name);
+    }
+    if (names.empty()) {
+        throw UsageError("--metrics needs at least one metric");
+    }
+    return names;
+}
+
+int run_compare_command(Registry& reg, const Invocation& in, std::ostream& out)
+{
+    const auto report = string_option(in, "report");
+    const auto csv = string_option(in, "csv");
+    const auto fields = string_option(in, "fields");
+    const auto images = string_option(in, "images");
+    engine::CompareSettings s;
+    s.base = in.args[0];
+    s.other = in.args[1];
+    s.metrics = metric_list(in);
+    s.overrides = in.overrides;
+    s.both_directions = in.vm["both-directions"].as<bool>();
+    s.seed = in.vm["seed"].as<std::uint64_t>();
+    s.threads = in.threads;
+    s.bins = in.vm["bins"].as<int>();
+    if (s.bins < 1 || s.bins > 100000) {
+        throw UsageError("--bins must be in [1, 100000]");
+    }
+    s.full_summaries = report.has_value();
+    s.keep_fields = csv || fields || images;
+    s.keep_other = images.has_value();
+    engine::ImageSettings is;
+    if (images) {
+        is.dir = *images;
+        is.mapping = string_option(in, "mapping").value_or("");
+        is.overrides = in.overrides;
+        if (const auto view = view_option(in)) {
+            std::tie(is.azimuth, is.elevation) = *view;
+        }
+        if (const auto size = size_option(in)) {
+            std::tie(is.panel_width, is.panel_height) = *size;
+        }
+        if (const auto shading = shading_option(in)) {
+            is.shading = *shading;
+        }
+        is.bins = s.bins;
+        is.base_name = s.base;
+        is.other_name = s.other;
+    }
+    prefault_for_inputs({s.base, s.other}, s.threads);
+    Progress progress = make_progress(in);
+    const engine::CompareOutput r = engine::run_compare(reg, s, progress);
+    if (report) {
+        write_file_atomic(*report, r.report.dump(2) + "\n");
+    }
+    if (csv) {
+        write_file_atomic(*csv, engine::fields_csv(r.base, r.vertex_fields));
+    }
+    if (fields) {
+        TriangleMesh m = r.base;
+        for (const auto& f : r.vertex_fields) {
+            m.set_vertex_field(f.name, f.values);
+        }
+        for (const auto& f : r.face_fields) {
+            m.set_face_field(f.name, f.values);
+        }
+        save_mesh(reg, m, *fields, in.overrides);
+    }
+    const std::size_t pictures = images ? engine::write_images(reg, r, is).size() : 0;
+    if (!in.quiet) {
+        out << "base:  " << s.base << " (" << r.report["inputs"]["base"]["vertices"]
+            << " vertices, " << r.report["inputs"]["base"]["faces"] << " faces)\n"
+            << "other: " << s.other << " (" << r.report["inputs"]["other"]["vertices"]
+            << " vertices, " << r.report["inputs"]["other"]["faces"] << " faces)\n"
+            << engine::format_report(r.report);
+        if (images) {
+            out << "images: " << pictures << " files in " << *images << "\n";
+        }
+    }
+    return 0;
+}
+
+}  // namespace
+
+Command compare_command()
+{
+    return {
+        .name = "compare",
+        .synopsis = "compare BASE OTHER [options]",
+        .summary = "the paper's comparison; BASE is the pivot mesh",
+        .examples =
+            "  meshdiff compare bun_zipper.ply bun_zipper_res3.ply --report r.json --csv r.csv\n"
+            "  meshdiff compare a.off b.off --metrics distance,hausdorff --both-directions\n"
+            "  meshdiff compare cow.off cow_coarse.off --images out/ --mapping viridis\n",
+        .n_args = 2,
+        .args_text = "BASE and OTHER",
+        .add_options =
+            [](po::options_description& d) {
+                d.add_options()("metrics", po::value<std::string>(),
+                                "comma-separated metric ids or short names (default: every "
+                                "metric plugin)")(
+                    "both-directions", po::bool_switch(), "also OTHER as base, under \"reverse\"")(
+                    "report", po::value<std::string>(), "write the JSON report to FILE")(
+                    "csv", po::value<std::string>(), "write one row per BASE vertex to FILE")(
+                    "fields", po::value<std::string>(),
+                    "write BASE with every field as PLY to FILE")(
+                    "seed", po::value<std::uint64_t>()->default_value(0),
+                    "seed of every random sampling")(
+                    "bins", po::value<int>()->default_value(64), "histogram bins in the report")(
+                    "images", po::value<std::string>(),
+                    "write the figures (triptychs, colour bars, histograms, side by side, "
+                    "overlay) to DIR");
+                add_picture_options(d, "WxH of each view of --images (560x480)");
+            },
+        .kinds =
+            [](const Invocation& in) {
+                std::vector kinds{ComponentKind::Reader, ComponentKind::Writer,
+                                  ComponentKind::Metric};
+                if (in.vm.count("images")) {
+                    kinds.push_back(ComponentKind::Mapping);
+                }
+                return kinds;
+            },
+        .run = run_compare_command};
+}
+
+}  // namespace meshdiff::cli

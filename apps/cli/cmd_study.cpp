@@ -1,0 +1,136 @@
+// SPDX-License-Identifier: MIT
+// `meshdiff study SPEC.json --out DIR` and `meshdiff demo`: methods x levels x metrics.
+#include <filesystem>
+#include <iostream>
+
+#include "meshdiff/engine/study.h"
+#include "meshdiff/engine/summary.h"
+#include "meshdiff/errors.h"
+#include "meshdiff/mesh_io.h"
+#include "command.h"
+
+namespace meshdiff::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+int run_study_command(Registry& reg, const Invocation& in, std::ostream& out)
+{
+    const auto out_dir = string_option(in, "out");
+    if (!out_dir) {
+        throw UsageError("study needs --out DIR");
+    }
+    const fs::path spec_path = in.args[0];
+    const engine::StudySpec spec = engine::parse_study_spec(read_file(spec_path), spec_path, reg);
+    const engine::StudyOutput r =
+        engine::run_study(reg, spec, *out_dir, in.threads, in.quiet, std::cerr);
+    std::size_t cached = 0;
+    for (const auto& row : r.rows) {
+        cached += row.simplify_cached && row.compare_cached ? 1 : 0;
+    }
+    out << "study " << spec.name << ": " << r.rows.size() << " combinations (" << cached
+        << " from the cache), " << r.files.size() << " files in " << *out_dir << "\n"
+        << "  " << (fs::path(*out_dir) / "index.html").string() << "\n"
+        << "  " << (fs::path(*out_dir) / "tables.md").string() << "\n"
+        << "  " << (fs::path(*out_dir) / "results.csv").string() << "\n";
+    if (!in.quiet) {
+        for (const auto& row : r.rows) {
+            for (const auto& w : row.warnings) {
+                out << "warning: " << row.dataset << " / " << row.method << " / " << row.level
+                    << ": " << w << "\n";
+            }
+        }
+    }
+    return 0;
+}
+
+//! The demo's study: the paper's Table 3 case (an isosurface reduced to about 5.9k triangles)
+//! on the built-in isosurface, every simplifier that is installed, every metric, with figures.
+engine::StudySpec demo_spec(const Registry& reg, bool quick)
+{
+    engine::StudySpec spec;
+    spec.name = "meshdiff demo: the built-in isosurface, every simplifier (paper Table 3)";
+    spec.description =
+        "gen:isosurface (40,760 triangles: three closed components, one of genus 1; the stand-in "
+        "for the paper's wind-tunnel case study) reduced to 15% of its faces (about 6,100, the "
+        "paper's Table 3 had 5,900) by each installed HMR method and compared with the original "
+        "(BASE) on every metric.";
+    spec.seed = 1;
+    // --quick (CI): the same field extracted on a coarser grid, smaller pictures.
+    spec.datasets = {{"isosurface", quick ? "gen:isosurface?resolution=36" : "gen:isosurface"}};
+    for (const ComponentInfo* c : reg.components(ComponentKind::Simplifier)) {
+        spec.methods.push_back({c->id, std::string(c->short_name()), {}});
+    }
+    if (spec.methods.empty()) {
+        throw Error("the demo needs at least one simplifier plugin (none is loaded)");
+    }
+    spec.levels = {{"15% of the faces", {SimplifyTarget::Kind::Ratio, 0.15, false}}};
+    spec.images.width = quick ? 240 : 480;
+    spec.images.height = quick ? 200 : 400;
+    spec.images.azimuth = 35;
+    spec.images.elevation = 25;
+    return spec;
+}
+
+int run_demo_command(Registry& reg, const Invocation& in, std::ostream& out)
+{
+    const fs::path dir = string_option(in, "out").value_or("meshdiff-demo");
+    engine::StudySpec spec = demo_spec(reg, in.vm["quick"].as<bool>());
+    // --set applies to the demo's metrics and simplifiers alike.
+    spec.metric_params = in.overrides;
+    for (auto& m : spec.methods) {
+        m.params = in.overrides;
+    }
+    out << spec.name << "\n" << spec.description << "\n\n";
+    const TriangleMesh iso = load_mesh(reg, "gen:isosurface", in.overrides);
+    out << "$ meshdiff info gen:isosurface\n"
+        << engine::format_summary(engine::mesh_summary(reg, iso, "gen:isosurface"));
+    out << "\n$ meshdiff study (" << spec.methods.size() << " methods) --out " << dir.string()
+        << "\n";
+    const engine::StudyOutput r = engine::run_study(reg, spec, dir, in.threads, in.quiet, std::cerr);
+    out << "\n" << engine::study_tables_markdown(spec, r.rows);
+    out << "wrote " << r.files.size() << " files to " << dir.string() << ": open "
+        << (dir / "index.html").string() << "\n";
+    return 0;
+}
+
+}  // namespace
+
+Command study_command()
+{
+    return {.name = "study",
+            .synopsis = "study SPEC.json --out DIR",
+            .summary = "simplifiers x levels x metrics: results.csv, tables.md, figures and "
+                       "index.html (cached: a rerun redoes only what changed)",
+            .examples = "  meshdiff study examples/paper-foot.json --out foot-study\n",
+            .n_args = 1,
+            .args_text = "one SPEC.json",
+            .add_options =
+                [](po::options_description& d) {
+                    d.add_options()("out", po::value<std::string>(), "output folder");
+                },
+            .kinds = {},
+            .run = run_study_command};
+}
+
+Command demo_command()
+{
+    return {.name = "demo",
+            .synopsis = "demo [--out DIR] [--quick]",
+            .summary = "the main job on built-in data: every simplifier on the built-in "
+                       "isosurface, every metric; tables, figures, index.html (meshdiff-demo/)",
+            .examples = "  meshdiff demo\n  meshdiff demo --quick --out /tmp/demo\n",
+            .n_args = 0,
+            .args_text = "no arguments",
+            .add_options =
+                [](po::options_description& d) {
+                    d.add_options()("out", po::value<std::string>(),
+                                    "output folder (meshdiff-demo)")(
+                        "quick", po::bool_switch(), "a smaller isosurface and pictures (CI)");
+                },
+            .kinds = {},
+            .run = run_demo_command};
+}
+
+}  // namespace meshdiff::cli

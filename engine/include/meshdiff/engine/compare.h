@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: MIT
+// The comparison run behind `meshdiff compare`, the GUI and the study: the selected metric
+// plugins over one shared Comparison, scheduled by what they declare, into a typed Report.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "meshdiff/metric.h"
+#include "meshdiff/registry.h"
+#include "meshdiff/engine/report.h"
+
+namespace meshdiff::engine {
+
+struct CompareSettings
+{
+    std::string base, other;           //!< paths or URIs
+    std::vector<std::string> metrics;  //!< ids or short names; empty = every metric plugin
+    ParamOverrides overrides;
+    bool both_directions = false;
+    std::uint64_t seed = 0;
+    int threads = 0;
+    int bins = 64;
+    //! Full MeshSummary of both inputs (topology, area, volume: two passes over each mesh); when
+    //! false the inputs carry only path, counts and bounding box (nothing is written to read it).
+    bool full_summaries = true;
+    //! Keep a copy of OTHER in CompareOutput::other (the pictures of --images need it).
+    bool keep_other = false;
+    //! Keep every field in CompareOutput (for --csv, --fields, --images and the GUI); false
+    //! frees each field once its statistics are taken, and the output's field lists stay empty.
+    bool keep_fields = true;
+};
+
+//! Everything one run produced: the report and the per-vertex fields of BASE, in column order.
+struct CompareOutput
+{
+    Report report;
+    TriangleMesh base;   //!< BASE as loaded
+    TriangleMesh other;  //!< OTHER as loaded when settings.keep_other, else empty
+    std::vector<ScalarField> vertex_fields;  //!< every per-vertex field, CSV column order
+    //! The Stats of each of vertex_fields as the report has them (histogram included); empty
+    //! for a field the metric gave no report key (flags).
+    std::vector<std::optional<Stats>> vertex_stats;
+    std::vector<ScalarField> face_fields;
+};
+
+//! \brief Loads both meshes, runs the metrics and builds the report.
+//! \throw IOError, InvalidInputError, ParamError, Error (unknown metric), Cancelled
+CompareOutput run_compare(Registry& registry, const CompareSettings& settings,
+                          Progress& progress = Progress::none());
+
+//! \brief The same on meshes already loaded; `s.base` and `s.other` only name them in the
+//! report. `load_seconds` is reported as timings_s.load.
+//! \pre both meshes pass check_mesh. \throw InvalidInputError, ParamError, Error, Cancelled
+CompareOutput compare_meshes(Registry& registry, TriangleMesh base, const TriangleMesh& other,
+                             const CompareSettings& settings, Progress& progress = Progress::none(),
+                             double load_seconds = 0);
+
+//! Fills every MetricReport::declared of `report` from the loaded metrics, for their parameters
+//! in `overrides` (reports read back from JSON carry no declarations). Metrics that are not
+//! loaded keep none. \throw ParamError
+void declare_contributions(Registry& registry, Report& report, const ParamOverrides& overrides);
+
+//! The CSV of DESIGN §4: `vertex,x,y,z,` then one column per field, 17 significant digits.
+std::string fields_csv(const TriangleMesh& base, const std::vector<ScalarField>& fields);
+
+
+}  // namespace meshdiff::engine

@@ -1,0 +1,72 @@
+// SPDX-License-Identifier: MIT
+// `meshdiff compare --images DIR`: the paper's figures (§4, Figure 7) from one comparison, and
+// the pieces `meshdiff render` shares with it (choosing and applying a mapping, its colour bar).
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "meshdiff/mapping.h"
+#include "meshdiff/registry.h"
+#include "meshdiff/render/figures.h"
+#include "meshdiff/render/renderer.h"
+#include "meshdiff/stats.h"
+#include "meshdiff/engine/compare.h"
+
+namespace meshdiff::engine {
+
+struct ImageSettings
+{
+    std::filesystem::path dir;  //!< created when missing
+    //! Mapping id or short name for every field; empty: rainbow for magnitudes, coolwarm
+    //! (diverging, zero in the middle) for signed fields.
+    std::string mapping;
+    ParamOverrides overrides;  //!< `--set mapping.key=value`
+    double azimuth = 30, elevation = 20;
+    int panel_width = 560, panel_height = 480;  //!< one 3-D view, pixels
+    render::Shading shading = render::Shading::Smooth;
+    int bins = 64;                      //!< histogram bins: the report's, so the counts agree
+    std::string base_name, other_name;  //!< as given on the command line
+};
+
+//! \brief Writes, into settings.dir, for every per-vertex field F of `result`:
+//! `F_triptych.png` (OTHER | BASE | F on BASE, labelled, with colour bar and legend),
+//! `F_colorbar.png`, `F_colorbar.svg`, `F_histogram.png`, `F_histogram.csv`; and once
+//! `side_by_side.png` (BASE | OTHER, one camera), `overlay.png` (mapping.overlay) and, for the
+//! first field, `F_animation.png` (five frames of mapping.animation's ranked reveal), each when
+//! that mapping is loaded.
+//! \return the files written, in that order.
+//! \throw IOError, InvalidInputError, ParamError, Error (no such mapping), GraphicsError.
+std::vector<std::filesystem::path> write_images(Registry& registry, const CompareOutput& result,
+                                                const ImageSettings& settings);
+
+//! The mapping for a field: `requested` when not empty, else rainbow or (signed) coolwarm.
+//! \throw Error naming the known mappings when there is no such one.
+const ComponentInfo& choose_mapping(const Registry& registry, const std::string& requested,
+                                    FieldKind kind);
+
+//! Runs a mapping with the overrides for it; checks that colours are one per vertex.
+//! \throw the mapping's errors tagged with its id, Error for a malformed output.
+MappingOutput apply_mapping(Registry& registry, const ComponentInfo& mapping,
+                            const ParamOverrides& overrides, const MappingInput& input);
+
+//! \brief The colour bar of a mapped field: ramp, range and legend of the mapping, titled with
+//! the field's name and unit; `stats` adds the overflow and undefined counts when the mapping's
+//! legend does not already name them.
+render::ColorBar field_color_bar(const ScalarField& field, const MappingOutput& mapped,
+                                 const Stats& stats);
+
+//! A picture with one label line (text of `px` pixels) above it, on white.
+render::Image labelled(const render::Font& font, const render::Image& picture,
+                       const std::string& label, double px);
+
+//! Panels side by side with a gap, a title line above and caption lines below, on white.
+render::Image compose(const render::Font& font, const std::vector<render::Image>& panels,
+                      const std::string& title, const std::vector<std::string>& captions,
+                      double px);
+
+//! A file-name-safe form of a field name ("mean_curvature_difference" stays as it is).
+std::string file_stem(const std::string& field_name);
+
+}  // namespace meshdiff::engine

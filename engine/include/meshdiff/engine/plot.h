@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: MIT
+// A small line-plot helper for the study figures: error against face count or time, one line
+// per method. SVG is written as text; PNG is drawn on the renderer's CPU image.
+#pragma once
+
+#include <array>
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace meshdiff::engine {
+
+struct PlotSeries
+{
+    std::string name;
+    std::vector<std::pair<double, double>> points;  //!< (x, y), drawn in this order
+};
+
+struct Plot
+{
+    std::string title, x_label, y_label;
+    bool log_x = false, log_y = false;  //!< log10 axes; non-positive values are left out
+    std::vector<PlotSeries> series;
+    int width = 720, height = 480;
+};
+
+//! The plot's frame in data coordinates, with "nice" ticks (1-2-5 steps, or decades on log
+//! axes). Exposed for tests.
+struct PlotAxis
+{
+    double lo = 0, hi = 1;      //!< data range shown (log10 units on a log axis)
+    std::vector<double> ticks;  //!< tick positions in the same units
+    bool log = false;
+};
+PlotAxis plot_axis(std::vector<double> values, bool log);
+
+//! Distinct colours for up to 10 series (Tableau 10), cycling beyond.
+std::array<unsigned char, 3> series_color(std::size_t i);
+
+//! A self-contained SVG document of the plot.
+std::string plot_svg(const Plot& plot);
+
+//! The plot as a PNG, written atomically. \throw IOError.
+void write_plot_png(const Plot& plot, const std::filesystem::path& path);
+
+}  // namespace meshdiff::engine

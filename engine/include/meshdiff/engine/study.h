@@ -1,0 +1,137 @@
+// SPDX-License-Identifier: MIT
+// `meshdiff study`: simplifiers × levels × metrics against reference meshes (paper §5), with
+// the paper's tables, figures and one static page.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "meshdiff/params.h"
+#include "meshdiff/progress.h"
+#include "meshdiff/registry.h"
+#include "meshdiff/engine/report.h"
+#include "meshdiff/engine/simplify.h"
+
+namespace meshdiff::engine {
+
+//! One reference mesh of a study.
+struct StudyDataset
+{
+    std::string name;    //!< row label, unique in the spec
+    std::string source;  //!< resolved file path or gen: URI
+};
+
+//! One HMR method with its parameters; `params` keys are "ID.key" as on the command line.
+struct StudyMethod
+{
+    std::string id;     //!< as written: full id or short name
+    std::string label;  //!< column label, unique in the spec (default: the short name)
+    ParamOverrides params;
+};
+
+//! One simplification target, the same for every method so that rows compare.
+struct StudyLevel
+{
+    std::string label;  //!< "1000 faces", "ratio 0.25", "0.5%diag"
+    TargetSpec target;
+};
+
+//! A mesh made elsewhere (an existing LOD series) compared as if a method had produced it.
+struct StudyPrecomputed
+{
+    std::string dataset;  //!< name of a dataset of the spec
+    std::string method;   //!< column label, e.g. "stanford"
+    std::string level;    //!< row label, e.g. "res2"
+    std::string source;   //!< resolved path
+};
+
+struct StudyImages
+{
+    bool enabled = true;
+    int width = 640, height = 520;
+    double azimuth = 30, elevation = 20;  //!< degrees
+    std::string mapping = "rainbow";      //!< colormap of the difference images
+};
+
+//! \brief A parsed, validated study spec (SPEC.json).
+struct StudySpec
+{
+    std::string name;
+    std::string description;
+    std::uint64_t seed = 0;
+    //! "reference": BASE is the reference mesh (error measured from every original vertex);
+    //! "simplified": BASE is the method's output.
+    std::string base = "reference";
+    std::vector<StudyDataset> datasets;
+    std::vector<StudyMethod> methods;
+    std::vector<StudyLevel> levels;
+    std::vector<std::string> metrics;  //!< empty = every metric plugin
+    ParamOverrides metric_params;      //!< "ID.key" = value
+    std::vector<StudyPrecomputed> precomputed;
+    StudyImages images;
+};
+
+//! \brief Parses and validates a spec. Relative mesh paths are looked up next to the spec
+//! file, then in `data_dir` (the spec's "data_dir", else MESHDIFF_DATA, else
+//! `<spec folder>/../../shared/data`). Component ids and parameters are checked against the
+//! registry. \throw InvalidInputError "SPEC.json: $.methods[2].id: no simplifier 'foo' ..." or
+//! "SPEC.json:LINE:COL: ..." for malformed JSON.
+StudySpec parse_study_spec(const std::string& text, const std::filesystem::path& spec_path,
+                           const Registry& registry);
+
+//! \brief One row of results.csv: one dataset, method and level.
+struct StudyRow
+{
+    std::string dataset, method, method_id, level;
+    nlohmann::ordered_json target;  //!< as in the simplify summary
+    std::size_t faces = 0, vertices = 0;
+    double time_s = 0;          //!< the simplifier's own time (0 for precomputed meshes)
+    double reported_error = 0;  //!< the simplifier's own estimate, mesh units
+    std::uint64_t compressed_bytes = 0;
+    bool simplify_cached = false, compare_cached = false;
+    bool reference_is_base = true;  //!< the report's BASE is the reference (StudySpec::base)
+    std::vector<std::string> warnings;
+    Report report;                      //!< the compare report (DESIGN §4)
+    std::filesystem::path mesh_path;    //!< the simplified mesh in the cache
+    std::filesystem::path fields_path;  //!< BASE with every per-vertex field (PLY) in the cache
+};
+
+//! The rows of one dataset and level: one table, one set of figures on one colour range.
+struct StudyGroup
+{
+    std::string dataset, level;
+    std::vector<const StudyRow*> rows;
+};
+
+//! Rows grouped by dataset and level, in the order they first appear.
+std::vector<StudyGroup> study_groups(const std::vector<StudyRow>& rows);
+
+struct StudyOutput
+{
+    std::vector<StudyRow> rows;  //!< dataset-major, then level, then method (spec order)
+    std::vector<std::filesystem::path> files;  //!< every file written, relative to the out dir
+};
+
+//! \brief Runs every combination (in parallel across cores), caching simplified meshes and
+//! comparisons under `out_dir/cache` by content hash and parameters, then writes results.csv,
+//! tables.md, the figures and index.html. Progress lines ("study: 3/12 done, ~40 s left") go
+//! to `log` unless `quiet`. \throw what simplifiers, metrics and IO throw, tagged.
+StudyOutput run_study(Registry& registry, const StudySpec& spec,
+                      const std::filesystem::path& out_dir, int threads, bool quiet,
+                      std::ostream& log, Progress& progress = Progress::none());
+
+//! results.csv: one row per StudyRow; columns dataset, method, method_id, level, faces, ...,
+//! then every numeric leaf of report.metrics (histograms left out), 17 significant digits.
+std::string study_csv(const std::vector<StudyRow>& rows);
+
+//! tables.md: per dataset and level, Table 1/3 (the quality columns every metric declares, per
+//! method) and Table 2 (the declared measures with their change in %), then error against face
+//! count per method.
+std::string study_tables_markdown(const StudySpec& spec, const std::vector<StudyRow>& rows);
+
+}  // namespace meshdiff::engine

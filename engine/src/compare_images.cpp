@@ -1,0 +1,382 @@
+// SPDX-License-Identifier: MIT
+#include "meshdiff/engine/compare_images.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <optional>
+
+#include "meshdiff/errors.h"
+#include "meshdiff/geometry.h"
+#include "meshdiff/mesh_io.h"
+#include "meshdiff/render/camera.h"
+#include "meshdiff/render/font.h"
+#include "meshdiff/render/headless_context.h"
+#include "meshdiff/spatial.h"
+
+namespace meshdiff::engine {
+
+namespace fs = std::filesystem;
+using namespace meshdiff::render;
+
+const ComponentInfo& choose_mapping(const Registry& reg, const std::string& requested,
+                                    FieldKind kind)
+{
+    if (!requested.empty()) {
+        return reg.find(ComponentKind::Mapping, requested);
+    }
+    return reg.find(ComponentKind::Mapping, kind == FieldKind::Signed ? "coolwarm" : "rainbow");
+}
+
+MappingOutput apply_mapping(Registry& reg, const ComponentInfo& info,
+                            const ParamOverrides& overrides, const MappingInput& input)
+{
+    const ParamSet params = Registry::params_for(info, overrides);
+    MappingOutput out =
+        Registry::invoke(info, [&] { return reg.mapping(info).map(input, params); });
+    if (!out.colors.empty() && out.colors.size() != input.mesh.n_vertices()) {
+        throw Error(info.id + ": " + std::to_string(out.colors.size()) + " colours for " +
+                    std::to_string(input.mesh.n_vertices()) + " vertices");
+    }
+    if (!out.geometry.faces.empty() && !out.geometry.colors.empty() &&
+        out.geometry.colors.size() != out.geometry.n_vertices()) {
+        throw Error(info.id + ": extra geometry has " + std::to_string(out.geometry.colors.size()) +
+                    " colours for " + std::to_string(out.geometry.n_vertices()) + " vertices");
+    }
+    return out;
+}
+
+namespace {
+
+bool legend_mentions(const MappingOutput& m, const std::string& word)
+{
+    return std::any_of(m.legend.begin(), m.legend.end(), [&](const LegendEntry& e) {
+        return e.label.find(word) != std::string::npos;
+    });
+}
+
+std::string vertices(std::size_t n)
+{
+    return std::to_string(n) + (n == 1 ? " vertex" : " vertices");
+}
+
+}  // namespace
+
+ColorBar field_color_bar(const ScalarField& field, const MappingOutput& mapped, const Stats& stats)
+{
+    ColorBar bar;
+    bar.title = field.name + (field.unit.empty() ? "" : " [" + field.unit + "]");
+    bar.range = mapped.range;
+    bar.ramp = mapped.ramp;
+    bar.legend = mapped.legend;
+    // The paper's Table 1 lesson: a curvature that overflowed must be seen to have, so the count
+    // is always printed, even when the mapping does not list it.
+    if (stats.overflow > 0 && !legend_mentions(mapped, "overflow")) {
+        bar.notes.push_back("overflow (|v| > 3.4e10): " + vertices(stats.overflow));
+    }
+    if (stats.nonfinite > 0 && !legend_mentions(mapped, "undefined")) {
+        bar.notes.push_back("undefined: " + vertices(stats.nonfinite));
+    }
+    return bar;
+}
+
+std::string file_stem(const std::string& name)
+{
+    std::string s;
+    for (char c : name) {
+        const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
+                        (c >= '0' && c <= '9') || c == '_' || c == '-';
+        s += ok ? c : '_';
+    }
+    return s.empty() ? "field" : s;
+}
+
+namespace {
+
+constexpr Rgba8 ink{30, 30, 30, 255};
+constexpr Rgba8 grey_ink{90, 90, 90, 255};
+
+std::string display_name(const std::string& path_or_uri)
+{
+    if (is_uri(path_or_uri)) {
+        return path_or_uri;
+    }
+    return fs::path(path_or_uri).filename().string();
+}
+
+std::string faces_label(const std::string& role, const std::string& name, const TriangleMesh& m)
+{
+    return role + ": " + name + " (" + std::to_string(m.n_faces()) + " faces)";
+}
+
+}  // namespace
+
+Image labelled(const Font& font, const Image& picture, const std::string& label, double px)
+{
+    const int band = static_cast<int>(px * 1.9);
+    Image out(picture.width(), picture.height() + band, {255, 255, 255, 255});
+    font.draw(out, label, picture.width() / 2.0, band - px * 0.55, px, ink, Align::Centre);
+    out.blit(picture, 0, band);
+    return out;
+}
+
+Image compose(const Font& font, const std::vector<Image>& panels, const std::string& title,
+              const std::vector<std::string>& captions, double px)
+{
+    const int gap = static_cast<int>(px);
+    int w = gap, h = 0;
+    for (const auto& p : panels) {
+        w += p.width() + gap;
+        h = std::max(h, p.height());
+    }
+    const int title_band = static_cast<int>(px * 2.6);
+    const int caption_band = static_cast<int>(px * 1.5 * double(captions.size()) + px * 0.8);
+    Image out(w, title_band + h + caption_band, {255, 255, 255, 255});
+    font.draw(out, title, gap, px * 1.9, px * 1.2, ink);
+    int x = gap;
+    for (const auto& p : panels) {
+        out.blit(p, x, title_band);
+        x += p.width() + gap;
+    }
+    double y = title_band + h + px * 1.3;
+    for (const auto& c : captions) {
+        font.draw(out, c, gap, y, px * 0.9, grey_ink);
+        y += px * 1.5;
+    }
+    return out;
+}
+
+namespace {
+
+std::string range_caption(const ScalarField& f, const Stats& s, const MapRange& r)
+{
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "%s on BASE: colours span [%s, %s]; data min %s, max %s, mean %s, rms %s "
+                  "(n %zu)",
+                  f.name.c_str(), format_number(r.lo).c_str(), format_number(r.hi).c_str(),
+                  format_number(s.min).c_str(), format_number(s.max).c_str(),
+                  format_number(s.mean).c_str(), format_number(s.rms).c_str(), s.count);
+    std::string out = buf;
+    if (s.overflow > 0) {
+        out += "; overflow " + std::to_string(s.overflow);
+    }
+    if (s.nonfinite > 0) {
+        out += "; undefined " + std::to_string(s.nonfinite);
+    }
+    return out;
+}
+
+void write_text(const fs::path& p, const std::string& bytes, std::vector<fs::path>& written)
+{
+    write_file_atomic(p, bytes);
+    written.push_back(p);
+}
+
+void write_png(const fs::path& p, const Image& img, std::vector<fs::path>& written)
+{
+    img.write_png(p);
+    written.push_back(p);
+}
+
+}  // namespace
+
+std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const ImageSettings& s)
+{
+    const Font& font = Font::default_font();
+    if (s.panel_width < 16 || s.panel_height < 16) {
+        throw ParamError("--size: a picture needs at least 16x16 pixels");
+    }
+    fs::create_directories(s.dir);
+    std::vector<fs::path> written;
+    const double scale = std::clamp(s.panel_height / 480.0, 0.75, 3.0);
+    const double px = 16 * scale;
+
+    const HeadlessContext context;
+    const MeshRenderer renderer;
+    GpuMesh base(r.base);
+    const GpuMesh other(r.other);
+    const double aspect = double(s.panel_width) / s.panel_height;
+    // One camera for both meshes (the union of their boxes): the pictures line up.
+    const Camera camera =
+        fit_camera(box_union(base.bounds(), other.bounds()), s.azimuth, s.elevation, aspect);
+    DrawStyle style;
+    style.shading = s.shading;
+    style.wire_width = static_cast<float>(std::max(1.0, scale));
+    const int pw = s.panel_width, ph = s.panel_height;
+    auto view = [&](const std::vector<const GpuMesh*>& meshes, const Camera& cam) {
+        return render_to_image(renderer, meshes, cam, style, pw, ph);
+    };
+    const std::string base_name = display_name(s.base_name);
+    const std::string other_name = display_name(s.other_name);
+    const Image base_plain =
+        labelled(font, view({&base}, camera), faces_label("BASE", base_name, r.base), px);
+    const Image other_plain =
+        labelled(font, view({&other}, camera), faces_label("OTHER", other_name, r.other), px);
+
+    const std::vector<double> weights = vertex_areas(r.base);
+    for (const ScalarField& field : r.vertex_fields) {
+        const Stats stats = summarize(field.values, weights, default_overflow_threshold, s.bins);
+        const ComponentInfo& info = choose_mapping(reg, s.mapping, field.kind);
+        const MappingOutput mapped = apply_mapping(
+            reg, info, s.overrides, {.mesh = r.base, .field = field, .other = &r.other});
+        const ColorBar bar = field_color_bar(field, mapped, stats);
+        const std::string stem = file_stem(field.name);
+
+        base.set_colors(mapped.colors);
+        base.set_offset(mapped.mesh_offset);
+        std::vector<const GpuMesh*> meshes = {&base};
+        std::optional<GpuMesh> extra;
+        if (!mapped.geometry.faces.empty()) {
+            extra.emplace(mapped.geometry, mapped.geometry.colors);
+            meshes.push_back(&*extra);
+        }
+        const Image field_view =
+            labelled(font, view(meshes, camera), field.name + " on BASE (" + info.id + ")", px);
+        base.set_colors({});
+        base.set_offset({0, 0, 0});
+        Image bar_img = draw_color_bar(font, bar, field_view.height(), scale);
+
+        const std::string title = field.name + (field.label.empty() ? "" : ": " + field.label) +
+                                  "  —  OTHER " + other_name + "  vs  BASE " + base_name;
+        std::vector<std::string> captions = {range_caption(field, stats, mapped.range)};
+        write_png(
+            s.dir / (stem + "_triptych.png"),
+            compose(font, {other_plain, base_plain, field_view, bar_img}, title, captions, px),
+            written);
+        write_png(s.dir / (stem + "_colorbar.png"), draw_color_bar(font, bar, 480, 1.0), written);
+        write_text(s.dir / (stem + "_colorbar.svg"), color_bar_svg(font, bar, 480), written);
+        char hist_title[160];
+        std::snprintf(hist_title, sizeof hist_title, "%s: %zu values in %zu bins",
+                      field.name.c_str(), stats.count, stats.histogram.counts.size());
+        write_png(s.dir / (stem + "_histogram.png"),
+                  draw_histogram(font, stats.histogram, bar, hist_title, 800, 450, 1.0), written);
+        write_text(s.dir / (stem + "_histogram.csv"), histogram_csv(stats.histogram), written);
+    }
+
+    write_png(s.dir / "side_by_side.png",
+              compose(font, {base_plain, other_plain}, "BASE | OTHER, one camera",
+                      {"view azimuth " + format_number(s.azimuth) + "°, elevation " +
+                       format_number(s.elevation) + "°"},
+                      px),
+              written);
+
+    if (const ComponentInfo* info = reg.try_find(ComponentKind::Mapping, "overlay");
+        info && !r.vertex_fields.empty()) {
+        const MappingOutput mapped =
+            apply_mapping(reg, *info, s.overrides,
+                          {.mesh = r.base, .field = r.vertex_fields.front(), .other = &r.other});
+        base.set_colors(mapped.colors);
+        base.set_offset(mapped.mesh_offset);
+        std::vector<const GpuMesh*> meshes = {&base};
+        std::optional<GpuMesh> extra;
+        Aabb box = base.bounds();
+        if (!mapped.geometry.faces.empty()) {
+            extra.emplace(mapped.geometry, mapped.geometry.colors);
+            meshes.push_back(&*extra);
+            box = box_union(box, extra->bounds());
+        }
+        const Camera overlay_camera = fit_camera(box, s.azimuth, s.elevation, aspect);
+        ColorBar legend;
+        legend.title = "overlay";
+        legend.legend = mapped.legend;
+        const Image picture = view(meshes, overlay_camera);
+        const Image legend_img = draw_color_bar(font, legend, picture.height(), scale);
+        write_png(s.dir / "overlay.png",
+                  compose(font, {picture, legend_img},
+                          "Overlay: BASE " + base_name + " and OTHER " + other_name,
+                          {"each mesh's centre (mean of its vertex positions) moved to the "
+                           "origin (" +
+                           info->id + ")"},
+                          px),
+                  written);
+        base.set_colors({});
+        base.set_offset({0, 0, 0});
+    }
+    // The paper's ranked animation as a strip of frames: at time t the vertices whose rank puts
+    // them in the first t of the order (mapping.animation, reveal mode) show their colour, the
+    // rest stay neutral grey.
+    if (const ComponentInfo* info = reg.try_find(ComponentKind::Mapping, "animation");
+        info && !r.vertex_fields.empty()) {
+        const ScalarField& field = r.vertex_fields.front();
+        const MappingOutput mapped =
+            apply_mapping(reg, *info, s.overrides, {.mesh = r.base, .field = field});
+        if (mapped.reveal.size() == r.base.n_vertices() &&
+            mapped.colors.size() == r.base.n_vertices()) {
+            constexpr int frames = 5;
+            std::vector<Image> strip;
+            for (int k = 1; k <= frames; ++k) {
+                const float t = float(k) / frames;
+                std::vector<Rgba> colors(r.base.n_vertices(), Rgba{0.75f, 0.75f, 0.75f, 1});
+                for (std::size_t i = 0; i < colors.size(); ++i) {
+                    if (mapped.reveal[i] <= t) {
+                        colors[i] = mapped.colors[i];
+                    }
+                }
+                base.set_colors(colors);
+                strip.push_back(labelled(font, view({&base}, camera),
+                                         "t = " + format_number(t) + ": first " +
+                                             std::to_string(k * 100 / frames) + " % by rank",
+                                         px));
+            }
+            base.set_colors({});
+            const ColorBar bar = field_color_bar(
+                field, mapped,
+                summarize(field.values, weights, default_overflow_threshold, s.bins));
+            strip.push_back(draw_color_bar(font, bar, strip.front().height(), scale));
+            write_png(
+                s.dir / (file_stem(field.name) + "_animation.png"),
+                compose(font, strip, "Ranked animation of " + field.name + " on BASE " + base_name,
+                        {"vertices appear in the order of their values (" + info->id +
+                         ", order and mode: --set animation.KEY=VALUE)"},
+                        px),
+                written);
+            // The animation itself as numbered frames (animation/FIELD_reveal_0001.png ...):
+            // the reveal in rank order, then BASE moving onto OTHER along the comparison pairs
+            // (mapping.animation in blend mode), coloured by the field throughout.
+            const fs::path frames_dir = s.dir / "animation";
+            fs::create_directories(frames_dir);
+            constexpr int movie_frames = 12;
+            auto frame_name = [&](const char* mode, int k) {
+                char buf[16];
+                std::snprintf(buf, sizeof buf, "_%04d.png", k);
+                return frames_dir / (file_stem(field.name) + "_" + mode + buf);
+            };
+            for (int k = 0; k < movie_frames; ++k) {
+                const float t = float(k + 1) / movie_frames;
+                std::vector<Rgba> colors(r.base.n_vertices(), Rgba{0.75f, 0.75f, 0.75f, 1});
+                for (std::size_t i = 0; i < colors.size(); ++i) {
+                    if (mapped.reveal[i] <= t) {
+                        colors[i] = mapped.colors[i];
+                    }
+                }
+                base.set_colors(colors);
+                write_png(frame_name("reveal", k + 1), view({&base}, camera), written);
+            }
+            base.set_colors({});
+            if (r.other.n_faces() > 0) {
+                const TriangleBvh other_index(r.other);
+                const ClosestPoints pairs = other_index.closest_all(r.base.positions, 0);
+                ParamOverrides blend = s.overrides;
+                blend[info->id + ".mode"] = "blend";
+                const MappingOutput moved = apply_mapping(
+                    reg, *info, blend,
+                    {.mesh = r.base, .field = field, .other = &r.other, .pairs = &pairs});
+                for (int k = 0;
+                     k < movie_frames && moved.blend_target.size() == r.base.n_vertices(); ++k) {
+                    const double t = double(k) / (movie_frames - 1);
+                    TriangleMesh m;
+                    m.faces = r.base.faces;
+                    m.positions.resize(r.base.n_vertices());
+                    for (std::size_t i = 0; i < m.positions.size(); ++i) {
+                        m.positions[i] = (1 - t) * r.base.positions[i] + t * moved.blend_target[i];
+                    }
+                    const GpuMesh g(m, moved.colors);
+                    write_png(frame_name("blend", k + 1), view({&g}, camera), written);
+                }
+            }
+        }
+    }
+    return written;
+}
+
+}  // namespace meshdiff::engine

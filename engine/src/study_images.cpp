@@ -1,0 +1,185 @@
+// SPDX-License-Identifier: MIT
+#include "meshdiff/engine/study_images.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "meshdiff/errors.h"
+#include "meshdiff/mesh_io.h"
+#include "meshdiff/render/camera.h"
+#include "meshdiff/render/figures.h"
+#include "meshdiff/render/font.h"
+#include "meshdiff/render/headless_context.h"
+#include "meshdiff/render/image.h"
+#include "meshdiff/render/renderer.h"
+#include "meshdiff/stats.h"
+#include "meshdiff/engine/compare_images.h"
+#include "meshdiff/engine/plot.h"
+
+namespace meshdiff::engine {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+//! The values a colour range may span: finite and not overflowed (DESIGN §3).
+bool in_range(double v)
+{
+    return std::isfinite(v) && std::abs(v) <= default_overflow_threshold;
+}
+
+}  // namespace
+
+std::vector<StudyFigure> write_study_images(Registry& reg, const StudySpec& spec,
+                                            const std::vector<StudyRow>& rows,
+                                            const fs::path& out_dir)
+{
+    std::vector<StudyFigure> figures;
+    fs::create_directories(out_dir / "figures");
+    render::HeadlessContext context;
+    const render::MeshRenderer renderer;
+    const ComponentInfo& mapping_info = reg.find(ComponentKind::Mapping, spec.images.mapping);
+    const Mapping& mapping = reg.mapping(mapping_info);
+    const int w = spec.images.width, h = spec.images.height;
+    const double aspect = static_cast<double>(w) / h;
+    const render::Font& font = render::Font::default_font();
+    constexpr double label_px = 14;  // label text height of the panels
+
+    for (const StudyGroup& g : study_groups(rows)) {
+        const std::string stem = file_stem(g.dataset) + "_" + file_stem(g.level);
+        // The reference with each method's fields, and the methods' meshes.
+        std::vector<TriangleMesh> fields(g.rows.size());
+        std::vector<TriangleMesh> meshes(g.rows.size());
+        for (std::size_t i = 0; i < g.rows.size(); ++i) {
+            fields[i] = load_mesh(reg, g.rows[i]->fields_path.string());
+            meshes[i] = load_mesh(reg, g.rows[i]->mesh_path.string());
+        }
+        // One camera for every picture of the group: fitted to the reference and all results.
+        Aabb box = bounding_box(fields[0]);
+        for (const auto& m : meshes) box = render::box_union(box, bounding_box(m));
+        const render::Camera camera =
+            render::fit_camera(box, spec.images.azimuth, spec.images.elevation, aspect);
+
+        // Each method's mesh, shaded with its wireframe, so the reader sees what it made.
+        std::vector<render::Image> mesh_panels;
+        for (std::size_t i = 0; i < g.rows.size(); ++i) {
+            const render::GpuMesh gpu(meshes[i], {});
+            render::DrawStyle style;
+            style.shading = render::Shading::WireframeShaded;
+            mesh_panels.push_back(
+                labelled(font, render::render_to_image(renderer, {&gpu}, camera, style, w, h),
+                         g.rows[i]->method + ", " + std::to_string(meshes[i].n_faces()) + " faces",
+                         label_px));
+        }
+        const std::string mesh_path = "figures/" + stem + "_meshes.png";
+        compose(font, mesh_panels, g.dataset + ", " + g.level + ": the meshes", {}, label_px)
+            .write_png(out_dir / mesh_path);
+        figures.push_back({g.dataset, g.level, "", "", mesh_path,
+                           g.dataset + ", " + g.level + ": the meshes of every method"});
+
+        // The fields every method's reference copy has, in the order of the first.
+        // The difference images of the paper: distances and the curvature differences (the
+        // curvature of the reference alone is the same for every method).
+        std::vector<std::string> names;
+        for (const auto& f : fields[0].vertex_fields) {
+            const bool difference =
+                f.name == "distance" || f.name == "signed_distance" ||
+                (f.name.size() > 11 && f.name.compare(f.name.size() - 11, 11, "_difference") == 0);
+            if (difference && std::all_of(fields.begin(), fields.end(), [&](const TriangleMesh& m) {
+                    return std::any_of(m.vertex_fields.begin(), m.vertex_fields.end(),
+                                       [&](const NamedField& x) { return x.name == f.name; });
+                })) {
+                names.push_back(f.name);
+            }
+        }
+        for (const std::string& name : names) {
+            // One range for every method of the group: the pictures compare (USERS.md 5).
+            double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+            std::size_t overflow = 0;
+            std::vector<const std::vector<double>*> values;
+            for (const auto& m : fields) {
+                const auto it = std::find_if(m.vertex_fields.begin(), m.vertex_fields.end(),
+                                             [&](const NamedField& x) { return x.name == name; });
+                values.push_back(&it->values);
+                for (double v : it->values) {
+                    if (in_range(v)) {
+                        lo = std::min(lo, v);
+                        hi = std::max(hi, v);
+                    } else {
+                        ++overflow;
+                    }
+                }
+            }
+            if (!(lo <= hi))
+                continue;  // no finite value anywhere: nothing to colour
+            const bool is_signed = lo < 0;
+            if (is_signed) {
+                const double m = std::max(-lo, hi);
+                lo = -m;
+                hi = m;
+            }
+            if (hi == lo)
+                hi = lo + 1;
+            char range_text[96];
+            std::snprintf(range_text, sizeof range_text, "fixed:%.17g,%.17g", lo, hi);
+            ParamOverrides overrides = {{mapping_info.id + ".range", range_text}};
+            const ParamSet params = Registry::params_for(mapping_info, overrides);
+
+            std::vector<render::Image> panels;
+            MappingOutput last;
+            for (std::size_t i = 0; i < g.rows.size(); ++i) {
+                ScalarField field;
+                field.name = name;
+                field.kind = is_signed ? FieldKind::Signed : FieldKind::Magnitude;
+                field.values = *values[i];
+                const MappingInput input{fields[i], field};
+                last = Registry::invoke(mapping_info, [&] { return mapping.map(input, params); });
+                const render::GpuMesh gpu(fields[i], last.colors);
+                render::DrawStyle style;
+                style.shading = render::Shading::Smooth;
+                panels.push_back(
+                    labelled(font, render::render_to_image(renderer, {&gpu}, camera, style, w, h),
+                             g.rows[i]->method + ", " + std::to_string(g.rows[i]->faces) + " faces",
+                             label_px));
+                // A histogram of each method's field, in the shared colours and range.
+                const Stats st = summarize(field.values, {}, default_overflow_threshold, 48);
+                render::ColorBar colors{name, last.range, last.ramp, last.legend, {}};
+                const std::string hist_path = "figures/" + stem + "_" + file_stem(name) + "_" +
+                                              file_stem(g.rows[i]->method) + "_histogram.png";
+                render::draw_histogram(font, st.histogram, colors, name + ", " + g.rows[i]->method,
+                                       420, 260)
+                    .write_png(out_dir / hist_path);
+                figures.push_back({g.dataset, g.level, name, g.rows[i]->method, hist_path,
+                                   "histogram of " + name + " for " + g.rows[i]->method});
+            }
+            render::ColorBar bar{name, last.range, last.ramp, last.legend, {}};
+            if (overflow > 0) {
+                bar.notes.push_back(std::to_string(overflow) +
+                                    " overflowed or undefined values left out of the range");
+            }
+            const render::Image bar_image = render::draw_color_bar(font, bar, h);
+            panels.push_back(bar_image);
+            char caption[256];
+            std::snprintf(caption, sizeof caption,
+                          "%s on the reference, every method on one range [%s, %s]", name.c_str(),
+                          render::format_number(lo).c_str(), render::format_number(hi).c_str());
+            const std::string strip = "figures/" + stem + "_" + file_stem(name) + ".png";
+            compose(font, panels, g.dataset + ", " + g.level + ": " + name, {caption}, label_px)
+                .write_png(out_dir / strip);
+            const std::string bar_stem = "figures/" + stem + "_" + file_stem(name) + "_bar";
+            bar_image.write_png(out_dir / (bar_stem + ".png"));
+            write_file_atomic(out_dir / (bar_stem + ".svg"), render::color_bar_svg(font, bar, h));
+            // The strip goes first among this field's figures: the page shows it before the
+            // histograms.
+            const auto first_hist =
+                std::find_if(figures.begin(), figures.end(), [&](const StudyFigure& f) {
+                    return f.dataset == g.dataset && f.level == g.level && f.field == name;
+                });
+            figures.insert(first_hist, {g.dataset, g.level, name, "", strip, caption});
+        }
+    }
+    return figures;
+}
+
+}  // namespace meshdiff::engine

@@ -1,0 +1,263 @@
+// SPDX-License-Identifier: MIT
+// `meshdiff compare --images` and `meshdiff render`: every file written, PNGs that decode at the
+// expected size, histogram counts equal to the report's, a well-formed colour bar SVG with its
+// tick values, and the overflow count in the legend.
+#include "meshdiff/engine/compare_images.h"
+
+#include <cmath>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "cli.h"
+#include "meshdiff/render/headless_context.h"
+#include "meshdiff/shapes.h"
+#include "meshdiff/engine/render_picture.h"
+#include "test_support.h"
+
+using namespace meshdiff;
+using json = nlohmann::json;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CliRun
+{
+    int status;
+    std::string out, err;
+};
+
+CliRun run_cli(std::vector<std::string> args)
+{
+    args.push_back("--plugin-dir");
+    args.push_back(test::plugin_dir().string());
+    std::ostringstream out, err;
+    const int status = cli::run(args, out, err);
+    return {status, out.str(), err.str()};
+}
+
+// Skips when there is no headless OpenGL here (CI without Mesa's EGL); says why.
+#define MESHDIFF_REQUIRE_GL()                               \
+    try {                                                   \
+        const render::HeadlessContext probe_;               \
+    } catch (const render::GraphicsError& e) {              \
+        GTEST_SKIP() << "no headless OpenGL: " << e.what(); \
+    }
+
+render::Image png(const fs::path& p)
+{
+    return render::Image::decode(test::read_bytes(p), p.string());
+}
+
+std::vector<std::size_t> csv_counts(const std::string& csv)
+{
+    std::istringstream in(csv);
+    std::string line;
+    std::getline(in, line);
+    EXPECT_EQ(line, "bin,lower,upper,count");
+    std::vector<std::size_t> counts;
+    while (std::getline(in, line)) {
+        counts.push_back(std::stoull(line.substr(line.rfind(',') + 1)));
+    }
+    return counts;
+}
+
+// Tag balance of the SVG (every element closed in order), enough to catch broken markup.
+bool well_formed(const std::string& xml, std::string& why)
+{
+    std::vector<std::string> stack;
+    for (std::size_t i = xml.find('<'); i != std::string::npos; i = xml.find('<', i + 1)) {
+        const std::size_t end = xml.find('>', i);
+        if (end == std::string::npos) {
+            why = "unterminated tag at " + std::to_string(i);
+            return false;
+        }
+        const std::string tag = xml.substr(i + 1, end - i - 1);
+        if (tag.empty() || tag[0] == '?' || tag[0] == '!') {
+            continue;
+        }
+        if (tag.find('<') != std::string::npos) {
+            why = "'<' inside a tag at " + std::to_string(i);
+            return false;
+        }
+        if (tag[0] == '/') {
+            if (stack.empty() || stack.back() != tag.substr(1)) {
+                why =
+                    "</" + tag.substr(1) + "> closes " + (stack.empty() ? "nothing" : stack.back());
+                return false;
+            }
+            stack.pop_back();
+        } else if (tag.back() != '/') {
+            stack.push_back(tag.substr(0, tag.find_first_of(" \n\t")));
+        }
+    }
+    why = stack.empty() ? "" : "<" + stack.back() + "> is never closed";
+    return stack.empty() && xml.find("<svg") != std::string::npos;
+}
+
+const char* const per_field_files[] = {"_triptych.png", "_colorbar.png", "_colorbar.svg",
+                                       "_histogram.png", "_histogram.csv"};
+
+TEST(CompareImages, WritesEveryFigureWithCountsOfTheReport)
+{
+    MESHDIFF_REQUIRE_GL();
+    const fs::path dir = test::temp_dir();
+    const CliRun r =
+        run_cli({"compare", "gen:icosphere?subdivisions=3",
+                 "gen:icosphere?subdivisions=1&radius=1.02", "--metrics", "distance,mean_curvature",
+                 "--report", (dir / "r.json").string(), "--csv", (dir / "r.csv").string(),
+                 "--images", (dir / "img").string(), "--size", "200x160", "--bins", "16"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const json report = json::parse(test::read_bytes(dir / "r.json"));
+    // Every CSV column but vertex,x,y,z is a per-vertex field and gets its five files.
+    std::string header = test::read_bytes(dir / "r.csv");
+    header = header.substr(0, header.find('\n'));
+    std::vector<std::string> fields;
+    std::istringstream cols(header);
+    for (std::string c; std::getline(cols, c, ',');) {
+        fields.push_back(c);
+    }
+    fields.erase(fields.begin(), fields.begin() + 4);
+    ASSERT_GE(fields.size(), 4u);
+    for (const auto& f : fields) {
+        for (const char* suffix : per_field_files) {
+            EXPECT_TRUE(fs::exists(dir / "img" / (f + suffix))) << f << suffix;
+        }
+        const render::Image hist = png(dir / "img" / (f + "_histogram.png"));
+        EXPECT_EQ(hist.width(), 800);
+        EXPECT_EQ(hist.height(), 450);
+        const render::Image tri = png(dir / "img" / (f + "_triptych.png"));
+        EXPECT_GT(tri.width(), 3 * 200) << f;
+        EXPECT_GT(tri.height(), 160) << f;
+        const render::Image bar = png(dir / "img" / (f + "_colorbar.png"));
+        EXPECT_GE(bar.height(), 480) << f;
+    }
+    const render::Image sbs = png(dir / "img" / "side_by_side.png");
+    EXPECT_GT(sbs.width(), 2 * 200);
+    EXPECT_LT(sbs.width(), 3 * 200);
+    EXPECT_TRUE(fs::exists(dir / "img" / "overlay.png"));
+    EXPECT_TRUE(fs::exists(dir / "img" / "distance_animation.png"));
+
+    // Same bins, same counts as the report's Stats histogram.
+    const auto counts = csv_counts(test::read_bytes(dir / "img" / "distance_histogram.csv"));
+    const auto& h = report["metrics"]["distance"]["field"]["histogram"];
+    EXPECT_EQ(counts.size(), 16u);
+    EXPECT_EQ(json(counts), h["counts"]);
+    const auto mc =
+        csv_counts(test::read_bytes(dir / "img" / "mean_curvature_difference_histogram.csv"));
+    EXPECT_EQ(json(mc), report["metrics"]["mean_curvature"]["difference"]["histogram"]["counts"]);
+
+    // The SVG bar is well-formed and shows the ticks of its range (rainbow, range=data: the
+    // field's min..max).
+    const std::string svg = test::read_bytes(dir / "img" / "distance_colorbar.svg");
+    std::string why;
+    EXPECT_TRUE(well_formed(svg, why)) << why;
+    const auto& stats = report["metrics"]["distance"]["field"];
+    const auto ticks =
+        render::nice_ticks(stats["min"].get<double>(), stats["max"].get<double>(), 6);
+    ASSERT_GE(ticks.size(), 2u);
+    for (const auto& t : ticks) {
+        EXPECT_NE(svg.find(">" + t.label + "</text>"), std::string::npos) << t.label;
+    }
+}
+
+TEST(CompareImages, OverflowIsLeftOutOfTheRangeAndCountedInTheLegend)
+{
+    MESHDIFF_REQUIRE_GL();
+    Registry reg;
+    reg.load_directory(test::plugin_dir());
+    engine::CompareOutput result;
+    result.base = shapes::plane_grid(8, 8, 1.0);
+    result.other = shapes::plane_grid(4, 4, 1.0);
+    ScalarField f;
+    f.name = "mean_curvature_difference";
+    f.unit = "1/length";
+    for (std::size_t i = 0; i < result.base.n_vertices(); ++i) {
+        f.values.push_back(double(i % 7));
+    }
+    f.values[3] = 1e40;  // the paper's Table 1: a curvature that went to "infinity"
+    f.values[5] = std::numeric_limits<double>::infinity();
+    result.vertex_fields.push_back(f);
+    engine::ImageSettings s;
+    s.dir = test::temp_dir();
+    s.panel_width = 160;
+    s.panel_height = 120;
+    const auto files = engine::write_images(reg, result, s);
+    // The field's five, side by side, overlay, the animation strip, and 12 + 12 numbered frames
+    // (reveal, then blend along the comparison pairs).
+    EXPECT_EQ(files.size(), 5u + 3u + 24u);
+    for (const char* frame : {"animation/mean_curvature_difference_reveal_0001.png",
+                              "animation/mean_curvature_difference_reveal_0012.png",
+                              "animation/mean_curvature_difference_blend_0012.png"}) {
+        EXPECT_TRUE(fs::exists(s.dir / frame)) << frame;
+    }
+    const std::string svg = test::read_bytes(s.dir / "mean_curvature_difference_colorbar.svg");
+    EXPECT_NE(svg.find("overflow"), std::string::npos);
+    EXPECT_NE(svg.find("1 vertex"), std::string::npos);
+    // The range is that of the finite, non-overflowed values: 0..6.
+    const MappingOutput mapped =
+        engine::apply_mapping(reg, engine::choose_mapping(reg, "", FieldKind::Magnitude), {},
+                           {.mesh = result.base, .field = f});
+    EXPECT_EQ(mapped.range.lo, 0);
+    EXPECT_EQ(mapped.range.hi, 6);
+    EXPECT_NE(svg.find(">6</text>"), std::string::npos);
+    // The histogram counts every value but the two left out.
+    std::size_t total = 0;
+    for (auto c : csv_counts(test::read_bytes(s.dir / "mean_curvature_difference_histogram.csv"))) {
+        total += c;
+    }
+    EXPECT_EQ(total, result.base.n_vertices() - 2);
+}
+
+TEST(RenderCommand, FieldFromTheFieldsPlyWithColourBar)
+{
+    MESHDIFF_REQUIRE_GL();
+    const fs::path dir = test::temp_dir();
+    const std::string base = "gen:icosphere?subdivisions=2";
+    CliRun r = run_cli({"compare", base, "gen:cube", "--metrics", "distance", "--fields",
+                        (dir / "f.ply").string(), "--quiet"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    r = run_cli({"render", base, "--field", "distance", "--from", (dir / "f.ply").string(),
+                 "--size", "320x240", "--view", "10,30", "-o", (dir / "d.png").string()});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const render::Image img = png(dir / "d.png");
+    EXPECT_EQ(img.width(), 320);
+    EXPECT_EQ(img.height(), 240);
+    // The picture holds saturated colormap pixels (the field) and the white background.
+    int coloured = 0;
+    for (const auto& p : img.pixels()) {
+        coloured += std::max({p.r, p.g, p.b}) - std::min({p.r, p.g, p.b}) > 100;
+    }
+    EXPECT_GT(coloured, 1000);
+    EXPECT_EQ(img.at(0, 0), (render::Rgba8{255, 255, 255, 255}));
+
+    r = run_cli({"render", base, "--shading", "wireframe", "-o", (dir / "w.png").string()});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(png(dir / "w.png").width(), 1024);
+
+    r = run_cli({"render", base, "--field", "nope", "--from", (dir / "f.ply").string(), "-o",
+                 (dir / "x.png").string()});
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("no vertex field 'nope' (has: distance"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "x.png"));
+}
+
+TEST(RenderCommand, BadOptionsAreUsageErrors)
+{
+    for (const auto& extra : std::vector<std::vector<std::string>>{{"--view", "30"},
+                                                                   {"--view", "0,100"},
+                                                                   {"--size", "10x10"},
+                                                                   {"--size", "800"},
+                                                                   {"--shading", "phong"}}) {
+        std::vector<std::string> args = {"render", "gen:cube", "-o", "/nonexistent/x.png"};
+        args.insert(args.end(), extra.begin(), extra.end());
+        const CliRun r = run_cli(args);
+        EXPECT_EQ(r.status, 2) << extra[0] << " " << extra[1] << ": " << r.err;
+    }
+    EXPECT_EQ(engine::parse_view("-45.5,90"), (std::pair{-45.5, 90.0}));
+    EXPECT_EQ(engine::parse_size("640x480"), (std::pair{640, 480}));
+    EXPECT_EQ(run_cli({"render", "gen:cube"}).status, 2);  // no -o
+}
+
+}  // namespace

@@ -1,0 +1,234 @@
+// SPDX-License-Identifier: MIT
+// `meshdiff compare` end to end: report keys of DESIGN §4, CSV, fields PLY, both directions.
+#include "meshdiff/engine/compare.h"
+
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "cli.h"
+#include "meshdiff/mesh_io.h"
+#include "test_support.h"
+
+using namespace meshdiff;
+using json = nlohmann::json;
+
+namespace {
+
+struct Run
+{
+    int status;
+    std::string out, err;
+};
+
+Run run(std::vector<std::string> args)
+{
+    args.push_back("--plugin-dir");
+    args.push_back(test::plugin_dir().string());
+    std::ostringstream out, err;
+    const int status = cli::run(args, out, err);
+    return {status, out.str(), err.str()};
+}
+
+const char* stats_keys[] = {"count",    "min",       "max",      "mean", "rms",
+                            "stddev",   "median",    "p95",      "p99",  "area_weighted_mean",
+                            "overflow", "nonfinite", "histogram"};
+
+void expect_stats(const json& s, const std::string& where)
+{
+    ASSERT_TRUE(s.is_object()) << where;
+    for (const char* k : stats_keys) {
+        EXPECT_TRUE(s.contains(k)) << where << " lacks " << k;
+    }
+    EXPECT_EQ(s["histogram"]["edges"].size(), s["histogram"]["counts"].size() + 1) << where;
+}
+
+json compare_json(const std::vector<std::string>& extra)
+{
+    const auto dir = test::temp_dir();
+    std::vector<std::string> args = {
+        "compare",  "gen:icosphere?subdivisions=3", "gen:icosphere?subdivisions=2&radius=1.02",
+        "--report", (dir / "r.json").string(),      "--quiet"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto r = run(args);
+    EXPECT_EQ(r.status, 0) << r.err;
+    return json::parse(test::read_bytes(dir / "r.json"));
+}
+
+}  // namespace
+
+TEST(Compare, ReportHasTheKeysOfDesign)
+{
+    const json j = compare_json({"--seed", "11"});
+    EXPECT_EQ(j["tool"]["name"], "meshdiff");
+    for (const char* side : {"base", "other"}) {
+        for (const char* k :
+             {"path", "vertices", "faces", "edges", "components", "boundary_loops",
+              "euler_characteristic", "genus", "non_manifold_edges", "non_manifold_vertices",
+              "degenerate_faces", "unreferenced_vertices", "area", "volume", "volume_paper",
+              "bbox_min", "bbox_max", "bbox_diagonal"}) {
+            EXPECT_TRUE(j["inputs"][side].contains(k)) << side << " lacks " << k;
+        }
+    }
+    EXPECT_EQ(j["settings"]["seed"], 11);
+    EXPECT_EQ(j["settings"]["params"]["metric.distance.mode"], "exact");
+    const json& m = j["metrics"];
+    expect_stats(m["distance"]["field"], "distance.field");
+    expect_stats(m["distance"]["signed"], "distance.signed");
+    EXPECT_TRUE(m["distance"]["normals_opposite"].is_number());
+    for (const char* dir : {"base_to_other", "other_to_base", "symmetric"}) {
+        EXPECT_LE(m["hausdorff"][dir]["lower"].get<double>(),
+                  m["hausdorff"][dir]["upper"].get<double>());
+    }
+    for (const char* c : {"gaussian_curvature", "mean_curvature", "edge_curvature"}) {
+        for (const char* k : {"base", "other", "difference"}) {
+            expect_stats(m[c][k], std::string(c) + "." + k);
+        }
+    }
+    for (const char* k : {"area", "volume", "volume_paper"}) {
+        for (const char* c : {"base", "other", "change_pct"}) {
+            EXPECT_TRUE(m["area_volume"][k][c].is_number()) << k << "." << c;
+        }
+    }
+    for (const char* t : {"load", "index", "distance"}) {
+        EXPECT_TRUE(j["timings_s"].contains(t)) << t;
+    }
+}
+
+TEST(Compare, MeshAgainstItselfIsZeroEverywhere)
+{
+    const auto dir = test::temp_dir();
+    const auto r = run(
+        {"compare", "gen:torus", "gen:torus", "--report", (dir / "r.json").string(), "--quiet"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const json m = json::parse(test::read_bytes(dir / "r.json"))["metrics"];
+    EXPECT_EQ(m["distance"]["field"]["max"], 0.0);
+    EXPECT_LE(m["hausdorff"]["symmetric"]["upper"].get<double>(),
+              m["hausdorff"]["tolerance"].get<double>());
+    for (const char* c : {"gaussian_curvature", "mean_curvature", "edge_curvature"}) {
+        EXPECT_EQ(m[c]["difference"]["max"], 0.0) << c;
+    }
+    EXPECT_EQ(m["area_volume"]["volume"]["change_pct"], 0.0);
+}
+
+TEST(Compare, OnlySelectedMetricsAndBothDirections)
+{
+    const json j = compare_json({"--metrics", "distance,metric.hausdorff", "--both-directions"});
+    EXPECT_EQ(j["settings"]["metrics"].size(), 2u);
+    EXPECT_FALSE(j["metrics"].contains("gaussian_curvature"));
+    expect_stats(j["metrics"]["reverse"]["distance"]["field"], "reverse.distance.field");
+    // The reverse distance is measured from OTHER's vertices.
+    EXPECT_EQ(j["metrics"]["reverse"]["distance"]["field"]["count"], 162);
+    EXPECT_EQ(j["metrics"]["distance"]["field"]["count"], 642);
+}
+
+TEST(Compare, CsvAndFieldsCarryEveryVertexField)
+{
+    const auto dir = test::temp_dir();
+    const auto r = run({"compare", "gen:icosphere?subdivisions=2", "gen:icosphere?subdivisions=1",
+                        "--metrics", "distance,gaussian_curvature", "--csv",
+                        (dir / "r.csv").string(), "--fields", (dir / "r.ply").string(), "--quiet"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::string csv = test::read_bytes(dir / "r.csv");
+    const std::string header = csv.substr(0, csv.find('\n'));
+    EXPECT_EQ(header.rfind("vertex,x,y,z,distance,signed_distance,gaussian_curvature_base,"
+                           "gaussian_curvature_other,gaussian_curvature_difference",
+                           0),
+              0u)
+        << header;
+    EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 163);
+    Registry reg;
+    reg.load_directory(test::plugin_dir());
+    const TriangleMesh m = load_mesh(reg, (dir / "r.ply").string());
+    EXPECT_EQ(m.n_vertices(), 162u);
+    ASSERT_NE(m.vertex_field("distance"), nullptr);
+    ASSERT_NE(m.vertex_field("gaussian_curvature_difference"), nullptr);
+}
+
+TEST(Compare, ErrorsAreOneLineWithStatusOne)
+{
+    auto r = run({"compare", "gen:torus", "/no/such.off"});
+    EXPECT_EQ(r.status, 1);
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    r = run({"compare", "gen:torus", "gen:torus", "--metrics", "nosuch"});
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("no metric 'nosuch'"), std::string::npos);
+    EXPECT_EQ(run({"compare", "gen:torus"}).status, 2);
+    r = run({"compare", "gen:torus", "gen:torus", "--set", "distance.mode=fast"});
+    EXPECT_EQ(r.status, 1);
+}
+
+TEST(Compare, SeedMakesMonteCarloReproducible)
+{
+    const std::vector<std::string> mc = {"--metrics", "distance",
+                                         "--set",     "distance.mode=montecarlo",
+                                         "--set",     "distance.samples=2000"};
+    auto with = [&](const char* seed) {
+        auto args = mc;
+        args.push_back("--seed");
+        args.push_back(seed);
+        return compare_json(args)["metrics"]["distance"];
+    };
+    EXPECT_EQ(with("5"), with("5"));
+    EXPECT_NE(with("5")["field"]["mean"], with("6")["field"]["mean"]);
+    EXPECT_EQ(with("5")["samples"], 2000);
+}
+
+TEST(Compare, RealMultiresolutionPairGivesSensibleNumbers)
+{
+    MESHDIFF_REQUIRE_DATA("bun_zipper_res3.ply");
+    const auto base = data_path_;
+    const auto other = test::shared_data_dir() / "bun_zipper_res4.ply";
+    const auto dir = test::temp_dir();
+    const auto r = run({"compare", base.string(), other.string(), "--report",
+                        (dir / "r.json").string(), "--both-directions", "--quiet"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const json j = json::parse(test::read_bytes(dir / "r.json"));
+    const double diag = j["inputs"]["base"]["bbox_diagonal"];
+    const json& m = j["metrics"];
+    EXPECT_GT(m["distance"]["field"]["mean"].get<double>(), 0);
+    EXPECT_LT(m["distance"]["field"]["max"].get<double>(), 0.05 * diag);
+    EXPECT_GE(m["hausdorff"]["base_to_other"]["upper"].get<double>(),
+              m["distance"]["field"]["max"].get<double>());
+    EXPECT_EQ(m["distance"]["field"]["nonfinite"], 0);
+    EXPECT_LT(std::abs(m["area_volume"]["area"]["change_pct"].get<double>()), 5);
+}
+
+TEST(Compare, InputSummariesEqualThoseOfInfoWhetherOrNotTheirMetricsRan)
+{
+    // The summaries reuse metric.topology's and metric.area_volume's numbers when the run has
+    // them; `info` computes its own. A torus (genus 1) against a sphere catches swapped sides.
+    const std::string base = "gen:torus?major=1&minor=0.3";
+    const std::string other = "gen:icosphere?subdivisions=2";
+    const auto dir = test::temp_dir();
+    auto info = [&](const std::string& mesh) {
+        const auto r = run({"info", mesh, "--json", "--quiet"});
+        EXPECT_EQ(r.status, 0) << r.err;
+        return json::parse(r.out);
+    };
+    const json expected[2] = {info(base), info(other)};
+    for (const std::string metrics : {"", "distance"}) {
+        std::vector<std::string> args = {
+            "compare", base, other, "--report", (dir / "s.json").string(), "--quiet"};
+        if (!metrics.empty()) {
+            args.insert(args.end(), {"--metrics", metrics});
+        }
+        const auto r = run(args);
+        ASSERT_EQ(r.status, 0) << r.err;
+        const json j = json::parse(test::read_bytes(dir / "s.json"));
+        int i = 0;
+        for (const char* side : {"base", "other"}) {
+            for (const char* k :
+                 {"edges", "components", "boundary_loops", "euler_characteristic", "genus",
+                  "non_manifold_edges", "non_manifold_vertices", "degenerate_faces",
+                  "unreferenced_vertices", "area", "volume", "volume_paper"}) {
+                EXPECT_EQ(j["inputs"][side][k], expected[i][k])
+                    << metrics << " " << side << " " << k;
+            }
+            ++i;
+        }
+        EXPECT_EQ(j["inputs"]["base"]["genus"], 1);
+        EXPECT_EQ(j["inputs"]["other"]["genus"], 0);
+    }
+}
