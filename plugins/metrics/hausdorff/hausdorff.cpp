@@ -8,8 +8,8 @@
 
 #include "meshdiff/errors.h"
 #include "meshdiff/parallel.h"
+#include "meshdiff/projection_bound.h"
 #include "morton_bvh.h"
-#include "projection_bound.h"
 
 namespace meshdiff::hausdorff {
 

@@ -2,7 +2,7 @@
 // metric.hausdorff: bounded-error Hausdorff distance over the whole surface (DESIGN §3), by
 // best-first subdivision with the convexity bound of Tang, Lee, Kim, Sankaranarayanan, Manocha
 // ("Interactive Hausdorff distance computation for general polygonal models", SIGGRAPH 2009)
-// and a projection bound for coarse triangles over fine surfaces (projection_bound.h).
+// and a projection bound for coarse triangles over fine surfaces (meshdiff/projection_bound.h).
 #pragma once
 
 #include <cstddef>
@@ -66,8 +66,8 @@ struct OneSided
 //!       max_{x in T} d(x, S') <= max_{x in T} d(x, T') = max_i d(v_i, T')
 //!       uc(T) = min over T' in C(T) of max_i d(v_i, T')   C(T): the faces known for T's corners
 //!   projection bound up(T): S' projected along T's normal covers T; the largest height of S'
-//!       over T's plane (projection_bound.h). Tight for a coarse T over a fine S', where uc
-//!       needs T about as small as the faces of S'.
+//!       over T's plane (meshdiff/projection_bound.h). Tight for a coarse T over a fine S', where
+//!       uc needs T about as small as the faces of S'.
 //!   u(T) = uc(T) if that is <= lower + tol, else min(uc(T), up(T))
 //!
 //!   (d, f) of each vertex of S; lower = max of those d that are exact

@@ -15,10 +15,10 @@
 #include "meshdiff/errors.h"
 #include "meshdiff/geometry.h"
 #include "meshdiff/params.h"
+#include "meshdiff/projection_bound.h"
 #include "meshdiff/spatial.h"
 #include "orientation_check.h"
 #include "point_triangle.h"
-#include "projection_bound.h"
 #include "quadric.h"
 
 namespace meshdiff::envelope {
@@ -174,8 +174,7 @@ private:
     bool to_input(const Vec3& a, const Vec3& b, const Vec3& c,
                   const std::array<std::uint32_t, 3>& seeds, int depth)
     {
-        const double up =
-            hausdorff::projection_bound(in_, adjacency_, a, b, c, seeds, eps_, eps_, scratch_);
+        const double up = projection_bound(in_, adjacency_, a, b, c, seeds, eps_, eps_, scratch_);
         if (up <= eps_)
             return true;
         for (int i = 0; i < 3; ++i) {
@@ -268,10 +267,10 @@ private:
     const DynamicMesh& mesh_;
     double eps_, eps2_;
     int depth_;
-    hausdorff::Adjacency adjacency_;
+    Adjacency adjacency_;
     TriangleBvh bvh_;
     std::vector<Vec3> normals_;
-    hausdorff::ProjectionScratch scratch_;
+    ProjectionScratch scratch_;
     std::vector<std::vector<std::uint32_t>> owned_;  // per current face: input faces on it
     std::vector<Covers> covers_;                     // per input face
     std::vector<std::uint32_t> mark_;

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 // A second upper bound of max over a triangle of the distance to a mesh, by projecting the mesh
 // onto the triangle's plane: tight where a coarse triangle lies over many small faces, which is
-// where the convexity bound of Tang et al. (2009) needs many subdivisions.
+// where the convexity bound of Tang et al. (2009) needs many subdivisions. In core (with the
+// other spatial queries) because metric.hausdorff and simplifier.envelope both use it, and no
+// plugin links another plugin's code.
 #pragma once
 
 #include <array>
@@ -9,14 +11,15 @@
 #include <memory>
 #include <vector>
 
+#include "meshdiff/export.h"
 #include "meshdiff/mesh.h"
 #include "meshdiff/spatial.h"
 
-namespace meshdiff::hausdorff {
+namespace meshdiff {
 
 //! \brief Neighbours in a triangle mesh, as they are (non-manifold and inconsistently oriented
 //! meshes included): 26 bytes per face plus 4 per vertex.
-struct Adjacency
+struct MESHDIFF_CORE_API Adjacency
 {
     //! \param threads for the edge pass (0 = all cores); the result does not depend on it.
     explicit Adjacency(const TriangleMesh& mesh, int threads = 0);
@@ -33,7 +36,7 @@ struct Adjacency
 
 //! \brief Working memory of projection_bound (about 35 KiB), reused across calls so that a call
 //! allocates nothing. One per thread.
-class ProjectionScratch
+class MESHDIFF_CORE_API ProjectionScratch
 {
 public:
     ProjectionScratch();
@@ -77,8 +80,9 @@ public:
 //! \pre `adjacency` was built from `other`.
 //! \note T of (nearly) zero area (twice its area below 1e-12 of its longest edge squared) and
 //!       too large patches (over 192 faces) return +inf.
-double projection_bound(const TriangleMesh& other, const Adjacency& adjacency, const Vec3& a,
-                        const Vec3& b, const Vec3& c, const std::array<std::uint32_t, 3>& seeds,
-                        double enough, double cap, ProjectionScratch& scratch);
+MESHDIFF_CORE_API double projection_bound(const TriangleMesh& other, const Adjacency& adjacency,
+                                          const Vec3& a, const Vec3& b, const Vec3& c,
+                                          const std::array<std::uint32_t, 3>& seeds, double enough,
+                                          double cap, ProjectionScratch& scratch);
 
-}  // namespace meshdiff::hausdorff
+}  // namespace meshdiff

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "projection_bound.h"
+#include "meshdiff/projection_bound.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include "meshdiff/parallel.h"
 
-namespace meshdiff::hausdorff {
+namespace meshdiff {
 
 Adjacency::Adjacency(const TriangleMesh& mesh, int threads)
 {
@@ -421,4 +421,4 @@ double projection_bound(const TriangleMesh& other, const Adjacency& adjacency, c
     return winding != 0 ? bound : inf;
 }
 
-}  // namespace meshdiff::hausdorff
+}  // namespace meshdiff
