@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-# The scene-graph parser is the target reader_scene_graph of ../vrml (CMake resolves the name
-# when it generates, so the later directory is fine).
+# The parser, mesh builder and scene traversal are in ../scene_graph_common (shared with
+# reader.vrml; CMake resolves the target name when it generates, so the later folder is fine).
 meshdiff_add_plugin(reader inventor ALGO_SOURCES inventor_reader.cpp PLUGIN_SOURCES plugin.cpp
-                    LIBS reader_scene_graph)
+                    LIBS reader_scene_graph_common)

@@ -5,16 +5,9 @@
 #include "meshdiff/mesh.h"
 #include "meshdiff/progress.h"
 #include "meshdiff/reader.h"
-#include "scene_parser.h"
+#include "inventor_scene.h"
 
 namespace meshdiff::inventor {
-
-struct InventorSettings
-{
-    //! Multiply coordinates by the transform state (Transform, Translation, Rotation, ...);
-    //! false keeps the coordinates as written.
-    bool apply_transforms = true;
-};
 
 //! \brief Parses an Open Inventor ascii file (`#Inventor V1.0 ascii`, `V2.0`, `V2.1`; a
 //! `#VRML V1.0 ascii` header is accepted too) into one triangle mesh.
@@ -40,12 +33,5 @@ struct InventorSettings
 //!        IndexedFaceSet without coordinates, and a file without faces.
 TriangleMesh read_inventor(const ReadInput& input, const InventorSettings& settings = {},
                            Progress& progress = Progress::none());
-
-//! \brief The mesh of an already parsed Inventor-style scene (Inventor or VRML 1.0), with the
-//! semantics of read_inventor(). \param input_bytes the file size (bounds USE expansion).
-//! \throw as read_inventor(), less the header errors.
-TriangleMesh build_mesh(const scene::Scene& scene, std::size_t input_bytes,
-                        const InventorSettings& settings = {},
-                        Progress& progress = Progress::none());
 
 }  // namespace meshdiff::inventor

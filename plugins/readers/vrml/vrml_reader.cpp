@@ -4,7 +4,7 @@
 #include <string>
 #include <string_view>
 
-#include "inventor_reader.h"
+#include "inventor_scene.h"
 #include "scene_mesh.h"
 #include "scene_parser.h"
 
