@@ -1,9 +1,5 @@
 # SPDX-License-Identifier: MIT
-# The neighbourhood and report code shared by the three curvature metrics lives in
-# ../curvature_common (plain sources, not a plugin) and is compiled into each algorithm library.
-meshdiff_add_plugin(metric gaussian_curvature
-  ALGO_SOURCES gaussian_curvature.cpp ../curvature_common/mesh_neighbourhood.cpp
-               ../curvature_common/curvature_result.cpp
-  PLUGIN_SOURCES plugin.cpp)
-target_include_directories(metric_gaussian_curvature_algo PUBLIC
-  ${CMAKE_CURRENT_SOURCE_DIR}/../curvature_common)
+# The neighbourhood and report code shared by the three curvature metrics is the library
+# metric_curvature_common (../curvature_common).
+meshdiff_add_plugin(metric gaussian_curvature ALGO_SOURCES gaussian_curvature.cpp PLUGIN_SOURCES plugin.cpp
+                    LIBS metric_curvature_common)
