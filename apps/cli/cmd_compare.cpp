@@ -6,6 +6,7 @@
 
 #include "meshdiff/engine/compare.h"
 #include "meshdiff/engine/compare_images.h"
+#include "meshdiff/engine/summary.h"
 #include "meshdiff/mesh_io.h"
 #include "meshdiff/render/renderer.h"
 #include "command.h"
@@ -75,7 +76,7 @@ int run_compare_command(Registry& reg, const Invocation& in, std::ostream& out)
     Progress progress = make_progress(in);
     const engine::CompareOutput r = engine::run_compare(reg, s, progress);
     if (report) {
-        write_file_atomic(*report, r.report.dump(2) + "\n");
+        write_file_atomic(*report, engine::to_json(r.report).dump(2) + "\n");
     }
     if (csv) {
         write_file_atomic(*csv, engine::fields_csv(r.base, r.vertex_fields));
@@ -92,10 +93,10 @@ int run_compare_command(Registry& reg, const Invocation& in, std::ostream& out)
     }
     const std::size_t pictures = images ? engine::write_images(reg, r, is).size() : 0;
     if (!in.quiet) {
-        out << "base:  " << s.base << " (" << r.report["inputs"]["base"]["vertices"]
-            << " vertices, " << r.report["inputs"]["base"]["faces"] << " faces)\n"
-            << "other: " << s.other << " (" << r.report["inputs"]["other"]["vertices"]
-            << " vertices, " << r.report["inputs"]["other"]["faces"] << " faces)\n"
+        out << "base:  " << s.base << " (" << r.report.base.vertices << " vertices, "
+            << r.report.base.faces << " faces)\n"
+            << "other: " << s.other << " (" << r.report.other.vertices << " vertices, "
+            << r.report.other.faces << " faces)\n"
             << engine::format_report(r.report);
         if (images) {
             out << "images: " << pictures << " files in " << *images << "\n";

@@ -29,7 +29,7 @@ Command info_command()
                     const TriangleMesh mesh =
                         load_mesh(reg, in.args[0], in.overrides, Progress::none(), in.threads);
                     const auto s = engine::mesh_summary(reg, mesh, in.args[0]);
-                    out << (in.vm["json"].as<bool>() ? s.dump(2) + "\n"
+                    out << (in.vm["json"].as<bool>() ? engine::to_json(s).dump(2) + "\n"
                                                      : engine::format_summary(s));
                     return 0;
                 }};

@@ -1190,10 +1190,10 @@ void App::draw_color_bar()
     if (bins == 0 || histogram_.edges.size() != counts.size() + 1) {
         return;
     }
-    const double lo = mapped_.range.lo, hi = mapped_.range.hi;
     auto ramp_position = [&](int b) {
         const double mid = 0.5 * (histogram_.edges[b] + histogram_.edges[b + 1]);
-        return hi > lo ? std::clamp((mid - lo) / (hi - lo), 0.0, 1.0) : 0.5;
+        const double lo = mapped_.range.lo, top = mapped_.range.hi;
+        return top > lo ? std::clamp((mid - lo) / (top - lo), 0.0, 1.0) : 0.5;
     };
     const std::size_t top = *std::max_element(counts.begin(), counts.end());
     p = ImGui::GetCursorScreenPos();

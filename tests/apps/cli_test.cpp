@@ -102,3 +102,39 @@ TEST(Cli, SetOnAComponentOfAKindTheCommandDoesNotLoadIsStillChecked)
     EXPECT_NE(bad.err.find("nosuch"), std::string::npos);
     EXPECT_EQ(run({"info", tet, "--set", "simplifier.nosuch.key=1"}).status, 1);
 }
+
+TEST(Cli, EachCommandTakesOnlyItsOwnOptions)
+{
+    const std::string tet = (test::test_data_dir() / "tetrahedron.off").string();
+    // Options of another command are bad usage naming the command, not silently ignored.
+    const auto faces = run({"compare", tet, tet, "--faces", "10"});
+    EXPECT_EQ(faces.status, 2);
+    EXPECT_NE(faces.err.find("compare does not take --faces"), std::string::npos) << faces.err;
+    EXPECT_EQ(run({"simplify", tet, "o.off", "--images", "d"}).status, 2);
+    EXPECT_EQ(run({"info", tet, "--csv", "x.csv"}).status, 2);
+    EXPECT_EQ(run({"compare", tet, tet, "--method", "jade"}).status, 2);
+    // The common options work everywhere.
+    EXPECT_EQ(run({"info", tet, "--threads", "1", "--quiet"}).status, 0);
+}
+
+TEST(Cli, CommandHelpShowsThatCommandsOptionsAndExamples)
+{
+    const auto r = run({"compare", "--help"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("--both-directions"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("examples:"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("--method"), std::string::npos) << r.out;
+    const auto s = run({"simplify", "--help"});
+    EXPECT_NE(s.out.find("--max-error"), std::string::npos) << s.out;
+    EXPECT_EQ(s.out.find("--both-directions"), std::string::npos) << s.out;
+}
+
+TEST(Cli, MetricsListTakesCommasAndRejectsAnEmptyList)
+{
+    const std::string tet = (test::test_data_dir() / "tetrahedron.off").string();
+    const auto ok = run({"compare", tet, tet, "--metrics", "distance,,area_volume"});
+    ASSERT_EQ(ok.status, 0) << ok.err;
+    EXPECT_NE(ok.out.find("distance.field: mean 0 "), std::string::npos) << ok.out;
+    EXPECT_NE(ok.out.find("area_volume.area.change_pct: 0"), std::string::npos) << ok.out;
+    EXPECT_EQ(run({"compare", tet, tet, "--metrics", ","}).status, 2);
+}

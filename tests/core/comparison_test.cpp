@@ -57,6 +57,34 @@ TEST(ComparisonCache, ComputesOncePerMeshAndKeyAndSharesWithTheReversedCompariso
     EXPECT_EQ(other_calls, 1);
 }
 
+TEST(ComparisonCache, ReleaseDropsAKeyForBothMeshesAndHoldersKeepTheirValue)
+{
+    const TriangleMesh a = shapes::icosphere(1, 1), b = shapes::icosphere(1, 2);
+    const Comparison cmp(a, b);
+    std::atomic<int> calls{0};
+    const auto held = count_of(cmp, a, calls);
+    count_of(cmp, b, calls);
+    int other_calls = 0;
+    auto other = [&] {
+        return cmp.cached<int>(a, "test::int/1", [&] {
+            ++other_calls;
+            return std::make_shared<int>(7);
+        });
+    };
+    other();
+    EXPECT_EQ(calls, 2);
+    cmp.reversed().release("test::VertexCount/1");
+    // The holder's value lives on; the next caller of either mesh makes a new one.
+    EXPECT_EQ(held->n, a.n_vertices());
+    const auto again = count_of(cmp, a, calls);
+    EXPECT_NE(again, held);
+    count_of(cmp, b, calls);
+    EXPECT_EQ(calls, 4);
+    // Another key is untouched.
+    other();
+    EXPECT_EQ(other_calls, 1);
+}
+
 TEST(ComparisonCache, ConcurrentCallersShareOneComputation)
 {
     const TriangleMesh a = shapes::icosphere(1, 2);

@@ -75,7 +75,7 @@ TEST_P(RealCompare, AgainstASimplifiedSelf)
     s.base = data_path_.string();
     s.other = simplified;
     s.both_directions = true;
-    const json r = engine::run_compare(reg, s).report;
+    const json r = engine::to_json(engine::run_compare(reg, s).report);
     const double diag = r["inputs"]["base"]["bbox_diagonal"];
     for (const char* side : {"metrics", "reverse"}) {
         const json& m = std::string(side) == "metrics" ? r["metrics"] : r["metrics"]["reverse"];

@@ -159,8 +159,8 @@ TEST(Study, RunsEveryCombinationAndCachesThem)
         // The row's counts are those of the mesh in the cache.
         const TriangleMesh m = load_mesh(registry(), r.mesh_path.string());
         EXPECT_EQ(r.faces, m.n_faces());
-        EXPECT_EQ(r.report["inputs"]["other"]["faces"], m.n_faces());
-        EXPECT_EQ(r.report["inputs"]["base"]["faces"], 1280);
+        EXPECT_EQ(r.report.other.faces, m.n_faces());
+        EXPECT_EQ(r.report.base.faces, 1280u);
     }
     EXPECT_EQ(first.rows[0].method, "quadric");
     EXPECT_EQ(first.rows[1].method, "meshopt");
@@ -170,7 +170,7 @@ TEST(Study, RunsEveryCombinationAndCachesThem)
     for (std::size_t i = 0; i < again.rows.size(); ++i) {
         EXPECT_TRUE(again.rows[i].simplify_cached);
         EXPECT_TRUE(again.rows[i].compare_cached);
-        EXPECT_EQ(again.rows[i].report, first.rows[i].report);
+        EXPECT_EQ(engine::to_json(again.rows[i].report), engine::to_json(first.rows[i].report));
     }
 
     // An edit (one more level) recomputes only the new combinations.
@@ -205,11 +205,11 @@ TEST(Study, CsvAndTablesCarryTheReportNumbers)
         EXPECT_EQ(cells[column("method")], r.method);
         EXPECT_EQ(std::stoul(cells[column("faces")]), r.faces);
         EXPECT_DOUBLE_EQ(std::stod(cells[column("distance.field.max")]),
-                         r.report["metrics"]["distance"]["field"]["max"].get<double>());
+                         *r.report.metric("distance")->value("field.max"));
         EXPECT_DOUBLE_EQ(std::stod(cells[column("hausdorff.symmetric.upper")]),
-                         r.report["metrics"]["hausdorff"]["symmetric"]["upper"].get<double>());
+                         *r.report.metric("hausdorff")->value("symmetric.upper"));
         EXPECT_DOUBLE_EQ(std::stod(cells[column("area_volume.area.change_pct")]),
-                         r.report["metrics"]["area_volume"]["area"]["change_pct"].get<double>());
+                         *r.report.metric("area_volume")->value("area.change_pct"));
     }
     const std::string md = test::read_bytes(dir / "out" / "tables.md");
     EXPECT_NE(md.find("sphere, 400 faces: metrics per method (Tables 1 and 3)"), std::string::npos);
@@ -299,7 +299,7 @@ TEST(Study, NumbersMatchASeparateCompareRun)
             0)
             << e.str();
         const auto separate = nlohmann::ordered_json::parse(test::read_bytes(report));
-        EXPECT_EQ(separate["metrics"], row.report["metrics"]) << row.method << " " << row.level;
+        EXPECT_EQ(separate["metrics"], engine::to_json(row.report)["metrics"]) << row.method << " " << row.level;
     }
 }
 

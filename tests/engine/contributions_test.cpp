@@ -1,0 +1,134 @@
+// SPDX-License-Identifier: MIT
+// What metrics declare reaches every front end with no change to it: a metric plugin built only
+// for the tests (tests/fixtures/metric) appears in the report, the console summary, the study's
+// tables, and is scheduled by its declared memory; the built-in metrics keep their tables.
+#include "meshdiff/engine/compare.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "meshdiff/engine/study.h"
+#include "meshdiff/engine/summary.h"
+#include "meshdiff/shapes.h"
+#include "test_support.h"
+
+using namespace meshdiff;
+
+namespace {
+
+Registry& registry()
+{
+    static Registry* reg = [] {
+        auto* r = new Registry;
+        r->load_directory(test::plugin_dir());
+        r->load_directory(test::fixture_metric_dir());
+        return r;
+    }();
+    return *reg;
+}
+
+engine::CompareOutput compare_spheres(const std::vector<std::string>& metrics,
+                                      const ParamOverrides& overrides = {})
+{
+    engine::CompareSettings s;
+    s.base = "fine";
+    s.other = "coarse";
+    s.metrics = metrics;
+    s.overrides = overrides;
+    return engine::compare_meshes(registry(), shapes::icosphere(1, 3), shapes::icosphere(1.02, 2),
+                                  s);
+}
+
+}  // namespace
+
+TEST(Contributions, FixtureMetricReachesReportSummaryAndTables)
+{
+    ASSERT_NE(registry().try_find(ComponentKind::Metric, "fixture_normal_deviation"), nullptr)
+        << "fixture not built in " << test::fixture_metric_dir();
+    const auto out = compare_spheres({"distance", "hausdorff", "fixture_normal_deviation"});
+    const engine::MetricReport* m = out.report.metric("fixture_normal_deviation");
+    ASSERT_NE(m, nullptr);
+    ASSERT_NE(m->find_stats("deviation"), nullptr);
+    const double mean = *m->value("deviation.mean");
+    // Both spheres are round: their normals differ by a few degrees at most, never 0 on average.
+    EXPECT_GT(mean, 0.01);
+    EXPECT_LT(mean, 15);
+
+    // The report (JSON at the edge).
+    const auto j = engine::to_json(out.report);
+    EXPECT_DOUBLE_EQ(j["metrics"]["fixture_normal_deviation"]["deviation"]["mean"].get<double>(),
+                     mean);
+
+    // The console summary prints its declared Stats line.
+    const std::string summary = engine::format_report(out.report);
+    EXPECT_NE(summary.find("fixture_normal_deviation.deviation: mean "), std::string::npos)
+        << summary;
+    EXPECT_NE(summary.find("hausdorff.symmetric.upper: "), std::string::npos) << summary;
+
+    // The study's quality table has its declared columns, with its value.
+    engine::StudySpec spec;
+    spec.name = "fixture";
+    engine::StudyRow row;
+    row.dataset = "sphere";
+    row.method = "coarser";
+    row.level = "l";
+    row.report = out.report;
+    const std::string tables = engine::study_tables_markdown(spec, {row});
+    EXPECT_NE(tables.find("normal deviation avg (degrees)"), std::string::npos) << tables;
+    EXPECT_NE(tables.find("normal deviation max (degrees)"), std::string::npos) << tables;
+    EXPECT_NE(tables.find(engine::format_value(mean)), std::string::npos) << tables;
+    EXPECT_NE(tables.find("Hausdorff (sym., upper)"), std::string::npos) << tables;
+    // No Table 2 without a metric that declares measures.
+    EXPECT_EQ(tables.find("(Table 2)"), std::string::npos) << tables;
+}
+
+TEST(Contributions, DeclarationsFollowTheParameters)
+{
+    const auto out = compare_spheres({"fixture_normal_deviation"},
+                                     {{"fixture_normal_deviation.unit", "radians"}});
+    const engine::MetricReport& m = *out.report.metric("fixture_normal_deviation");
+    ASSERT_FALSE(m.declared.quality.empty());
+    EXPECT_EQ(m.declared.quality.front().label, "normal deviation avg (radians)");
+    const auto degrees = compare_spheres({"fixture_normal_deviation"});
+    EXPECT_NEAR(*degrees.report.metric("fixture_normal_deviation")->value("deviation.mean"),
+                *m.value("deviation.mean") * 180 / M_PI, 1e-9);
+}
+
+TEST(Contributions, MeasuresMakeTableTwoAndInputSummariesComeFromDeclaringMetrics)
+{
+    const auto out = compare_spheres({"area_volume", "topology"});
+    // The MeshSummary takes topology counts and area and volume from what the metrics declare.
+    EXPECT_EQ(out.report.base.value("genus"), 0.0);
+    EXPECT_EQ(out.report.base.value("components"), 1.0);
+    const double area = *out.report.base.value("area");
+    EXPECT_NEAR(area, 4 * M_PI, 0.1);  // icosphere of radius 1, 1280 faces
+    EXPECT_EQ(area, *out.report.metric("area_volume")->value("area.base"));
+    engine::StudySpec spec;
+    spec.name = "t";
+    engine::StudyRow row;
+    row.dataset = "sphere";
+    row.method = "coarser";
+    row.level = "l";
+    row.report = out.report;
+    const std::string tables = engine::study_tables_markdown(spec, {row});
+    EXPECT_NE(tables.find("(Table 2)"), std::string::npos) << tables;
+    EXPECT_NE(tables.find("volume (eq. 6) change %"), std::string::npos) << tables;
+    EXPECT_NE(tables.find("| reference | " + engine::format_value(area) + " |"),
+              std::string::npos)
+        << tables;
+}
+
+TEST(Contributions, ReportReadBackFromJsonEqualsTheOriginal)
+{
+    const auto out = compare_spheres({});
+    const auto j = engine::to_json(out.report);
+    engine::Report back = engine::report_from_json(j);
+    EXPECT_EQ(engine::to_json(back), j);
+    // Declarations are not JSON; the engine restores them from the registry.
+    EXPECT_TRUE(back.metric("distance")->declared.quality.empty());
+    engine::declare_contributions(registry(), back, {});
+    EXPECT_EQ(back.metric("distance")->declared.quality.size(),
+              out.report.metric("distance")->declared.quality.size());
+    EXPECT_EQ(engine::format_report(back), engine::format_report(out.report));
+}
