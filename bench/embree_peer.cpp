@@ -12,7 +12,8 @@
 
 #include "meshdiff/mesh_io.h"
 #include "meshdiff/registry.h"
-#include "meshdiff/spatial.h"
+#include "meshdiff/closest_point.h"
+#include "meshdiff/triangle_bvh.h"
 
 using namespace meshdiff;
 

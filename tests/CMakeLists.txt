@@ -2,7 +2,8 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(meshdiff_test_support STATIC support/test_support.cpp support/mesh_checks.cpp)
+add_library(meshdiff_test_support STATIC support/test_support.cpp support/mesh_checks.cpp
+  support/closest_point_oracle.cpp)
 target_include_directories(meshdiff_test_support PUBLIC support)
 target_link_libraries(meshdiff_test_support PUBLIC meshdiff_core GTest::gtest)
 target_compile_definitions(meshdiff_test_support PUBLIC

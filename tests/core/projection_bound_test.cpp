@@ -11,7 +11,8 @@
 
 #include "meshdiff/mesh.h"
 #include "meshdiff/shapes.h"
-#include "meshdiff/spatial.h"
+#include "meshdiff/closest_point.h"
+#include "meshdiff/triangle_bvh.h"
 
 using namespace meshdiff;
 

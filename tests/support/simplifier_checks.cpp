@@ -13,7 +13,8 @@
 #include "meshdiff/geometry.h"
 #include "meshdiff/mesh_io.h"
 #include "meshdiff/registry.h"
-#include "meshdiff/spatial.h"
+#include "meshdiff/closest_point.h"
+#include "meshdiff/triangle_bvh.h"
 #include "test_support.h"
 
 namespace meshdiff::test {

@@ -14,7 +14,8 @@
 #include "meshdiff/export.h"
 #include "meshdiff/mesh.h"
 #include "meshdiff/progress.h"
-#include "meshdiff/spatial.h"
+#include "meshdiff/closest_point.h"
+#include "meshdiff/triangle_bvh.h"
 
 namespace meshdiff {
 

@@ -10,7 +10,8 @@
 #include "meshdiff/mesh.h"
 #include "meshdiff/params.h"
 #include "meshdiff/progress.h"
-#include "meshdiff/spatial.h"
+#include "meshdiff/closest_point.h"
+#include "meshdiff/triangle_bvh.h"
 
 namespace meshdiff {
 

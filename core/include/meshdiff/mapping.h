@@ -10,7 +10,7 @@
 #include "meshdiff/field.h"
 #include "meshdiff/mesh.h"
 #include "meshdiff/params.h"
-#include "meshdiff/spatial.h"
+#include "meshdiff/closest_point.h"
 
 namespace meshdiff {
 

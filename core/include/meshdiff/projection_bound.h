@@ -13,7 +13,7 @@
 
 #include "meshdiff/export.h"
 #include "meshdiff/mesh.h"
-#include "meshdiff/spatial.h"
+#include "meshdiff/closest_point.h"
 
 namespace meshdiff {
 

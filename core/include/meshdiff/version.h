@@ -7,9 +7,9 @@
 #define MESHDIFF_VERSION_STRING "0.1.0"
 
 //! Bump on ANY change to a core interface header (mesh.h, params.h, component.h, the four kind
-//! headers, plugin.h, registry.h, and the types they pass: spatial.h's ClosestPoint): a plugin
-//! built against another value is refused at load time. 2: ClosestPoint without its point. 3:
-//! ReadInput::threads.
+//! headers, plugin.h, registry.h, and the types they pass: closest_point.h's ClosestPoint): a
+//! plugin built against another value is refused at load time. 2: ClosestPoint without its point.
+//! 3: ReadInput::threads.
 #define MESHDIFF_API_VERSION 3u
 
 namespace meshdiff {

@@ -8,7 +8,8 @@
 #include "meshdiff/correspondence.h"
 #include "meshdiff/errors.h"
 #include "meshdiff/parallel.h"
-#include "meshdiff/spatial.h"
+#include "meshdiff/closest_point.h"
+#include "meshdiff/point_kd_tree.h"
 
 namespace meshdiff::distance {
 

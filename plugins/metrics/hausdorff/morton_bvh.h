@@ -9,7 +9,8 @@
 #include <vector>
 
 #include "meshdiff/mesh.h"
-#include "meshdiff/spatial.h"
+#include "meshdiff/closest_point.h"
+#include "meshdiff/triangle_bvh.h"
 
 namespace meshdiff::hausdorff {
 

@@ -18,7 +18,7 @@
 #include <draco/mesh/mesh.h>
 
 #include "meshdiff/errors.h"
-#include "meshdiff/spatial.h"
+#include "meshdiff/point_kd_tree.h"
 
 namespace meshdiff::draco_coder {
 

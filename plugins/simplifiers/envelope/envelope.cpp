@@ -16,7 +16,7 @@
 #include "meshdiff/geometry.h"
 #include "meshdiff/params.h"
 #include "meshdiff/projection_bound.h"
-#include "meshdiff/spatial.h"
+#include "meshdiff/triangle_bvh.h"
 #include "orientation_check.h"
 #include "point_triangle.h"
 #include "quadric.h"

@@ -13,7 +13,7 @@
 #include "dynamic_mesh.h"
 #include "meshdiff/errors.h"
 #include "meshdiff/geometry.h"
-#include "meshdiff/spatial.h"
+#include "meshdiff/triangle_bvh.h"
 #include "orientation_check.h"
 #include "meshdiff/params.h"
 #include "point_triangle.h"

@@ -9,7 +9,8 @@
 
 #include "meshdiff/errors.h"
 #include "meshdiff/shapes.h"
-#include "meshdiff/spatial.h"
+#include "meshdiff/closest_point.h"
+#include "meshdiff/triangle_bvh.h"
 #include "test_support.h"
 
 using namespace meshdiff;

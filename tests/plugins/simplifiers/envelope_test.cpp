@@ -14,7 +14,7 @@
 #include "meshdiff/errors.h"
 #include "meshdiff/registry.h"
 #include "meshdiff/shapes.h"
-#include "meshdiff/spatial.h"
+#include "meshdiff/closest_point.h"
 #include "point_triangle.h"
 #include "simplifier_checks.h"
 #include "test_support.h"

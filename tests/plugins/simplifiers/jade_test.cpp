@@ -12,7 +12,7 @@
 #include "meshdiff/errors.h"
 #include "meshdiff/registry.h"
 #include "meshdiff/shapes.h"
-#include "meshdiff/spatial.h"
+#include "meshdiff/triangle_bvh.h"
 #include "simplifier_checks.h"
 #include "test_support.h"
 

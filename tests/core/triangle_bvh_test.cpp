@@ -1,40 +1,21 @@
 // SPDX-License-Identifier: MIT
-#include "meshdiff/spatial.h"
+#include "meshdiff/triangle_bvh.h"
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include <gtest/gtest.h>
 
+#include "closest_point_oracle.h"
 #include "meshdiff/errors.h"
 #include "meshdiff/shapes.h"
 
 using namespace meshdiff;
+using test::brute_triangle_distance;
+using test::expect_rel;
 
 namespace {
-
-// Independent closest point: project onto the plane, keep it if inside (barycentric signs),
-// otherwise the closest of the three edges (each by clamped projection).
-double brute_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c)
-{
-    auto seg = [&](const Vec3& s, const Vec3& t) {
-        const Vec3 d = t - s;
-        const double l2 = dot(d, d);
-        const double u = l2 > 0 ? std::clamp(dot(p - s, d) / l2, 0.0, 1.0) : 0.0;
-        return norm(p - (s + u * d));
-    };
-    double best = std::min({seg(a, b), seg(b, c), seg(c, a)});
-    const Vec3 n = cross(b - a, c - a);
-    const double n2 = dot(n, n);
-    if (n2 > 0) {
-        const Vec3 q = p - (dot(p - a, n) / n2) * n;
-        const double u = dot(cross(c - b, q - b), n), v = dot(cross(a - c, q - c), n),
-                     w = dot(cross(b - a, q - a), n);
-        if (u >= 0 && v >= 0 && w >= 0) {
-            best = std::min(best, norm(p - q));
-        }
-    }
-    return best;
-}
 
 // The smallest closest_point_on_triangle distance over every face: what the BVH must return
 // bit for bit, whatever it prunes.
@@ -53,8 +34,8 @@ double brute_mesh(const TriangleMesh& m, const Vec3& p)
 {
     double best = HUGE_VAL;
     for (const Face& f : m.faces) {
-        best = std::min(best,
-                        brute_triangle(p, m.positions[f[0]], m.positions[f[1]], m.positions[f[2]]));
+        best = std::min(best, brute_triangle_distance(p, m.positions[f[0]], m.positions[f[1]],
+                                                      m.positions[f[2]]));
     }
     return best;
 }
@@ -76,80 +57,7 @@ void expect_same_trees_exact(const TriangleMesh& m, const TriangleBvh& one, cons
     }
 }
 
-void expect_rel(double got, double want)
-{
-    EXPECT_LE(std::abs(got - want), 1e-12 * std::max(1.0, std::abs(want))) << got << " vs " << want;
-}
-
 }  // namespace
-
-TEST(ClosestPointOnTriangle, RegionsAndBarycentrics)
-{
-    const Vec3 a{0, 0, 0}, b{1, 0, 0}, c{0, 1, 0};
-    auto r = closest_point_on_triangle({0.25, 0.25, 2}, a, b, c);
-    EXPECT_DOUBLE_EQ(r.distance, 2);
-    EXPECT_DOUBLE_EQ(r.bary[1], 0.25);
-    EXPECT_DOUBLE_EQ(r.bary[2], 0.25);
-    r = closest_point_on_triangle({-1, -1, 0}, a, b, c);
-    EXPECT_EQ(r.point(a, b, c), a);  // exact at a corner
-    r = closest_point_on_triangle({0.5, -3, 4}, a, b, c);
-    EXPECT_DOUBLE_EQ(r.distance, 5);
-    EXPECT_DOUBLE_EQ(r.bary[1], 0.5);
-    r = closest_point_on_triangle({1, 1, 0}, a, b, c);
-    EXPECT_NEAR(r.distance, std::sqrt(0.5), 1e-15);
-    // The point from the barycentrics is the one the distance was measured to.
-    EXPECT_NEAR(norm(r.point(a, b, c) - Vec3{0.5, 0.5, 0}), 0, 1e-15);
-    EXPECT_NEAR(norm(r.point(a, b, c) - Vec3{1, 1, 0}), r.distance, 1e-15);
-}
-
-TEST(ClosestPointOnTriangle, DegenerateTrianglesAreNeverNaN)
-{
-    std::mt19937_64 rng(7);
-    std::uniform_real_distribution<double> u(-2, 2);
-    const Vec3 a{0, 0, 0}, b{1, 1, 1};
-    for (int i = 0; i < 2000; ++i) {
-        const Vec3 p{u(rng), u(rng), u(rng)};
-        // Zero area: collinear, and all three corners equal.
-        const auto col = closest_point_on_triangle(p, a, b, 0.5 * b);
-        expect_rel(col.distance, brute_triangle(p, a, b, 0.5 * b));
-        const auto pt = closest_point_on_triangle(p, a, a, a);
-        expect_rel(pt.distance, norm(p));
-        // A needle: 1e-9 wide.
-        const Vec3 c{0.5, 0.5, 0.5 + 1e-9};
-        expect_rel(closest_point_on_triangle(p, a, b, c).distance, brute_triangle(p, a, b, c));
-    }
-}
-
-// Thin triangles of every kind (rounding-collinear corners, needles from 1e-3 to 1e-15 wide,
-// caps): Ericson's region tests cancel there, so the core takes edges and an edge-function
-// inside test instead. A unit triangle of area 1e-17 was once off by 1e-4.
-TEST(ClosestPointOnTriangle, ThinTrianglesAgreeWithTheIndependentComputation)
-{
-    std::mt19937_64 rng(7);
-    std::uniform_real_distribution<double> u(-1, 1);
-    for (int i = 0; i < 20000; ++i) {
-        const Vec3 a{u(rng), u(rng), u(rng)}, p{2 * u(rng), 2 * u(rng), 2 * u(rng)};
-        const Vec3 b{u(rng), u(rng), u(rng)};
-        const Vec3 side{u(rng), u(rng), u(rng)};
-        Vec3 c;
-        switch (i % 4) {
-            case 0:  // collinear up to rounding: area ~1e-17
-                c = a + (b - a) * 0.3;
-                break;
-            case 1:  // a needle of width 10^-(3..15)
-                c = a + (b - a) * 0.7 + side * std::pow(10.0, -3 - (i / 4) % 13);
-                break;
-            case 2:  // a cap: the third corner just off the far end
-                c = b + (b - a) * 0.2 + side * 1e-9;
-                break;
-            default:  // two corners nearly equal
-                c = a + side * 1e-12;
-                break;
-        }
-        expect_rel(closest_point_on_triangle(p, a, b, c).distance, brute_triangle(p, a, b, c));
-        expect_rel(closest_point_on_triangle(p, c, a, b).distance, brute_triangle(p, a, b, c));
-    }
-}
 
 TEST(TriangleBvh, AgreesWithBruteForceOnRandomQueries)
 {
@@ -217,32 +125,6 @@ TEST(TriangleBvh, FilteredQueryAndMaxDistance)
     EXPECT_EQ(bvh.closest({0.5, 0.5, 3}, 2.0).face, no_face);
     const auto r = bvh.closest_if({0.1, 0.1, 0}, [](std::uint32_t f) { return f == 31; });
     EXPECT_EQ(r.face, 31u);
-}
-
-TEST(PointKdTree, NearestAndRadiusMatchBruteForce)
-{
-    std::mt19937_64 rng(3);
-    std::uniform_real_distribution<double> u(0, 1);
-    std::vector<Vec3> pts(5000);
-    for (auto& p : pts) {
-        p = {u(rng), u(rng), u(rng)};
-    }
-    const PointKdTree tree(pts);
-    for (int i = 0; i < 200; ++i) {
-        const Vec3 q{u(rng), u(rng), u(rng)};
-        std::uint32_t best = 0;
-        std::vector<std::uint32_t> inside;
-        for (std::uint32_t k = 0; k < pts.size(); ++k) {
-            if (norm(pts[k] - q) < norm(pts[best] - q)) {
-                best = k;
-            }
-            if (norm(pts[k] - q) <= 0.1) {
-                inside.push_back(k);
-            }
-        }
-        EXPECT_EQ(tree.nearest(q), best);
-        EXPECT_EQ(tree.within(q, 0.1), inside);
-    }
 }
 
 TEST(TriangleBvh, FloatBoxesStayExactFarFromTheOrigin)
