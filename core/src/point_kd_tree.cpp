@@ -1,9 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "meshdiff/point_kd_tree.h"
 
-#include <algorithm>
-#include <utility>
-
 #include <nanoflann.hpp>
 
 #include "meshdiff/errors.h"
@@ -62,20 +59,6 @@ std::uint32_t PointKdTree::nearest(const Vec3& p) const
     const double q[3] = {p.x, p.y, p.z};
     impl_->tree.knnSearch(q, 1, &index, &d2);
     return index;
-}
-
-std::vector<std::uint32_t> PointKdTree::within(const Vec3& p, double radius) const
-{
-    std::vector<std::pair<std::uint32_t, double>> matches;
-    const double q[3] = {p.x, p.y, p.z};
-    impl_->tree.radiusSearch(q, radius * radius, matches, nanoflann::SearchParams(32, 0, false));
-    std::vector<std::uint32_t> out;
-    out.reserve(matches.size());
-    for (const auto& m : matches) {
-        out.push_back(m.first);
-    }
-    std::sort(out.begin(), out.end());
-    return out;
 }
 
 }  // namespace meshdiff

@@ -9,7 +9,7 @@
 
 using namespace meshdiff;
 
-TEST(PointKdTree, NearestAndRadiusMatchBruteForce)
+TEST(PointKdTree, NearestMatchesBruteForce)
 {
     std::mt19937_64 rng(3);
     std::uniform_real_distribution<double> u(0, 1);
@@ -21,16 +21,11 @@ TEST(PointKdTree, NearestAndRadiusMatchBruteForce)
     for (int i = 0; i < 200; ++i) {
         const Vec3 q{u(rng), u(rng), u(rng)};
         std::uint32_t best = 0;
-        std::vector<std::uint32_t> inside;
         for (std::uint32_t k = 0; k < pts.size(); ++k) {
             if (norm(pts[k] - q) < norm(pts[best] - q)) {
                 best = k;
             }
-            if (norm(pts[k] - q) <= 0.1) {
-                inside.push_back(k);
-            }
         }
         EXPECT_EQ(tree.nearest(q), best);
-        EXPECT_EQ(tree.within(q, 0.1), inside);
     }
 }

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Nearest and radius queries on a point set: a k-d tree (nanoflann).
+// Nearest-point queries on a point set: a k-d tree (nanoflann).
 #pragma once
 
 #include <cstdint>
@@ -11,7 +11,7 @@
 
 namespace meshdiff {
 
-//! \brief k-d tree over a point set (nanoflann) for nearest and radius queries.
+//! \brief k-d tree over a point set (nanoflann) for nearest-point queries.
 //! \pre the points outlive the tree.
 class MESHDIFF_CORE_API PointKdTree
 {
@@ -21,8 +21,6 @@ public:
     PointKdTree(PointKdTree&&) noexcept;
     //! Index of the nearest point (deterministic for a given point set). \pre at least one point.
     std::uint32_t nearest(const Vec3& p) const;
-    //! Indices of the points within `radius` of p (inclusive), ascending.
-    std::vector<std::uint32_t> within(const Vec3& p, double radius) const;
 
 private:
     struct Impl;
