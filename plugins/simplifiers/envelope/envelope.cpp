@@ -16,10 +16,11 @@
 #include "meshdiff/geometry.h"
 #include "meshdiff/params.h"
 #include "meshdiff/projection_bound.h"
+#include "meshdiff/closest_point.h"
 #include "meshdiff/triangle_bvh.h"
 #include "orientation_check.h"
+#include "plane_quadric.h"
 #include "point_triangle.h"
-#include "quadric.h"
 
 namespace meshdiff::envelope {
 namespace {
@@ -27,6 +28,7 @@ namespace {
 using bounded::CollapsePlan;
 using bounded::DynamicMesh;
 using bounded::point_triangle_sq;
+using simplifier_common::Quadric;
 
 constexpr std::uint32_t none = ~0u;
 //! The current faces an input face's bound relies on (none = unused slot).
@@ -305,20 +307,20 @@ SimplifyResult simplify(const TriangleMesh& input, const Settings& settings, Pro
     Bounds bounds(input, mesh, settings);
     const double min_cos = std::cos(settings.max_normal_change_deg * std::numbers::pi / 180.0);
 
-    std::vector<bounded::Quadric> quadric(input.n_vertices());
+    std::vector<Quadric> quadric(input.n_vertices());
     for (const Face& f : input.faces) {
         const Vec3& p = input.positions[f[0]];
         const Vec3 n = bounded::triangle_normal(p, input.positions[f[1]], input.positions[f[2]]);
         const double twice_area = norm(n);
         if (!(twice_area > 0))
             continue;
-        const bounded::Quadric q = bounded::Quadric::plane(n / twice_area, p, twice_area * 0.5);
+        const Quadric q = Quadric::plane(n / twice_area, p, twice_area * 0.5);
         for (std::uint32_t v : f) quadric[v] += q;
     }
     auto cost = [&](std::uint32_t u, std::uint32_t v) {
-        bounded::Quadric q = quadric[u];
+        Quadric q = quadric[u];
         q += quadric[v];
-        return std::max(0.0, q(input.positions[v]));
+        return std::max(0.0, q.expanded(input.positions[v]));
     };
 
     std::vector<std::uint32_t> stamp(input.n_vertices(), 0);
