@@ -19,13 +19,14 @@ namespace {
 
 Registry& registry()
 {
-    static Registry* reg = [] {
-        auto* r = new Registry;
-        r->load_directory(test::plugin_dir());
-        r->load_directory(test::fixture_metric_dir());
-        return r;
+    static Registry reg;
+    static const bool loaded = [] {
+        reg.load_directory(test::plugin_dir());
+        reg.load_directory(test::fixture_metric_dir());
+        return true;
     }();
-    return *reg;
+    (void)loaded;
+    return reg;
 }
 
 engine::CompareOutput compare_spheres(const std::vector<std::string>& metrics,
