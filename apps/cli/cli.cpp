@@ -89,9 +89,8 @@ namespace {
 
 const std::vector<Command>& commands()
 {
-    static const std::vector<Command> all = {plugins_command(),  info_command(),
-                                             compare_command(),  simplify_command(),
-                                             study_command(),    render_command(),
+    static const std::vector<Command> all = {plugins_command(),  info_command(),  compare_command(),
+                                             simplify_command(), study_command(), render_command(),
                                              demo_command()};
     return all;
 }

@@ -123,15 +123,15 @@ Command compare_command()
             [](po::options_description& d) {
                 d.add_options()("metrics", po::value<std::string>(),
                                 "comma-separated metric ids or short names (default: every "
-                                "metric plugin)")(
-                    "both-directions", po::bool_switch(), "also OTHER as base, under \"reverse\"")(
+                                "metric plugin)")("both-directions", po::bool_switch(),
+                                                  "also OTHER as base, under \"reverse\"")(
                     "report", po::value<std::string>(), "write the JSON report to FILE")(
                     "csv", po::value<std::string>(), "write one row per BASE vertex to FILE")(
                     "fields", po::value<std::string>(),
                     "write BASE with every field as PLY to FILE")(
                     "seed", po::value<std::uint64_t>()->default_value(0),
-                    "seed of every random sampling")(
-                    "bins", po::value<int>()->default_value(64), "histogram bins in the report")(
+                    "seed of every random sampling")("bins", po::value<int>()->default_value(64),
+                                                     "histogram bins in the report")(
                     "images", po::value<std::string>(),
                     "write the figures (triptychs, colour bars, histograms, side by side, "
                     "overlay) to DIR");

@@ -11,8 +11,9 @@ Command info_command()
     return {.name = "info",
             .synopsis = "info MESH [--json]",
             .summary = "counts, topology, area and volume of one mesh (file or gen: URI)",
-            .examples = "  meshdiff info ../shared/data/bun_zipper.ply\n"
-                        "  meshdiff info 'gen:torus?major=2&minor=0.5' --json\n",
+            .examples =
+                "  meshdiff info ../shared/data/bun_zipper.ply\n"
+                "  meshdiff info 'gen:torus?major=2&minor=0.5' --json\n",
             .n_args = 1,
             .args_text = "one MESH",
             .add_options =

@@ -62,31 +62,31 @@ int run_simplify_command(Registry& reg, const Invocation& in, std::ostream& out)
 
 Command simplify_command()
 {
-    return {.name = "simplify",
-            .synopsis = "simplify IN OUT --method ID (--faces N | --ratio R | --max-error E)",
-            .summary = "one HMR method on one mesh",
-            .examples = "  meshdiff simplify cow.off cow_1000.off --method quadric --faces 1000\n"
-                        "  meshdiff simplify bunny.ply b.ply --method envelope --max-error 0.5%diag\n"
-                        "  meshdiff simplify in.obj out.obj --method jade --ratio 0.1 --report s.json\n",
-            .n_args = 2,
-            .args_text = "IN and OUT",
-            .add_options =
-                [](po::options_description& d) {
-                    d.add_options()("method", po::value<std::string>(),
-                                    "simplifier id or short name")(
-                        "faces", po::value<double>(), "target face count")(
-                        "ratio", po::value<double>(),
-                        "target fraction of the input faces, in (0, 1]")(
-                        "max-error", po::value<std::string>(),
-                        "error bound, mesh units or a percentage of the diagonal (0.5%diag)")(
-                        "report", po::value<std::string>(), "write the JSON summary to FILE");
-                },
-            .kinds =
-                [](const Invocation&) {
-                    return std::vector{ComponentKind::Reader, ComponentKind::Writer,
-                                       ComponentKind::Metric, ComponentKind::Simplifier};
-                },
-            .run = run_simplify_command};
+    return {
+        .name = "simplify",
+        .synopsis = "simplify IN OUT --method ID (--faces N | --ratio R | --max-error E)",
+        .summary = "one HMR method on one mesh",
+        .examples =
+            "  meshdiff simplify cow.off cow_1000.off --method quadric --faces 1000\n"
+            "  meshdiff simplify bunny.ply b.ply --method envelope --max-error 0.5%diag\n"
+            "  meshdiff simplify in.obj out.obj --method jade --ratio 0.1 --report s.json\n",
+        .n_args = 2,
+        .args_text = "IN and OUT",
+        .add_options =
+            [](po::options_description& d) {
+                d.add_options()("method", po::value<std::string>(), "simplifier id or short name")(
+                    "faces", po::value<double>(), "target face count")(
+                    "ratio", po::value<double>(), "target fraction of the input faces, in (0, 1]")(
+                    "max-error", po::value<std::string>(),
+                    "error bound, mesh units or a percentage of the diagonal (0.5%diag)")(
+                    "report", po::value<std::string>(), "write the JSON summary to FILE");
+            },
+        .kinds =
+            [](const Invocation&) {
+                return std::vector{ComponentKind::Reader, ComponentKind::Writer,
+                                   ComponentKind::Metric, ComponentKind::Simplifier};
+            },
+        .run = run_simplify_command};
 }
 
 }  // namespace meshdiff::cli

@@ -88,7 +88,8 @@ int run_demo_command(Registry& reg, const Invocation& in, std::ostream& out)
         << engine::format_summary(engine::mesh_summary(reg, iso, "gen:isosurface"));
     out << "\n$ meshdiff study (" << spec.methods.size() << " methods) --out " << dir.string()
         << "\n";
-    const engine::StudyOutput r = engine::run_study(reg, spec, dir, in.threads, in.quiet, std::cerr);
+    const engine::StudyOutput r =
+        engine::run_study(reg, spec, dir, in.threads, in.quiet, std::cerr);
     out << "\n" << engine::study_tables_markdown(spec, r.rows);
     out << "wrote " << r.files.size() << " files to " << dir.string() << ": open "
         << (dir / "index.html").string() << "\n";
@@ -101,8 +102,9 @@ Command study_command()
 {
     return {.name = "study",
             .synopsis = "study SPEC.json --out DIR",
-            .summary = "simplifiers x levels x metrics: results.csv, tables.md, figures and "
-                       "index.html (cached: a rerun redoes only what changed)",
+            .summary =
+                "simplifiers x levels x metrics: results.csv, tables.md, figures and "
+                "index.html (cached: a rerun redoes only what changed)",
             .examples = "  meshdiff study examples/paper-foot.json --out foot-study\n",
             .n_args = 1,
             .args_text = "one SPEC.json",
@@ -118,8 +120,9 @@ Command demo_command()
 {
     return {.name = "demo",
             .synopsis = "demo [--out DIR] [--quick]",
-            .summary = "the main job on built-in data: every simplifier on the built-in "
-                       "isosurface, every metric; tables, figures, index.html (meshdiff-demo/)",
+            .summary =
+                "the main job on built-in data: every simplifier on the built-in "
+                "isosurface, every metric; tables, figures, index.html (meshdiff-demo/)",
             .examples = "  meshdiff demo\n  meshdiff demo --quick --out /tmp/demo\n",
             .n_args = 0,
             .args_text = "no arguments",

@@ -36,7 +36,6 @@ void prefault_heap(std::size_t bytes, int threads)
     std::free(const_cast<char*>(p));
 }
 
-
 void prefault_for_inputs(const std::vector<std::string>& paths, int threads)
 {
     const char* tunables = std::getenv("GLIBC_TUNABLES");

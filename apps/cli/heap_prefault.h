@@ -21,7 +21,6 @@ namespace meshdiff::cli {
 //! nothing for threads == 1 (the same work either way) or when the allocation fails.
 void prefault_heap(std::size_t bytes, int threads);
 
-
 //! The heap a compare of these input files touches, prefaulted when the executable's malloc
 //! settings (cli.h's malloc_tunables) are in force; nothing otherwise. The meshes, pairs and
 //! fields of a run take about 2-3 times the input files' bytes (the 28 MB 1M/100k PLY pair: 71

@@ -20,8 +20,8 @@ std::vector<NumberRow> numbers_model(const engine::Report& report)
             }
         }
         for (const MetricColumn& c : columns) {
-            rows.push_back({m.key, c.label, engine::format_value(m.value(c.path), "%.6g"), c.unit,
-                            c.better});
+            rows.push_back(
+                {m.key, c.label, engine::format_value(m.value(c.path), "%.6g"), c.unit, c.better});
         }
     }
     return rows;

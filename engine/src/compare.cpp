@@ -104,8 +104,8 @@ void run_metrics(Registry& reg, const Comparison& cmp, const std::vector<Planned
         const ComponentInfo& info = *plan[i].info;
         const auto t0 = std::chrono::steady_clock::now();
         MetricResult& r = results[i];
-        r = Registry::invoke(info,
-                             [&] { return reg.metric(info).compute(cmp, plan[i].params, progress); });
+        r = Registry::invoke(
+            info, [&] { return reg.metric(info).compute(cmp, plan[i].params, progress); });
         seconds[i] = seconds_since(t0);
         for (const auto& [key, last] : last_user) {
             if (release_cached && last == k) {
@@ -135,11 +135,10 @@ void run_metrics(Registry& reg, const Comparison& cmp, const std::vector<Planned
                         field.field.location == Location::Vertex ? areas : no_weights;
                     if (!field.report_key.empty()) {
                         // A field nobody exports lends its storage to its own statistics.
-                        stats[f] = keep_fields
-                                       ? summarize(field.field.values, weights,
-                                                   default_overflow_threshold, s.bins)
-                                       : summarize(std::move(field.field.values), weights,
-                                                   default_overflow_threshold, s.bins);
+                        stats[f] = keep_fields ? summarize(field.field.values, weights,
+                                                           default_overflow_threshold, s.bins)
+                                               : summarize(std::move(field.field.values), weights,
+                                                           default_overflow_threshold, s.bins);
                     }
                     if (!keep_fields) {
                         std::vector<double>().swap(field.field.values);
@@ -192,7 +191,8 @@ CompareOutput run_compare(Registry& reg, const CompareSettings& s, Progress& pro
 CompareOutput compare_meshes(Registry& reg, TriangleMesh base, const TriangleMesh& other,
                              const CompareSettings& s, Progress& progress, double load_seconds)
 {
-    const std::vector<Planned> plan = plan_metrics(reg, selected_metrics(reg, s.metrics), s.overrides);
+    const std::vector<Planned> plan =
+        plan_metrics(reg, selected_metrics(reg, s.metrics), s.overrides);
     CompareOutput out;
     Report& report = out.report;
     report.tool_version = std::string(version());

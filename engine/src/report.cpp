@@ -170,8 +170,7 @@ MeshSummary summary_from_json(const json& j, const std::string& where)
         } else if (k == "has_colors") {
             s.has_colors = v.get<bool>();
         } else {
-            s.measures.push_back(
-                {k, read_number(v, where + "." + k), v.is_number_integer()});
+            s.measures.push_back({k, read_number(v, where + "." + k), v.is_number_integer()});
         }
     }
     return s;

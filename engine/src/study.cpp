@@ -33,7 +33,6 @@ namespace meshdiff::engine {
 namespace fs = std::filesystem;
 using json = nlohmann::ordered_json;
 
-
 namespace {
 
 // ---- cache keys ---------------------------------------------------------------------------

@@ -202,10 +202,10 @@ Table measure_table(const StudyGroup& g)
         for (const auto& [id, x] : measures) {
             const MetricReport* m = r.report.metric(id);
             row.push_back(format_value(m ? m->value(x.key + "." + side) : std::nullopt));
-            row.push_back(reference ? ""
-                                    : format_value(m ? m->value(x.key + ".change_pct")
-                                                     : std::nullopt,
-                                                   "%+.3f"));
+            row.push_back(
+                reference
+                    ? ""
+                    : format_value(m ? m->value(x.key + ".change_pct") : std::nullopt, "%+.3f"));
         }
         return row;
     };
@@ -345,7 +345,6 @@ double plotted_error(const StudyRow& r, std::string& name)
     return value;
 }
 
-
 void write_index_html(const StudySpec& spec, const std::vector<StudyRow>& rows,
                       const std::vector<StudyFigure>& figures,
                       const std::vector<std::string>& plots, const fs::path& out)
@@ -396,6 +395,5 @@ void write_index_html(const StudySpec& spec, const std::vector<StudyRow>& rows,
          "});\n</script>\n</body>\n</html>\n";
     write_file_atomic(out, h);
 }
-
 
 }  // namespace meshdiff::engine

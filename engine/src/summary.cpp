@@ -31,8 +31,8 @@ std::vector<std::pair<std::string, double>> side_scalars(
 
 std::string stats_line(const std::string& label, const Stats& s)
 {
-    std::string out = label + ": mean " + format_value(s.count ? s.mean : NAN, "%.6g") +
-                      "  rms " + format_value(s.count ? s.rms : NAN, "%.6g") + "  max " +
+    std::string out = label + ": mean " + format_value(s.count ? s.mean : NAN, "%.6g") + "  rms " +
+                      format_value(s.count ? s.rms : NAN, "%.6g") + "  max " +
                       format_value(s.count ? s.max : NAN, "%.6g") + "  p95 " +
                       format_value(s.count ? s.p95 : NAN, "%.6g") + "  (n " +
                       std::to_string(s.count);
@@ -119,13 +119,11 @@ MeshSummary mesh_summary(Registry& reg, const TriangleMesh& mesh, const std::str
             scalars = side_scalars(known->at(info->id), side);
         } else {
             const Comparison cmp(mesh, mesh);
-            scalars = side_scalars(Registry::invoke(*info,
-                                                    [&] {
-                                                        return metric.compute(cmp, params,
-                                                                              Progress::none());
-                                                    })
-                                       .scalars,
-                                   "base");
+            scalars = side_scalars(
+                Registry::invoke(*info,
+                                 [&] { return metric.compute(cmp, params, Progress::none()); })
+                    .scalars,
+                "base");
         }
         for (const SummaryEntry& e : declared.mesh_summary) {
             for (const auto& [k, v] : scalars) {

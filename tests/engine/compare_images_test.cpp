@@ -198,7 +198,7 @@ TEST(CompareImages, OverflowIsLeftOutOfTheRangeAndCountedInTheLegend)
     // The range is that of the finite, non-overflowed values: 0..6.
     const MappingOutput mapped =
         engine::apply_mapping(reg, engine::choose_mapping(reg, "", FieldKind::Magnitude), {},
-                           {.mesh = result.base, .field = f});
+                              {.mesh = result.base, .field = f});
     EXPECT_EQ(mapped.range.lo, 0);
     EXPECT_EQ(mapped.range.hi, 6);
     EXPECT_NE(svg.find(">6</text>"), std::string::npos);

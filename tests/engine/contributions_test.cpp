@@ -115,8 +115,7 @@ TEST(Contributions, MeasuresMakeTableTwoAndInputSummariesComeFromDeclaringMetric
     const std::string tables = engine::study_tables_markdown(spec, {row});
     EXPECT_NE(tables.find("(Table 2)"), std::string::npos) << tables;
     EXPECT_NE(tables.find("volume (eq. 6) change %"), std::string::npos) << tables;
-    EXPECT_NE(tables.find("| reference | " + engine::format_value(area) + " |"),
-              std::string::npos)
+    EXPECT_NE(tables.find("| reference | " + engine::format_value(area) + " |"), std::string::npos)
         << tables;
 }
 

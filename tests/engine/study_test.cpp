@@ -148,9 +148,11 @@ TEST(StudySpec, ShippedExamplesParse)
 TEST(Study, RunsEveryCombinationAndCachesThem)
 {
     const fs::path dir = test::temp_dir();
-    const engine::StudySpec spec = engine::parse_study_spec(small_spec, dir / "spec.json", registry());
+    const engine::StudySpec spec =
+        engine::parse_study_spec(small_spec, dir / "spec.json", registry());
     std::ostringstream log;
-    const engine::StudyOutput first = engine::run_study(registry(), spec, dir / "out", 0, false, log);
+    const engine::StudyOutput first =
+        engine::run_study(registry(), spec, dir / "out", 0, false, log);
     ASSERT_EQ(first.rows.size(), 4u);
     EXPECT_NE(log.str().find("study: 4/4 combinations done"), std::string::npos) << log.str();
     for (const auto& r : first.rows) {
@@ -166,7 +168,8 @@ TEST(Study, RunsEveryCombinationAndCachesThem)
     EXPECT_EQ(first.rows[1].method, "meshopt");
     EXPECT_EQ(first.rows[2].level, "ratio 0.1");
 
-    const engine::StudyOutput again = engine::run_study(registry(), spec, dir / "out", 0, true, log);
+    const engine::StudyOutput again =
+        engine::run_study(registry(), spec, dir / "out", 0, true, log);
     for (std::size_t i = 0; i < again.rows.size(); ++i) {
         EXPECT_TRUE(again.rows[i].simplify_cached);
         EXPECT_TRUE(again.rows[i].compare_cached);
@@ -178,7 +181,8 @@ TEST(Study, RunsEveryCombinationAndCachesThem)
     edited["levels"].push_back({{"faces", 200}});
     const engine::StudySpec spec2 =
         engine::parse_study_spec(edited.dump(), dir / "spec.json", registry());
-    const engine::StudyOutput third = engine::run_study(registry(), spec2, dir / "out", 0, true, log);
+    const engine::StudyOutput third =
+        engine::run_study(registry(), spec2, dir / "out", 0, true, log);
     ASSERT_EQ(third.rows.size(), 6u);
     for (std::size_t i = 0; i < 6; ++i) {
         EXPECT_EQ(third.rows[i].simplify_cached, i < 4) << i;
@@ -188,7 +192,8 @@ TEST(Study, RunsEveryCombinationAndCachesThem)
 TEST(Study, CsvAndTablesCarryTheReportNumbers)
 {
     const fs::path dir = test::temp_dir();
-    const engine::StudySpec spec = engine::parse_study_spec(small_spec, dir / "spec.json", registry());
+    const engine::StudySpec spec =
+        engine::parse_study_spec(small_spec, dir / "spec.json", registry());
     std::ostringstream log;
     const engine::StudyOutput out = engine::run_study(registry(), spec, dir / "out", 1, true, log);
     const auto csv = read_csv(test::read_bytes(dir / "out" / "results.csv"));
@@ -262,7 +267,8 @@ TEST(StudyPage, RendersInHeadlessChromiumWithEveryImageLoaded)
     nlohmann::json spec_json = nlohmann::json::parse(small_spec);
     spec_json["images"] = {{"size", {320, 260}}};
     spec_json["levels"] = nlohmann::json::array({{{"faces", 400}}});
-    const engine::StudySpec spec = engine::parse_study_spec(spec_json.dump(), dir / "s.json", registry());
+    const engine::StudySpec spec =
+        engine::parse_study_spec(spec_json.dump(), dir / "s.json", registry());
     std::ostringstream log;
     engine::run_study(registry(), spec, dir / "out", 0, true, log);
     const fs::path dom = dir / "dom.html";
@@ -285,7 +291,8 @@ TEST(StudyPage, RendersInHeadlessChromiumWithEveryImageLoaded)
 TEST(Study, NumbersMatchASeparateCompareRun)
 {
     const fs::path dir = test::temp_dir();
-    const engine::StudySpec spec = engine::parse_study_spec(small_spec, dir / "spec.json", registry());
+    const engine::StudySpec spec =
+        engine::parse_study_spec(small_spec, dir / "spec.json", registry());
     std::ostringstream log;
     const engine::StudyOutput out = engine::run_study(registry(), spec, dir / "out", 0, true, log);
     for (const engine::StudyRow& row : out.rows) {
@@ -299,7 +306,8 @@ TEST(Study, NumbersMatchASeparateCompareRun)
             0)
             << e.str();
         const auto separate = nlohmann::ordered_json::parse(test::read_bytes(report));
-        EXPECT_EQ(separate["metrics"], engine::to_json(row.report)["metrics"]) << row.method << " " << row.level;
+        EXPECT_EQ(separate["metrics"], engine::to_json(row.report)["metrics"])
+            << row.method << " " << row.level;
     }
 }
 
@@ -312,14 +320,16 @@ TEST(Study, AFailedRunKeepsEveryFinishedCombination)
     }
     nlohmann::json j = nlohmann::json::parse(small_spec);
     j["precomputed"] = {{{"dataset", "sphere"}, {"method", "late"}, {"mesh", late.string()}}};
-    const engine::StudySpec spec = engine::parse_study_spec(j.dump(), dir / "spec.json", registry());
+    const engine::StudySpec spec =
+        engine::parse_study_spec(j.dump(), dir / "spec.json", registry());
     std::ostringstream log;
     // One thread: the four method combinations finish before the precomputed one fails.
     EXPECT_THROW(engine::run_study(registry(), spec, dir / "out", 1, true, log), IOError);
     {
         std::ofstream(late) << "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
     }
-    const engine::StudyOutput again = engine::run_study(registry(), spec, dir / "out", 1, true, log);
+    const engine::StudyOutput again =
+        engine::run_study(registry(), spec, dir / "out", 1, true, log);
     ASSERT_EQ(again.rows.size(), 5u);
     for (std::size_t i = 0; i < 4; ++i) {
         EXPECT_TRUE(again.rows[i].simplify_cached) << i;

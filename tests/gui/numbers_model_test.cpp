@@ -19,8 +19,8 @@ TEST(NumbersModel, ShowsWhatEveryMetricDeclaresForTheGuiIncludingAFixturePlugin)
     reg.load_directory(test::fixture_metric_dir());
     engine::CompareSettings s;
     s.metrics = {"distance", "fixture_normal_deviation"};
-    const auto out = engine::compare_meshes(reg, shapes::icosphere(1, 3),
-                                            shapes::icosphere(1.02, 2), s);
+    const auto out =
+        engine::compare_meshes(reg, shapes::icosphere(1, 3), shapes::icosphere(1.02, 2), s);
     const auto rows = gui::numbers_model(out.report);
     auto find = [&](const std::string& label) {
         return std::find_if(rows.begin(), rows.end(),

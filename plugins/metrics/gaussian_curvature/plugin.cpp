@@ -9,8 +9,7 @@ namespace {
 
 using namespace meshdiff;
 
-const curvature::FieldNaming naming{"gaussian_curvature", "Gaussian curvature", "1/length^2",
-                                    true};
+const curvature::FieldNaming naming{"gaussian_curvature", "Gaussian curvature", "1/length^2", true};
 
 class GaussianCurvatureMetric final : public Metric
 {

@@ -31,10 +31,18 @@ void add_counts(MetricResult& r, const std::string& side, const topology::Topolo
 }
 
 //! The counts of a MeshSummary (DESIGN §4), in its order; vertices and faces come from core.
-const char* const summary_counts[] = {
-    "edges",          "components",         "boundary_edges",        "boundary_loops",
-    "euler_characteristic", "genus",        "closed_components",     "non_manifold_edges",
-    "non_manifold_vertices", "degenerate_faces", "unreferenced_vertices", "inconsistent_edges"};
+const char* const summary_counts[] = {"edges",
+                                      "components",
+                                      "boundary_edges",
+                                      "boundary_loops",
+                                      "euler_characteristic",
+                                      "genus",
+                                      "closed_components",
+                                      "non_manifold_edges",
+                                      "non_manifold_vertices",
+                                      "degenerate_faces",
+                                      "unreferenced_vertices",
+                                      "inconsistent_edges"};
 
 class TopologyMetric final : public Metric
 {
@@ -46,7 +54,8 @@ public:
             c.mesh_summary.push_back({key, true});
         }
         for (const char* side : {"base", "other"}) {
-            for (const char* key : {"components", "genus", "boundary_loops", "non_manifold_edges"}) {
+            for (const char* key :
+                 {"components", "genus", "boundary_loops", "non_manifold_edges"}) {
                 c.summary.push_back({std::string(side) + "." + key, key, "", Better::Neither});
             }
         }

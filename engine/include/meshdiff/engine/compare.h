@@ -66,5 +66,4 @@ void declare_contributions(Registry& registry, Report& report, const ParamOverri
 //! The CSV of DESIGN §4: `vertex,x,y,z,` then one column per field, 17 significant digits.
 std::string fields_csv(const TriangleMesh& base, const std::vector<ScalarField>& fields);
 
-
 }  // namespace meshdiff::engine

@@ -74,7 +74,7 @@ struct ReportSettings
     std::uint64_t seed = 0;
     int threads = 0;
     int bins = 64;
-    std::vector<std::string> metrics;                          //!< ids, report order
+    std::vector<std::string> metrics;                           //!< ids, report order
     std::vector<std::pair<std::string, std::string>> versions;  //!< id -> version
     std::vector<std::pair<std::string, ParamValue>> params;     //!< "ID.key" -> effective value
 };
