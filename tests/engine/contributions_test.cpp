@@ -41,6 +41,19 @@ engine::CompareOutput compare_spheres(const std::vector<std::string>& metrics,
                                   s);
 }
 
+//! tables.md of a study with one row: this report.
+std::string tables_of(const engine::Report& report)
+{
+    engine::StudySpec spec;
+    spec.name = "fixture";
+    engine::StudyRow row;
+    row.dataset = "sphere";
+    row.method = "coarser";
+    row.level = "l";
+    row.report = report;
+    return engine::study_tables_markdown(spec, {row});
+}
+
 }  // namespace
 
 TEST(Contributions, FixtureMetricReachesReportSummaryAndTables)
@@ -68,14 +81,7 @@ TEST(Contributions, FixtureMetricReachesReportSummaryAndTables)
     EXPECT_NE(summary.find("hausdorff.symmetric.upper: "), std::string::npos) << summary;
 
     // The study's quality table has its declared columns, with its value.
-    engine::StudySpec spec;
-    spec.name = "fixture";
-    engine::StudyRow row;
-    row.dataset = "sphere";
-    row.method = "coarser";
-    row.level = "l";
-    row.report = out.report;
-    const std::string tables = engine::study_tables_markdown(spec, {row});
+    const std::string tables = tables_of(out.report);
     EXPECT_NE(tables.find("normal deviation avg (degrees)"), std::string::npos) << tables;
     EXPECT_NE(tables.find("normal deviation max (degrees)"), std::string::npos) << tables;
     EXPECT_NE(tables.find(engine::format_value(mean)), std::string::npos) << tables;
@@ -105,14 +111,7 @@ TEST(Contributions, MeasuresMakeTableTwoAndInputSummariesComeFromDeclaringMetric
     const double area = *out.report.base.value("area");
     EXPECT_NEAR(area, 4 * M_PI, 0.1);  // icosphere of radius 1, 1280 faces
     EXPECT_EQ(area, *out.report.metric("area_volume")->value("area.base"));
-    engine::StudySpec spec;
-    spec.name = "t";
-    engine::StudyRow row;
-    row.dataset = "sphere";
-    row.method = "coarser";
-    row.level = "l";
-    row.report = out.report;
-    const std::string tables = engine::study_tables_markdown(spec, {row});
+    const std::string tables = tables_of(out.report);
     EXPECT_NE(tables.find("(Table 2)"), std::string::npos) << tables;
     EXPECT_NE(tables.find("volume (eq. 6) change %"), std::string::npos) << tables;
     EXPECT_NE(tables.find("| reference | " + engine::format_value(area) + " |"), std::string::npos)

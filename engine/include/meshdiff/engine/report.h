@@ -51,7 +51,7 @@ struct Interval
 //! \brief What one metric reported for one direction.
 struct MetricReport
 {
-    std::string id;   //!< "metric.distance"
+    std::string id;   //!< the full id, "metric.NAME"
     std::string key;  //!< its object under "metrics": the short name
     std::vector<std::pair<std::string, Stats>> stats;     //!< report key -> Stats, field order
     std::vector<std::pair<std::string, double>> scalars;  //!< dotted path -> value
