@@ -13,7 +13,7 @@ find_library(MESHDIFF_IMGUI_LIBRARY imgui REQUIRED)
 find_library(MESHDIFF_STB_LIBRARY stb REQUIRED)
 # Debian's libimgui-dev ships the backends as sources only.
 set(imgui_backends /usr/share/doc/libimgui-dev/examples/backends)
-add_executable(meshdiff-gui main.cpp app.cpp
+add_executable(meshdiff-gui main.cpp app.cpp app_views.cpp app_panels.cpp app_loop.cpp view_target.cpp
   ${imgui_backends}/imgui_impl_glfw.cpp ${imgui_backends}/imgui_impl_opengl3.cpp)
 target_include_directories(meshdiff-gui SYSTEM PRIVATE /usr/include/imgui
   /usr/include/imgui/backends)

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The ImGui/GLFW host. Everything it computes goes through the CLI library (run_compare's
-// engine, run_simplify, apply_mapping, fields_csv), so its numbers and exports are the CLI's.
+// The ImGui/GLFW host. Everything it computes goes through the engine (compare_meshes,
+// run_simplify, apply_mapping, fields_csv), so its numbers and exports are the CLI's.
 #pragma once
 
 #include <string>
