@@ -198,7 +198,6 @@ std::optional<Invocation> parse(const Command& c, const std::vector<std::string>
     po::positional_options_description pos;
     pos.add("args", -1);
     Invocation in;
-    in.command = c.name;
     try {
         po::store(po::command_line_parser(args).options(parsed_options).positional(pos).run(),
                   in.vm);

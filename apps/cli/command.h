@@ -33,7 +33,6 @@ struct UsageError : std::runtime_error
 //! parsed command options.
 struct Invocation
 {
-    std::string command;
     std::vector<std::string> args;
     std::vector<std::string> plugin_dirs;
     ParamOverrides overrides;

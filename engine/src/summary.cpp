@@ -31,11 +31,10 @@ std::vector<std::pair<std::string, double>> side_scalars(
 
 std::string stats_line(const std::string& label, const Stats& s)
 {
-    std::string out = label + ": mean " + format_value(s.count ? s.mean : NAN, "%.6g") + "  rms " +
-                      format_value(s.count ? s.rms : NAN, "%.6g") + "  max " +
-                      format_value(s.count ? s.max : NAN, "%.6g") + "  p95 " +
-                      format_value(s.count ? s.p95 : NAN, "%.6g") + "  (n " +
-                      std::to_string(s.count);
+    // A Stats over no values has no numbers (DESIGN §3): "–", never 0.
+    auto number = [&](double v) { return format_value(s.count ? v : NAN, "%.6g"); };
+    std::string out = label + ": mean " + number(s.mean) + "  rms " + number(s.rms) + "  max " +
+                      number(s.max) + "  p95 " + number(s.p95) + "  (n " + std::to_string(s.count);
     if (s.overflow > 0) {
         out += ", overflow " + std::to_string(s.overflow);
     }

@@ -56,7 +56,10 @@ public:
         for (const char* side : {"base", "other"}) {
             for (const char* key :
                  {"components", "genus", "boundary_loops", "non_manifold_edges"}) {
-                c.summary.push_back({std::string(side) + "." + key, key, "", Better::Neither});
+                c.summary.push_back(
+                    {std::string(side) + "." + key,
+                     std::string(side == std::string("base") ? "BASE " : "OTHER ") + key, "",
+                     Better::Neither});
             }
         }
         c.gui = c.summary;

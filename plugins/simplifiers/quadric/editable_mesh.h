@@ -301,6 +301,23 @@ protected:
         return token_;
     }
 
+    //! Calls f(n) once for each distinct neighbour n of v, in corner order (the order every
+    //! schedule's results depend on). Uses a fresh token: f must not call it again.
+    template <class F>
+    void for_each_neighbour(std::uint32_t v, F&& f)
+    {
+        const std::uint32_t t = new_token();
+        for_corners(v, [&](std::uint32_t c) {
+            for (int o = 1; o <= 2; ++o) {
+                const std::uint32_t n = corner_vertex(c, o);
+                if (hot_[n].mark != t) {
+                    hot_[n].mark = t;
+                    f(n);
+                }
+            }
+        });
+    }
+
     //! Boundary and non-manifold flags, and the boundary constraint planes (GH §6.2).
     void classify_vertices()
     {
@@ -602,17 +619,8 @@ protected:
         if (!ring && !memoryless_)
             return;
 
-        const std::uint32_t t = new_token();
         ring_.clear();
-        for_corners(s, [&](std::uint32_t c) {
-            for (int o = 1; o <= 2; ++o) {
-                const std::uint32_t n = corner_vertex(c, o);
-                if (hot_[n].mark != t) {
-                    hot_[n].mark = t;
-                    ring_.push_back(n);
-                }
-            }
-        });
+        for_each_neighbour(s, [&](std::uint32_t n) { ring_.push_back(n); });
         if (memoryless_) {
             rebuild_quadric(s);
             for (std::uint32_t n : ring_) rebuild_quadric(n);

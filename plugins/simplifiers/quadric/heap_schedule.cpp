@@ -99,20 +99,13 @@ private:
     //! Recomputes v's cheapest edge over its whole ring.
     void update_full(std::uint32_t v)
     {
-        const std::uint32_t t = new_token();
         std::uint32_t best = nil;
         EdgeEval best_eval;
-        for_corners(v, [&](std::uint32_t c) {
-            for (int o = 1; o <= 2; ++o) {
-                const std::uint32_t n = corner_vertex(c, o);
-                if (hot_[n].mark == t)
-                    continue;
-                hot_[n].mark = t;
-                const EdgeEval e = evaluate(v, n);
-                if (e.cost < best_eval.cost) {
-                    best_eval = e;
-                    best = n;
-                }
+        for_each_neighbour(v, [&](std::uint32_t n) {
+            const EdgeEval e = evaluate(v, n);
+            if (e.cost < best_eval.cost) {
+                best_eval = e;
+                best = n;
             }
         });
         stalled_[v] = 0;
@@ -123,18 +116,11 @@ private:
     //! park v until a collapse next to it changes its neighbourhood.
     void reconsider(std::uint32_t v)
     {
-        const std::uint32_t t = new_token();
         candidates_.clear();
-        for_corners(v, [&](std::uint32_t c) {
-            for (int o = 1; o <= 2; ++o) {
-                const std::uint32_t n = corner_vertex(c, o);
-                if (hot_[n].mark == t)
-                    continue;
-                hot_[n].mark = t;
-                const EdgeEval e = evaluate(v, n);
-                if (e.cost < infinite)
-                    candidates_.push_back({e, n});
-            }
+        for_each_neighbour(v, [&](std::uint32_t n) {
+            const EdgeEval e = evaluate(v, n);
+            if (e.cost < infinite)
+                candidates_.push_back({e, n});
         });
         std::sort(candidates_.begin(), candidates_.end(), [](const auto& a, const auto& b) {
             return a.first.cost < b.first.cost ||
