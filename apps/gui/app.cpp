@@ -31,7 +31,15 @@ App::App(const AppOptions& o, GLFWwindow* window) : window_(window), options_(o)
     Session s;
     s.base = o.base;
     s.other = o.other;
-    s.metrics = o.metrics.empty() ? std::vector<std::string>{"distance"} : o.metrics;
+    s.metrics = o.metrics;
+    if (s.metrics.empty()) {
+        try {
+            s.metrics = engine::interactive_default_metrics(reg_, o.overrides);
+        } catch (const Error& e) {
+            // A bad `--set` for a metric: the first comparison reports it in the status line.
+            std::cout << "meshdiff-gui: warning: " << e.what() << std::endl;
+        }
+    }
     s.overrides = o.overrides;
     s.field = o.field;
     s.mapping = o.mapping;

@@ -193,7 +193,7 @@ int main(int argc, char** argv)
     hausdorff::Settings s{.tolerance = tol, .threads = threads, .face_bounds = true};
     t = clock_type::now();
     c = cpu_seconds();
-    const hausdorff::OneSided ab = hausdorff::one_sided(base, cmp.other_index(), &cmp.pairs(), s);
+    const hausdorff::OneSided ab = hausdorff::one_sided(base, cmp.other_index(), cmp.pairs(), s);
     print("base_to_other", ab, seconds_since(t), cpu_seconds() - c);
     s.face_bounds = false;
     t = clock_type::now();

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "meshdiff/errors.h"
+#include "uninitialized_allocator.h"
 #include "meshdiff/geometry.h"
 
 namespace meshdiff {
@@ -34,8 +35,9 @@ struct Side
     std::unique_ptr<TriangleBvh> index;
     Lazy<std::vector<Vec3>> vertex_normals, face_normals;
     Lazy<std::vector<double>> vertex_areas;
-    // Pairs of this side's vertices on the other side, per NormalCheck.
-    Lazy<ClosestPoints> pairs[2];
+    // Pairs of this side's vertices on the other side, per NormalCheck: filled in parallel, so
+    // left uninitialised until then (UninitializedAllocator).
+    Lazy<std::vector<ClosestPoint, UninitializedAllocator<ClosestPoint>>> pairs[2];
 };
 
 // One entry of Comparison::cached(): its own once_flag, so that a slow `make` blocks only the
@@ -135,16 +137,19 @@ const std::vector<double>& Comparison::base_vertex_areas() const
     return s.vertex_areas.get([&] { return vertex_areas(*s.mesh, threads_); });
 }
 
-const ClosestPoints& Comparison::pairs(NormalCheck check, Progress& progress) const
+std::span<const ClosestPoint> Comparison::pairs(NormalCheck check, Progress& progress) const
 {
     Side& s = shared_->sides[flipped_ ? 1 : 0];
     return s.pairs[check == NormalCheck::Count ? 0 : 1].get([&] {
+        std::vector<ClosestPoint, UninitializedAllocator<ClosestPoint>> out(base_->n_vertices());
         // Only Reject reads the normals: Count must not pay for them.
         if (check == NormalCheck::Count) {
-            return other_index().closest_all(base_->positions, threads_, progress);
+            other_index().closest_all(base_->positions, out, threads_, progress);
+        } else {
+            comparison_pairs(*base_, other_index(), base_vertex_normals(), other_face_normals(),
+                             check, out, threads_, progress);
         }
-        return comparison_pairs(*base_, other_index(), base_vertex_normals(), other_face_normals(),
-                                check, threads_, progress);
+        return out;
     });
 }
 

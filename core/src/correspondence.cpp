@@ -12,19 +12,19 @@
 
 namespace meshdiff {
 
-ClosestPoints comparison_pairs(const TriangleMesh& base, const TriangleBvh& other_index,
-                               const std::vector<Vec3>& base_normals,
-                               const std::vector<Vec3>& other_face_normals, NormalCheck check,
-                               int threads, Progress& progress)
+void comparison_pairs(const TriangleMesh& base, const TriangleBvh& other_index,
+                      const std::vector<Vec3>& base_normals,
+                      const std::vector<Vec3>& other_face_normals, NormalCheck check,
+                      std::span<ClosestPoint> out, int threads, Progress& progress)
 {
     if (check == NormalCheck::Count) {
-        return other_index.closest_all(base.positions, threads, progress);
+        other_index.closest_all(base.positions, out, threads, progress);
+        return;
     }
-    if (base_normals.size() != base.n_vertices() ||
+    if (out.size() != base.n_vertices() || base_normals.size() != base.n_vertices() ||
         other_face_normals.size() != other_index.mesh().n_faces()) {
         throw InvalidInputError("comparison pairs: normals do not match the meshes");
     }
-    ClosestPoints out(base.n_vertices());
     std::atomic<bool> stop{false};
     parallel_for(base.n_vertices(), threads, [&](std::size_t b, std::size_t e) {
         for (std::size_t v = b; v < e && !stop; ++v) {
@@ -42,10 +42,9 @@ ClosestPoints comparison_pairs(const TriangleMesh& base, const TriangleBvh& othe
         }
     });
     progress.check(1.0, "comparison pairs");
-    return out;
 }
 
-std::size_t count_normals_opposite(const ClosestPoints& pairs,
+std::size_t count_normals_opposite(std::span<const ClosestPoint> pairs,
                                    const std::vector<Vec3>& base_normals,
                                    const std::vector<Vec3>& other_face_normals, int threads)
 {
@@ -63,7 +62,7 @@ std::size_t count_normals_opposite(const ClosestPoints& pairs,
     return total;
 }
 
-std::size_t count_normals_opposite(const TriangleMesh& base, const ClosestPoints& pairs,
+std::size_t count_normals_opposite(const TriangleMesh& base, std::span<const ClosestPoint> pairs,
                                    const std::vector<Vec3>& other_face_normals,
                                    std::vector<double>& scratch, int threads)
 {
@@ -86,7 +85,8 @@ std::size_t count_normals_opposite(const TriangleMesh& base, const ClosestPoints
 }
 
 std::vector<double> transfer(const std::vector<double>& values, const TriangleMesh& other,
-                             const ClosestPoints& pairs, Transfer mode, double influence_radius)
+                             std::span<const ClosestPoint> pairs, Transfer mode,
+                             double influence_radius)
 {
     if (values.size() != other.n_vertices()) {
         throw InvalidInputError("transfer: the field does not have one value per vertex");

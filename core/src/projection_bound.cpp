@@ -9,53 +9,6 @@
 
 namespace meshdiff {
 
-Adjacency::Adjacency(const TriangleMesh& mesh, int threads)
-{
-    ring_offsets.assign(mesh.n_vertices() + 1, 0);
-    for (const Face& f : mesh.faces) {
-        for (std::uint32_t v : f) {
-            ++ring_offsets[v + 1];
-        }
-    }
-    for (std::size_t v = 0; v < mesh.n_vertices(); ++v) {
-        ring_offsets[v + 1] += ring_offsets[v];
-    }
-    ring_faces.resize(ring_offsets.back());
-    {
-        std::vector<std::uint32_t> fill(ring_offsets.begin(), ring_offsets.end() - 1);
-        for (std::size_t f = 0; f < mesh.n_faces(); ++f) {
-            for (std::uint32_t v : mesh.faces[f]) {
-                // note: a face with a repeated corner is listed once per corner; harmless.
-                ring_faces[fill[v]++] = static_cast<std::uint32_t>(f);
-            }
-        }
-    }
-    across.resize(mesh.n_faces());
-    parallel_for(mesh.n_faces(), threads, [&](std::size_t b, std::size_t e) {
-        for (std::size_t f = b; f < e; ++f) {
-            const Face& t = mesh.faces[f];
-            for (int k = 0; k < 3; ++k) {
-                const std::uint32_t u = t[k], v = t[(k + 1) % 3];
-                std::uint32_t found = no_face;
-                if (u == v) {
-                    found = many;
-                }
-                for (std::uint32_t i = ring_offsets[u]; i < ring_offsets[u + 1] && found != many;
-                     ++i) {
-                    const std::uint32_t g = ring_faces[i];
-                    const Face& o = mesh.faces[g];
-                    if (g == f || (i > ring_offsets[u] && ring_faces[i - 1] == g) ||
-                        (o[0] != v && o[1] != v && o[2] != v)) {
-                        continue;
-                    }
-                    found = found == no_face ? g : many;
-                }
-                across[f][k] = found;
-            }
-        }
-    });
-}
-
 namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
@@ -274,7 +227,7 @@ struct ProjectionScratch::Impl
 ProjectionScratch::ProjectionScratch() : impl(std::make_unique<Impl>()) {}
 ProjectionScratch::~ProjectionScratch() = default;
 
-double projection_bound(const TriangleMesh& other, const Adjacency& adjacency, const Vec3& a,
+double projection_bound(const TriangleMesh& other, const MeshAdjacency& adjacency, const Vec3& a,
                         const Vec3& b, const Vec3& c, const std::array<std::uint32_t, 3>& seeds,
                         double enough, double cap, ProjectionScratch& scratch)
 {
@@ -285,6 +238,7 @@ double projection_bound(const TriangleMesh& other, const Adjacency& adjacency, c
     if (!(area2 > 1e-12 * longest * longest)) {
         return inf;
     }
+    const std::span<const std::array<std::uint32_t, 3>> across = adjacency.across();
     Frame fr;
     fr.a = a;
     fr.n = normal / area2;
@@ -343,8 +297,8 @@ double projection_bound(const TriangleMesh& other, const Adjacency& adjacency, c
     auto expand = [&](std::uint32_t f, int sign) {
         const Face& t = other.faces[f];
         for (int k = 0; k < 3; ++k) {
-            const std::uint32_t n = adjacency.across[f][k];
-            if (n == no_face || n == Adjacency::many) {
+            const std::uint32_t n = across[f][k];
+            if (n == no_face || n == MeshAdjacency::many) {
                 continue;
             }
             const int hint = runs_opposite(other.faces[n], t[k], t[(k + 1) % 3]) ? sign : -sign;
@@ -384,9 +338,9 @@ double projection_bound(const TriangleMesh& other, const Adjacency& adjacency, c
         const Face& t = other.faces[f];
         for (int k = 0; k < 3; ++k) {
             const int l = (k + 1) % 3;
-            const std::uint32_t n = adjacency.across[f][k];
+            const std::uint32_t n = across[f][k];
             const P2 p = s.q[i][k], r = s.q[i][l];
-            if (n == Adjacency::many) {
+            if (n == MeshAdjacency::many) {
                 if (t[k] == t[l]) {
                     continue;  // a loop of length zero bounds nothing
                 }

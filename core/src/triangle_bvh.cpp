@@ -721,10 +721,21 @@ ClosestPoint TriangleBvh::closest_if(const Vec3& p,
     return query(p, max_distance, accept, no_face);
 }
 
-ClosestPoints TriangleBvh::closest_all(const std::vector<Vec3>& points, int threads,
+ClosestPoints TriangleBvh::closest_all(std::span<const Vec3> points, int threads,
                                        Progress& progress) const
 {
     ClosestPoints out(points.size());
+    closest_all(points, out, threads, progress);
+    return out;
+}
+
+void TriangleBvh::closest_all(std::span<const Vec3> points, std::span<ClosestPoint> out,
+                              int threads, Progress& progress) const
+{
+    if (out.size() != points.size()) {
+        throw InvalidInputError("closest points: " + std::to_string(out.size()) + " results for " +
+                                std::to_string(points.size()) + " queries");
+    }
     // Chunks of 4096 queries: coarse enough to keep progress and cancellation cheap.
     const std::size_t chunk = 4096;
     const std::size_t chunks = (points.size() + chunk - 1) / chunk;
@@ -753,7 +764,6 @@ ClosestPoints TriangleBvh::closest_all(const std::vector<Vec3>& points, int thre
     progress.check(
         static_cast<double>(done) / static_cast<double>(std::max<std::size_t>(chunks, 1)),
         "closest points");
-    return out;
 }
 
 }  // namespace meshdiff

@@ -245,6 +245,17 @@ void declare_contributions(Registry& reg, Report& report, const ParamOverrides& 
     }
 }
 
+std::vector<std::string> interactive_default_metrics(Registry& reg, const ParamOverrides& overrides)
+{
+    std::vector<std::string> out;
+    for (const Planned& p : plan_metrics(reg, reg.components(ComponentKind::Metric), overrides)) {
+        if (p.declared.interactive_default) {
+            out.push_back(p.info->id);
+        }
+    }
+    return out;
+}
+
 std::string fields_csv(const TriangleMesh& base, const std::vector<ScalarField>& fields)
 {
     std::string csv = "vertex,x,y,z";

@@ -360,7 +360,7 @@ std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const 
                 blend[info->id + ".mode"] = "blend";
                 const MappingOutput moved = apply_mapping(
                     reg, *info, blend,
-                    {.mesh = r.base, .field = field, .other = &r.other, .pairs = &pairs});
+                    {.mesh = r.base, .field = field, .other = &r.other, .pairs = pairs});
                 for (int k = 0;
                      k < movie_frames && moved.blend_target.size() == r.base.n_vertices(); ++k) {
                     const double t = double(k) / (movie_frames - 1);

@@ -78,19 +78,20 @@ std::vector<StudyFigure> write_study_images(Registry& reg, const StudySpec& spec
         figures.push_back({g.dataset, g.level, "", "", mesh_path,
                            g.dataset + ", " + g.level + ": the meshes of every method"});
 
-        // The fields every method's reference copy has, in the order of the first.
-        // The difference images of the paper: distances and the curvature differences (the
-        // curvature of the reference alone is the same for every method).
+        // The difference images of the paper, as the metrics declare them (distances and the
+        // curvature differences: the curvature of the reference alone is the same for every
+        // method), in report order, where every method's reference copy has the field.
         std::vector<std::string> names;
-        for (const auto& f : fields[0].vertex_fields) {
-            const bool difference =
-                f.name == "distance" || f.name == "signed_distance" ||
-                (f.name.size() > 11 && f.name.compare(f.name.size() - 11, 11, "_difference") == 0);
-            if (difference && std::all_of(fields.begin(), fields.end(), [&](const TriangleMesh& m) {
-                    return std::any_of(m.vertex_fields.begin(), m.vertex_fields.end(),
-                                       [&](const NamedField& x) { return x.name == f.name; });
-                })) {
-                names.push_back(f.name);
+        for (const MetricReport& m : g.rows[0]->report.metrics) {
+            for (const std::string& name : m.declared.figures) {
+                const bool everywhere =
+                    std::all_of(fields.begin(), fields.end(), [&](const TriangleMesh& f) {
+                        return std::any_of(f.vertex_fields.begin(), f.vertex_fields.end(),
+                                           [&](const NamedField& x) { return x.name == name; });
+                    });
+                if (everywhere && std::find(names.begin(), names.end(), name) == names.end()) {
+                    names.push_back(name);
+                }
             }
         }
         for (const std::string& name : names) {

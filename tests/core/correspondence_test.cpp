@@ -37,7 +37,8 @@ ClosestPoint pair_at(double u, double v)
 TEST(Transfer, BarycentricMixesTheCorners)
 {
     const auto m = one_triangle();
-    const auto out = transfer({1, 2, 4}, m, {pair_at(0.25, 0.5)}, Transfer::Barycentric, 0);
+    const auto out =
+        transfer({1, 2, 4}, m, ClosestPoints{pair_at(0.25, 0.5)}, Transfer::Barycentric, 0);
     EXPECT_DOUBLE_EQ(out[0], 0.25 * 1 + 0.25 * 2 + 0.5 * 4);
 }
 
@@ -46,19 +47,21 @@ TEST(Transfer, InfluenceDropsFarCornersAndRenormalises)
     const auto m = one_triangle();
     // q = (0.1, 0): corners at 0.1, 0.9 and ~1.005. Radius 0.95 keeps corners 0 and 1.
     const auto q = pair_at(0.1, 0.0);
-    const auto out = transfer({1, 2, 4}, m, {q}, Transfer::Influence, 0.95);
+    const auto out = transfer({1, 2, 4}, m, ClosestPoints{q}, Transfer::Influence, 0.95);
     EXPECT_DOUBLE_EQ(out[0], 0.9 * 1 + 0.1 * 2);
     // A radius smaller than every corner distance: the nearest corner's value.
-    EXPECT_DOUBLE_EQ(transfer({1, 2, 4}, m, {pair_at(0.3, 0.3)}, Transfer::Influence, 0.01)[0],
-                     1.0);
+    EXPECT_DOUBLE_EQ(
+        transfer({1, 2, 4}, m, ClosestPoints{pair_at(0.3, 0.3)}, Transfer::Influence, 0.01)[0],
+        1.0);
 }
 
 TEST(Transfer, InfiniteValueAtAnIgnoredCornerDoesNotLeak)
 {
     const auto m = one_triangle();
     const double inf = HUGE_VAL;
-    EXPECT_DOUBLE_EQ(transfer({1, 2, inf}, m, {pair_at(0.1, 0.0)}, Transfer::Influence, 0.95)[0],
-                     1.1);
+    EXPECT_DOUBLE_EQ(
+        transfer({1, 2, inf}, m, ClosestPoints{pair_at(0.1, 0.0)}, Transfer::Influence, 0.95)[0],
+        1.1);
 }
 
 TEST(PairValues, IdentityGivesZeroDifference)

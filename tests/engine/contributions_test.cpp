@@ -4,7 +4,10 @@
 // tables, and is scheduled by its declared memory; the built-in metrics keep their tables.
 #include "meshdiff/engine/compare.h"
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
@@ -130,4 +133,47 @@ TEST(Contributions, ReportReadBackFromJsonEqualsTheOriginal)
     EXPECT_EQ(back.metric("distance")->declared.quality.size(),
               out.report.metric("distance")->declared.quality.size());
     EXPECT_EQ(engine::format_report(back), engine::format_report(out.report));
+}
+
+TEST(Contributions, StudyDrawsTheDeclaredFiguresOnly)
+{
+    const std::filesystem::path dir = test::temp_dir();
+    const char* text = R"({
+      "name": "figures",
+      "datasets": [{"name": "sphere", "mesh": "gen:icosphere?subdivisions=3"}],
+      "methods": ["quadric"],
+      "levels": [{"faces": 400}],
+      "metrics": ["distance", "hausdorff", "fixture_normal_deviation"],
+      "images": {"size": [96, 80]}
+    })";
+    const engine::StudySpec spec = engine::parse_study_spec(text, dir / "s.json", registry());
+    std::ostringstream log;
+    const engine::StudyOutput out = engine::run_study(registry(), spec, dir / "out", 0, true, log);
+    std::vector<std::string> pictures;
+    for (const auto& f : out.files) {
+        if (f.parent_path() == "figures" && f.extension() == ".png") {
+            pictures.push_back(f.filename().string());
+        }
+    }
+    const auto drawn = [&](const std::string& field) {
+        return std::any_of(pictures.begin(), pictures.end(), [&](const std::string& name) {
+            return name.find("_" + field + "_") != std::string::npos ||
+                   name.find("_" + field + ".") != std::string::npos;
+        });
+    };
+    // distance and signed_distance (metric.distance), the fixture's field: declared.
+    EXPECT_TRUE(drawn("distance"));
+    EXPECT_TRUE(drawn("signed_distance"));
+    EXPECT_TRUE(drawn("normal_deviation"));
+    // hausdorff_face_upper is a face field and declared by nobody; no curvature ran.
+    EXPECT_FALSE(drawn("hausdorff_face_upper"));
+    for (const std::string& p : pictures) {
+        EXPECT_EQ(p.find("curvature"), std::string::npos) << p;
+    }
+}
+
+TEST(Contributions, InteractiveDefaultIsDeclaredByDistanceOnly)
+{
+    EXPECT_EQ(engine::interactive_default_metrics(registry(), {}),
+              std::vector<std::string>{"metric.distance"});
 }

@@ -11,7 +11,6 @@
 
 #include "meshdiff/export.h"
 #include "meshdiff/mesh.h"
-#include "meshdiff/uninitialized_allocator.h"
 #include "meshdiff/vec3.h"
 
 namespace meshdiff {
@@ -44,9 +43,10 @@ static_assert(sizeof(ClosestPoint) == 40 && std::is_aggregate_v<ClosestPoint> &&
               std::is_trivially_copyable_v<ClosestPoint> &&
               std::is_trivially_destructible_v<ClosestPoint>);
 
-//! Closest points of many queries (comparison pairs): filled in parallel, see
-//! UninitializedAllocator.
-using ClosestPoints = std::vector<ClosestPoint, UninitializedAllocator<ClosestPoint>>;
+//! Closest points of many queries, owned. Interfaces pass them as std::span<const ClosestPoint>,
+//! so that how core stores its own (uninitialised until filled in parallel) is no part of the
+//! plugin ABI.
+using ClosestPoints = std::vector<ClosestPoint>;
 
 //! \brief Exact closest point of triangle (a, b, c) to p (Ericson, Real-Time Collision Detection,
 //! §5.1.5), with barycentric coordinates. Zero-area and needle triangles are handled by falling

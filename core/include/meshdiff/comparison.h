@@ -7,6 +7,7 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -47,8 +48,8 @@ public:
     const std::vector<Vec3>& other_face_normals() const;
     const std::vector<double>& base_vertex_areas() const;
     //! Comparison pairs of every BASE vertex on OTHER. \throw Cancelled
-    const ClosestPoints& pairs(NormalCheck check = NormalCheck::Count,
-                               Progress& progress = Progress::none()) const;
+    std::span<const ClosestPoint> pairs(NormalCheck check = NormalCheck::Count,
+                                        Progress& progress = Progress::none()) const;
 
     //! \brief A value derived from one mesh of the pair, computed at most once per comparison
     //! and shared by every metric and by reversed() (the key is `key` and the mesh, not the

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -25,17 +26,17 @@ enum class NormalCheck { Count, Reject };
 //! With Reject, a vertex whose every candidate faces away falls back to the plain closest point.
 //! \param base_normals vertex normals of base (vertex_normals), used by Reject only.
 //! \param other_face_normals face normals of the other mesh, used by Reject only.
-//! \throw Cancelled
-MESHDIFF_CORE_API ClosestPoints comparison_pairs(const TriangleMesh& base,
-                                                 const TriangleBvh& other_index,
-                                                 const std::vector<Vec3>& base_normals,
-                                                 const std::vector<Vec3>& other_face_normals,
-                                                 NormalCheck check, int threads,
-                                                 Progress& progress = Progress::none());
+//! \param out one per base vertex, every element assigned (may be uninitialised storage).
+//! \throw Cancelled; InvalidInputError when the sizes disagree.
+MESHDIFF_CORE_API void comparison_pairs(const TriangleMesh& base, const TriangleBvh& other_index,
+                                        const std::vector<Vec3>& base_normals,
+                                        const std::vector<Vec3>& other_face_normals,
+                                        NormalCheck check, std::span<ClosestPoint> out, int threads,
+                                        Progress& progress = Progress::none());
 
 //! Number of pairs with n(p) · n'(q) < 0 (base vertex normal against the face normal at q),
 //! counted on up to `threads` threads (0 = all cores).
-MESHDIFF_CORE_API std::size_t count_normals_opposite(const ClosestPoints& pairs,
+MESHDIFF_CORE_API std::size_t count_normals_opposite(std::span<const ClosestPoint> pairs,
                                                      const std::vector<Vec3>& base_normals,
                                                      const std::vector<Vec3>& other_face_normals,
                                                      int threads = 0);
@@ -50,7 +51,7 @@ MESHDIFF_CORE_API std::size_t count_normals_opposite(const ClosestPoints& pairs,
 //! \param threads 0 = all cores; the sums, and so the count, are the same at any count.
 //! \pre pairs holds one pair per base vertex, each with no_face or a face of other_face_normals.
 MESHDIFF_CORE_API std::size_t count_normals_opposite(const TriangleMesh& base,
-                                                     const ClosestPoints& pairs,
+                                                     std::span<const ClosestPoint> pairs,
                                                      const std::vector<Vec3>& other_face_normals,
                                                      std::vector<double>& scratch, int threads = 1);
 
@@ -64,7 +65,7 @@ enum class Transfer { Influence, Barycentric };
 //! \pre values.size() == other.n_vertices(); every pair has a face.
 MESHDIFF_CORE_API std::vector<double> transfer(const std::vector<double>& values,
                                                const TriangleMesh& other,
-                                               const ClosestPoints& pairs, Transfer mode,
+                                               std::span<const ClosestPoint> pairs, Transfer mode,
                                                double influence_radius);
 
 //! \brief The parameters every metric that compares per-vertex values through comparison pairs

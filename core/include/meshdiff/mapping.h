@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -31,8 +32,8 @@ struct MappingInput
     const std::vector<Vec3>* vertex_normals = nullptr;
     //! The other mesh of the comparison (overlay, animation blend).
     const TriangleMesh* other = nullptr;
-    //! Comparison pair on `other` of every vertex of `mesh` (animation blend).
-    const ClosestPoints* pairs = nullptr;
+    //! Comparison pair on `other` of every vertex of `mesh` (animation blend); empty if none.
+    std::span<const ClosestPoint> pairs{};
 };
 
 //! One line of the legend next to the colour bar: a colour and what it means.

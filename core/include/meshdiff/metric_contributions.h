@@ -68,6 +68,12 @@ struct MetricContributions
     //! Comparison::cached keys the metric reads; the engine releases a key once the last metric
     //! of the run that declares it has finished.
     std::vector<std::string> cached_keys;
+    //! Per-vertex BASE fields (FieldSpec names) that a study draws as difference images, one
+    //! range per group of methods (paper §4: the distance and the curvature differences).
+    std::vector<std::string> figures;
+    //! Whether an interactive front end runs the metric when the user named none: cheap and
+    //! telling on first sight (metric.distance); the GUI's first comparison runs these.
+    bool interactive_default = false;
 };
 
 }  // namespace meshdiff

@@ -14,25 +14,9 @@
 #include "meshdiff/export.h"
 #include "meshdiff/mesh.h"
 #include "meshdiff/closest_point.h"
+#include "meshdiff/mesh_adjacency.h"
 
 namespace meshdiff {
-
-//! \brief Neighbours in a triangle mesh, as they are (non-manifold and inconsistently oriented
-//! meshes included): 26 bytes per face plus 4 per vertex.
-struct MESHDIFF_CORE_API Adjacency
-{
-    //! \param threads for the edge pass (0 = all cores); the result does not depend on it.
-    explicit Adjacency(const TriangleMesh& mesh, int threads = 0);
-
-    //! Faces of vertex v: ring_faces[ring_offsets[v] .. ring_offsets[v + 1]), ascending.
-    std::vector<std::uint32_t> ring_offsets;
-    std::vector<std::uint32_t> ring_faces;
-    //! across[f][k]: the other face on the edge from corner k to corner k + 1 of face f;
-    //! no_face on a boundary edge, `many` where the edge has three or more faces or is
-    //! degenerate (both ends the same vertex).
-    std::vector<std::array<std::uint32_t, 3>> across;
-    static constexpr std::uint32_t many = 0xfffffffeu;
-};
 
 //! \brief Working memory of projection_bound (about 35 KiB), reused across calls so that a call
 //! allocates nothing. One per thread.
@@ -73,14 +57,14 @@ public:
 //! It exceeds the true maximum by about 1/cos of the angle between T and S', so it
 //! complements, not replaces, the convexity bound near the maximum.
 //!
-//! \param other S'. \param adjacency Adjacency(other).
+//! \param other S'. \param adjacency MeshAdjacency(other).
 //! \param seeds faces of S' near T (the faces known for its corners); no_face entries are skipped.
 //! \param enough bounds at or below this are good enough (skips the clipping of such faces).
 //! \param cap give up (return +inf) as soon as the bound reaches `cap`.
 //! \pre `adjacency` was built from `other`.
 //! \note T of (nearly) zero area (twice its area below 1e-12 of its longest edge squared) and
 //!       too large patches (over 192 faces) return +inf.
-MESHDIFF_CORE_API double projection_bound(const TriangleMesh& other, const Adjacency& adjacency,
+MESHDIFF_CORE_API double projection_bound(const TriangleMesh& other, const MeshAdjacency& adjacency,
                                           const Vec3& a, const Vec3& b, const Vec3& c,
                                           const std::array<std::uint32_t, 3>& seeds, double enough,
                                           double cap, ProjectionScratch& scratch);

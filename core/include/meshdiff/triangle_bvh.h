@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <span>
 #include <vector>
 
 #include "meshdiff/closest_point.h"
@@ -55,9 +56,13 @@ public:
     //! Closest point among the faces for which `accept(face)` is true.
     ClosestPoint closest_if(const Vec3& p, const std::function<bool(std::uint32_t)>& accept,
                             double max_distance = std::numeric_limits<double>::infinity()) const;
-    //! Closest points of many queries, in parallel (0 threads = all cores).
-    //! \throw Cancelled when progress asks for it.
-    ClosestPoints closest_all(const std::vector<Vec3>& points, int threads,
+    //! Closest points of many queries, in parallel (0 threads = all cores): out[i] for
+    //! points[i]. Every element of `out` is assigned, so it may be uninitialised storage.
+    //! \pre out.size() == points.size(). \throw Cancelled when progress asks for it.
+    void closest_all(std::span<const Vec3> points, std::span<ClosestPoint> out, int threads,
+                     Progress& progress = Progress::none()) const;
+    //! The same into a new vector.
+    ClosestPoints closest_all(std::span<const Vec3> points, int threads,
                               Progress& progress = Progress::none()) const;
 
     const TriangleMesh& mesh() const { return *mesh_; }

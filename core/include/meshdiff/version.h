@@ -9,8 +9,9 @@
 //! Bump on ANY change to a core interface header (mesh.h, params.h, component.h, the four kind
 //! headers, plugin.h, registry.h, and the types they pass: closest_point.h's ClosestPoint): a
 //! plugin built against another value is refused at load time. 2: ClosestPoint without its point.
-//! 3: ReadInput::threads. 4: Metric::contributions.
-#define MESHDIFF_API_VERSION 4u
+//! 3: ReadInput::threads. 4: Metric::contributions. 5: comparison pairs passed as
+//! std::span<const ClosestPoint> (no allocator in the ABI); MeshAdjacency.
+#define MESHDIFF_API_VERSION 5u
 
 namespace meshdiff {
 //! \return the tool version, "X.Y.Z", written into every report.

@@ -45,7 +45,7 @@ MappingOutput animate(const MappingInput& input, const AnimationSettings& settin
     mapping::check_field(input, "mapping.animation");
     const std::size_t n = input.mesh.n_vertices();
     if (settings.mode == Mode::Blend) {
-        if (!input.pairs) {
+        if (input.pairs.empty()) {
             throw InvalidInputError(
                 "mapping.animation: mode=blend needs the comparison pairs (MappingInput::pairs)");
         }
@@ -54,8 +54,8 @@ MappingOutput animate(const MappingInput& input, const AnimationSettings& settin
                 "mapping.animation: mode=blend needs the mesh the pairs lie "
                 "on (MappingInput::other)");
         }
-        if (input.pairs->size() != n) {
-            throw InvalidInputError("mapping.animation: " + std::to_string(input.pairs->size()) +
+        if (input.pairs.size() != n) {
+            throw InvalidInputError("mapping.animation: " + std::to_string(input.pairs.size()) +
                                     " comparison pairs, but the mesh has " + std::to_string(n) +
                                     " vertices");
         }
@@ -70,7 +70,7 @@ MappingOutput animate(const MappingInput& input, const AnimationSettings& settin
     } else {
         out.blend_target.reserve(n);
         for (std::size_t i = 0; i < n; ++i) {
-            const ClosestPoint& q = (*input.pairs)[i];
+            const ClosestPoint& q = input.pairs[i];
             if (q.face != no_face && q.face >= input.other->n_faces()) {
                 throw InvalidInputError("mapping.animation: pair " + std::to_string(i) +
                                         " lies on face " + std::to_string(q.face) +

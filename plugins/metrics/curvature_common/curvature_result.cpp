@@ -108,7 +108,8 @@ MetricContributions curvature_contributions(const FieldNaming& naming,
     c.quality = {{"difference.mean", short_title + " avg", naming.unit, Better::Lower},
                  {"difference.max", short_title + " max", naming.unit, Better::Lower}};
     c.gui = c.quality;
-    c.cached_keys = {neighbourhood_cache_key()};
+    c.cached_keys = {neighbourhood_cache_key(), adjacency_cache_key()};
+    c.figures = {naming.metric + "_difference"};
     return c;
 }
 

@@ -15,7 +15,7 @@ namespace meshdiff::curvature {
 namespace {
 
 // The key of the shared neighbourhood: it names the type and its layout version.
-const std::string cache_key = "meshdiff::curvature::MeshNeighbourhood/2";
+const std::string cache_key = "meshdiff::curvature::MeshNeighbourhood/3";
 
 }  // namespace
 
@@ -70,17 +70,32 @@ bool is_degenerate_face(const TriangleMesh& mesh, const Face& face)
     return twice_area <= 1e-12 * longest2 || twice_area < 1e-300;
 }
 
-MeshNeighbourhood::MeshNeighbourhood(const TriangleMesh& mesh, int threads) : mesh_(&mesh)
+// Core's marks are the curvature flags of the same name (DESIGN §3 defines both once).
+static_assert(static_cast<std::uint8_t>(VertexMark::Boundary) == bit(VertexFlag::Boundary) &&
+              static_cast<std::uint8_t>(VertexMark::NonManifold) == bit(VertexFlag::NonManifold));
+
+namespace {
+
+// check_mesh before the adjacency reads any index.
+std::shared_ptr<const MeshAdjacency> checked_adjacency(const TriangleMesh& mesh, int threads)
 {
     check_mesh(mesh, "curvature", false);
+    return std::make_shared<const MeshAdjacency>(mesh, threads);
+}
+
+}  // namespace
+
+MeshNeighbourhood::MeshNeighbourhood(const TriangleMesh& mesh, int threads)
+    : MeshNeighbourhood(checked_adjacency(mesh, threads), threads)
+{
+}
+
+MeshNeighbourhood::MeshNeighbourhood(std::shared_ptr<const MeshAdjacency> adjacency, int threads)
+    : adjacency_(std::move(adjacency))
+{
+    const TriangleMesh& mesh = adjacency_->mesh();
     const std::size_t nv = mesh.n_vertices();
     const std::size_t nf = mesh.n_faces();
-    // Faces are packed with a 32-bit vertex in 64 bits; corner offsets are 32-bit.
-    if (nf >= std::numeric_limits<std::uint32_t>::max() / 3 ||
-        nv >= std::numeric_limits<std::uint32_t>::max()) {
-        throw InvalidInputError("curvature: the mesh has too many faces (" + std::to_string(nf) +
-                                ") for 32-bit corner indices");
-    }
     // Pass 1, per face: degeneracy.
     face_degenerate_.resize(nf);
     parallel_for(
@@ -94,34 +109,16 @@ MeshNeighbourhood::MeshNeighbourhood(const TriangleMesh& mesh, int threads) : me
         },
         4096);
 
-    // Pass 2: the stars, by a counting sort in face order. `start_` holds the counts, then the
-    // ends while filling, then the beginnings.
-    start_.assign(nv + 1, 0);
-    for (const Face& t : mesh.faces) {
-        for (std::uint32_t v : t) {
-            ++start_[v + 1];
-        }
-    }
-    std::partial_sum(start_.begin(), start_.end(), start_.begin());
-    star_.reset(new std::uint32_t[start_[nv]]);  // written in full: no zero-fill
-    for (std::uint32_t f = 0; f < nf; ++f) {
-        for (std::uint32_t v : mesh.faces[f]) {
-            star_[start_[v]++] = f;
-        }
-    }
-    std::copy_backward(start_.begin(), start_.end() - 1, start_.end());
-    start_[0] = 0;
-
-    // Pass 3, per vertex: the incident area (summed in face order, as a face-by-face pass
-    // would) and the classification from the edges around the vertex.
+    // Pass 2, per vertex: the incident area (summed in face order, as a face-by-face pass
+    // would), the boundary and non-manifold marks of the adjacency, and the degenerate and
+    // unreferenced vertices.
+    const std::span<const std::uint8_t> marks = adjacency_->vertex_marks();
     flags_.resize(nv);
     area_.resize(nv);
     parallel_for(
         nv, threads,
         [&](std::size_t begin, std::size_t end) {
-            std::vector<std::uint64_t> scratch;
-            std::vector<std::uint32_t> fan;
-            for (auto v = static_cast<std::uint32_t>(begin); v < end; ++v) {
+            for (std::size_t v = begin; v < end; ++v) {
                 const auto faces = faces_of(v);
                 if (faces.empty()) {
                     flags_[v] = bit(VertexFlag::Unreferenced);
@@ -139,41 +136,7 @@ MeshNeighbourhood::MeshNeighbourhood(const TriangleMesh& mesh, int threads) : me
                         good = true;
                     }
                 }
-                // Fans: the non-collapsed faces of v (by position in its star) joined through
-                // the edges around v.
-                fan.resize(faces.size());
-                std::iota(fan.begin(), fan.end(), 0u);
-                auto root = [&](std::uint32_t s) {
-                    while (fan[s] != s) {
-                        s = fan[s] = fan[fan[s]];
-                    }
-                    return s;
-                };
-                auto slot = [&](std::uint64_t half) {
-                    const auto f = static_cast<std::uint32_t>(half);
-                    return static_cast<std::uint32_t>(
-                        std::lower_bound(faces.begin(), faces.end(), f) - faces.begin());
-                };
-                std::uint8_t bits = 0;
-                for_each_edge_of(*this, v, scratch,
-                                 [&](std::uint32_t, const std::uint64_t* halves, std::size_t n) {
-                                     if (n == 1) {
-                                         bits |= bit(VertexFlag::Boundary);
-                                     } else if (n > 2) {
-                                         bits |= bit(VertexFlag::NonManifold);
-                                     }
-                                     const std::uint32_t first = root(slot(halves[0]));
-                                     for (std::size_t k = 1; k < n; ++k) {
-                                         fan[root(slot(halves[k]))] = first;
-                                     }
-                                 });
-                std::size_t fans = 0;
-                for (std::uint32_t s = 0; s < faces.size(); ++s) {
-                    fans += fan[s] == s && face_degenerate_[faces[s]] != collapsed_;
-                }
-                if (fans > 1) {
-                    bits |= bit(VertexFlag::NonManifold);
-                }
+                std::uint8_t bits = marks[v];
                 if (!good) {
                     bits |= bit(VertexFlag::Degenerate);
                     area = 0;
@@ -193,8 +156,10 @@ const std::string& neighbourhood_cache_key()
 std::shared_ptr<const MeshNeighbourhood> shared_neighbourhood(const Comparison& cmp,
                                                               const TriangleMesh& mesh)
 {
-    return cmp.cached<MeshNeighbourhood>(
-        mesh, cache_key, [&] { return std::make_shared<MeshNeighbourhood>(mesh, cmp.threads()); });
+    return cmp.cached<MeshNeighbourhood>(mesh, cache_key, [&] {
+        check_mesh(mesh, "curvature", false);
+        return std::make_shared<MeshNeighbourhood>(shared_adjacency(cmp, mesh), cmp.threads());
+    });
 }
 
 }  // namespace meshdiff::curvature

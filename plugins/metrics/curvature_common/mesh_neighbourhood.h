@@ -3,8 +3,8 @@
 // edge -> faces adjacency, corner angles, incident areas, and the classification of every vertex
 // as boundary, non-manifold, degenerate or unreferenced.
 //
-// Compiled into each curvature plugin's algorithm library (this folder has no CMakeLists.txt on
-// purpose: it is not a plugin).
+// A library of its own (curvature_common) that the three curvature plugins link; the stars and
+// the boundary and non-manifold marks come from core's MeshAdjacency.
 #pragma once
 
 #include <algorithm>
@@ -13,10 +13,12 @@
 #include <cstdint>
 #include <memory>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "meshdiff/comparison.h"
 #include "meshdiff/mesh.h"
+#include "meshdiff/mesh_adjacency.h"
 
 namespace meshdiff::curvature {
 
@@ -84,11 +86,11 @@ double corner_angle(const Vec3& a, const Vec3& b, const Vec3& c, int k);
 bool is_degenerate_face(const TriangleMesh& mesh, const Face& face);
 
 //! \brief The neighbourhood of every vertex of one mesh, built once in O(V + F log d) time
-//! (d the largest vertex degree) and O(V + F) memory (about 13 bytes per face and 13 per
-//! vertex), with no per-vertex allocation: the faces of every vertex (its star), the vertex
-//! classification and incident areas. The metrics walk the stars vertex by vertex, so their
-//! passes run in parallel and add up each vertex's terms in face order, the order of a
-//! face-by-face pass (the same sums to the last bit).
+//! (d the largest vertex degree) and O(V + F) memory (1 byte per face and 9 per vertex, over
+//! the core MeshAdjacency it shares), with no per-vertex allocation: the faces of every vertex
+//! (its star, from the adjacency), the vertex classification and incident areas. The metrics walk
+//! the stars vertex by vertex, so their passes run in parallel and add up each vertex's terms in
+//! face order, the order of a face-by-face pass (the same sums to the last bit).
 //!
 //! Classification (the definitions of metric.topology's non-manifold vertices and degenerate
 //! faces):
@@ -112,8 +114,14 @@ public:
     explicit MeshNeighbourhood(const TriangleMesh& mesh, int threads = 1);
     //! A temporary mesh would dangle.
     explicit MeshNeighbourhood(TriangleMesh&&, int = 1) = delete;
+    //! The same over a core adjacency that others share (shared_adjacency): the stars and the
+    //! boundary and non-manifold marks are read from it, not built again.
+    //! \pre the adjacency's mesh passed check_mesh (as the constructor above checks).
+    MeshNeighbourhood(std::shared_ptr<const MeshAdjacency> adjacency, int threads);
 
-    const TriangleMesh& mesh() const { return *mesh_; }
+    const TriangleMesh& mesh() const { return adjacency_->mesh(); }
+    //! The core adjacency the stars come from.
+    const MeshAdjacency& adjacency() const { return *adjacency_; }
     //! Per vertex: Boundary | NonManifold | Degenerate | Unreferenced bits (never NoTwoFaceEdge).
     const std::vector<std::uint8_t>& vertex_flags() const { return flags_; }
     //! Per vertex: A, the total area of the non-degenerate incident triangles (mesh units
@@ -121,10 +129,7 @@ public:
     const std::vector<double>& incident_area() const { return area_; }
     //! The faces that use vertex v, in increasing order; a face that repeats v (collapsed) is
     //! listed once per corner. \pre v < mesh().n_vertices().
-    std::span<const std::uint32_t> faces_of(std::size_t v) const
-    {
-        return {star_.get() + start_[v], star_.get() + start_[v + 1]};
-    }
+    std::span<const std::uint32_t> faces_of(std::size_t v) const { return adjacency_->faces_of(v); }
     //! \return whether face f is degenerate (is_degenerate_face). \pre f < mesh().n_faces().
     bool face_degenerate(std::size_t f) const { return face_degenerate_[f] != 0; }
     //! \return whether face f has a repeated corner index. \pre f < mesh().n_faces().
@@ -134,55 +139,19 @@ public:
 
 private:
     static constexpr std::uint8_t collapsed_ = 2;  // face_degenerate_ value of a repeated index
-    const TriangleMesh* mesh_;
+    std::shared_ptr<const MeshAdjacency> adjacency_;
     std::vector<std::uint8_t> flags_;
     std::vector<double> area_;
     std::vector<std::uint8_t> face_degenerate_;  // 0 good, 1 zero area, collapsed_ repeated index
-    std::vector<std::uint32_t> start_;           // faces_of(v) is star_[start_[v], start_[v + 1])
-    std::unique_ptr<std::uint32_t[]> star_;
 };
 
-//! \brief Calls fn(w, halves, n) for every edge (v, w) of the non-collapsed faces of v, in
-//! increasing w: halves[0 .. n) are (w << 32 | face) of its n faces in increasing face order
-//! (n = 1 boundary, 2 two-face, more non-manifold). `scratch` is reused between calls.
+//! \brief meshdiff::for_each_edge_of over the neighbourhood's adjacency: fn(w, halves, n) for
+//! every edge (v, w) of the non-collapsed faces of v, in increasing w.
 template <class Fn>
 void for_each_edge_of(const MeshNeighbourhood& nb, std::uint32_t v,
                       std::vector<std::uint64_t>& scratch, Fn&& fn)
 {
-    scratch.clear();
-    for (std::uint32_t f : nb.faces_of(v)) {
-        if (nb.face_collapsed(f)) {
-            continue;
-        }
-        // A non-collapsed face uses v once: its two edges through v.
-        const Face& t = nb.mesh().faces[f];
-        const int k = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
-        scratch.push_back(std::uint64_t{t[(k + 1) % 3]} << 32 | f);
-        scratch.push_back(std::uint64_t{t[(k + 2) % 3]} << 32 | f);
-    }
-    if (scratch.size() > 48) {
-        std::sort(scratch.begin(), scratch.end());
-    } else {
-        // A vertex has a handful of edges: insertion sort.
-        for (std::size_t i = 1; i < scratch.size(); ++i) {
-            const std::uint64_t h = scratch[i];
-            std::size_t j = i;
-            while (j > 0 && scratch[j - 1] > h) {
-                scratch[j] = scratch[j - 1];
-                --j;
-            }
-            scratch[j] = h;
-        }
-    }
-    for (std::size_t i = 0; i < scratch.size();) {
-        const std::uint64_t w = scratch[i] >> 32;
-        std::size_t j = i + 1;
-        while (j < scratch.size() && (scratch[j] >> 32) == w) {
-            ++j;
-        }
-        fn(static_cast<std::uint32_t>(w), scratch.data() + i, j - i);
-        i = j;
-    }
+    meshdiff::for_each_edge_of(nb.adjacency(), v, scratch, std::forward<Fn>(fn));
 }
 
 //! \brief The neighbourhood of `mesh` (base() or other() of `cmp`), built at most once per

@@ -36,6 +36,8 @@ public:
                  {"normals_opposite", "opposite normals", ""}};
         c.plot = {{"field.mean", "mean distance", "length"}};
         c.plot_rank = 2;
+        c.figures = {"distance", "signed_distance"};
+        c.interactive_default = true;
         return c;
     }
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <string>
 
 #include "meshdiff/errors.h"
@@ -95,14 +96,16 @@ class Refiner
 {
 public:
     Refiner(const TriangleMesh& s, const TriangleMesh& other, const Index& index,
-            const ClosestPoints* pairs, const Settings& settings, Progress& progress)
+            std::span<const ClosestPoint> pairs, const MeshAdjacency& adjacency,
+            const Settings& settings, Progress& progress)
         : s_(s),
           other_(other),
           index_(index),
           pairs_(pairs),
           settings_(settings),
           progress_(progress),
-          adjacency_(other, settings.threads)
+          adjacency_(adjacency),
+          across_(adjacency.across())
     {
     }
 
@@ -213,10 +216,11 @@ private:
     const TriangleMesh& s_;
     const TriangleMesh& other_;
     const Index& index_;
-    const ClosestPoints* pairs_;
+    std::span<const ClosestPoint> pairs_;
     const Settings& settings_;
     Progress& progress_;
-    Adjacency adjacency_;
+    const MeshAdjacency& adjacency_;
+    std::span<const std::array<std::uint32_t, 3>> across_;
     ProjectionScratch scratch_;
 
     OneSided out_;
@@ -259,8 +263,8 @@ void Refiner<Index>::descend(Point& best, ClosestPoint cp, int steps) const
                 next_cp = c;
             }
         };
-        const std::uint32_t across = inside == 2 ? adjacency_.across[best.f][edge] : no_face;
-        if (inside == 2 && across != no_face && across != Adjacency::many) {
+        const std::uint32_t across = inside == 2 ? across_[best.f][edge] : no_face;
+        if (inside == 2 && across != no_face && across != MeshAdjacency::many) {
             consider(across);
         } else {
             const Face& t = other_.faces[best.f];
@@ -269,9 +273,8 @@ void Refiner<Index>::descend(Point& best, ClosestPoint cp, int steps) const
                     continue;
                 }
                 const std::uint32_t v = t[k];
-                for (std::uint32_t i = adjacency_.ring_offsets[v];
-                     i < adjacency_.ring_offsets[v + 1]; ++i) {
-                    consider(adjacency_.ring_faces[i]);
+                for (std::uint32_t g : adjacency_.faces_of(v)) {
+                    consider(g);
                 }
             }
         }
@@ -299,9 +302,9 @@ void Refiner<Index>::locate_vertices()
             used[v] = true;
         }
     }
-    if (pairs_) {
+    if (!pairs_.empty()) {
         for (std::size_t v = 0; v < nv; ++v) {
-            const ClosestPoint& c = (*pairs_)[v];
+            const ClosestPoint& c = pairs_[v];
             if (!used[v]) {
                 continue;
             }
@@ -557,20 +560,38 @@ OneSided Refiner<Index>::run()
     return std::move(out_);
 }
 
+// The adjacency of `other`: the one given in `settings`, or one of the call's own in `own`.
+const MeshAdjacency& adjacency_of(const TriangleMesh& other, const Settings& settings,
+                                  std::unique_ptr<const MeshAdjacency>& own)
+{
+    if (settings.adjacency) {
+        if (&settings.adjacency->mesh() != &other) {
+            throw InvalidInputError("hausdorff: the adjacency given is not of the other mesh");
+        }
+        return *settings.adjacency;
+    }
+    own = std::make_unique<const MeshAdjacency>(other, settings.threads);
+    return *own;
+}
+
 }  // namespace
 
 OneSided one_sided(const TriangleMesh& s, const TriangleBvh& other_index,
-                   const ClosestPoints* vertex_pairs, const Settings& settings, Progress& progress)
+                   std::span<const ClosestPoint> vertex_pairs, const Settings& settings,
+                   Progress& progress)
 {
-    if (vertex_pairs && vertex_pairs->size() != s.n_vertices()) {
-        throw InvalidInputError("hausdorff: " + std::to_string(vertex_pairs->size()) +
+    if (!vertex_pairs.empty() && vertex_pairs.size() != s.n_vertices()) {
+        throw InvalidInputError("hausdorff: " + std::to_string(vertex_pairs.size()) +
                                 " vertex pairs for " + std::to_string(s.n_vertices()) +
                                 " vertices");
     }
     if (!(settings.tolerance > 0) || !std::isfinite(settings.tolerance)) {
         throw InvalidInputError("hausdorff: the tolerance must be finite and > 0");
     }
-    Refiner<TriangleBvh> r(s, other_index.mesh(), other_index, vertex_pairs, settings, progress);
+    std::unique_ptr<const MeshAdjacency> own;
+    const MeshAdjacency& adjacency = adjacency_of(other_index.mesh(), settings, own);
+    Refiner<TriangleBvh> r(s, other_index.mesh(), other_index, vertex_pairs, adjacency, settings,
+                           progress);
     return r.run();
 }
 
@@ -581,7 +602,9 @@ OneSided one_sided(const TriangleMesh& s, const TriangleMesh& other, const Setti
         throw InvalidInputError("hausdorff: the tolerance must be finite and > 0");
     }
     const MortonBvh index(other);
-    Refiner<MortonBvh> r(s, other, index, nullptr, settings, progress);
+    std::unique_ptr<const MeshAdjacency> own;
+    const MeshAdjacency& adjacency = adjacency_of(other, settings, own);
+    Refiner<MortonBvh> r(s, other, index, {}, adjacency, settings, progress);
     return r.run();
 }
 
@@ -594,13 +617,20 @@ Result compute(const Comparison& cmp, double relative_tolerance, Progress& progr
     // note: a BASE of a single point has diagonal 0; OTHER's then gives the scale.
     const double diagonal = cmp.diagonal() > 0 ? cmp.diagonal() : cmp.reversed().diagonal();
     r.tolerance = relative_tolerance * (diagonal > 0 ? diagonal : 1.0);
-    Settings s{.tolerance = r.tolerance, .threads = cmp.threads(), .face_bounds = true};
-    // BASE's vertex pairs and OTHER's index are shared with metric.distance. The reverse
-    // direction needs few exact queries (see locate_vertices), for which a light index of BASE
-    // of its own costs a fraction of building the shared one.
+    // BASE's vertex pairs and OTHER's index are shared with metric.distance, and both meshes'
+    // adjacencies with the curvature metrics. The reverse direction needs few exact queries
+    // (see locate_vertices), for which a light index of BASE of its own costs a fraction of
+    // building the shared one.
+    const auto other_adjacency = shared_adjacency(cmp, cmp.other());
+    Settings s{.tolerance = r.tolerance,
+               .threads = cmp.threads(),
+               .face_bounds = true,
+               .adjacency = other_adjacency.get()};
     r.base_to_other = one_sided(cmp.base(), cmp.other_index(),
-                                &cmp.pairs(NormalCheck::Count, progress), s, progress);
+                                cmp.pairs(NormalCheck::Count, progress), s, progress);
+    const auto base_adjacency = shared_adjacency(cmp, cmp.base());
     s.face_bounds = false;
+    s.adjacency = base_adjacency.get();
     r.other_to_base = one_sided(cmp.other(), cmp.base(), s, progress);
     r.symmetric_lower = std::max(r.base_to_other.lower, r.other_to_base.lower);
     r.symmetric_upper = std::max(r.base_to_other.upper, r.other_to_base.upper);

@@ -7,10 +7,12 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "meshdiff/comparison.h"
 #include "meshdiff/mesh.h"
+#include "meshdiff/mesh_adjacency.h"
 #include "meshdiff/progress.h"
 #include "meshdiff/closest_point.h"
 #include "meshdiff/triangle_bvh.h"
@@ -32,6 +34,9 @@ struct Settings
     //! stays bounded whatever the input; 0 = max(65536, (faces of S + faces of S') / 2), about
     //! 72 bytes per input triangle with the heap. Either limit leaves `converged` false.
     std::size_t max_pending = 0;
+    //! The adjacency of S' (shared_adjacency of a comparison), or null to build one for the
+    //! call and free it on return. \pre null or built from S'.
+    const MeshAdjacency* adjacency = nullptr;
 };
 
 //! \brief One direction h(S, S') = max over points p of the surface S of d(p, S').
@@ -86,7 +91,7 @@ struct OneSided
 //! the largest corner distance as T shrinks, and each corner distance is exact or <= lower.
 //! Memory: only pending sub-triangles are stored (16 bytes per face still above
 //! lower + tol, 128 per pending sub-triangle), plus 16 bytes per vertex of S and the
-//! adjacency of S' (26 bytes per face), both freed on return.
+//! adjacency of S' (24 bytes per face; freed on return unless Settings::adjacency gave it).
 //!
 //! The vertices of S come from `vertex_pairs` when given. Otherwise they are visited along a
 //! Morton curve, each starting a descent over S' from the face found for the vertex before
@@ -99,15 +104,15 @@ struct OneSided
 //! \param s the surface S the maximum runs over.
 //! \param other_index BVH of S'.
 //! \param vertex_pairs closest point on S' of every vertex of s (Comparison::pairs()), or
-//!        nullptr to find them as above.
-//! \pre vertex_pairs is null or has s.n_vertices() entries; s and S' pass check_mesh and have
+//!        empty to find them as above.
+//! \pre vertex_pairs is empty or has s.n_vertices() entries; s and S' pass check_mesh and have
 //!      faces.
 //! \throw InvalidInputError when the sizes disagree, a referenced vertex has no pair or the
 //!        tolerance is not positive; Cancelled when `progress` asks for it.
 //! \note Where neither bound is tight (S' folded or with holes under a coarse T, a T steep
 //!       to S') the refinement falls back to plain subdivision and costs more.
 OneSided one_sided(const TriangleMesh& s, const TriangleBvh& other_index,
-                   const ClosestPoints* vertex_pairs, const Settings& settings,
+                   std::span<const ClosestPoint> vertex_pairs, const Settings& settings,
                    Progress& progress = Progress::none());
 
 //! \brief The same with an index of `other` of its own (MortonBvh, built in a fraction of a

@@ -149,10 +149,7 @@ public:
     std::size_t rejected_to_output = 0;    //!< bound (b) not proven
 
 private:
-    std::uint32_t seed(std::uint32_t v) const
-    {
-        return adjacency_.ring_faces[adjacency_.ring_offsets[v]];
-    }
+    std::uint32_t seed(std::uint32_t v) const { return adjacency_.faces_of(v)[0]; }
 
     Tri current(std::uint32_t f) const
     {
@@ -269,7 +266,7 @@ private:
     const DynamicMesh& mesh_;
     double eps_, eps2_;
     int depth_;
-    Adjacency adjacency_;
+    MeshAdjacency adjacency_;
     TriangleBvh bvh_;
     std::vector<Vec3> normals_;
     ProjectionScratch scratch_;

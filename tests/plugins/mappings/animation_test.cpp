@@ -104,7 +104,7 @@ TEST(Animation, BlendTargetsAreThePairPoints)
     AnimationSettings s;
     s.mode = Mode::Blend;
     const MappingOutput out =
-        animate({.mesh = mesh, .field = f, .other = &other, .pairs = &pairs}, s);
+        animate({.mesh = mesh, .field = f, .other = &other, .pairs = pairs}, s);
     ASSERT_EQ(out.blend_target.size(), mesh.n_vertices());
     for (std::size_t i = 0; i < mesh.n_vertices(); ++i) {
         if (i == 3) {
@@ -128,12 +128,12 @@ TEST(Animation, BlendWithoutPairsIsInvalidInput)
         test::error_message<InvalidInputError>([&] { animate({.mesh = mesh, .field = f}, s); });
     EXPECT_NE(msg.find("MappingInput::pairs"), std::string::npos) << msg;
     const ClosestPoints two(2, ClosestPoint{});
-    EXPECT_THROW(animate({.mesh = mesh, .field = f, .other = &mesh, .pairs = &two}, s),
+    EXPECT_THROW(animate({.mesh = mesh, .field = f, .other = &mesh, .pairs = two}, s),
                  InvalidInputError);
     // Pairs without the mesh they lie on, or on a face that mesh does not have.
     ClosestPoints four(4, ClosestPoint{});
-    EXPECT_THROW(animate({.mesh = mesh, .field = f, .pairs = &four}, s), InvalidInputError);
+    EXPECT_THROW(animate({.mesh = mesh, .field = f, .pairs = four}, s), InvalidInputError);
     four[1].face = 7;
-    EXPECT_THROW(animate({.mesh = mesh, .field = f, .other = &mesh, .pairs = &four}, s),
+    EXPECT_THROW(animate({.mesh = mesh, .field = f, .other = &mesh, .pairs = four}, s),
                  InvalidInputError);
 }

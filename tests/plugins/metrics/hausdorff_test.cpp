@@ -300,8 +300,8 @@ TEST(Hausdorff, LocatedVerticesAgreeWithExactPairs)
     const TriangleBvh index(coarse);
     const ClosestPoints pairs = index.closest_all(fine.positions, 1);
     const hausdorff::Settings s{.tolerance = 1e-5, .threads = 2};
-    const hausdorff::OneSided exact = hausdorff::one_sided(fine, index, &pairs, s);
-    const hausdorff::OneSided located = hausdorff::one_sided(fine, index, nullptr, s);
+    const hausdorff::OneSided exact = hausdorff::one_sided(fine, index, pairs, s);
+    const hausdorff::OneSided located = hausdorff::one_sided(fine, index, {}, s);
     for (const auto* h : {&exact, &located}) {
         EXPECT_TRUE(h->converged);
         EXPECT_LE(h->upper - h->lower, s.tolerance + eps);
@@ -327,7 +327,7 @@ TEST(Hausdorff, PendingLimitStopsWithValidBounds)
     const TriangleBvh index(bumpy);
     const ClosestPoints pairs = index.closest_all(coarse.positions, 1);
     hausdorff::Settings s{.tolerance = 1e-9, .threads = 1, .max_pending = 8};
-    const hausdorff::OneSided h = hausdorff::one_sided(coarse, index, &pairs, s);
+    const hausdorff::OneSided h = hausdorff::one_sided(coarse, index, pairs, s);
     EXPECT_FALSE(h.converged);
     EXPECT_GT(h.upper - h.lower, s.tolerance);
     const double brute = brute_force_hausdorff(coarse, bumpy, 12);
@@ -340,7 +340,7 @@ TEST(Hausdorff, RejectsMismatchedPairs)
     const TriangleMesh a = shapes::icosphere(1.0, 1);
     const TriangleBvh index(a);
     const ClosestPoints too_few(3, ClosestPoint{});
-    EXPECT_THROW(hausdorff::one_sided(a, index, &too_few, {.tolerance = 1e-3}), InvalidInputError);
+    EXPECT_THROW(hausdorff::one_sided(a, index, too_few, {.tolerance = 1e-3}), InvalidInputError);
     const Comparison cmp(a, a);
     EXPECT_THROW(hausdorff::compute(cmp, -1.0), InvalidInputError);
     EXPECT_THROW(hausdorff::compute(cmp, 0.0), InvalidInputError);

@@ -63,6 +63,12 @@ CompareOutput compare_meshes(Registry& registry, TriangleMesh base, const Triang
 //! loaded keep none. \throw ParamError
 void declare_contributions(Registry& registry, Report& report, const ParamOverrides& overrides);
 
+//! The ids of the loaded metrics that declare MetricContributions::interactive_default for
+//! their parameters in `overrides`, in registry order: what an interactive front end runs when
+//! the user named no metric. \throw ParamError
+std::vector<std::string> interactive_default_metrics(Registry& registry,
+                                                     const ParamOverrides& overrides);
+
 //! The CSV of DESIGN §4: `vertex,x,y,z,` then one column per field, 17 significant digits.
 std::string fields_csv(const TriangleMesh& base, const std::vector<ScalarField>& fields);
 
