@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // `meshdiff compare BASE OTHER [options]`: the paper's comparison (DESIGN §2, §4).
+#include <cmath>
 #include <tuple>
 
 #include <boost/tokenizer.hpp>
@@ -50,6 +51,10 @@ int run_compare_command(Registry& reg, const Invocation& in, std::ostream& out)
     s.bins = in.vm["bins"].as<int>();
     if (s.bins < 1 || s.bins > 100000) {
         throw UsageError("--bins must be in [1, 100000]");
+    }
+    s.overflow_threshold = in.vm["overflow-threshold"].as<double>();
+    if (!(s.overflow_threshold > 0) || !std::isfinite(s.overflow_threshold)) {
+        throw UsageError("--overflow-threshold must be a finite number > 0");
     }
     s.full_summaries = report.has_value();
     s.keep_fields = csv || fields || images;
@@ -132,6 +137,9 @@ Command compare_command()
                     "seed", po::value<std::uint64_t>()->default_value(0),
                     "seed of every random sampling")("bins", po::value<int>()->default_value(64),
                                                      "histogram bins in the report")(
+                    "overflow-threshold", po::value<double>()->default_value(3.4e10, "3.4e10"),
+                    "MAX: values of larger magnitude are overflowed, counted apart from the "
+                    "statistics (the paper's 3.4e10)")(
                     "images", po::value<std::string>(),
                     "write the figures (triptychs, colour bars, histograms, side by side, "
                     "overlay) to DIR");

@@ -58,8 +58,8 @@ struct Comparison::Shared
 };
 
 Comparison::Comparison(const TriangleMesh& base, const TriangleMesh& other, std::uint64_t seed,
-                       int threads)
-    : Comparison(std::make_shared<Shared>(), false, seed, threads)
+                       int threads, double overflow_threshold)
+    : Comparison(std::make_shared<Shared>(), false, seed, threads, overflow_threshold)
 {
     shared_->sides[0].mesh = &base;
     shared_->sides[1].mesh = &other;
@@ -69,8 +69,12 @@ Comparison::Comparison(const TriangleMesh& base, const TriangleMesh& other, std:
 }
 
 Comparison::Comparison(std::shared_ptr<Shared> shared, bool flipped, std::uint64_t seed,
-                       int threads)
-    : shared_(std::move(shared)), flipped_(flipped), seed_(seed), threads_(threads)
+                       int threads, double overflow_threshold)
+    : shared_(std::move(shared)),
+      flipped_(flipped),
+      seed_(seed),
+      threads_(threads),
+      overflow_threshold_(overflow_threshold)
 {
     base_ = shared_->sides[flipped ? 1 : 0].mesh;
     other_ = shared_->sides[flipped ? 0 : 1].mesh;
@@ -81,8 +85,9 @@ Comparison::~Comparison() = default;
 
 const Comparison& Comparison::reversed() const
 {
-    std::call_once(reversed_once_,
-                   [&] { reversed_.reset(new Comparison(shared_, !flipped_, seed_, threads_)); });
+    std::call_once(reversed_once_, [&] {
+        reversed_.reset(new Comparison(shared_, !flipped_, seed_, threads_, overflow_threshold_));
+    });
     return *reversed_;
 }
 

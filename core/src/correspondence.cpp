@@ -9,6 +9,7 @@
 #include "meshdiff/comparison.h"
 #include "meshdiff/errors.h"
 #include "meshdiff/parallel.h"
+#include "meshdiff/pseudo_normal.h"
 
 namespace meshdiff {
 
@@ -44,8 +45,45 @@ void comparison_pairs(const TriangleMesh& base, const TriangleBvh& other_index,
     progress.check(1.0, "comparison pairs");
 }
 
+namespace {
+
+// n'(q) of the pairs that lie on an edge or at a vertex (few, except for a mesh against
+// itself), by vertex: the scatter below reads it once per corner.
+class EdgeVertexNormals
+{
+public:
+    EdgeVertexNormals(std::span<const ClosestPoint> pairs, const MeshAdjacency& adjacency,
+                      std::span<const Vec3> face_normals, int threads)
+    {
+        for (std::size_t v = 0; v < pairs.size(); ++v) {
+            if (pairs[v].face != no_face && feature_of(pairs[v]) != FeatureKind::Face) {
+                vertices_.push_back(static_cast<std::uint32_t>(v));
+            }
+        }
+        normals_.resize(vertices_.size());
+        parallel_for(vertices_.size(), threads, [&](std::size_t b, std::size_t e) {
+            for (std::size_t i = b; i < e; ++i) {
+                normals_[i] = pseudo_normal(adjacency, face_normals, pairs[vertices_[i]]);
+            }
+        });
+    }
+    //! \pre the pair of v is on an edge or a vertex.
+    const Vec3& at(std::uint32_t v) const
+    {
+        return normals_[std::lower_bound(vertices_.begin(), vertices_.end(), v) -
+                        vertices_.begin()];
+    }
+
+private:
+    std::vector<std::uint32_t> vertices_;
+    std::vector<Vec3> normals_;
+};
+
+}  // namespace
+
 std::size_t count_normals_opposite(std::span<const ClosestPoint> pairs,
                                    const std::vector<Vec3>& base_normals,
+                                   const MeshAdjacency& other_adjacency,
                                    const std::vector<Vec3>& other_face_normals, int threads)
 {
     std::atomic<std::size_t> total{0};
@@ -53,7 +91,8 @@ std::size_t count_normals_opposite(std::span<const ClosestPoint> pairs,
         std::size_t n = 0;
         for (std::size_t v = b; v < e; ++v) {
             if (pairs[v].face != no_face &&
-                dot(base_normals[v], other_face_normals[pairs[v].face]) < 0) {
+                dot(base_normals[v], pseudo_normal(other_adjacency, other_face_normals, pairs[v])) <
+                    0) {
                 ++n;
             }
         }
@@ -63,6 +102,7 @@ std::size_t count_normals_opposite(std::span<const ClosestPoint> pairs,
 }
 
 std::size_t count_normals_opposite(const TriangleMesh& base, std::span<const ClosestPoint> pairs,
+                                   const MeshAdjacency& other_adjacency,
                                    const std::vector<Vec3>& other_face_normals,
                                    std::vector<double>& scratch, int threads)
 {
@@ -70,14 +110,17 @@ std::size_t count_normals_opposite(const TriangleMesh& base, std::span<const Clo
         throw InvalidInputError("normal check: " + std::to_string(pairs.size()) + " pairs for " +
                                 std::to_string(base.n_vertices()) + " vertices");
     }
+    const EdgeVertexNormals special(pairs, other_adjacency, other_face_normals, threads);
     scratch.assign(base.n_vertices(), 0.0);
     // Faces in order, as vertex_normals sums them: the same sums at any thread count.
     detail::for_corners_by_vertex_range(
         base, threads, [](const Vec3& c) { return c; },
         [&](const Vec3& c, std::uint32_t v) {
-            const std::uint32_t f = pairs[v].face;
-            if (f != no_face) {
-                scratch[v] += dot(c, other_face_normals[f]);
+            const ClosestPoint& q = pairs[v];
+            if (q.face != no_face) {
+                // Inside a face (almost every pair): its normal, with no search.
+                const bool inside = q.bary[0] > 0 && q.bary[1] > 0 && q.bary[2] > 0;
+                scratch[v] += dot(c, inside ? other_face_normals[q.face] : special.at(v));
             }
         });
     return static_cast<std::size_t>(
@@ -86,8 +129,9 @@ std::size_t count_normals_opposite(const TriangleMesh& base, std::span<const Clo
 
 std::vector<double> transfer(const std::vector<double>& values, const TriangleMesh& other,
                              std::span<const ClosestPoint> pairs, Transfer mode,
-                             double influence_radius)
+                             double influence_radius, double overflow_threshold)
 {
+    const double overflowed = std::nextafter(overflow_threshold, HUGE_VAL);
     if (values.size() != other.n_vertices()) {
         throw InvalidInputError("transfer: the field does not have one value per vertex");
     }
@@ -107,7 +151,10 @@ std::vector<double> transfer(const std::vector<double>& values, const TriangleMe
             double nearest_d = HUGE_VAL;
             for (int k = 0; k < 3; ++k) {
                 const double d = norm(other.positions[f[k]] - point);
-                if (d < nearest_d) {
+                // Only a corner of q's edge or vertex (weight > 0) may stand in: the far corner
+                // of whichever face the query returned is no neighbour of q (DESIGN §3), and
+                // then the value does not depend on that face.
+                if (q.bary[k] > 0 && d < nearest_d) {
                     nearest_d = d;
                     nearest = k;
                 }
@@ -128,10 +175,20 @@ std::vector<double> transfer(const std::vector<double>& values, const TriangleMe
         // note: a corner of weight 0 is skipped, so an infinite value at a far corner does not
         // turn 0 * inf into NaN.
         double v = 0;
+        double over = 0;  // the value of an overflowed corner, 0 if none
         for (int k = 0; k < 3; ++k) {
             if (w[k] != 0) {
-                v += w[k] * values[f[k]];
+                const double x = values[f[k]];
+                v += w[k] * x;
+                if (std::isfinite(x) && std::abs(x) > overflow_threshold && over == 0) {
+                    over = x;
+                }
             }
+        }
+        // An overflowed corner stays overflowed in the mix (a small weight must not bring it
+        // under MAX), unless the mix is undefined anyway.
+        if (over != 0 && std::isfinite(v) && !(std::abs(v) > overflow_threshold)) {
+            v = std::copysign(overflowed, over);
         }
         out[i] = v;
     }
@@ -194,11 +251,24 @@ PairedValues pair_values(const Comparison& cmp, const std::vector<double>& base_
     const double radius = params.get<double>("influence_radius") * cmp.diagonal();
     PairedValues out;
     out.base = base_values;
-    out.other = transfer(other_values, cmp.other(), pairs, mode, radius);
+    out.other = transfer(other_values, cmp.other(), pairs, mode, radius, cmp.overflow_threshold());
     const bool absolute = params.get<std::string>("difference") == "absolute";
     out.difference.resize(out.base.size());
+    const double max = cmp.overflow_threshold();
+    // Just above MAX: a difference the statistics count as overflowed.
+    const double overflowed = std::nextafter(max, HUGE_VAL);
     for (std::size_t i = 0; i < out.base.size(); ++i) {
-        const double d = out.base[i] - out.other[i];
+        const double a = out.base[i], b = out.other[i];
+        double d = a - b;
+        if (!std::isfinite(a) || !std::isfinite(b)) {
+            // An undefined operand makes the difference undefined (DESIGN §3), even where
+            // inf - inf would not be NaN or inf - x would look like an overflow.
+            d = std::nan("");
+        } else if (std::abs(a) > max || std::abs(b) > max) {
+            // An overflowed operand: the difference is overflowed too, never a finite number
+            // from two overflowed ones (1e12 - 1.0001e12).
+            d = std::abs(d) > max ? d : std::copysign(overflowed, d == 0 ? 1.0 : d);
+        }
         out.difference[i] = absolute ? std::abs(d) : d;
     }
     return out;

@@ -136,9 +136,9 @@ void run_metrics(Registry& reg, const Comparison& cmp, const std::vector<Planned
                     if (!field.report_key.empty()) {
                         // A field nobody exports lends its storage to its own statistics.
                         stats[f] = keep_fields ? summarize(field.field.values, weights,
-                                                           default_overflow_threshold, s.bins)
+                                                           s.overflow_threshold, s.bins)
                                                : summarize(std::move(field.field.values), weights,
-                                                           default_overflow_threshold, s.bins);
+                                                           s.overflow_threshold, s.bins);
                     }
                     if (!keep_fields) {
                         std::vector<double>().swap(field.field.values);
@@ -202,7 +202,7 @@ CompareOutput compare_meshes(Registry& reg, TriangleMesh base, const TriangleMes
         out.other = other;
     }
 
-    const Comparison cmp(out.base, other, s.seed, s.threads);
+    const Comparison cmp(out.base, other, s.seed, s.threads, s.overflow_threshold);
     // The shared work, done once and timed on its own: both indices and the comparison pairs.
     auto t0 = std::chrono::steady_clock::now();
     cmp.pairs(NormalCheck::Count, progress);
@@ -224,6 +224,7 @@ CompareOutput compare_meshes(Registry& reg, TriangleMesh base, const TriangleMes
     settings.seed = s.seed;
     settings.threads = s.threads;
     settings.bins = s.bins;
+    settings.overflow_threshold = s.overflow_threshold;
     for (const Planned& p : plan) {
         settings.metrics.push_back(p.info->id);
         settings.versions.emplace_back(p.info->id, p.info->version);

@@ -215,7 +215,8 @@ std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const 
 
     const std::vector<double> weights = vertex_areas(r.base);
     for (const ScalarField& field : r.vertex_fields) {
-        const Stats stats = summarize(field.values, weights, default_overflow_threshold, s.bins);
+        const Stats stats =
+            summarize(field.values, weights, r.report.settings.overflow_threshold, s.bins);
         const ComponentInfo& info = choose_mapping(reg, s.mapping, field.kind);
         const MappingOutput mapped = apply_mapping(
             reg, info, s.overrides, {.mesh = r.base, .field = field, .other = &r.other});
@@ -321,7 +322,7 @@ std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const 
             base.set_colors({});
             const ColorBar bar = field_color_bar(
                 field, mapped,
-                summarize(field.values, weights, default_overflow_threshold, s.bins));
+                summarize(field.values, weights, r.report.settings.overflow_threshold, s.bins));
             strip.push_back(draw_color_bar(font, bar, strip.front().height(), scale));
             write_png(
                 s.dir / (file_stem(field.name) + "_animation.png"),

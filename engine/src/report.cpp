@@ -240,17 +240,19 @@ json number(double v)
 
 json to_json(const Stats& s)
 {
+    // Statistics over zero values have no value, not 0 (DESIGN §3): null.
+    const auto of = [&](double v) { return s.count == 0 ? json(nullptr) : number(v); };
     json j;
     j["count"] = s.count;
-    j["min"] = number(s.min);
-    j["max"] = number(s.max);
-    j["mean"] = number(s.mean);
-    j["rms"] = number(s.rms);
-    j["stddev"] = number(s.stddev);
-    j["median"] = number(s.median);
-    j["p95"] = number(s.p95);
-    j["p99"] = number(s.p99);
-    j["area_weighted_mean"] = number(s.area_weighted_mean);
+    j["min"] = of(s.min);
+    j["max"] = of(s.max);
+    j["mean"] = of(s.mean);
+    j["rms"] = of(s.rms);
+    j["stddev"] = of(s.stddev);
+    j["median"] = of(s.median);
+    j["p95"] = of(s.p95);
+    j["p99"] = of(s.p99);
+    j["area_weighted_mean"] = of(s.area_weighted_mean);
     j["overflow"] = s.overflow;
     j["nonfinite"] = s.nonfinite;
     json edges = json::array();
@@ -304,6 +306,7 @@ json to_json(const Report& r)
     settings["seed"] = r.settings.seed;
     settings["threads"] = r.settings.threads;
     settings["bins"] = r.settings.bins;
+    settings["overflow_threshold"] = r.settings.overflow_threshold;
     settings["metrics"] = r.settings.metrics;
     json versions = json::object();
     for (const auto& [id, v] : r.settings.versions) {
@@ -347,6 +350,11 @@ Report report_from_json(const json& j)
     r.settings.seed = member(s, "seed", "settings").get<std::uint64_t>();
     r.settings.threads = member(s, "threads", "settings").get<int>();
     r.settings.bins = member(s, "bins", "settings").get<int>();
+    // Reports written before the setting existed used the default.
+    if (s.contains("overflow_threshold")) {
+        r.settings.overflow_threshold =
+            read_number(s["overflow_threshold"], "settings.overflow_threshold");
+    }
     r.settings.metrics = member(s, "metrics", "settings").get<std::vector<std::string>>();
     for (const auto& [id, v] : member(s, "versions", "settings").items()) {
         r.settings.versions.emplace_back(id, v.get<std::string>());

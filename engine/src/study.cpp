@@ -230,6 +230,9 @@ StudyOutput run_study(Registry& reg, const StudySpec& spec, const fs::path& out_
                 h.text(component_text(reg, ComponentKind::Metric, m, metric_overrides));
             }
             h.text(std::to_string(spec.seed));
+            char max[32];
+            std::snprintf(max, sizeof max, "%.17g", spec.overflow_threshold);
+            h.text(max);
             h.text(std::string(version()));
             const fs::path report_path = out_dir / "cache" / (h.hex() + ".report.json");
             const fs::path fields_path = out_dir / "cache" / (h.hex() + ".fields.ply");
@@ -245,6 +248,7 @@ StudyOutput run_study(Registry& reg, const StudySpec& spec, const fs::path& out_
                 cs.metrics = spec.metrics;
                 cs.overrides = metric_overrides;
                 cs.seed = spec.seed;
+                cs.overflow_threshold = spec.overflow_threshold;
                 cs.threads = 1;  // the combinations are the parallel loop
                 Progress none;
                 CompareOutput out = ref_base ? compare_meshes(reg, reference, simplified, cs, none)

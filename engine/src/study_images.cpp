@@ -24,9 +24,9 @@ namespace fs = std::filesystem;
 namespace {
 
 //! The values a colour range may span: finite and not overflowed (DESIGN §3).
-bool in_range(double v)
+bool in_range(double v, double max)
 {
-    return std::isfinite(v) && std::abs(v) <= default_overflow_threshold;
+    return std::isfinite(v) && std::abs(v) <= max;
 }
 
 }  // namespace
@@ -104,7 +104,7 @@ std::vector<StudyFigure> write_study_images(Registry& reg, const StudySpec& spec
                                              [&](const NamedField& x) { return x.name == name; });
                 values.push_back(&it->values);
                 for (double v : it->values) {
-                    if (in_range(v)) {
+                    if (in_range(v, spec.overflow_threshold)) {
                         lo = std::min(lo, v);
                         hi = std::max(hi, v);
                     } else {
@@ -144,7 +144,7 @@ std::vector<StudyFigure> write_study_images(Registry& reg, const StudySpec& spec
                              g.rows[i]->method + ", " + std::to_string(g.rows[i]->faces) + " faces",
                              label_px));
                 // A histogram of each method's field, in the shared colours and range.
-                const Stats st = summarize(field.values, {}, default_overflow_threshold, 48);
+                const Stats st = summarize(field.values, {}, spec.overflow_threshold, 48);
                 render::ColorBar colors{name, last.range, last.ramp, last.legend, {}};
                 const std::string hist_path = "figures/" + stem + "_" + file_stem(name) + "_" +
                                               file_stem(g.rows[i]->method) + "_histogram.png";

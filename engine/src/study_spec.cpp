@@ -167,7 +167,7 @@ StudySpec parse_study_spec(const std::string& text, const fs::path& spec_path,
     }
     r.only_keys(root, "$",
                 {"name", "description", "seed", "base", "data_dir", "datasets", "methods", "levels",
-                 "metrics", "precomputed", "images"});
+                 "metrics", "precomputed", "images", "overflow_threshold"});
     StudySpec spec;
     spec.name =
         root.contains("name") ? r.string_at(root["name"], "$.name") : spec_path.stem().string();
@@ -182,6 +182,13 @@ StudySpec parse_study_spec(const std::string& text, const fs::path& spec_path,
             r.fail("$.seed", "expected a non-negative integer");
         }
         spec.seed = root["seed"].get<std::uint64_t>();
+    }
+    if (root.contains("overflow_threshold")) {
+        const json& t = root["overflow_threshold"];
+        if (!t.is_number() || !(t.get<double>() > 0) || !std::isfinite(t.get<double>())) {
+            r.fail("$.overflow_threshold", "expected a finite number > 0");
+        }
+        spec.overflow_threshold = t.get<double>();
     }
     if (root.contains("base")) {
         spec.base = r.string_at(root["base"], "$.base");

@@ -232,3 +232,38 @@ TEST(Compare, InputSummariesEqualThoseOfInfoWhetherOrNotTheirMetricsRan)
         EXPECT_EQ(j["inputs"]["other"]["genus"], 0);
     }
 }
+
+TEST(Compare, StatisticsOverNoValuesAreNull)
+{
+    const auto j = engine::to_json(Stats{});
+    EXPECT_EQ(j["count"], 0);
+    for (const char* k :
+         {"min", "max", "mean", "rms", "stddev", "median", "p95", "p99", "area_weighted_mean"}) {
+        EXPECT_TRUE(j[k].is_null()) << k;
+    }
+    // Every value overflowed: count 0, and no 0 posing as a mean.
+    const auto all_over = engine::to_json(summarize({1e20, -1e20}, {}, 1e10));
+    EXPECT_EQ(all_over["overflow"], 2);
+    EXPECT_TRUE(all_over["mean"].is_null());
+    EXPECT_TRUE(all_over["max"].is_null());
+}
+
+TEST(Compare, OverflowThresholdIsOneSettingOfTheRun)
+{
+    // MAX below every positive distance: each such value is overflowed, and the setting is
+    // reported.
+    const json j =
+        compare_json({"--metrics", "distance,mean_curvature", "--overflow-threshold", "1e-9"});
+    EXPECT_EQ(j["settings"]["overflow_threshold"], 1e-9);
+    const json& d = j["metrics"]["distance"]["field"];
+    EXPECT_GT(d["overflow"].get<long>(), 600);
+    EXPECT_EQ(d["overflow"].get<long>() + d["count"].get<long>(), 642);
+    // The curvature differences see the same MAX: every curvature of a sphere exceeds it.
+    const json& h = j["metrics"]["mean_curvature"]["difference"];
+    EXPECT_EQ(h["count"], 0) << h.dump();
+    EXPECT_TRUE(h["mean"].is_null());
+    const auto bad =
+        run({"compare", "gen:icosphere", "gen:icosphere", "--overflow-threshold", "-1", "--quiet"});
+    EXPECT_EQ(bad.status, 2);
+    EXPECT_NE(bad.err.find("--overflow-threshold"), std::string::npos) << bad.err;
+}

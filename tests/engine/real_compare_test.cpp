@@ -111,3 +111,23 @@ INSTANTIATE_TEST_SUITE_P(
                       "footbones.ply", "Wuson.wrl", "Spider_binary.stl", "indexedFaceSet.iv",
                       "tet.iv", "bird.iv"),
     [](const ::testing::TestParamInfo<const char*>& info) { return test::param_name(info.param); });
+
+// A mesh against itself: every pair is its own vertex (unreferenced vertices aside), and with the
+// pseudo-normal at vertices (DESIGN §3), no pair has opposite normals (cow.off had 11 with the
+// normal of whichever face the query returned).
+TEST_P(RealCompare, AgainstItselfHasNoOppositeNormals)
+{
+    MESHDIFF_REQUIRE_DATA(GetParam());
+    if (std::string(GetParam()) != "cow.off" && std::string(GetParam()) != "bun_zipper.ply" &&
+        std::string(GetParam()) != "fandisk.off") {
+        GTEST_SKIP() << "the closed, consistently oriented meshes only";
+    }
+    Registry reg;
+    reg.load_directory(test::plugin_dir());
+    engine::CompareSettings s;
+    s.base = data_path_.string();
+    s.other = data_path_.string();
+    s.metrics = {"distance"};
+    const json r = engine::to_json(engine::run_compare(reg, s).report);
+    EXPECT_EQ(r["metrics"]["distance"]["normals_opposite"], 0);
+}

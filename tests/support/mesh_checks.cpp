@@ -78,4 +78,17 @@ TriangleMesh rigidly_moved(TriangleMesh m)
     return m;
 }
 
+double winding_number(const TriangleMesh& m, const Vec3& p)
+{
+    double total = 0;
+    for (const Face& f : m.faces) {
+        const Vec3 a = m.positions[f[0]] - p, b = m.positions[f[1]] - p, c = m.positions[f[2]] - p;
+        const double la = norm(a), lb = norm(b), lc = norm(c);
+        const double num = dot(a, cross(b, c));
+        const double den = la * lb * lc + dot(a, b) * lc + dot(b, c) * la + dot(c, a) * lb;
+        total += 2 * std::atan2(num, den);
+    }
+    return total / (4 * std::acos(-1.0));
+}
+
 }  // namespace meshdiff::test

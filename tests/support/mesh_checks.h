@@ -14,6 +14,10 @@ long closed_euler_characteristic(const TriangleMesh& m);
 double enclosed_volume(const TriangleMesh& m);
 //! Σ triangle areas.
 double total_area(const TriangleMesh& m);
+//! The generalised winding number of a closed, outward-oriented mesh around p: Σ of the solid
+//! angles of its triangles seen from p over 4π (Van Oosterom & Strackee 1983), 1 inside and 0
+//! outside. An inside test independent of any closest point or normal.
+double winding_number(const TriangleMesh& m, const Vec3& p);
 
 //! A unit icosphere (4 subdivisions) and a 0.5 one (`small_subdivisions`) centred at
 //! (1.5, 0, 0) that shares the first one's vertex 0: one pinched, non-manifold vertex.

@@ -15,6 +15,7 @@
 #include "meshdiff/export.h"
 #include "meshdiff/mesh.h"
 #include "meshdiff/progress.h"
+#include "meshdiff/stats.h"
 #include "meshdiff/closest_point.h"
 #include "meshdiff/triangle_bvh.h"
 
@@ -26,14 +27,17 @@ namespace meshdiff {
 class MESHDIFF_CORE_API Comparison
 {
 public:
+    //! \param overflow_threshold the run's MAX (DESIGN §3: the paper's 3.4e10): values of larger
+    //!        magnitude are overflowed, in the statistics and in the differences of pair_values.
     Comparison(const TriangleMesh& base, const TriangleMesh& other, std::uint64_t seed = 0,
-               int threads = 0);
+               int threads = 0, double overflow_threshold = default_overflow_threshold);
     ~Comparison();
 
     const TriangleMesh& base() const { return *base_; }
     const TriangleMesh& other() const { return *other_; }
     std::uint64_t seed() const { return seed_; }
     int threads() const { return threads_; }
+    double overflow_threshold() const { return overflow_threshold_; }
     //! Bounding-box diagonal of BASE: the unit of relative parameters.
     double diagonal() const { return diagonal_; }
 
@@ -89,13 +93,15 @@ public:
 
 private:
     struct Shared;
-    Comparison(std::shared_ptr<Shared> shared, bool flipped, std::uint64_t seed, int threads);
+    Comparison(std::shared_ptr<Shared> shared, bool flipped, std::uint64_t seed, int threads,
+               double overflow_threshold);
     std::shared_ptr<Shared> shared_;
     bool flipped_;
     const TriangleMesh* base_;
     const TriangleMesh* other_;
     std::uint64_t seed_;
     int threads_;
+    double overflow_threshold_;
     double diagonal_;
     mutable std::unique_ptr<Comparison> reversed_;
     mutable std::once_flag reversed_once_;

@@ -9,8 +9,10 @@
 
 #include "meshdiff/export.h"
 #include "meshdiff/mesh.h"
+#include "meshdiff/mesh_adjacency.h"
 #include "meshdiff/params.h"
 #include "meshdiff/progress.h"
+#include "meshdiff/stats.h"
 #include "meshdiff/closest_point.h"
 #include "meshdiff/triangle_bvh.h"
 
@@ -34,10 +36,13 @@ MESHDIFF_CORE_API void comparison_pairs(const TriangleMesh& base, const Triangle
                                         NormalCheck check, std::span<ClosestPoint> out, int threads,
                                         Progress& progress = Progress::none());
 
-//! Number of pairs with n(p) · n'(q) < 0 (base vertex normal against the face normal at q),
-//! counted on up to `threads` threads (0 = all cores).
+//! Number of pairs with n(p) · n'(q) < 0: the base vertex normal against the pseudo-normal of
+//! the other mesh at q (pseudo_normal: the face normal inside a face, the angle-weighted
+//! pseudo-normal on an edge or at a vertex, DESIGN §3), counted on up to `threads` threads
+//! (0 = all cores). \param other_adjacency the adjacency of the mesh the pairs lie on.
 MESHDIFF_CORE_API std::size_t count_normals_opposite(std::span<const ClosestPoint> pairs,
                                                      const std::vector<Vec3>& base_normals,
+                                                     const MeshAdjacency& other_adjacency,
                                                      const std::vector<Vec3>& other_face_normals,
                                                      int threads = 0);
 
@@ -52,6 +57,7 @@ MESHDIFF_CORE_API std::size_t count_normals_opposite(std::span<const ClosestPoin
 //! \pre pairs holds one pair per base vertex, each with no_face or a face of other_face_normals.
 MESHDIFF_CORE_API std::size_t count_normals_opposite(const TriangleMesh& base,
                                                      std::span<const ClosestPoint> pairs,
+                                                     const MeshAdjacency& other_adjacency,
                                                      const std::vector<Vec3>& other_face_normals,
                                                      std::vector<double>& scratch, int threads = 1);
 
@@ -61,12 +67,16 @@ enum class Transfer { Influence, Barycentric };
 //! \brief Reads the per-vertex `values` of `other` at each pair's point q (DESIGN §3):
 //! Barycentric mixes the corner values of q's face; Influence (the paper's rule) gives weight 0
 //! to corners farther than `influence_radius` from q, renormalises the rest, and uses the nearest
-//! corner's value when no corner is inside.
+//! corner's value when no corner is inside, among the corners of nonzero barycentric weight (for
+//! q on an edge or at a vertex, the corners of that edge or vertex: the same value whichever
+//! face sharing q the query returned). A corner of weight > 0 whose value is overflowed (above
+//! `overflow_threshold`) makes the result overflowed (just above the threshold, with its sign)
+//! however small its weight, and a non-finite one makes it non-finite.
 //! \pre values.size() == other.n_vertices(); every pair has a face.
-MESHDIFF_CORE_API std::vector<double> transfer(const std::vector<double>& values,
-                                               const TriangleMesh& other,
-                                               std::span<const ClosestPoint> pairs, Transfer mode,
-                                               double influence_radius);
+MESHDIFF_CORE_API std::vector<double> transfer(
+    const std::vector<double>& values, const TriangleMesh& other,
+    std::span<const ClosestPoint> pairs, Transfer mode, double influence_radius,
+    double overflow_threshold = default_overflow_threshold);
 
 //! \brief The parameters every metric that compares per-vertex values through comparison pairs
 //! declares (so they are declared once): `normal_check` (count|reject), `transfer`
@@ -85,8 +95,10 @@ struct PairedValues
 class Comparison;
 
 //! \brief Transfers `other_values` to the comparison pairs of `cmp` and forms the difference
-//! field, as the pair_param_specs() in `params` say (DESIGN §3, paper §3.4). A difference
-//! involving a non-finite value is non-finite (and counted, never averaged, by the Stats).
+//! field, as the pair_param_specs() in `params` say (DESIGN §3, paper §3.4). A difference with
+//! a non-finite operand is NaN (undefined); one with an overflowed operand (magnitude above
+//! cmp.overflow_threshold()) is overflowed: the difference itself when it is larger, else just
+//! above the threshold with its sign. The Stats count both, and never average them.
 //! \pre base_values.size() == cmp.base().n_vertices(), other_values.size() ==
 //! cmp.other().n_vertices() \throw InvalidInputError, ParamError, Cancelled
 MESHDIFF_CORE_API PairedValues pair_values(const Comparison& cmp,

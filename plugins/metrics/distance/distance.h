@@ -10,13 +10,17 @@
 
 namespace meshdiff::distance {
 
-//! Per BASE vertex p: e(p, S') and its signed form (sign of (p − q)·n'(q), n' the face normal at
-//! the closest point q).
+//! Per BASE vertex p: e(p, S') and its signed form: the sign of (p − q)·n'(q), n'(q) the
+//! pseudo-normal of S' at the closest point q (pseudo_normal: the face normal inside a face, the
+//! angle-weighted pseudo-normal on an edge or at a vertex), which is + exactly outside a closed,
+//! consistently oriented manifold S' whichever face sharing q the query returned. On open or
+//! inconsistently oriented meshes the sign is the side of the nearest piece of surface, as
+//! oriented there; the Monte Carlo variant uses the sample's face normal.
 struct DistanceFields
 {
     std::vector<double> unsigned_distance;
     std::vector<double> signed_distance;
-    std::size_t normals_opposite = 0;  //!< pairs with n(p)·n'(q) < 0
+    std::size_t normals_opposite = 0;  //!< pairs with n(p)·n'(q) < 0, the same n'(q)
 };
 
 //! \brief Exact distance: q is the exact closest point on the triangles of S' (the comparison

@@ -38,6 +38,7 @@ public:
         c.plot_rank = 2;
         c.figures = {"distance", "signed_distance"};
         c.interactive_default = true;
+        c.cached_keys = {adjacency_cache_key()};
         return c;
     }
 

@@ -1,7 +1,11 @@
 // SPDX-License-Identifier: MIT
 #include "distance.h"
 
+#include <random>
+
 #include <gtest/gtest.h>
+
+#include "mesh_checks.h"
 
 #include "meshdiff/shapes.h"
 
@@ -156,5 +160,49 @@ TEST(Distance, RigidMotionAndScaling)
     for (std::size_t v = 0; v < d0.size(); ++v) {
         EXPECT_NEAR(d1[v], d0[v], 1e-12);
         EXPECT_NEAR(d2[v], 2.5 * d0[v], 1e-12);
+    }
+}
+
+TEST(Distance, SignedDistanceSignIsTheWindingNumberSideOnAClosedMesh)
+{
+    const TriangleMesh torus = shapes::torus(1.0, 0.45, 10, 3);
+    // BASE: tiny triangles at points near the torus's vertices and edges, so that many closest
+    // points lie on edges and vertices, inside and outside.
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> off(-0.06, 0.06), u(0, 1);
+    std::uniform_int_distribution<std::size_t> pick(0, torus.n_vertices() - 1);
+    TriangleMesh base;
+    for (int i = 0; i < 3000; ++i) {
+        const Vec3& a = torus.positions[pick(rng)];
+        const Vec3& b = torus.positions[pick(rng)];
+        const Vec3 p =
+            (u(rng) < 0.5 ? a : a + 0.1 * u(rng) * (b - a)) + Vec3{off(rng), off(rng), off(rng)};
+        const auto v = static_cast<std::uint32_t>(base.positions.size());
+        base.positions.push_back(p);
+        base.positions.push_back(p + Vec3{1e-7, 0, 0});
+        base.positions.push_back(p + Vec3{0, 1e-7, 0});
+        base.faces.push_back({v, v + 1, v + 2});
+    }
+    const Comparison cmp(base, torus, 0, 2);
+    const distance::DistanceFields d = distance::exact_distance(cmp, NormalCheck::Count);
+    std::size_t checked = 0;
+    for (std::size_t v = 0; v < base.n_vertices(); ++v) {
+        if (!(d.unsigned_distance[v] > 1e-9)) {
+            continue;
+        }
+        ++checked;
+        const bool inside = test::winding_number(torus, base.positions[v]) > 0.5;
+        EXPECT_EQ(d.signed_distance[v] < 0, inside) << "vertex " << v;
+    }
+    EXPECT_GT(checked, 8000u);
+}
+
+TEST(Distance, MeshAgainstItselfHasNoOppositeNormals)
+{
+    for (const TriangleMesh& m :
+         {shapes::torus(1.0, 0.45, 10, 3), shapes::cube(1.0, 3), shapes::icosphere(1.0, 2)}) {
+        const Comparison cmp(m, m, 0, 2);
+        EXPECT_EQ(distance::exact_distance(cmp, NormalCheck::Count).normals_opposite, 0u);
+        EXPECT_EQ(distance::exact_distance(cmp, NormalCheck::Reject).normals_opposite, 0u);
     }
 }

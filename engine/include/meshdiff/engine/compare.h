@@ -23,6 +23,9 @@ struct CompareSettings
     std::uint64_t seed = 0;
     int threads = 0;
     int bins = 64;
+    //! The run's MAX (DESIGN §3, the paper's 3.4e10): values of larger magnitude are counted
+    //! as overflowed by every Stats and make the differences they enter overflowed.
+    double overflow_threshold = default_overflow_threshold;
     //! Full MeshSummary of both inputs (topology, area, volume: two passes over each mesh); when
     //! false the inputs carry only path, counts and bounding box (nothing is written to read it).
     bool full_summaries = true;

@@ -74,6 +74,7 @@ struct ReportSettings
     std::uint64_t seed = 0;
     int threads = 0;
     int bins = 64;
+    double overflow_threshold = default_overflow_threshold;     //!< the run's MAX
     std::vector<std::string> metrics;                           //!< ids, report order
     std::vector<std::pair<std::string, std::string>> versions;  //!< id -> version
     std::vector<std::pair<std::string, ParamValue>> params;     //!< "ID.key" -> effective value

@@ -64,6 +64,8 @@ struct StudySpec
     std::string name;
     std::string description;
     std::uint64_t seed = 0;
+    //! The run's MAX for every comparison ("overflow_threshold", CompareSettings).
+    double overflow_threshold = default_overflow_threshold;
     //! "reference": BASE is the reference mesh (error measured from every original vertex);
     //! "simplified": BASE is the method's output.
     std::string base = "reference";
