@@ -45,54 +45,18 @@ void comparison_pairs(const TriangleMesh& base, const TriangleBvh& other_index,
     progress.check(1.0, "comparison pairs");
 }
 
-namespace {
-
-// n'(q) of the pairs that lie on an edge or at a vertex (few, except for a mesh against
-// itself), by vertex: the scatter below reads it once per corner.
-class EdgeVertexNormals
-{
-public:
-    EdgeVertexNormals(std::span<const ClosestPoint> pairs, const MeshAdjacency& adjacency,
-                      std::span<const Vec3> face_normals, int threads)
-    {
-        for (std::size_t v = 0; v < pairs.size(); ++v) {
-            if (pairs[v].face != no_face && feature_of(pairs[v]) != FeatureKind::Face) {
-                vertices_.push_back(static_cast<std::uint32_t>(v));
-            }
-        }
-        normals_.resize(vertices_.size());
-        parallel_for(vertices_.size(), threads, [&](std::size_t b, std::size_t e) {
-            for (std::size_t i = b; i < e; ++i) {
-                normals_[i] = pseudo_normal(adjacency, face_normals, pairs[vertices_[i]]);
-            }
-        });
-    }
-    //! \pre the pair of v is on an edge or a vertex.
-    const Vec3& at(std::uint32_t v) const
-    {
-        return normals_[std::lower_bound(vertices_.begin(), vertices_.end(), v) -
-                        vertices_.begin()];
-    }
-
-private:
-    std::vector<std::uint32_t> vertices_;
-    std::vector<Vec3> normals_;
-};
-
-}  // namespace
-
 std::size_t count_normals_opposite(std::span<const ClosestPoint> pairs,
                                    const std::vector<Vec3>& base_normals,
-                                   const MeshAdjacency& other_adjacency,
-                                   const std::vector<Vec3>& other_face_normals, int threads)
+                                   const PairNormals& normals, int threads)
 {
+    if (normals.size() != pairs.size() || base_normals.size() != pairs.size()) {
+        throw InvalidInputError("normal check: the normals do not match the pairs");
+    }
     std::atomic<std::size_t> total{0};
     parallel_for(pairs.size(), threads, [&](std::size_t b, std::size_t e) {
         std::size_t n = 0;
         for (std::size_t v = b; v < e; ++v) {
-            if (pairs[v].face != no_face &&
-                dot(base_normals[v], pseudo_normal(other_adjacency, other_face_normals, pairs[v])) <
-                    0) {
+            if (pairs[v].face != no_face && dot(base_normals[v], normals[v]) < 0) {
                 ++n;
             }
         }
@@ -102,25 +66,20 @@ std::size_t count_normals_opposite(std::span<const ClosestPoint> pairs,
 }
 
 std::size_t count_normals_opposite(const TriangleMesh& base, std::span<const ClosestPoint> pairs,
-                                   const MeshAdjacency& other_adjacency,
-                                   const std::vector<Vec3>& other_face_normals,
-                                   std::vector<double>& scratch, int threads)
+                                   const PairNormals& normals, std::vector<double>& scratch,
+                                   int threads)
 {
-    if (pairs.size() != base.n_vertices()) {
+    if (pairs.size() != base.n_vertices() || normals.size() != pairs.size()) {
         throw InvalidInputError("normal check: " + std::to_string(pairs.size()) + " pairs for " +
                                 std::to_string(base.n_vertices()) + " vertices");
     }
-    const EdgeVertexNormals special(pairs, other_adjacency, other_face_normals, threads);
     scratch.assign(base.n_vertices(), 0.0);
     // Faces in order, as vertex_normals sums them: the same sums at any thread count.
     detail::for_corners_by_vertex_range(
         base, threads, [](const Vec3& c) { return c; },
         [&](const Vec3& c, std::uint32_t v) {
-            const ClosestPoint& q = pairs[v];
-            if (q.face != no_face) {
-                // Inside a face (almost every pair): its normal, with no search.
-                const bool inside = q.bary[0] > 0 && q.bary[1] > 0 && q.bary[2] > 0;
-                scratch[v] += dot(c, inside ? other_face_normals[q.face] : special.at(v));
+            if (pairs[v].face != no_face) {
+                scratch[v] += dot(c, normals[v]);
             }
         });
     return static_cast<std::size_t>(

@@ -51,37 +51,35 @@ MeshAdjacency::MeshAdjacency(const TriangleMesh& mesh, int threads)
     }
 }
 
-std::span<const std::array<std::uint32_t, 3>> MeshAdjacency::across() const
+FaceSides::FaceSides(const MeshAdjacency& adjacency, int threads)
 {
-    std::call_once(across_once_, [&] {
-        const TriangleMesh& mesh = *mesh_;
+    // The faces on each edge, from the star of its first end.
+    {
+        const TriangleMesh& mesh = adjacency.mesh();
         const std::size_t nf = mesh.n_faces();
-        const int threads = threads_;
-        // Face sides: the faces on each edge, from the star of its first end.
-        across_.resize(nf);
+        sides_.resize(nf);
         parallel_for(nf, threads, [&](std::size_t b, std::size_t e) {
             for (std::size_t f = b; f < e; ++f) {
                 const Face& t = mesh.faces[f];
                 for (int k = 0; k < 3; ++k) {
                     const std::uint32_t u = t[k], v = t[(k + 1) % 3];
                     std::uint32_t found = u == v ? many : no_face;
-                    const std::uint32_t first = ring_offsets_[u], last = ring_offsets_[u + 1];
-                    for (std::uint32_t i = first; i < last && found != many; ++i) {
-                        const std::uint32_t g = ring_faces_[i];
+                    const auto ring = adjacency.faces_of(u);
+                    for (std::size_t i = 0; i < ring.size() && found != many; ++i) {
+                        const std::uint32_t g = ring[i];
                         const Face& o = mesh.faces[g];
                         // A collapsed face is listed once per corner: look at it once.
-                        if (g == f || (i > first && ring_faces_[i - 1] == g) ||
+                        if (g == f || (i > 0 && ring[i - 1] == g) ||
                             (o[0] != v && o[1] != v && o[2] != v)) {
                             continue;
                         }
                         found = found == no_face ? g : many;
                     }
-                    across_[f][k] = found;
+                    sides_[f][k] = found;
                 }
             }
         });
-    });
-    return across_;
+    }
 }
 
 std::span<const std::uint8_t> MeshAdjacency::vertex_marks() const
@@ -144,8 +142,7 @@ std::span<const std::uint8_t> MeshAdjacency::vertex_marks() const
 std::size_t MeshAdjacency::memory_bytes() const
 {
     return ring_offsets_.capacity() * sizeof(std::uint32_t) +
-           ring_faces_.capacity() * sizeof(std::uint32_t) +
-           across_.capacity() * sizeof(across_[0]) + marks_.capacity();
+           ring_faces_.capacity() * sizeof(std::uint32_t) + marks_.capacity();
 }
 
 const std::string& adjacency_cache_key()

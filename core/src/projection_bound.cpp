@@ -227,7 +227,7 @@ struct ProjectionScratch::Impl
 ProjectionScratch::ProjectionScratch() : impl(std::make_unique<Impl>()) {}
 ProjectionScratch::~ProjectionScratch() = default;
 
-double projection_bound(const TriangleMesh& other, const MeshAdjacency& adjacency, const Vec3& a,
+double projection_bound(const TriangleMesh& other, const FaceSides& across, const Vec3& a,
                         const Vec3& b, const Vec3& c, const std::array<std::uint32_t, 3>& seeds,
                         double enough, double cap, ProjectionScratch& scratch)
 {
@@ -238,7 +238,6 @@ double projection_bound(const TriangleMesh& other, const MeshAdjacency& adjacenc
     if (!(area2 > 1e-12 * longest * longest)) {
         return inf;
     }
-    const std::span<const std::array<std::uint32_t, 3>> across = adjacency.across();
     Frame fr;
     fr.a = a;
     fr.n = normal / area2;
@@ -298,7 +297,7 @@ double projection_bound(const TriangleMesh& other, const MeshAdjacency& adjacenc
         const Face& t = other.faces[f];
         for (int k = 0; k < 3; ++k) {
             const std::uint32_t n = across[f][k];
-            if (n == no_face || n == MeshAdjacency::many) {
+            if (n == no_face || n == FaceSides::many) {
                 continue;
             }
             const int hint = runs_opposite(other.faces[n], t[k], t[(k + 1) % 3]) ? sign : -sign;
@@ -340,7 +339,7 @@ double projection_bound(const TriangleMesh& other, const MeshAdjacency& adjacenc
             const int l = (k + 1) % 3;
             const std::uint32_t n = across[f][k];
             const P2 p = s.q[i][k], r = s.q[i][l];
-            if (n == MeshAdjacency::many) {
+            if (n == FaceSides::many) {
                 if (t[k] == t[l]) {
                     continue;  // a loop of length zero bounds nothing
                 }

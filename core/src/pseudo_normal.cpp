@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "meshdiff/pseudo_normal.h"
 
+#include <algorithm>
 #include <cmath>
+
+#include "meshdiff/parallel.h"
 
 namespace meshdiff {
 
@@ -57,6 +60,30 @@ Vec3 pseudo_normal(const MeshAdjacency& adjacency, std::span<const Vec3> face_no
     // A fold or an inconsistently oriented edge can cancel the sum: then the face's own.
     const double len2 = squared_norm(sum);
     return len2 > 1e-24 * std::max(1.0, squared_norm(own)) ? sum : own;
+}
+
+PairNormals::PairNormals(std::span<const ClosestPoint> pairs, const MeshAdjacency& adjacency,
+                         std::span<const Vec3> face_normals, int threads)
+    : pairs_(pairs), face_normals_(face_normals)
+{
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+        if (pairs[i].face != no_face && feature_of(pairs[i]) != FeatureKind::Face) {
+            vertices_.push_back(static_cast<std::uint32_t>(i));
+        }
+    }
+    normals_.resize(vertices_.size());
+    parallel_for(vertices_.size(), threads, [&](std::size_t b, std::size_t e) {
+        for (std::size_t k = b; k < e; ++k) {
+            normals_[k] = pseudo_normal(adjacency, face_normals, pairs[vertices_[k]]);
+        }
+    });
+}
+
+const Vec3& PairNormals::special(std::size_t i) const
+{
+    return normals_[static_cast<std::size_t>(
+        std::lower_bound(vertices_.begin(), vertices_.end(), static_cast<std::uint32_t>(i)) -
+        vertices_.begin())];
 }
 
 }  // namespace meshdiff

@@ -154,18 +154,17 @@ TEST(NormalCheck, CountWithoutStoredNormalsEqualsTheCountFromVertexNormals)
     const ClosestPoints pairs = index.closest_all(base.positions, 2);
     const std::vector<Vec3> fn = face_normals(other);
     const MeshAdjacency adjacency(other);
-    const std::size_t want = count_normals_opposite(pairs, vertex_normals(base), adjacency, fn, 2);
+    const PairNormals normals(pairs, adjacency, fn, 2);
+    const std::size_t want = count_normals_opposite(pairs, vertex_normals(base), normals, 2);
     std::vector<double> scratch(7, -1.0);
     for (int threads : {1, 2, 0}) {
-        EXPECT_EQ(count_normals_opposite(base, pairs, adjacency, fn, scratch, threads), want)
-            << threads;
+        EXPECT_EQ(count_normals_opposite(base, pairs, normals, scratch, threads), want) << threads;
     }
     EXPECT_GT(want, base.n_vertices() / 3);
     EXPECT_LT(want, 2 * base.n_vertices() / 3);
     EXPECT_EQ(scratch.size(), base.n_vertices());
     ClosestPoints short_pairs(pairs.begin(), pairs.begin() + 5);
-    EXPECT_THROW(count_normals_opposite(base, short_pairs, adjacency, fn, scratch),
-                 InvalidInputError);
+    EXPECT_THROW(count_normals_opposite(base, short_pairs, normals, scratch), InvalidInputError);
 }
 
 namespace {

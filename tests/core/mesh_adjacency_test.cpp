@@ -79,7 +79,7 @@ void expect_matches_brute_force(const TriangleMesh& m, int threads)
         const auto got = adj.faces_of(v);
         EXPECT_EQ(std::vector<std::uint32_t>(got.begin(), got.end()), want) << "vertex " << v;
     }
-    const auto across = adj.across();
+    const FaceSides across(adj, threads);
     ASSERT_EQ(across.size(), nf);
     for (std::uint32_t f = 0; f < nf; ++f) {
         for (int k = 0; k < 3; ++k) {
@@ -93,7 +93,7 @@ void expect_matches_brute_force(const TriangleMesh& m, int threads)
                     others.insert(g);
                 }
             }
-            const std::uint32_t want = u == w || others.size() > 1 ? MeshAdjacency::many
+            const std::uint32_t want = u == w || others.size() > 1 ? FaceSides::many
                                        : others.empty()            ? no_face
                                                                    : *others.begin();
             EXPECT_EQ(across[f][k], want) << "face " << f << " side " << k;
@@ -157,10 +157,12 @@ TEST(MeshAdjacency, ClosedSphereHasTwoFacesOnEveryEdgeAndNoMarks)
 {
     const TriangleMesh s = shapes::icosphere(1.0, 2);
     const MeshAdjacency adj(s, 2);
-    for (const auto& sides : adj.across()) {
+    const FaceSides all(adj, 2);
+    for (std::size_t f = 0; f < all.size(); ++f) {
+        const auto& sides = all[f];
         for (std::uint32_t g : sides) {
             EXPECT_NE(g, no_face);
-            EXPECT_NE(g, MeshAdjacency::many);
+            EXPECT_NE(g, FaceSides::many);
         }
     }
     for (std::uint8_t m : adj.vertex_marks()) {

@@ -37,7 +37,7 @@ TriangleMesh radial_noise(TriangleMesh m, double a, unsigned seed)
 TEST(ProjectionBound, TriangleOverFineParallelGridGivesItsHeight)
 {
     const TriangleMesh grid = shapes::plane_grid(16, 16);
-    const MeshAdjacency adjacency(grid);
+    const FaceSides adjacency{MeshAdjacency(grid)};
     ProjectionScratch scratch;
     // A face under (0.2, 0.2): the search starts there.
     const std::array<std::uint32_t, 3> seeds{2 * (3 * 16 + 3), no_face, no_face};
@@ -56,7 +56,7 @@ TEST(ProjectionBound, TriangleOverFineParallelGridGivesItsHeight)
 TEST(ProjectionBound, UncoveredTrianglesAreNotCertified)
 {
     const TriangleMesh grid = shapes::plane_grid(10, 10);
-    const MeshAdjacency adjacency(grid);
+    const FaceSides adjacency{MeshAdjacency(grid)};
     ProjectionScratch scratch;
     const std::array<std::uint32_t, 3> seeds{0, 0, 0};
     // Reaches past the grid's border: part of it is over nothing.
@@ -70,7 +70,7 @@ TEST(ProjectionBound, UncoveredTrianglesAreNotCertified)
     // A hole under the triangle.
     TriangleMesh holed = grid;
     holed.faces.erase(holed.faces.begin() + 2 * (5 * 10 + 5));
-    const MeshAdjacency holed_adjacency(holed);
+    const FaceSides holed_adjacency{MeshAdjacency(holed)};
     EXPECT_EQ(projection_bound(holed, holed_adjacency, {0.3, 0.3, 0.1}, {0.8, 0.4, 0.1},
                                {0.4, 0.8, 0.1}, seeds, 0, HUGE_VAL, scratch),
               HUGE_VAL);
@@ -92,7 +92,7 @@ TEST(ProjectionBound, NeverBelowTheSampledMaximum)
     std::mt19937 rng(11);
     std::uniform_real_distribution<double> unit(-1, 1);
     for (const TriangleMesh* mesh : {&other, static_cast<const TriangleMesh*>(&flipped)}) {
-        const MeshAdjacency adjacency(*mesh);
+        const FaceSides adjacency{MeshAdjacency(*mesh)};
         const TriangleBvh index(*mesh);
         ProjectionScratch scratch;
         int certified = 0;

@@ -10,6 +10,7 @@
 #include "meshdiff/export.h"
 #include "meshdiff/mesh.h"
 #include "meshdiff/mesh_adjacency.h"
+#include "meshdiff/pseudo_normal.h"
 #include "meshdiff/params.h"
 #include "meshdiff/progress.h"
 #include "meshdiff/stats.h"
@@ -37,14 +38,12 @@ MESHDIFF_CORE_API void comparison_pairs(const TriangleMesh& base, const Triangle
                                         Progress& progress = Progress::none());
 
 //! Number of pairs with n(p) · n'(q) < 0: the base vertex normal against the pseudo-normal of
-//! the other mesh at q (pseudo_normal: the face normal inside a face, the angle-weighted
+//! the other mesh at q (PairNormals: the face normal inside a face, the angle-weighted
 //! pseudo-normal on an edge or at a vertex, DESIGN §3), counted on up to `threads` threads
-//! (0 = all cores). \param other_adjacency the adjacency of the mesh the pairs lie on.
+//! (0 = all cores). \throw InvalidInputError when the sizes disagree.
 MESHDIFF_CORE_API std::size_t count_normals_opposite(std::span<const ClosestPoint> pairs,
                                                      const std::vector<Vec3>& base_normals,
-                                                     const MeshAdjacency& other_adjacency,
-                                                     const std::vector<Vec3>& other_face_normals,
-                                                     int threads = 0);
+                                                     const PairNormals& normals, int threads = 0);
 
 //! \brief count_normals_opposite with base vertex normals that are never stored: n(p) is the
 //! normalised area-weighted sum of the normals of p's faces (vertex_normals), so the sign of
@@ -52,13 +51,13 @@ MESHDIFF_CORE_API std::size_t count_normals_opposite(std::span<const ClosestPoin
 //! which one serial scatter over base's faces sums into one double per vertex (a third of the
 //! memory of the normals: 12 MB less on a 515k-vertex base). Equal to the count from
 //! vertex_normals up to rounding where the product is within rounding of 0.
+//! \param normals n'(q) of `pairs`.
 //! \param scratch resized to base.n_vertices() and overwritten (the caller's field storage).
 //! \param threads 0 = all cores; the sums, and so the count, are the same at any count.
-//! \pre pairs holds one pair per base vertex, each with no_face or a face of other_face_normals.
+//! \pre pairs holds one pair per base vertex. \throw InvalidInputError when sizes disagree.
 MESHDIFF_CORE_API std::size_t count_normals_opposite(const TriangleMesh& base,
                                                      std::span<const ClosestPoint> pairs,
-                                                     const MeshAdjacency& other_adjacency,
-                                                     const std::vector<Vec3>& other_face_normals,
+                                                     const PairNormals& normals,
                                                      std::vector<double>& scratch, int threads = 1);
 
 //! How a per-vertex field of the other mesh is read at q.

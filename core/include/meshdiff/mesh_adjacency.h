@@ -49,8 +49,8 @@ enum class VertexMark : std::uint8_t {
 class MESHDIFF_CORE_API MeshAdjacency
 {
 public:
-    //! \param threads for the passes of across() and vertex_marks() (0 = all cores); the result
-    //!        does not depend on it.
+    //! \param threads for the pass of vertex_marks() (0 = all cores); the result does not
+    //!        depend on it.
     //! \throw InvalidInputError when a face uses a vertex that does not exist, or the mesh has
     //!        2^32 / 3 faces or more (32-bit star offsets).
     explicit MeshAdjacency(const TriangleMesh& mesh, int threads = 0);
@@ -65,13 +65,6 @@ public:
     {
         return {ring_faces_.data() + ring_offsets_[v], ring_faces_.data() + ring_offsets_[v + 1]};
     }
-    //! across()[f][k]: the other face on the edge from corner k to corner k + 1 of face f;
-    //! no_face on a boundary edge, `many` where the edge has three or more faces or is
-    //! degenerate (both ends the same vertex). Built on the first call (thread-safe), so that
-    //! a user of the stars alone never pays for it; keep the span, not the call, in a loop.
-    std::span<const std::array<std::uint32_t, 3>> across() const;
-    static constexpr std::uint32_t many = 0xfffffffeu;
-
     //! Per vertex: an OR of VertexMark bits (0 for an unreferenced vertex). Built on the first
     //! call (thread-safe).
     std::span<const std::uint8_t> vertex_marks() const;
@@ -89,9 +82,29 @@ private:
     int threads_;
     std::vector<std::uint32_t> ring_offsets_;  // faces_of(v) = ring_faces_[offsets[v], [v + 1])
     std::vector<std::uint32_t> ring_faces_;
-    mutable std::once_flag across_once_, marks_once_;
-    mutable std::vector<std::array<std::uint32_t, 3>> across_;
+    mutable std::once_flag marks_once_;
     mutable std::vector<std::uint8_t> marks_;
+};
+
+//! \brief The faces across each side of every face: sides[f][k] is the other face on the edge
+//! from corner k to corner k + 1 of face f; no_face on a boundary edge, `many` where the edge has
+//! three or more faces or is degenerate (both ends the same vertex). Every face that holds both
+//! ends counts, collapsed ones included, so that a user (the projection bound of
+//! metric.hausdorff and simplifier.envelope) never takes an edge for a two-face one when a third
+//! face touches it. 12 bytes per face, apart from MeshAdjacency so that its users build and free it
+//! while the stars stay shared (metric.hausdorff frees it after each direction).
+class MESHDIFF_CORE_API FaceSides
+{
+public:
+    //! \param threads 0 = all cores; the result does not depend on it.
+    explicit FaceSides(const MeshAdjacency& adjacency, int threads = 0);
+    const std::array<std::uint32_t, 3>& operator[](std::size_t f) const { return sides_[f]; }
+    std::size_t size() const { return sides_.size(); }
+    std::size_t memory_bytes() const { return sides_.capacity() * sizeof(sides_[0]); }
+    static constexpr std::uint32_t many = 0xfffffffeu;
+
+private:
+    std::vector<std::array<std::uint32_t, 3>> sides_;
 };
 
 //! \brief Calls fn(w, halves, n) for every edge (v, w) of the non-collapsed faces of v, in

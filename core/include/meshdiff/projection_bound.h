@@ -57,14 +57,14 @@ public:
 //! It exceeds the true maximum by about 1/cos of the angle between T and S', so it
 //! complements, not replaces, the convexity bound near the maximum.
 //!
-//! \param other S'. \param adjacency MeshAdjacency(other).
+//! \param other S'. \param sides FaceSides of other.
 //! \param seeds faces of S' near T (the faces known for its corners); no_face entries are skipped.
 //! \param enough bounds at or below this are good enough (skips the clipping of such faces).
 //! \param cap give up (return +inf) as soon as the bound reaches `cap`.
-//! \pre `adjacency` was built from `other`.
+//! \pre `sides` were built from `other`.
 //! \note T of (nearly) zero area (twice its area below 1e-12 of its longest edge squared) and
 //!       too large patches (over 192 faces) return +inf.
-MESHDIFF_CORE_API double projection_bound(const TriangleMesh& other, const MeshAdjacency& adjacency,
+MESHDIFF_CORE_API double projection_bound(const TriangleMesh& other, const FaceSides& sides,
                                           const Vec3& a, const Vec3& b, const Vec3& c,
                                           const std::array<std::uint32_t, 3>& seeds, double enough,
                                           double cap, ProjectionScratch& scratch);

@@ -6,7 +6,9 @@
 // Theorem 1), which is what the sign of signed_distance and the normal check (DESIGN §3) need.
 #pragma once
 
+#include <cstdint>
 #include <span>
+#include <vector>
 
 #include "meshdiff/closest_point.h"
 #include "meshdiff/export.h"
@@ -34,5 +36,35 @@ MESHDIFF_CORE_API FeatureKind feature_of(const ClosestPoint& q);
 //!        (face_normals()). \pre q.face is a face of adjacency.mesh().
 MESHDIFF_CORE_API Vec3 pseudo_normal(const MeshAdjacency& adjacency,
                                      std::span<const Vec3> face_normals, const ClosestPoint& q);
+
+//! \brief n'(q) of every pair of a set of comparison pairs, as pseudo_normal() gives it: the
+//! face normal, read in place, for the pairs inside a face (almost all), and the pseudo-normals
+//! of the few on an edge or at a vertex computed once, in parallel, and kept (28 bytes each),
+//! so that the sign of signed_distance and the normal check read the same n'(q) at no second
+//! cost. Holds views of `pairs` and `face_normals`, which must outlive it.
+class MESHDIFF_CORE_API PairNormals
+{
+public:
+    //! \param threads 0 = all cores; the result does not depend on it.
+    //! \pre every pair's face is no_face or a face of adjacency.mesh().
+    PairNormals(std::span<const ClosestPoint> pairs, const MeshAdjacency& adjacency,
+                std::span<const Vec3> face_normals, int threads = 0);
+    //! n'(q) of pair i. \pre i < size() and pair i has a face.
+    const Vec3& operator[](std::size_t i) const
+    {
+        const ClosestPoint& q = pairs_[i];
+        return q.bary[0] > 0 && q.bary[1] > 0 && q.bary[2] > 0 ? face_normals_[q.face] : special(i);
+    }
+    std::size_t size() const { return pairs_.size(); }
+    //! Pairs on an edge or at a vertex.
+    std::size_t on_edges_or_vertices() const { return vertices_.size(); }
+
+private:
+    const Vec3& special(std::size_t i) const;
+    std::span<const ClosestPoint> pairs_;
+    std::span<const Vec3> face_normals_;
+    std::vector<std::uint32_t> vertices_;  // ascending pair indices on an edge or a vertex
+    std::vector<Vec3> normals_;            // their pseudo-normals
+};
 
 }  // namespace meshdiff

@@ -38,15 +38,14 @@ DistanceFields exact_distance(const Comparison& cmp, NormalCheck check, Progress
     const auto& other = cmp.other();
     // n'(q) on an edge or at a vertex is the angle-weighted pseudo-normal (DESIGN §3), from
     // OTHER's adjacency (shared with metric.hausdorff and the curvature metrics).
-    const auto adjacency = shared_adjacency(cmp, other);
+    const PairNormals normals(pairs, *shared_adjacency(cmp, other), fn, cmp.threads());
     DistanceFields out;
     // Count: the normal check sums into the signed field's storage before the field is
     // written, and the base's vertex normals are never made. Reject made them for the pairs.
-    out.normals_opposite = check == NormalCheck::Count
-                               ? count_normals_opposite(base, pairs, *adjacency, fn,
-                                                        out.signed_distance, cmp.threads())
-                               : count_normals_opposite(pairs, cmp.base_vertex_normals(),
-                                                        *adjacency, fn, cmp.threads());
+    out.normals_opposite =
+        check == NormalCheck::Count
+            ? count_normals_opposite(base, pairs, normals, out.signed_distance, cmp.threads())
+            : count_normals_opposite(pairs, cmp.base_vertex_normals(), normals, cmp.threads());
     out.unsigned_distance.resize(pairs.size());
     out.signed_distance.resize(pairs.size());
     parallel_for(pairs.size(), cmp.threads(), [&](std::size_t b, std::size_t e) {
@@ -54,10 +53,9 @@ DistanceFields exact_distance(const Comparison& cmp, NormalCheck check, Progress
             const ClosestPoint& c = pairs[v];
             out.unsigned_distance[v] = c.distance;
             // A vertex on OTHER is +0, whatever the rounding of its pair's point.
-            out.signed_distance[v] = c.distance > 0
-                                         ? c.distance * sign_of(base.positions[v], c.point(other),
-                                                                pseudo_normal(*adjacency, fn, c))
-                                         : c.distance;
+            out.signed_distance[v] =
+                c.distance > 0 ? c.distance * sign_of(base.positions[v], c.point(other), normals[v])
+                               : c.distance;
         }
     });
     return out;

@@ -97,7 +97,7 @@ class Refiner
 public:
     Refiner(const TriangleMesh& s, const TriangleMesh& other, const Index& index,
             std::span<const ClosestPoint> pairs, const MeshAdjacency& adjacency,
-            const Settings& settings, Progress& progress)
+            const FaceSides& sides, const Settings& settings, Progress& progress)
         : s_(s),
           other_(other),
           index_(index),
@@ -105,7 +105,7 @@ public:
           settings_(settings),
           progress_(progress),
           adjacency_(adjacency),
-          across_(adjacency.across())
+          across_(sides)
     {
     }
 
@@ -177,7 +177,7 @@ private:
             return convex;
         }
         return std::min(convex,
-                        projection_bound(other_, adjacency_, c[0]->p, c[1]->p, c[2]->p,
+                        projection_bound(other_, across_, c[0]->p, c[1]->p, c[2]->p,
                                          {c[0]->f, c[1]->f, c[2]->f}, enough, convex, scratch));
     }
 
@@ -220,7 +220,7 @@ private:
     const Settings& settings_;
     Progress& progress_;
     const MeshAdjacency& adjacency_;
-    std::span<const std::array<std::uint32_t, 3>> across_;
+    const FaceSides& across_;
     ProjectionScratch scratch_;
 
     OneSided out_;
@@ -264,7 +264,7 @@ void Refiner<Index>::descend(Point& best, ClosestPoint cp, int steps) const
             }
         };
         const std::uint32_t across = inside == 2 ? across_[best.f][edge] : no_face;
-        if (inside == 2 && across != no_face && across != MeshAdjacency::many) {
+        if (inside == 2 && across != no_face && across != FaceSides::many) {
             consider(across);
         } else {
             const Face& t = other_.faces[best.f];
@@ -560,19 +560,32 @@ OneSided Refiner<Index>::run()
     return std::move(out_);
 }
 
-// The adjacency of `other`: the one given in `settings`, or one of the call's own in `own`.
-const MeshAdjacency& adjacency_of(const TriangleMesh& other, const Settings& settings,
-                                  std::unique_ptr<const MeshAdjacency>& own)
+// The adjacency of `other` and its face sides: those given in `settings`, or the call's own.
+struct Neighbours
 {
-    if (settings.adjacency) {
-        if (&settings.adjacency->mesh() != &other) {
+    std::unique_ptr<const MeshAdjacency> own_adjacency;
+    std::unique_ptr<const FaceSides> own_sides;
+    const MeshAdjacency* adjacency;
+    const FaceSides* sides;
+
+    Neighbours(const TriangleMesh& other, const Settings& settings)
+    {
+        if (settings.adjacency && &settings.adjacency->mesh() != &other) {
             throw InvalidInputError("hausdorff: the adjacency given is not of the other mesh");
         }
-        return *settings.adjacency;
+        if (settings.sides && settings.sides->size() != other.n_faces()) {
+            throw InvalidInputError("hausdorff: the face sides given are not of the other mesh");
+        }
+        if (!settings.adjacency) {
+            own_adjacency = std::make_unique<const MeshAdjacency>(other, settings.threads);
+        }
+        adjacency = settings.adjacency ? settings.adjacency : own_adjacency.get();
+        if (!settings.sides) {
+            own_sides = std::make_unique<const FaceSides>(*adjacency, settings.threads);
+        }
+        sides = settings.sides ? settings.sides : own_sides.get();
     }
-    own = std::make_unique<const MeshAdjacency>(other, settings.threads);
-    return *own;
-}
+};
 
 }  // namespace
 
@@ -588,10 +601,9 @@ OneSided one_sided(const TriangleMesh& s, const TriangleBvh& other_index,
     if (!(settings.tolerance > 0) || !std::isfinite(settings.tolerance)) {
         throw InvalidInputError("hausdorff: the tolerance must be finite and > 0");
     }
-    std::unique_ptr<const MeshAdjacency> own;
-    const MeshAdjacency& adjacency = adjacency_of(other_index.mesh(), settings, own);
-    Refiner<TriangleBvh> r(s, other_index.mesh(), other_index, vertex_pairs, adjacency, settings,
-                           progress);
+    const Neighbours n(other_index.mesh(), settings);
+    Refiner<TriangleBvh> r(s, other_index.mesh(), other_index, vertex_pairs, *n.adjacency, *n.sides,
+                           settings, progress);
     return r.run();
 }
 
@@ -602,9 +614,8 @@ OneSided one_sided(const TriangleMesh& s, const TriangleMesh& other, const Setti
         throw InvalidInputError("hausdorff: the tolerance must be finite and > 0");
     }
     const MortonBvh index(other);
-    std::unique_ptr<const MeshAdjacency> own;
-    const MeshAdjacency& adjacency = adjacency_of(other, settings, own);
-    Refiner<MortonBvh> r(s, other, index, {}, adjacency, settings, progress);
+    const Neighbours n(other, settings);
+    Refiner<MortonBvh> r(s, other, index, {}, *n.adjacency, *n.sides, settings, progress);
     return r.run();
 }
 
@@ -621,6 +632,8 @@ Result compute(const Comparison& cmp, double relative_tolerance, Progress& progr
     // adjacencies with the curvature metrics. The reverse direction needs few exact queries
     // (see locate_vertices), for which a light index of BASE of its own costs a fraction of
     // building the shared one.
+    // The face sides (12 bytes per face) only this metric reads: built per direction and freed
+    // after it, as before the adjacency was shared, so that both never add up.
     const auto other_adjacency = shared_adjacency(cmp, cmp.other());
     Settings s{.tolerance = r.tolerance,
                .threads = cmp.threads(),

@@ -43,7 +43,8 @@ public:
         // Its subdivision queues and the other side's light index (measured with heaptrack on
         // a 1M + 100k pair): the largest temporaries of any metric.
         c.temporary_bytes_per_face = 55;
-        // Both meshes' adjacencies come from the comparison's cache (shared with curvature).
+        // Both meshes' adjacencies come from the comparison's cache (shared with distance and
+        // the curvature metrics).
         c.cached_keys = {adjacency_cache_key()};
         return c;
     }

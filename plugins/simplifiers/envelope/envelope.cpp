@@ -61,6 +61,7 @@ public:
           eps2_(s.epsilon * s.epsilon),
           depth_(s.max_subdivision),
           adjacency_(input, 1),
+          sides_(adjacency_, 1),
           bvh_(input),
           normals_(face_normals(input)),
           owned_(input.n_faces()),
@@ -173,7 +174,7 @@ private:
     bool to_input(const Vec3& a, const Vec3& b, const Vec3& c,
                   const std::array<std::uint32_t, 3>& seeds, int depth)
     {
-        const double up = projection_bound(in_, adjacency_, a, b, c, seeds, eps_, eps_, scratch_);
+        const double up = projection_bound(in_, sides_, a, b, c, seeds, eps_, eps_, scratch_);
         if (up <= eps_)
             return true;
         for (int i = 0; i < 3; ++i) {
@@ -267,6 +268,7 @@ private:
     double eps_, eps2_;
     int depth_;
     MeshAdjacency adjacency_;
+    FaceSides sides_;
     TriangleBvh bvh_;
     std::vector<Vec3> normals_;
     ProjectionScratch scratch_;
