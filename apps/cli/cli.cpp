@@ -6,11 +6,16 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <sstream>
 
 #include "meshdiff/errors.h"
+#include "meshdiff/limits.h"
+#include "meshdiff/warnings.h"
 #include "meshdiff/engine/render_picture.h"
 #include "meshdiff/version.h"
 #include "command.h"
@@ -85,6 +90,72 @@ void add_picture_options(po::options_description& d, const char* size_help)
         "flat, smooth (default), wireframe or wireframe-shaded");
 }
 
+std::uint64_t parse_unsigned(const std::string& text, const char* option)
+{
+    // Boost's lexical_cast reads "-1" into an unsigned as 2^64-1: only digits are a count.
+    const bool digits =
+        !text.empty() && text.size() <= 20 &&
+        std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+    errno = 0;
+    char* end = nullptr;
+    const unsigned long long v = digits ? std::strtoull(text.c_str(), &end, 10) : 0;
+    if (!digits || errno == ERANGE || *end != '\0') {
+        throw UsageError(std::string(option) +
+                         " expects a whole number in [0, 18446744073709551615], got '" + text +
+                         "'");
+    }
+    return v;
+}
+
+std::uint64_t parse_byte_count(const std::string& text, const char* option)
+{
+    std::string digits = text;
+    int shift = 0;
+    if (!digits.empty()) {
+        switch (digits.back()) {
+            case 'k':
+            case 'K':
+                shift = 10;
+                break;
+            case 'm':
+            case 'M':
+                shift = 20;
+                break;
+            case 'g':
+            case 'G':
+                shift = 30;
+                break;
+            case 't':
+            case 'T':
+                shift = 40;
+                break;
+            default:
+                break;
+        }
+    }
+    if (shift) {
+        digits.pop_back();
+    }
+    const std::uint64_t v = parse_unsigned(digits, option);
+    if (v == 0 || v > (~std::uint64_t{0} >> shift)) {
+        throw UsageError(std::string(option) +
+                         " expects a positive byte count such as 500M or 2G, got '" + text + "'");
+    }
+    return v << shift;
+}
+
+void check_output_paths(const std::vector<InputSource>& inputs,
+                        const std::vector<OutputTarget>& outputs)
+{
+    try {
+        check_outputs(inputs, outputs);
+    } catch (const ParamError& e) {
+        throw UsageError(e.what());
+    } catch (const IOError& e) {
+        throw UsageError(e.what());
+    }
+}
+
 namespace {
 
 const std::vector<Command>& commands()
@@ -103,8 +174,11 @@ po::options_description common_options()
         "also load plugins from DIR (repeatable); MESHDIFF_PLUGIN_PATH is read too")(
         "set", po::value<std::vector<std::string>>()->composing(),
         "ID.key=value: set a component parameter, e.g. --set reader.stl.weld=false")(
-        "threads", po::value<int>()->default_value(0), "threads (0 = all cores)")(
-        "quiet,q", po::bool_switch(), "no progress or warnings");
+        "threads", po::value<int>()->default_value(0),
+        "threads (0 = all cores; at most 64 per core and 1024)")(
+        "max-input-bytes", po::value<std::string>(),
+        "largest input a reader may read or inflate, e.g. 2G (default: half the available "
+        "memory)")("quiet,q", po::bool_switch(), "no progress or warnings");
     return d;
 }
 
@@ -232,8 +306,13 @@ std::optional<Invocation> parse(const Command& c, const std::vector<std::string>
     }
     in.threads = in.vm["threads"].as<int>();
     in.quiet = in.vm["quiet"].as<bool>();
-    if (in.threads < 0) {
-        throw UsageError("--threads must be >= 0");
+    try {
+        checked_threads(in.threads);
+    } catch (const ParamError& e) {
+        throw UsageError(e.what());
+    }
+    if (const auto limit = string_option(in, "max-input-bytes")) {
+        set_max_input_bytes(parse_byte_count(*limit, "--max-input-bytes"));
     }
     return in;
 }
@@ -268,6 +347,17 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
             return Success;
         }
         const Invocation& in = *parsed;
+        // Readers' warnings (input read but not wholly used) go to `err` as one line each,
+        // unless --quiet; the previous handler comes back when the command ends.
+        struct WarningScope
+        {
+            std::function<void(const std::string&)> previous;
+            ~WarningScope() { set_warning_handler(std::move(previous)); }
+        } warning_scope{set_warning_handler([&err, quiet = in.quiet](const std::string& line) {
+            if (!quiet) {
+                err << "meshdiff: warning: " << line << "\n";
+            }
+        })};
         Registry reg;
         std::vector<fs::path> extra(in.plugin_dirs.begin(), in.plugin_dirs.end());
         const std::vector<ComponentKind> kinds = kinds_for(*c, in);
@@ -281,19 +371,21 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
         }
         if (!in.quiet || c->name == "plugins") {
             for (const auto& e : reg.load_errors()) {
-                err << "meshdiff: warning: plugin " << e.path << ": " << e.reason << "\n";
+                err << "meshdiff: warning: plugin " << escape_control(e.path) << ": "
+                    << escape_control(e.reason) << "\n";
             }
         }
         check_overrides(reg, in.overrides);
         return c->run(reg, in, out);
     } catch (const UsageError& e) {
-        err << "meshdiff: " << e.what() << " (see " << name << " --help)\n";
+        err << "meshdiff: " << escape_control(e.what()) << " (see " << name << " --help)\n";
         return Usage;
     } catch (const Cancelled&) {
         err << "meshdiff: cancelled\n";
         return Failure;
     } catch (const std::exception& e) {
-        err << "meshdiff: error: " << e.what() << "\n";
+        // Escaped: a newline in a file name or plugin id must not forge a second line.
+        err << "meshdiff: error: " << escape_control(e.what()) << "\n";
         return Failure;
     }
 }

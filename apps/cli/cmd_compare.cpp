@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // `meshdiff compare BASE OTHER [options]`: the paper's comparison (DESIGN §2, §4).
+#include <filesystem>
 #include <tuple>
 
 #include <boost/tokenizer.hpp>
@@ -15,6 +16,8 @@
 namespace meshdiff::cli {
 
 namespace {
+
+namespace fs = std::filesystem;
 
 std::vector<std::string> metric_list(const Invocation& in)
 {
@@ -45,13 +48,44 @@ int run_compare_command(Registry& reg, const Invocation& in, std::ostream& out)
     s.metrics = metric_list(in);
     s.overrides = in.overrides;
     s.both_directions = in.vm["both-directions"].as<bool>();
-    s.seed = in.vm["seed"].as<std::uint64_t>();
+    s.seed = parse_unsigned(in.vm["seed"].as<std::string>(), "--seed");
     s.threads = in.threads;
     s.bins = in.vm["bins"].as<int>();
     if (s.bins < 1 || s.bins > 100000) {
         throw UsageError("--bins must be in [1, 100000]");
     }
     s.full_summaries = report.has_value();
+    // The outputs are checked before minutes of work: names, folders, formats, and that none
+    // replaces an input or another output.
+    std::vector<OutputTarget> outputs;
+    if (report) {
+        outputs.push_back({"--report", *report, false, true});
+    }
+    if (csv) {
+        outputs.push_back({"--csv", *csv, false, true});
+    }
+    if (fields) {
+        outputs.push_back({"--fields", *fields});
+    }
+    if (images) {
+        outputs.push_back({"--images", *images, true});
+    }
+    check_output_paths({{"BASE", s.base}, {"OTHER", s.other}}, outputs);
+    if (fields) {
+        // Only PLY holds per-vertex properties: OFF or OBJ would drop every field in silence.
+        fs::path stem = *fields;
+        if (stem.extension() == ".gz") {
+            stem = stem.stem();
+        }
+        if (stem.extension() != ".ply") {
+            throw UsageError("--fields " + *fields + ": " +
+                             (stem.extension().empty() ? std::string("no format")
+                                                       : stem.extension().string().substr(1)) +
+                             " cannot hold per-vertex fields; give a .ply name");
+        }
+        reg.writer_for(*fields);
+    }
+    const bool to_stdout = report == "-" || csv == "-";
     s.keep_fields = csv || fields || images;
     s.keep_other = images.has_value();
     engine::ImageSettings is;
@@ -75,6 +109,7 @@ int run_compare_command(Registry& reg, const Invocation& in, std::ostream& out)
     prefault_for_inputs({s.base, s.other}, s.threads);
     Progress progress = make_progress(in);
     const engine::CompareOutput r = engine::run_compare(reg, s, progress);
+    OutputBatch batch;  // every output appears at the end together, or none does
     if (report) {
         write_file_atomic(*report, engine::to_json(r.report).dump(2) + "\n");
     }
@@ -92,7 +127,8 @@ int run_compare_command(Registry& reg, const Invocation& in, std::ostream& out)
         save_mesh(reg, m, *fields, in.overrides);
     }
     const std::size_t pictures = images ? engine::write_images(reg, r, is).size() : 0;
-    if (!in.quiet) {
+    batch.commit();
+    if (!in.quiet && !to_stdout) {
         out << "base:  " << s.base << " (" << r.report.base.vertices << " vertices, "
             << r.report.base.faces << " faces)\n"
             << "other: " << s.other << " (" << r.report.other.vertices << " vertices, "
@@ -125,11 +161,13 @@ Command compare_command()
                                 "comma-separated metric ids or short names (default: every "
                                 "metric plugin)")("both-directions", po::bool_switch(),
                                                   "also OTHER as base, under \"reverse\"")(
-                    "report", po::value<std::string>(), "write the JSON report to FILE")(
-                    "csv", po::value<std::string>(), "write one row per BASE vertex to FILE")(
+                    "report", po::value<std::string>(),
+                    "write the JSON report to FILE (- for standard output)")(
+                    "csv", po::value<std::string>(),
+                    "write one row per BASE vertex to FILE (- for standard output)")(
                     "fields", po::value<std::string>(),
                     "write BASE with every field as PLY to FILE")(
-                    "seed", po::value<std::uint64_t>()->default_value(0),
+                    "seed", po::value<std::string>()->default_value("0"),
                     "seed of every random sampling")("bins", po::value<int>()->default_value(64),
                                                      "histogram bins in the report")(
                     "images", po::value<std::string>(),

@@ -51,6 +51,11 @@ Command render_command()
                     if (const auto shading = shading_option(in)) {
                         s.shading = *shading;
                     }
+                    std::vector<InputSource> inputs{{"MESH", in.args[0]}};
+                    if (!s.from.empty()) {
+                        inputs.push_back({"--from", s.from});
+                    }
+                    check_output_paths(inputs, {{"-o", *output}});
                     s.output = *output;
                     engine::run_render(reg, s);
                     if (!in.quiet) {

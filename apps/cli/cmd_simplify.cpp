@@ -39,15 +39,27 @@ int run_simplify_command(Registry& reg, const Invocation& in, std::ostream& out)
         throw UsageError("simplify needs --method ID (see meshdiff plugins)");
     }
     const engine::TargetSpec target = target_option(in);
-    // The writer is found before the work starts, so a bad OUT extension fails fast.
+    // The outputs and the writer are checked before the work starts, so a bad OUT extension, a
+    // missing folder or an OUT that is IN fails fast.
+    const auto report = string_option(in, "report");
+    std::vector<OutputTarget> outputs{{"OUT", in.args[1]}};
+    if (report) {
+        outputs.push_back({"--report", *report, false, true});
+    }
+    check_output_paths({{"IN", in.args[0]}}, outputs);
     reg.writer_for(in.args[1]);
     Progress progress = make_progress(in);
     const TriangleMesh input = load_mesh(reg, in.args[0], in.overrides, progress, in.threads);
     const engine::SimplifyRun run =
         engine::run_simplify(reg, input, in.args[0], *method, target, in.overrides, progress);
+    OutputBatch batch;  // OUT and the report appear together
     save_mesh(reg, run.result.mesh, in.args[1], in.overrides);
-    if (const auto report = string_option(in, "report")) {
+    if (report) {
         write_file_atomic(*report, run.summary.dump(2) + "\n");
+    }
+    batch.commit();
+    if (report == "-") {
+        return 0;  // standard output holds the JSON alone
     }
     out << engine::format_simplify_line(run.summary) << "\n";
     if (!in.quiet) {
@@ -79,7 +91,8 @@ Command simplify_command()
                     "ratio", po::value<double>(), "target fraction of the input faces, in (0, 1]")(
                     "max-error", po::value<std::string>(),
                     "error bound, mesh units or a percentage of the diagonal (0.5%diag)")(
-                    "report", po::value<std::string>(), "write the JSON summary to FILE");
+                    "report", po::value<std::string>(),
+                    "write the JSON summary to FILE (- for standard output)");
             },
         .kinds =
             [](const Invocation&) {

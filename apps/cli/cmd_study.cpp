@@ -21,6 +21,7 @@ int run_study_command(Registry& reg, const Invocation& in, std::ostream& out)
     if (!out_dir) {
         throw UsageError("study needs --out DIR");
     }
+    check_output_paths({{"SPEC", in.args[0]}}, {{"--out", *out_dir, true}});
     const fs::path spec_path = in.args[0];
     const engine::StudySpec spec = engine::parse_study_spec(read_file(spec_path), spec_path, reg);
     const engine::StudyOutput r =
@@ -76,6 +77,7 @@ engine::StudySpec demo_spec(const Registry& reg, bool quick)
 int run_demo_command(Registry& reg, const Invocation& in, std::ostream& out)
 {
     const fs::path dir = string_option(in, "out").value_or("meshdiff-demo");
+    check_output_paths({}, {{"--out", dir.string(), true}});
     engine::StudySpec spec = demo_spec(reg, in.vm["quick"].as<bool>());
     // --set applies to the demo's metrics and simplifiers alike.
     spec.metric_params = in.overrides;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <ostream>
@@ -14,6 +15,7 @@
 #include <boost/program_options.hpp>
 
 #include "meshdiff/component.h"
+#include "meshdiff/output_files.h"
 #include "meshdiff/params.h"
 #include "meshdiff/progress.h"
 #include "meshdiff/registry.h"
@@ -66,6 +68,16 @@ Command render_command();
 
 //! A string option's value, if given.
 std::optional<std::string> string_option(const Invocation& in, const char* key);
+
+//! A whole number in [0, 2^64-1] ("--seed -1" is refused, not wrapped). \throw UsageError.
+std::uint64_t parse_unsigned(const std::string& text, const char* option);
+//! A positive byte count with an optional K, M, G or T (powers of 1024). \throw UsageError.
+std::uint64_t parse_byte_count(const std::string& text, const char* option);
+
+//! \brief check_outputs (output_files.h) as usage errors: a run's outputs are checked before the
+//! work starts, against its inputs and each other. \throw UsageError.
+void check_output_paths(const std::vector<InputSource>& inputs,
+                        const std::vector<OutputTarget>& outputs);
 
 //! Progress on stderr, only when it is a terminal and --quiet is not given.
 Progress make_progress(const Invocation& in);

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "cli.h"
+#include "meshdiff/output_files.h"
 
 namespace {
 
@@ -54,6 +55,9 @@ void reexec_with_huge_pages(char** argv)
 int main(int argc, char** argv)
 {
     reexec_with_huge_pages(argv);
+    // Ctrl-C or a kill during a write removes the temporary files instead of leaving a
+    // NAME.tmpXXXXXX of hundreds of MB.
+    meshdiff::remove_temporary_outputs_on_signals();
     std::ios::sync_with_stdio(false);
     return meshdiff::cli::run(std::vector<std::string>(argv + 1, argv + argc), std::cout,
                               std::cerr);

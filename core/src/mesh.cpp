@@ -2,9 +2,12 @@
 #include "meshdiff/mesh.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "meshdiff/errors.h"
+#include "meshdiff/limits.h"
 
 namespace meshdiff {
 namespace {
@@ -30,6 +33,58 @@ void put_field(std::vector<NamedField>& fields, std::string name, std::vector<do
         }
     }
     fields.push_back({std::move(name), std::move(values)});
+}
+
+std::string number(double x)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, "%.6g", x);
+    return text;
+}
+
+// The supported range (limits.h): every |coordinate| <= max_coordinate and, for a mesh that must
+// have faces, a bounding-box diagonal of at least min_diagonal. The message names the vertex that
+// breaks it, or the two vertices that span the widest axis.
+void check_range(const TriangleMesh& mesh, const std::string& src, bool require_faces)
+{
+    if (mesh.positions.empty()) {
+        return;
+    }
+    std::size_t lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+    for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+        const Vec3& p = mesh.positions[v];
+        for (int k = 0; k < 3; ++k) {
+            if (std::abs(p[k]) > max_coordinate) {
+                throw InvalidInputError(
+                    src + ": vertex " + std::to_string(v) + ": coordinate " + number(p[k]) +
+                    " is beyond the supported range (|x| <= " + number(max_coordinate) + ")");
+            }
+            if (p[k] < mesh.positions[lo[k]][k]) {
+                lo[k] = v;
+            }
+            if (p[k] > mesh.positions[hi[k]][k]) {
+                hi[k] = v;
+            }
+        }
+    }
+    if (!require_faces) {
+        return;
+    }
+    int widest = 0;
+    double e[3];
+    for (int k = 0; k < 3; ++k) {
+        e[k] = mesh.positions[hi[k]][k] - mesh.positions[lo[k]][k];
+        if (e[k] > e[widest]) {
+            widest = k;
+        }
+    }
+    const double diagonal = std::hypot(e[0], e[1], e[2]);  // no underflow of the squares
+    if (!(diagonal >= min_diagonal)) {
+        throw InvalidInputError(src + ": the bounding-box diagonal " + number(diagonal) +
+                                " (vertex " + std::to_string(lo[widest]) + " to vertex " +
+                                std::to_string(hi[widest]) + ") is below the supported " +
+                                number(min_diagonal));
+    }
 }
 
 }  // namespace
@@ -82,6 +137,7 @@ void check_mesh(const TriangleMesh& mesh, std::string_view source, bool require_
                                     " has a non-finite coordinate");
         }
     }
+    check_range(mesh, src, require_faces);
     const std::size_t nv = mesh.n_vertices();
     for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
         for (std::uint32_t i : mesh.faces[f]) {

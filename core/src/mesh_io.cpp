@@ -4,10 +4,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <memory>
-#include <random>
-#include <sstream>
 
 #include <fcntl.h>
 #include <sys/mman.h>
@@ -16,6 +13,7 @@
 #include <zlib.h>
 
 #include "meshdiff/errors.h"
+#include "meshdiff/limits.h"
 #include "meshdiff/text_scanner.h"
 
 namespace meshdiff {
@@ -34,7 +32,8 @@ class MappedFile
 public:
     explicit MappedFile(const fs::path& path)
     {
-        const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+        // O_NONBLOCK: opening a FIFO must not wait for a writer (read_file then refuses it).
+        const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
         if (fd < 0) {
             return;
         }
@@ -46,7 +45,7 @@ public:
         // NUL after a std::string's data (no reader relies on it, but nothing can fault there).
         const long page = ::sysconf(_SC_PAGESIZE);
         if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0 && page > 0 &&
-            st.st_size % page != 0) {
+            st.st_size % page != 0 && std::uint64_t(st.st_size) <= max_input_bytes()) {
             void* p = ::mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ,
                              MAP_PRIVATE | MAP_POPULATE, fd, 0);
             if (p != MAP_FAILED) {
@@ -100,33 +99,86 @@ std::string percent_decode(std::string_view s)
 
 }  // namespace
 
+namespace {
+
+std::string file_kind(mode_t mode)
+{
+    if (S_ISFIFO(mode)) {
+        return "a FIFO";
+    }
+    if (S_ISCHR(mode)) {
+        return "a character device";
+    }
+    if (S_ISBLK(mode)) {
+        return "a block device";
+    }
+    if (S_ISSOCK(mode)) {
+        return "a socket";
+    }
+    return "not a regular file";
+}
+
+std::string limit_text()
+{
+    return std::to_string(max_input_bytes()) + " bytes (--max-input-bytes)";
+}
+
+}  // namespace
+
 std::string read_file(const fs::path& path)
 {
-    std::error_code ec;
-    if (fs::is_directory(path, ec)) {
-        throw IOError(path.string() + ": is a folder, not a mesh file");
+    const std::string name = path.string();
+    // O_NONBLOCK: a FIFO with no writer would otherwise block here forever. Only regular files
+    // are read: /dev/zero (or a link to it) has no end, and a FIFO no size to check.
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+    if (fd < 0) {
+        throw IOError(name + ": cannot open: " + std::strerror(errno));
     }
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        throw IOError(path.string() + ": cannot open: " + std::strerror(errno));
+    struct Closer
+    {
+        int fd;
+        ~Closer() { ::close(fd); }
+    } closer{fd};
+    struct stat st
+    {
+    };
+    if (::fstat(fd, &st) != 0) {
+        throw IOError(name + ": cannot read: " + std::strerror(errno));
+    }
+    if (S_ISDIR(st.st_mode)) {
+        throw IOError(name + ": is a folder, not a mesh file");
+    }
+    if (!S_ISREG(st.st_mode)) {
+        throw IOError(name + ": is " + file_kind(st.st_mode) + ", not a regular file");
+    }
+    if (std::uint64_t(st.st_size) > max_input_bytes()) {
+        throw IOError(name + ": " + std::to_string(st.st_size) + " bytes, above the limit of " +
+                      limit_text());
     }
     std::string data;
-    const auto size = fs::file_size(path, ec);
-    if (!ec) {
-        data.resize(static_cast<std::size_t>(size));
-        in.read(data.data(), static_cast<std::streamsize>(size));
-        data.resize(static_cast<std::size_t>(in.gcount()));
-    } else {
-        std::ostringstream ss;
-        ss << in.rdbuf();
-        data = ss.str();
+    try {
+        data.resize(static_cast<std::size_t>(st.st_size));
+    } catch (const std::bad_alloc&) {
+        throw IOError(name + ": out of memory reading " + std::to_string(st.st_size) + " bytes");
     }
-    if (in.bad()) {
-        throw IOError(path.string() + ": read error");
+    std::size_t got = 0;
+    while (got < data.size()) {
+        const ssize_t n = ::read(fd, data.data() + got, data.size() - got);
+        if (n < 0 && errno == EINTR) {
+            continue;
+        }
+        if (n < 0) {
+            throw IOError(name + ": read error: " + std::strerror(errno));
+        }
+        if (n == 0) {
+            break;  // the file shrank while being read: parse what is there
+        }
+        got += static_cast<std::size_t>(n);
     }
+    data.resize(got);
     // Two returns, not `gz ? gunzip(data) : data`: the conditional would copy the whole file.
     if (ends_with_gz(path)) {
-        return gunzip(data, path.string());
+        return gunzip(data, name);
     }
     return data;
 }
@@ -138,10 +190,18 @@ std::string gunzip(std::string_view data, std::string_view source)
     if (inflateInit2(&zs, 15 + 32) != Z_OK) {
         throw IOError(std::string(source) + ": cannot initialise zlib");
     }
-    // Deflate's best ratio is about 1032:1, so a stream claiming more is corrupt or hostile.
-    const std::size_t cap = data.size() * 1032 + (1u << 16);
+    // Deflate's best ratio is about 1032:1, so a stream claiming more is corrupt or hostile; and
+    // whatever the ratio, no input inflates past max_input_bytes() (a 2 MB file of zeros reached
+    // 2 GiB under the ratio cap alone).
+    const std::size_t ratio_cap = data.size() * 1032 + (1u << 16);
+    const std::size_t cap = std::min<std::uint64_t>(ratio_cap, max_input_bytes());
     std::string out;
-    out.resize(std::min<std::size_t>(cap, std::max<std::size_t>(data.size() * 4, 1u << 16)));
+    try {
+        out.resize(std::min<std::size_t>(cap, std::max<std::size_t>(data.size() * 4, 1u << 16)));
+    } catch (const std::bad_alloc&) {
+        inflateEnd(&zs);
+        throw IOError(std::string(source) + ": out of memory inflating gzip data");
+    }
     zs.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(data.data()));
     std::size_t in_left = data.size();
     std::size_t produced = 0;
@@ -150,9 +210,19 @@ std::string gunzip(std::string_view data, std::string_view source)
         if (produced == out.size()) {
             if (out.size() >= cap) {
                 inflateEnd(&zs);
-                throw IOError(std::string(source) + ": gzip data inflates beyond 1032:1; corrupt");
+                throw IOError(std::string(source) +
+                              (cap == ratio_cap
+                                   ? ": gzip data inflates beyond 1032:1; corrupt"
+                                   : ": gzip data inflates beyond byte " + std::to_string(cap) +
+                                         ", the limit of " + limit_text()));
             }
-            out.resize(std::min(cap, out.size() * 2));
+            try {
+                out.resize(std::min(cap, out.size() * 2));
+            } catch (const std::bad_alloc&) {
+                inflateEnd(&zs);
+                throw IOError(std::string(source) + ": out of memory inflating gzip data at byte " +
+                              std::to_string(produced));
+            }
         }
         const auto in_chunk = static_cast<uInt>(std::min<std::size_t>(in_left, 1u << 30));
         const auto out_chunk =
@@ -206,34 +276,6 @@ std::string gzip(std::string_view data)
         throw IOError("gzip compression failed");
     }
     return out;
-}
-
-void write_file_atomic(const fs::path& path, std::string_view bytes)
-{
-    const std::string compressed = ends_with_gz(path) ? gzip(bytes) : std::string();
-    const std::string_view payload = ends_with_gz(path) ? std::string_view(compressed) : bytes;
-    std::random_device rd;
-    fs::path tmp = path;
-    tmp += ".tmp" + std::to_string(rd());
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out) {
-            throw IOError(path.string() + ": cannot write: " + std::strerror(errno));
-        }
-        out.write(payload.data(), static_cast<std::streamsize>(payload.size()));
-        out.flush();
-        if (!out) {
-            std::error_code ec;
-            fs::remove(tmp, ec);
-            throw IOError(path.string() + ": write failed (disk full?)");
-        }
-    }
-    std::error_code ec;
-    fs::rename(tmp, path, ec);
-    if (ec) {
-        fs::remove(tmp, ec);
-        throw IOError(path.string() + ": cannot replace: " + ec.message());
-    }
 }
 
 bool is_uri(std::string_view s)
@@ -294,7 +336,13 @@ TriangleMesh load_mesh(Registry& registry, std::string_view path_or_uri,
         }
     }
     TriangleMesh mesh = Registry::invoke(info, [&] {
-        return registry.reader(info).read(ReadInput{source, view, threads}, params, progress);
+        try {
+            return registry.reader(info).read(ReadInput{source, view, threads}, params, progress);
+        } catch (const std::bad_alloc&) {
+            // Named here: the registry's tag alone would say "reader.off: out of memory".
+            throw IOError(source + ": out of memory while " + (uri ? "generating" : "parsing") +
+                          " the mesh (" + std::to_string(view.size()) + " bytes of input)");
+        }
     });
     check_mesh(mesh, source);
     return mesh;

@@ -1,10 +1,14 @@
 // SPDX-License-Identifier: MIT
 #include "meshdiff/parallel.h"
 
+#include <algorithm>
+
 #include <tbb/blocked_range.h>
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
+
+#include "meshdiff/limits.h"
 
 namespace meshdiff {
 
@@ -19,7 +23,11 @@ void parallel_for(std::size_t n, int threads,
     if (n == 0) {
         return;
     }
-    const int t = threads > 0 ? threads : hardware_threads();
+    // A count past the limit is refused (TBB's allocator crashed at 100000); a count past the
+    // cores runs on the cores, since results are the same at any count and TBB would otherwise
+    // print a two-line warning that it ignores the extra workers.
+    const int t = std::min(checked_threads(threads, "threads") > 0 ? threads : hardware_threads(),
+                           hardware_threads());
     if (t == 1 || n <= grain) {
         body(0, n);
         return;

@@ -8,6 +8,7 @@
 #include <numeric>
 
 #include "meshdiff/errors.h"
+#include "meshdiff/limits.h"
 #include "meshdiff/mesh_io.h"
 #include "meshdiff/parallel.h"
 #include "meshdiff/stats.h"
@@ -182,6 +183,7 @@ void run_metrics(Registry& reg, const Comparison& cmp, const std::vector<Planned
 
 CompareOutput run_compare(Registry& reg, const CompareSettings& s, Progress& progress)
 {
+    checked_threads(s.threads);  // before the minutes of loading, not inside the first loop
     const auto t0 = std::chrono::steady_clock::now();
     TriangleMesh base = load_mesh(reg, s.base, s.overrides, progress, s.threads);
     const TriangleMesh other = load_mesh(reg, s.other, s.overrides, progress, s.threads);

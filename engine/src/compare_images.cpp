@@ -2,6 +2,7 @@
 #include "meshdiff/engine/compare_images.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <optional>
 
@@ -82,12 +83,26 @@ ColorBar field_color_bar(const ScalarField& field, const MappingOutput& mapped, 
 std::string file_stem(const std::string& name)
 {
     std::string s;
+    bool changed = name.empty();
     for (char c : name) {
         const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
                         (c >= '0' && c <= '9') || c == '_' || c == '-';
         s += ok ? c : '_';
+        changed = changed || !ok;
     }
-    return s.empty() ? "field" : s;
+    if (!changed) {
+        return s;
+    }
+    // A name that had to be changed gets a short hash of the original, so that `a/b` and `a_b`
+    // (or `q/1` and `q_1`) do not share a figure file; a safe name stays as it is, so file
+    // names only change where they were ambiguous before.
+    std::uint32_t h = 2166136261u;  // FNV-1a
+    for (unsigned char c : name) {
+        h = (h ^ c) * 16777619u;
+    }
+    char hex[16];
+    std::snprintf(hex, sizeof hex, "-%06x", h & 0xffffffu);
+    return (s.empty() ? "field" : s) + hex;
 }
 
 namespace {

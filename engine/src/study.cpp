@@ -18,7 +18,9 @@
 #include <tbb/task_arena.h>
 
 #include "meshdiff/errors.h"
+#include "meshdiff/limits.h"
 #include "meshdiff/mesh_io.h"
+#include "meshdiff/parallel.h"
 #include "meshdiff/render/headless_context.h"
 #include "meshdiff/version.h"
 #include "meshdiff/engine/compare.h"
@@ -107,6 +109,7 @@ struct Combination
 StudyOutput run_study(Registry& reg, const StudySpec& spec, const fs::path& out_dir, int threads,
                       bool quiet, std::ostream& log, Progress& progress)
 {
+    checked_threads(threads);
     fs::create_directories(out_dir / "cache");
     std::vector<Combination> combos;
     for (const auto& d : spec.datasets) {
@@ -153,7 +156,9 @@ StudyOutput run_study(Registry& reg, const StudySpec& spec, const fs::path& out_
     };
 
     ParamOverrides metric_overrides = spec.metric_params;
-    tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
+    // More threads than cores would only make TBB print that it ignores them.
+    tbb::task_arena arena(threads > 0 ? std::min(threads, hardware_threads())
+                                      : tbb::task_arena::automatic);
     arena.execute([&] {
         tbb::parallel_for(std::size_t{0}, combos.size(), [&](std::size_t i) {
             const Combination& c = combos[i];

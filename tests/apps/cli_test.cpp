@@ -2,6 +2,9 @@
 // End-to-end tests of the meshdiff command line (in process, through cli::run).
 #include "cli.h"
 
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -10,6 +13,7 @@
 #include "test_support.h"
 
 using namespace meshdiff;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -137,4 +141,104 @@ TEST(Cli, MetricsListTakesCommasAndRejectsAnEmptyList)
     EXPECT_NE(ok.out.find("distance.field: mean 0 "), std::string::npos) << ok.out;
     EXPECT_NE(ok.out.find("area_volume.area.change_pct: 0"), std::string::npos) << ok.out;
     EXPECT_EQ(run({"compare", tet, tet, "--metrics", ","}).status, 2);
+}
+
+TEST(Cli, ThreadsAndSeedAreBounded)
+{
+    const std::string tet = (test::test_data_dir() / "tetrahedron.off").string();
+    // --threads 100000 crashed inside TBB's allocator; --seed -1 was stored as 2^64-1.
+    const auto threads = run({"compare", tet, tet, "--metrics", "distance", "--threads", "100000"});
+    EXPECT_EQ(threads.status, 2);
+    EXPECT_NE(threads.err.find("--threads 100000 is above the limit of"), std::string::npos)
+        << threads.err;
+    EXPECT_EQ(run({"info", tet, "--threads", "-1"}).status, 2);
+    const auto seed = run({"compare", tet, tet, "--metrics", "distance", "--seed", "-1"});
+    EXPECT_EQ(seed.status, 2);
+    EXPECT_NE(seed.err.find("--seed expects a whole number"), std::string::npos) << seed.err;
+    EXPECT_EQ(run({"compare", tet, tet, "--metrics", "distance", "--seed", "18446744073709551616"})
+                  .status,
+              2);
+    EXPECT_EQ(run({"compare", tet, tet, "--metrics", "distance", "--seed", "18446744073709551615",
+                   "--threads", "64"})
+                  .status,
+              0);
+    EXPECT_EQ(run({"info", tet, "--max-input-bytes", "-5"}).status, 2);
+    const auto small = run({"info", tet, "--max-input-bytes", "10"});
+    EXPECT_EQ(small.status, 1);
+    EXPECT_NE(small.err.find("(--max-input-bytes)"), std::string::npos) << small.err;
+    EXPECT_EQ(run({"info", tet, "--max-input-bytes", "1G"}).status, 0);
+}
+
+TEST(Cli, AnOutputNeverReplacesAnInputOrAnotherOutput)
+{
+    const fs::path dir = test::temp_dir();
+    const fs::path c = dir / "c.off";
+    fs::copy_file(test::test_data_dir() / "tetrahedron.off", c);
+    const std::string before = test::read_bytes(c);
+    const std::string s = c.string();
+    auto usage = [&](std::vector<std::string> args, const std::string& part) {
+        const auto r = run(args);
+        EXPECT_EQ(r.status, 2) << r.err;
+        EXPECT_NE(r.err.find(part), std::string::npos) << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    };
+    usage({"simplify", s, s, "--method", "quadric", "--faces", "2"}, "is the input IN");
+    usage({"compare", s, "gen:torus", "--csv", s}, "is the input BASE");
+    const std::string x = (dir / "x").string();
+    usage({"compare", s, s, "--report", x, "--csv", x}, "are the same file");
+    usage({"compare", s, s, "--report", ""}, "--report: the file name is empty");
+    usage({"compare", s, s, "--report", (dir / "no" / "r.json").string()}, "does not exist");
+    usage({"compare", s, s, "--report", dir.string()}, "is a folder");
+    usage({"compare", s, s, "--fields", (dir / "f.off").string()}, "cannot hold per-vertex");
+    usage({"compare", s, s, "--fields", (dir / "f.obj").string()}, "cannot hold per-vertex");
+    EXPECT_EQ(test::read_bytes(c), before);
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
+}
+
+TEST(Cli, DevicesAreWrittenInPlaceAndDashIsStandardOutput)
+{
+    const fs::path dir = test::temp_dir();
+    const std::string tet = (test::test_data_dir() / "tetrahedron.off").string();
+    const auto r = run({"compare", tet, tet, "--metrics", "distance", "--report", "/dev/null",
+                        "--csv", "/dev/null"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(fs::status("/dev/null").type(), fs::file_type::character);
+    // "-" writes the report to standard output, alone: run the executable to see its stdout.
+    // note: appended piece by piece; GCC 12 warns falsely (-Wrestrict) on "'" + std::string.
+    std::string cmd;
+    for (const std::string& part :
+         {std::string("'"), test::cli_path().string(), std::string("' compare '"), tet,
+          std::string("' '"), tet, std::string("' --metrics distance --report - > '"),
+          (dir / "out").string(), std::string("'")}) {
+        cmd += part;
+    }
+    ASSERT_EQ(std::system(cmd.c_str()), 0);
+    const auto j = nlohmann::json::parse(test::read_bytes(dir / "out"));
+    EXPECT_EQ(j["tool"]["name"], "meshdiff");
+}
+
+TEST(Cli, NewlinesInNamesDoNotForgeErrorLines)
+{
+    const auto r = run({"info", "/nonexistent/a\nmeshdiff: error: forged.off"});
+    EXPECT_EQ(r.status, 1);
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find("a\\nmeshdiff"), std::string::npos) << r.err;
+}
+
+TEST(Cli, CoordinatesBeyondTheRangeFailCleanlyInEveryCommand)
+{
+    // 1e39 crashed the BVH build (compare) and topology (info) with SIGSEGV.
+    const std::string far =
+        (test::test_data_dir() / "bad" / "off" / "coordinate_beyond_float.off").string();
+    for (const std::vector<std::string>& args :
+         {std::vector<std::string>{"info", far},
+          std::vector<std::string>{"compare", far, "gen:torus"},
+          std::vector<std::string>{"compare", "gen:torus", far, "--metrics", "hausdorff"}}) {
+        const auto r = run(args);
+        EXPECT_EQ(r.status, 1);
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+        EXPECT_NE(r.err.find(far + ": vertex 2: coordinate 1e+39 is beyond the supported range"),
+                  std::string::npos)
+            << r.err;
+    }
 }

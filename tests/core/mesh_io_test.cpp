@@ -1,11 +1,15 @@
 // SPDX-License-Identifier: MIT
 #include "meshdiff/mesh_io.h"
 
+#include <sys/stat.h>
+
+#include <cmath>
 #include <filesystem>
 
 #include <gtest/gtest.h>
 
 #include "meshdiff/errors.h"
+#include "meshdiff/limits.h"
 #include "meshdiff/shapes.h"
 #include "test_support.h"
 
@@ -121,4 +125,77 @@ TEST(LoadMesh, MappedAndReadFilesGiveTheSameMesh)
     }
     write_file_atomic(dir / "empty.off", "");
     EXPECT_THROW(load_mesh(reg, (dir / "empty.off").string()), IOError);
+}
+
+TEST(CheckMesh, CoordinatesBeyondTheSupportedRangeAreRefused)
+{
+    // 1e39 is finite as a double but overflows the BVH's float boxes (it crashed in the binning).
+    for (const double big : {1e39, -1e19, 1e300}) {
+        TriangleMesh m = shapes::cube();
+        m.positions[5].z = big;
+        try {
+            check_mesh(m, "far.off");
+            ADD_FAILURE() << big;
+        } catch (const InvalidInputError& e) {
+            const std::string what = e.what();
+            EXPECT_EQ(what.rfind("far.off: vertex 5: coordinate ", 0), 0u) << what;
+            EXPECT_NE(what.find("beyond the supported range (|x| <= 1e+18)"), std::string::npos)
+                << what;
+        }
+    }
+    TriangleMesh tiny = shapes::cube(1e-300);
+    try {
+        check_mesh(tiny, "tiny.off");
+        ADD_FAILURE();
+    } catch (const InvalidInputError& e) {
+        EXPECT_NE(std::string(e.what()).find("tiny.off: the bounding-box diagonal 1.73205e-300 "
+                                             "(vertex "),
+                  std::string::npos)
+            << e.what();
+    }
+    // The edges of the range are accepted; an output mesh (no faces required) is not size-checked.
+    EXPECT_NO_THROW(check_mesh(shapes::cube(1e18), "edge"));
+    EXPECT_NO_THROW(check_mesh(shapes::cube(1e-18), "small"));
+    EXPECT_NO_THROW(check_mesh(tiny, "out", false));
+}
+
+TEST(ReadFile, NonRegularFilesAreRefusedAtOnce)
+{
+    const fs::path dir = test::temp_dir();
+    // A link to /dev/zero grew memory until the process was killed; a FIFO with no writer blocked.
+    fs::create_symlink("/dev/zero", dir / "zero.off");
+    ASSERT_EQ(::mkfifo((dir / "fifo.off").c_str(), 0600), 0);
+    Registry reg;
+    reg.load_directory(test::plugin_dir());
+    for (const char* name : {"zero.off", "fifo.off"}) {
+        const std::string path = (dir / name).string();
+        try {
+            load_mesh(reg, path);
+            ADD_FAILURE() << name;
+        } catch (const IOError& e) {
+            const std::string what = e.what();
+            EXPECT_NE(what.find(path + ": is a "), std::string::npos) << what;
+            EXPECT_NE(what.find("not a regular file"), std::string::npos) << what;
+        }
+    }
+}
+
+TEST(ReadFile, FilesAboveTheInputLimitAreRefused)
+{
+    const fs::path dir = test::temp_dir();
+    write_file_atomic(dir / "big.off", std::string(200000, '#'));
+    write_file_atomic(dir / "bomb.off.gz", std::string(1 << 20, '#'));  // about 1 kB on disk
+    set_max_input_bytes(100000);
+    EXPECT_THROW(read_file(dir / "big.off"), IOError);
+    try {
+        read_file(dir / "bomb.off.gz");
+        ADD_FAILURE();
+    } catch (const IOError& e) {
+        EXPECT_NE(std::string(e.what()).find(
+                      "inflates beyond byte 100000, the limit of 100000 bytes (--max-input-bytes)"),
+                  std::string::npos)
+            << e.what();
+    }
+    set_max_input_bytes(0);
+    EXPECT_EQ(read_file(dir / "bomb.off.gz").size(), std::size_t{1} << 20);
 }

@@ -13,18 +13,24 @@
 
 namespace meshdiff {
 
-//! Reads a whole file; a name ending in `.gz` is inflated.
-//! \throw IOError "PATH: cannot open: No such file or directory", "PATH: corrupt gzip data".
+//! \brief Reads a whole regular file; a name ending in `.gz` is inflated. A FIFO, a device or a
+//! socket (also behind a symlink) is refused, and so is a file or inflated stream larger than
+//! max_input_bytes() (limits.h). \throw IOError "PATH: cannot open: No such file or directory",
+//! "PATH: is a FIFO, not a regular file", "PATH: corrupt gzip data".
 MESHDIFF_CORE_API std::string read_file(const std::filesystem::path& path);
 
-//! Inflates gzip (or zlib) data. Output is capped at what deflate can reach (1032:1) so a
-//! corrupt stream cannot exhaust memory. \throw IOError naming `source`.
+//! Inflates gzip (or zlib) data. Output is capped at what deflate can reach (1032:1) and at
+//! max_input_bytes(), so a corrupt or hostile stream cannot exhaust memory. \throw IOError
+//! naming `source`.
 MESHDIFF_CORE_API std::string gunzip(std::string_view data, std::string_view source);
 //! Deflates into gzip format.
 MESHDIFF_CORE_API std::string gzip(std::string_view data);
 
 //! \brief Writes a file whole or not at all: the bytes go to a temporary file in the same folder,
-//! which is then renamed over `path`. A `.gz` name is gzipped. \throw IOError.
+//! which is then renamed over `path`. A `.gz` name is gzipped. A symlink is written through to its
+//! target; a character device (/dev/null) is written in place; "-" is standard output; a FIFO,
+//! socket, block device or folder is refused. While an OutputBatch (output_files.h) exists the
+//! renames wait for its commit(). \throw IOError with the errno text.
 MESHDIFF_CORE_API void write_file_atomic(const std::filesystem::path& path, std::string_view bytes);
 
 //! True for "scheme:..." URIs such as "gen:torus" (a one-letter scheme is a drive, not a URI).

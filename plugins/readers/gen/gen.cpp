@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include "gen.h"
 
+#include <cstdio>
 #include <string>
 
 #include "isosurface.h"
 #include "meshdiff/errors.h"
+#include "meshdiff/limits.h"
 #include "meshdiff/shapes.h"
 
 namespace meshdiff::gen {
@@ -56,29 +58,57 @@ std::vector<ParamSpec> generator_params()
     };
 }
 
+namespace {
+
+//! \brief Refuses a shape whose mesh would not fit in memory, before building it: 24 bytes per
+//! vertex and 12 per triangle, twice (the builders' temporaries; gen:cube?n=4096, 4.8 GB of mesh,
+//! was measured above 9 GB). The counts are doubles: 1e5 x 1e5 torus segments overflow an int.
+void check_size(std::string_view uri, double vertices, double faces)
+{
+    char count[32];
+    std::snprintf(count, sizeof count, "%.3g", faces);
+    check_memory_estimate(2 * (24 * vertices + 12 * faces),
+                          std::string(uri) + " (" + count + " triangles)");
+}
+
+}  // namespace
+
 TriangleMesh generate(std::string_view uri, const ParamSet& p)
 {
     std::string_view name = uri.substr(uri.find(':') + 1);
     name = name.substr(0, name.find('?'));
     auto i = [&](const char* k) { return static_cast<int>(p.get<std::int64_t>(k)); };
     auto d = [&](const char* k) { return p.get<double>(k); };
+    auto n = [&](const char* k) { return static_cast<double>(p.get<std::int64_t>(k)); };
     try {
         if (name == "sphere") {
+            const double slices = n("slices"), stacks = n("stacks");
+            check_size(uri, slices * (stacks - 1) + 2, 2 * slices * (stacks - 1));
             return shapes::uv_sphere(d("radius"), i("slices"), i("stacks"));
         }
         if (name == "icosphere") {
             return shapes::icosphere(d("radius"), i("subdivisions"));
         }
         if (name == "torus") {
+            const double segments = n("n_major") * n("n_minor");
+            check_size(uri, segments, 2 * segments);
             return shapes::torus(d("major"), d("minor"), i("n_major"), i("n_minor"));
         }
         if (name == "cube") {
+            const double cells = n("n");
+            check_size(uri, 6 * (cells + 1) * (cells + 1), 12 * cells * cells);
             return shapes::cube(d("size"), i("n"));
         }
         if (name == "plane") {
+            const double cells = n("n");
+            check_size(uri, (cells + 1) * (cells + 1), 2 * cells * cells);
             return shapes::plane_grid(i("n"), i("n"), d("size"));
         }
         if (name == "isosurface") {
+            // Two sample planes, and a surface of about 6.4·r² triangles (40,760 at r = 80),
+            // with a factor 4 for shapes of more area.
+            const double r = n("resolution");
+            check_size(uri, 4 * 3.2 * r * r + 2 * (r + 1) * (r + 1) / 3, 4 * 6.4 * r * r);
             return marching_tetrahedra(demo_field, 0.5, -1.5, 1.5, i("resolution"));
         }
     } catch (const InvalidInputError& e) {

@@ -50,20 +50,30 @@ TriangleMesh marching_tetrahedra(const ScalarFunction& f, double iso, double lo,
                    k = static_cast<int>(g / (static_cast<std::int64_t>(m) * m));
         return Vec3{lo + i * h, lo + j * h, lo + k * h};
     };
-    // Sample once; values exactly at the iso level are nudged outside so that no surface vertex
-    // sits on a grid point (which would create zero-length edges and pinched vertices).
-    std::vector<double> value(static_cast<std::size_t>(m) * m * m);
-    for (int k = 0; k < m; ++k) {
+    // Sampled slab by slab: the cubes of layer k read only the samples of planes k and k+1, so
+    // two planes are kept (16·m² bytes) instead of the whole grid (8·m³: 8.6 GB at 1024). Values
+    // exactly at the iso level are nudged outside so that no surface vertex sits on a grid point
+    // (which would create zero-length edges and pinched vertices).
+    const std::size_t plane = static_cast<std::size_t>(m) * m;
+    std::vector<double> planes(2 * plane);
+    auto sample_plane = [&](int k) {
+        double* out = planes.data() + static_cast<std::size_t>(k & 1) * plane;
         for (int j = 0; j < m; ++j) {
             for (int i = 0; i < m; ++i) {
                 double v = f(Vec3{lo + i * h, lo + j * h, lo + k * h}) - iso;
                 if (v == 0 || !std::isfinite(v)) {
                     v = -1e-12;
                 }
-                value[static_cast<std::size_t>(grid_index(i, j, k))] = v;
+                out[static_cast<std::size_t>(j) * m + i] = v;
             }
         }
-    }
+    };
+    // The value at grid index g, which lies on plane k or k+1 of the layer being cut.
+    auto value_at = [&](std::int64_t g) {
+        const auto u = static_cast<std::size_t>(g);
+        return planes[((u / plane) & 1) * plane + u % plane];
+    };
+    sample_plane(0);
 
     TriangleMesh mesh;
     std::unordered_map<std::uint64_t, std::uint32_t> edge_vertex;
@@ -77,8 +87,7 @@ TriangleMesh marching_tetrahedra(const ScalarFunction& f, double iso, double lo,
         auto [it, fresh] =
             edge_vertex.try_emplace(key, static_cast<std::uint32_t>(mesh.positions.size()));
         if (fresh) {
-            const double va = value[static_cast<std::size_t>(a)],
-                         vb = value[static_cast<std::size_t>(b)];
+            const double va = value_at(a), vb = value_at(b);
             const double t = va / (va - vb);
             mesh.positions.push_back(grid_point(a) + t * (grid_point(b) - grid_point(a)));
         }
@@ -99,6 +108,7 @@ TriangleMesh marching_tetrahedra(const ScalarFunction& f, double iso, double lo,
     static const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2},
                                     {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
     for (int k = 0; k < n; ++k) {
+        sample_plane(k + 1);  // overwrites plane k-1, which layer k no longer reads
         for (int j = 0; j < n; ++j) {
             for (int i = 0; i < n; ++i) {
                 for (const auto& p : perms) {
@@ -112,7 +122,7 @@ TriangleMesh marching_tetrahedra(const ScalarFunction& f, double iso, double lo,
                     std::int64_t in[4], out[4];
                     int ni = 0, no = 0;
                     for (auto g : t) {
-                        (value[static_cast<std::size_t>(g)] > 0 ? in[ni++] : out[no++]) = g;
+                        (value_at(g) > 0 ? in[ni++] : out[no++]) = g;
                     }
                     if (ni == 0 || no == 0) {
                         continue;

@@ -115,6 +115,24 @@ TriangleMesh read_off(const ReadInput& input)
             mesh.faces.push_back({poly[0], poly[k], poly[k + 1]});
         }
     }
+    // More faces than declared, or garbage after them, means the counts or the file are wrong:
+    // an error, since reading the declared part alone would drop data in silence.
+    if (!in.at_end('#')) {
+        const std::size_t line = in.line();
+        std::string_view extra = in.line_rest();
+        while (!extra.empty() && (extra.back() == '\r' || extra.back() == ' ')) {
+            extra.remove_suffix(1);
+        }
+        std::string shown;
+        for (const char c : extra.substr(0, 40)) {
+            const auto u = static_cast<unsigned char>(c);
+            shown += u < 32 || u > 126 ? '?' : c;
+        }
+        throw IOError(in.source() + ":" + std::to_string(line) + ": data after the " +
+                      std::to_string(nf) + " faces the header declares: '" + shown +
+                      (extra.size() > 40 ? "...'" : "'") +
+                      " (is the face count wrong, or the file damaged?)");
+    }
     if (any_polygon) {
         mesh.source_polygons = polygons;
     }

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: MIT
 #include "ply_header.h"
 
+#include <cctype>
 #include <optional>
 
 #include "meshdiff/errors.h"
+#include "meshdiff/warnings.h"
 
 namespace meshdiff::ply::detail {
 namespace {
@@ -33,14 +35,14 @@ std::optional<Type> parse_type(std::string_view word)
 
 // A header line for a message: printable, at most 40 bytes (a binary file without end_header
 // would otherwise put its garbage into the message).
-std::string quoted(std::string_view text)
+std::string quoted(std::string_view text, std::size_t limit = 40)
 {
     std::string s = "'";
-    for (char c : text.substr(0, 40)) {
+    for (char c : text.substr(0, limit)) {
         const auto u = static_cast<unsigned char>(c);
         s += (u < 32 || u > 126) ? '?' : c;
     }
-    return s + (text.size() > 40 ? "...'" : "'");
+    return s + (text.size() > limit ? "...'" : "'");
 }
 
 std::vector<std::string_view> split_words(std::string_view line)
@@ -86,6 +88,8 @@ Header parse_header(TextScanner& in)
     }
     Header h;
     bool have_format = false;
+    std::size_t unknown_lines = 0, first_unknown_line = 0;
+    std::string_view first_unknown;
     while (true) {
         if (in.remaining() == 0) {
             fail_at(src, in.line(), "the header has no end_header line");
@@ -100,6 +104,8 @@ Header parse_header(TextScanner& in)
             h.end_line = line;
             break;
         }
+        const bool starts_with_number = std::isdigit(static_cast<unsigned char>(w[0][0])) ||
+                                        w[0][0] == '-' || w[0][0] == '+' || w[0][0] == '.';
         if (w[0] == "format") {
             if (have_format) {
                 fail_at(src, line, "a second format line");
@@ -162,11 +168,27 @@ Header parse_header(TextScanner& in)
                 p = {std::string(w[2]), *type, false, Type::UInt8};
             }
             h.elements.back().props.push_back(std::move(p));
-        } else {
+        } else if (starts_with_number) {
+            // Numbers are data: end_header is missing.
             fail_at(src, line,
                     "not a PLY header line: " + quoted(text) +
                         (have_format ? " (is end_header missing?)" : ""));
+        } else {
+            // A line of words that is not PLY, such as Blender 2.47's bare "Created by
+            // Blender3D 247 - www.blender.org, source file: ...": other tools skip it, and so do
+            // we, with one warning once the header turned out well-formed.
+            if (unknown_lines++ == 0) {
+                first_unknown_line = line;
+                first_unknown = text;
+            }
         }
+    }
+    if (unknown_lines > 0) {
+        warn(src + ":" + std::to_string(first_unknown_line) + ": ignored " +
+             (unknown_lines == 1
+                  ? std::string("a header line that is not PLY: ")
+                  : std::to_string(unknown_lines) + " header lines that are not PLY, the first: ") +
+             quoted(first_unknown, 200));
     }
     if (!have_format) {
         fail_at(src, h.end_line, "the header has no format line");

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "meshdiff/errors.h"
+#include "meshdiff/warnings.h"
 #include "meshdiff/text_scanner.h"
 
 namespace meshdiff::stl {
@@ -224,6 +225,19 @@ TriangleMesh read_binary(const ReadInput& input, bool weld, Progress& progress)
     if (count > held) {
         throw IOError(src + ": byte 80: truncated: header says " + std::to_string(count) +
                       " triangles, file holds " + std::to_string(held));
+    }
+    // Bytes past the declared triangles are read by no one: say so (a wrong count is common in
+    // exporters, so this is a warning, and the triangles the header declares are read).
+    const std::size_t used = header_bytes + std::size_t{count} * triangle_bytes;
+    if (bytes.size() > used) {
+        const std::size_t extra = bytes.size() - used;
+        warn(src + ": byte " + std::to_string(used) + ": the header says " + std::to_string(count) +
+             (count == 1 ? " triangle" : " triangles") + ", but " + std::to_string(extra) +
+             " more bytes follow" +
+             (extra >= triangle_bytes
+                  ? " (" + std::to_string(extra / triangle_bytes) + " more triangles)"
+                  : std::string()) +
+             "; they are ignored");
     }
     TriangleMesh mesh;
     // note: count <= held here, so the reservation is bounded by the file size.

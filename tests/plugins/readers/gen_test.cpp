@@ -58,3 +58,28 @@ TEST(Generator, EveryShapeAndUnknownName)
     p.set("minor", 2.0);
     EXPECT_THROW(gen::generate("gen:torus", p), InvalidInputError);
 }
+
+TEST(Generator, ShapesBeyondTheMemoryAreRefusedBeforeBuilding)
+{
+    // 1e5 x 1e5 segments is 2e10 triangles (about 1 TB): refused at once with the estimate.
+    ParamSet p(gen::generator_params());
+    p.set("n_major", std::int64_t{100000});
+    p.set("n_minor", std::int64_t{100000});
+    try {
+        gen::generate("gen:torus?n_major=100000&n_minor=100000", p);
+        ADD_FAILURE() << "built a 2e10-triangle torus";
+    } catch (const InvalidInputError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("gen:torus?n_major=100000&n_minor=100000 (2e+10 triangles): needs "
+                            "about 960 GB of memory, but only "),
+                  std::string::npos)
+            << what;
+    }
+    p.set("slices", std::int64_t{100000});
+    p.set("stacks", std::int64_t{100000});
+    EXPECT_THROW(gen::generate("gen:sphere", p), InvalidInputError);
+    // The isosurface is sampled slab by slab, so its largest grid needs no whole 8.6 GB grid;
+    // the slab rewrite gives the same mesh as before (the documented 40,760 triangles).
+    ParamSet q(gen::generator_params());
+    EXPECT_EQ(gen::generate("gen:isosurface", q).n_faces(), 40760u);
+}

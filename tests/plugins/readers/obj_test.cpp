@@ -353,7 +353,8 @@ TEST(ObjBadInput, EveryCorpusFileGivesOneClearError)
         const std::string bytes = test::read_bytes(path);
         test::expect_located_error(
             [&] {
-                obj::read_obj(ReadInput{path.string(), bytes});
+                // As load_mesh: the reader, then core's common validation.
+                check_mesh(obj::read_obj(ReadInput{path.string(), bytes}), path.string());
             },
             path.string());
     }

@@ -79,3 +79,25 @@ TEST(OffReader, RealFilesHaveTheCountsOfSources)
     EXPECT_EQ(m.n_vertices(), 1000u);
     EXPECT_EQ(m.n_faces(), 2000u);
 }
+
+TEST(OffReader, MoreFacesThanDeclaredOrTrailingGarbageIsAnError)
+{
+    // Both were accepted in silence: the declared faces were read and the rest dropped.
+    auto error = [](const std::string& text) {
+        try {
+            read(text);
+        } catch (const IOError& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    const std::string one = "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n3 0 1 2\n";
+    EXPECT_EQ(error(one + "3 1 3 2\n"),
+              "t.off:8: data after the 1 faces the header declares: '3 1 3 2' (is the face count "
+              "wrong, or the file damaged?)");
+    EXPECT_EQ(error(one + "\n# a comment\n  \nGARBAGE\x01\r\n"),
+              "t.off:11: data after the 1 faces the header declares: 'GARBAGE?' (is the face "
+              "count wrong, or the file damaged?)");
+    // Comments and blank lines after the faces are fine.
+    EXPECT_EQ(read(one + "\n# end\n\n").n_faces(), 1u);
+}

@@ -18,6 +18,7 @@
 #include <gtest/gtest.h>
 
 #include "meshdiff/errors.h"
+#include "meshdiff/warnings.h"
 #include "test_support.h"
 
 namespace {
@@ -698,7 +699,13 @@ TEST(PlyBadCorpus, EveryFileFailsWithNameAndPosition)
     EXPECT_GE(files.size(), 12u);
     for (const fs::path& path : files) {
         const std::string bytes = test::read_bytes(path);
-        test::expect_located_error([&] { ply::read_ply({path.string(), bytes}); }, path.string());
+        // Through the reader and core's common validation, as load_mesh does (the coordinate
+        // range is checked there, for every reader).
+        test::expect_located_error(
+            [&] {
+                check_mesh(ply::read_ply({path.string(), bytes}), path.string());
+            },
+            path.string());
     }
 }
 
@@ -779,4 +786,36 @@ TEST(PlyEncodings, ParallelDecodeGivesTheSameMeshAndErrorsAtAnyThreadCount)
                       want);
         }
     }
+}
+
+TEST(PlyHeader, UnknownWordLinesAreSkippedWithOneWarningQuotingThem)
+{
+    // Blender 2.47 wrote this bare line into the header; other tools load such files.
+    std::vector<std::string> warnings;
+    const auto old = set_warning_handler([&](const std::string& w) { warnings.push_back(w); });
+    std::string blender = small_ascii();
+    blender.insert(blender.find("element"),
+                   "Created by Blender3D 247 - www.blender.org, source file: 'cube.blend'\n");
+    const TriangleMesh m = read(blender, "b.ply");
+    EXPECT_EQ(m.n_faces(), read(small_ascii()).n_faces());
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_EQ(warnings[0],
+              "b.ply:5: ignored a header line that is not PLY: 'Created by Blender3D "
+              "247 - www.blender.org, source file: 'cube.blend''");
+    std::string two = blender;
+    two.insert(two.find("end_header"), "Exported by Something\n");
+    warnings.clear();
+    read(two, "c.ply");
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_NE(warnings[0].find("c.ply:5: ignored 2 header lines that are not PLY, the first: "),
+              std::string::npos)
+        << warnings[0];
+    set_warning_handler(old);
+    // Malformed elements and properties, and data where the header should end, still fail.
+    EXPECT_THROW(read("ply\nformat ascii 1.0\nelement vertex x\nend_header\n"), IOError);
+    EXPECT_THROW(read("ply\nformat ascii 1.0\nelement vertex 1\nproperty flot x\nend_header\n"),
+                 IOError);
+    EXPECT_EQ(error_of<IOError>("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n0 0 "
+                                "0\n"),
+              "t.ply:5: not a PLY header line: '0 0 0' (is end_header missing?)");
 }

@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "meshdiff/errors.h"
+#include "meshdiff/warnings.h"
 #include "meshdiff/mesh_io.h"
 #include "meshdiff/registry.h"
 #include "test_support.h"
@@ -264,6 +265,29 @@ TEST(StlReader, BinaryTrailingBytesAreIgnored)
     expect_welded_tetrahedron(read(binary_stl(tetrahedron) + "trailing junk"));
 }
 
+TEST(StlReader, BytesPastTheDeclaredTrianglesAreNamedInAWarning)
+{
+    // The header said 1 triangle, the file held 4: one face was read with exit 0 and no word.
+    std::vector<std::string> warnings;
+    const auto old = set_warning_handler([&](const std::string& w) { warnings.push_back(w); });
+    const TriangleMesh m = read(binary_stl(tetrahedron, "short count", 1), true, "c.stl");
+    EXPECT_EQ(m.n_faces(), 1u);
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_EQ(warnings[0],
+              "c.stl: byte 134: the header says 1 triangle, but 150 more bytes "
+              "follow (3 more triangles); they are ignored");
+    warnings.clear();
+    read(binary_stl(tetrahedron) + "junk", true, "j.stl");
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_EQ(warnings[0],
+              "j.stl: byte 284: the header says 4 triangles, but 4 more bytes "
+              "follow; they are ignored");
+    warnings.clear();
+    read(binary_stl(tetrahedron));
+    EXPECT_TRUE(warnings.empty());
+    set_warning_handler(old);
+}
+
 TEST(StlReader, TruncatedBinaryNamesClaimAndContent)
 {
     std::string bytes = binary_stl(tetrahedron, "x", 12);
@@ -330,7 +354,8 @@ TEST(StlBadInput, EveryCorpusFileGivesOneClearError)
         for (const bool weld : {true, false}) {
             test::expect_located_error(
                 [&] {
-                    stl::read_stl(ReadInput{path.string(), bytes}, weld);
+                    // As load_mesh: the reader, then core's common validation.
+                    check_mesh(stl::read_stl(ReadInput{path.string(), bytes}, weld), path.string());
                 },
                 path.string());
         }

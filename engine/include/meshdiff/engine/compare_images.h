@@ -66,7 +66,9 @@ render::Image compose(const render::Font& font, const std::vector<render::Image>
                       const std::string& title, const std::vector<std::string>& captions,
                       double px);
 
-//! A file-name-safe form of a field name ("mean_curvature_difference" stays as it is).
+//! A file-name-safe form of a field, dataset or method name: a name of letters, digits, `_` and
+//! `-` stays as it is ("mean_curvature_difference"); any other is sanitised and gets a short hash
+//! of the original ("a/b" -> "a_b-1c2d3e"), so two names never meet in one file name.
 std::string file_stem(const std::string& field_name);
 
 }  // namespace meshdiff::engine
