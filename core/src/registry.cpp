@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "meshdiff/registry.h"
 
+#include <dlfcn.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
@@ -9,6 +11,8 @@
 
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
+
+#include "plugin_preflight.h"
 
 namespace meshdiff {
 
@@ -137,6 +141,30 @@ void Registry::load_library(const fs::path& path)
     const std::string p = path.string();
     auto fail = [&](const std::string& reason) { load_errors_.push_back({p, reason}); };
 
+    // Checked before dlopen: a truncated ELF died of SIGBUS inside it, and a plugin whose static
+    // constructor crashes or hangs ended the run without a word (see plugin_preflight.h).
+    if (const std::string why = detail::elf_problem(path); !why.empty()) {
+        fail("not a loadable library: " + why);
+        return;
+    }
+    if (const std::string why = detail::preflight_problem(path); !why.empty()) {
+        fail(why);
+        return;
+    }
+    // dlopen first for its dlerror() text (Boost.DLL's error code said "Bad file descriptor"
+    // for every failure); the shared_library below then takes its own reference.
+    ::dlerror();
+    void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!handle) {
+        const char* why = ::dlerror();
+        fail("not a loadable library: " + std::string(why ? why : "unknown reason"));
+        return;
+    }
+    struct Handle
+    {
+        void* h;
+        ~Handle() { ::dlclose(h); }
+    } own{handle};
     std::error_code ec;
     auto lib = std::make_shared<boost::dll::shared_library>(
         path, ec, boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
@@ -144,11 +172,12 @@ void Registry::load_library(const fs::path& path)
         fail("not a loadable library: " + (ec ? ec.message() : std::string("unknown reason")));
         return;
     }
-    if (!lib->has("meshdiff_abi_v1")) {
+    const auto* stamp_ptr = static_cast<const AbiStamp*>(::dlsym(handle, "meshdiff_abi_v1"));
+    if (!stamp_ptr) {
         fail("no ABI stamp (symbol meshdiff_abi_v1): not a meshdiff plugin");
         return;
     }
-    const AbiStamp& stamp = lib->get<const AbiStamp>("meshdiff_abi_v1");
+    const AbiStamp& stamp = *stamp_ptr;
     const AbiStamp& core = core_abi_stamp();
     if (stamp.api_version != core.api_version) {
         fail("wrong ABI: plugin API version " + std::to_string(stamp.api_version) +
@@ -169,13 +198,21 @@ void Registry::load_library(const fs::path& path)
              field(core.build_type, sizeof core.build_type) + ")");
         return;
     }
-    if (!lib->has("meshdiff_register_v1")) {
+    // The entry point is a Boost.DLL alias: a data symbol holding the function's address, which
+    // a broken plugin may leave null (it was called without a check).
+    auto* const* entry =
+        static_cast<RegisterFunction* const*>(::dlsym(handle, "meshdiff_register_v1"));
+    if (!entry) {
         fail("no entry point (symbol meshdiff_register_v1)");
+        return;
+    }
+    if (!*entry) {
+        fail("the entry point meshdiff_register_v1 is a null pointer");
         return;
     }
     Registrar registrar;
     try {
-        lib->get_alias<RegisterFunction>("meshdiff_register_v1")(registrar);
+        (*entry)(registrar);
     } catch (const std::exception& e) {
         fail(std::string("threw while registering: ") + e.what());
         return;

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "meshdiff/mesh_io.h"
 #include "test_support.h"
 
 using namespace meshdiff;
@@ -241,4 +242,24 @@ TEST(Cli, CoordinatesBeyondTheRangeFailCleanlyInEveryCommand)
                   std::string::npos)
             << r.err;
     }
+}
+
+TEST(Cli, ReaderWarningsAreOneLineEachAndQuietSilencesThem)
+{
+    // A Blender 2.47 PLY: refused before ("not a PLY header line"), now read with one warning.
+    const fs::path dir = test::temp_dir();
+    const fs::path ply = dir / "blender.ply";
+    write_file_atomic(ply,
+                      "ply\nformat ascii 1.0\nCreated by Blender3D 247 - www.blender.org, "
+                      "source file: 'x.blend'\nelement vertex 3\nproperty float x\nproperty "
+                      "float y\nproperty float z\nelement face 1\nproperty list uchar int "
+                      "vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+    const auto r = run({"info", ply.string()});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err, "meshdiff: warning: " + ply.string() +
+                         ":3: ignored a header line that is not PLY: 'Created by Blender3D 247 - "
+                         "www.blender.org, source file: 'x.blend''\n");
+    const auto q = run({"info", ply.string(), "--quiet"});
+    EXPECT_EQ(q.status, 0);
+    EXPECT_TRUE(q.err.empty()) << q.err;
 }

@@ -2,6 +2,9 @@
 #include "meshdiff/registry.h"
 
 #include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
 
 #include <gtest/gtest.h>
 
@@ -9,6 +12,7 @@
 #include "test_support.h"
 
 using namespace meshdiff;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -80,8 +84,9 @@ TEST_F(LoadedRegistry, BadMetadataIsRejectedPerComponent)
 
 TEST_F(LoadedRegistry, EveryFixtureFailureIsOneEntryAndGoodPluginsStillWork)
 {
-    // not_a_library, no_entry, bad_abi, throwing, duplicate, 3 x bad metadata.
-    EXPECT_EQ(reg.load_errors().size(), 8u);
+    // not_a_library, no_entry, bad_abi, throwing, duplicate, 3 x bad metadata, null_entry,
+    // undefined_symbol.
+    EXPECT_EQ(reg.load_errors().size(), 10u);
     const auto mesh = load_mesh(reg, (test::test_data_dir() / "tetrahedron.off").string());
     EXPECT_EQ(mesh.n_faces(), 4u);
 }
@@ -175,4 +180,80 @@ TEST(Registry, KindOfIdReadsTheKindPrefixOnly)
     EXPECT_EQ(kind_of_id("fixture.bad_abi.so"), std::nullopt);
     EXPECT_EQ(kind_of_id("metric"), std::nullopt);
     EXPECT_EQ(kind_of_id("metrics.x"), std::nullopt);
+}
+
+TEST_F(LoadedRegistry, NullEntryPointAndDlerrorTextAreReported)
+{
+    // A null meshdiff_register_v1 was called without a check; every dlopen failure said "Bad
+    // file descriptor" instead of dlerror()'s text.
+    EXPECT_TRUE(has_error(reg, "fixture.null_entry.so",
+                          "the entry point meshdiff_register_v1 is a null pointer"));
+    EXPECT_TRUE(has_error(reg, "fixture.undefined_symbol.so",
+                          "undefined symbol: meshdiff_fixture_missing_symbol"));
+    EXPECT_TRUE(has_error(reg, "fixture.not_a_library.so", "not a loadable library: not an ELF"));
+    for (const LoadError& e : reg.load_errors()) {
+        EXPECT_EQ(e.reason.find("Bad file descriptor"), std::string::npos) << e.reason;
+    }
+}
+
+TEST(Registry, TruncatedLibraryIsRefusedBeforeDlopen)
+{
+    // A truncated ELF named like a plugin died of SIGBUS inside dlopen.
+    const fs::path dir = test::temp_dir();
+    const std::string whole = test::read_bytes(test::plugin_dir() / "reader.ply.so");
+    for (const double part : {0.9, 0.5, 0.01}) {
+        const fs::path cut = dir / ("reader.cut" + std::to_string(int(part * 100)) + ".so");
+        write_file_atomic(cut, whole.substr(0, static_cast<std::size_t>(whole.size() * part)));
+        Registry reg;
+        reg.load_library(cut);
+        ASSERT_EQ(reg.load_errors().size(), 1u) << part;
+        EXPECT_NE(reg.load_errors()[0].reason.find("not a loadable library: "), std::string::npos);
+        EXPECT_TRUE(reg.load_errors()[0].reason.find("truncated") != std::string::npos ||
+                    reg.load_errors()[0].reason.find("not an ELF") != std::string::npos)
+            << reg.load_errors()[0].reason;
+    }
+}
+
+TEST(Registry, PluginsThatCrashHangOrExitWhileLoadingAreSkippedByThePreflight)
+{
+    const fs::path cache = test::temp_dir();
+    const char* old_cache = std::getenv("XDG_CACHE_HOME");
+    const std::string restore = old_cache ? old_cache : "";
+    setenv("XDG_CACHE_HOME", cache.c_str(), 1);
+    setenv("MESHDIFF_PREFLIGHT_TIMEOUT_S", "1", 1);
+    const fs::path unsafe = test::fixture_dir().parent_path() / "unsafe_plugins";
+    auto expect_all_skipped = [&](Registry& reg) {
+        EXPECT_EQ(reg.load_errors().size(), 3u);
+        EXPECT_TRUE(has_error(reg, "fixture.crashing.so",
+                              "crashed while loading in a pre-flight process (SIGSEGV"));
+        EXPECT_TRUE(has_error(reg, "fixture.hanging.so", "hung while loading"));
+        EXPECT_TRUE(has_error(reg, "fixture.exiting.so", "exit status 3"));
+    };
+    {
+        Registry reg;
+        reg.load_directory(unsafe);  // this process survives all three
+        expect_all_skipped(reg);
+    }
+    EXPECT_TRUE(fs::exists(cache / "meshdiff" / "plugin-preflight-v1.tsv"));
+    // The verdicts are cached by path, size, mtime and inode: the next load pays no time limit.
+    const auto start = std::chrono::steady_clock::now();
+    {
+        Registry reg;
+        reg.load_directory(unsafe);
+        expect_all_skipped(reg);
+    }
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 0.5);
+    // No usable cache: a pre-flight in each process, never a failure.
+    setenv("XDG_CACHE_HOME", "/proc/no/such/folder", 1);
+    {
+        Registry reg;
+        reg.load_directory(unsafe);
+        expect_all_skipped(reg);
+    }
+    if (old_cache) {
+        setenv("XDG_CACHE_HOME", restore.c_str(), 1);
+    } else {
+        unsetenv("XDG_CACHE_HOME");
+    }
+    unsetenv("MESHDIFF_PREFLIGHT_TIMEOUT_S");
 }

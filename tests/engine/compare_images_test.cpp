@@ -261,3 +261,16 @@ TEST(RenderCommand, BadOptionsAreUsageErrors)
 }
 
 }  // namespace
+
+TEST(FileStem, NamesThatMeetWhenSanitisedStayApart)
+{
+    // Datasets `a/b` and `a_b` (methods `q/1` and `q_1`) wrote the same figure files.
+    EXPECT_EQ(engine::file_stem("mean_curvature_difference"), "mean_curvature_difference");
+    EXPECT_EQ(engine::file_stem("a_b"), "a_b");
+    EXPECT_NE(engine::file_stem("a/b"), engine::file_stem("a_b"));
+    EXPECT_NE(engine::file_stem("q/1"), engine::file_stem("q_1"));
+    EXPECT_NE(engine::file_stem("a/b"), engine::file_stem("a:b"));
+    EXPECT_EQ(engine::file_stem("a/b").rfind("a_b-", 0), 0u) << engine::file_stem("a/b");
+    EXPECT_EQ(engine::file_stem("a/b").size(), 10u);  // the sanitised name, '-', 6 hex digits
+    EXPECT_EQ(engine::file_stem("a/b"), engine::file_stem("a/b"));
+}

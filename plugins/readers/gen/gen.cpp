@@ -63,12 +63,11 @@ namespace {
 //! \brief Refuses a shape whose mesh would not fit in memory, before building it: 24 bytes per
 //! vertex and 12 per triangle, twice (the builders' temporaries; gen:cube?n=4096, 4.8 GB of mesh,
 //! was measured above 9 GB). The counts are doubles: 1e5 x 1e5 torus segments overflow an int.
-void check_size(std::string_view uri, double vertices, double faces)
+void check_size(double vertices, double faces)
 {
     char count[32];
-    std::snprintf(count, sizeof count, "%.3g", faces);
-    check_memory_estimate(2 * (24 * vertices + 12 * faces),
-                          std::string(uri) + " (" + count + " triangles)");
+    std::snprintf(count, sizeof count, "%.3g triangles", faces);
+    check_memory_estimate(2 * (24 * vertices + 12 * faces), count);  // generate() adds the URI
 }
 
 }  // namespace
@@ -83,7 +82,7 @@ TriangleMesh generate(std::string_view uri, const ParamSet& p)
     try {
         if (name == "sphere") {
             const double slices = n("slices"), stacks = n("stacks");
-            check_size(uri, slices * (stacks - 1) + 2, 2 * slices * (stacks - 1));
+            check_size(slices * (stacks - 1) + 2, 2 * slices * (stacks - 1));
             return shapes::uv_sphere(d("radius"), i("slices"), i("stacks"));
         }
         if (name == "icosphere") {
@@ -91,24 +90,24 @@ TriangleMesh generate(std::string_view uri, const ParamSet& p)
         }
         if (name == "torus") {
             const double segments = n("n_major") * n("n_minor");
-            check_size(uri, segments, 2 * segments);
+            check_size(segments, 2 * segments);
             return shapes::torus(d("major"), d("minor"), i("n_major"), i("n_minor"));
         }
         if (name == "cube") {
             const double cells = n("n");
-            check_size(uri, 6 * (cells + 1) * (cells + 1), 12 * cells * cells);
+            check_size(6 * (cells + 1) * (cells + 1), 12 * cells * cells);
             return shapes::cube(d("size"), i("n"));
         }
         if (name == "plane") {
             const double cells = n("n");
-            check_size(uri, (cells + 1) * (cells + 1), 2 * cells * cells);
+            check_size((cells + 1) * (cells + 1), 2 * cells * cells);
             return shapes::plane_grid(i("n"), i("n"), d("size"));
         }
         if (name == "isosurface") {
             // Two sample planes, and a surface of about 6.4·r² triangles (40,760 at r = 80),
             // with a factor 4 for shapes of more area.
             const double r = n("resolution");
-            check_size(uri, 4 * 3.2 * r * r + 2 * (r + 1) * (r + 1) / 3, 4 * 6.4 * r * r);
+            check_size(4 * 3.2 * r * r + 2 * (r + 1) * (r + 1) / 3, 4 * 6.4 * r * r);
             return marching_tetrahedra(demo_field, 0.5, -1.5, 1.5, i("resolution"));
         }
     } catch (const InvalidInputError& e) {

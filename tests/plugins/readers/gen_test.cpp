@@ -70,7 +70,7 @@ TEST(Generator, ShapesBeyondTheMemoryAreRefusedBeforeBuilding)
         ADD_FAILURE() << "built a 2e10-triangle torus";
     } catch (const InvalidInputError& e) {
         const std::string what = e.what();
-        EXPECT_NE(what.find("gen:torus?n_major=100000&n_minor=100000 (2e+10 triangles): needs "
+        EXPECT_NE(what.find("gen:torus?n_major=100000&n_minor=100000: 2e+10 triangles: needs "
                             "about 960 GB of memory, but only "),
                   std::string::npos)
             << what;
