@@ -195,9 +195,28 @@ std::string gunzip(std::string_view data, std::string_view source)
     // 2 GiB under the ratio cap alone).
     const std::size_t ratio_cap = data.size() * 1032 + (1u << 16);
     const std::size_t cap = std::min<std::uint64_t>(ratio_cap, max_input_bytes());
+    // A gzip member ends with its size mod 2^32 (ISIZE): start at that size (+1, so the call that
+    // reads the trailer still has room), so a single-member file under 4 GiB is inflated without
+    // the doubling copies (a 2 GiB stream peaked at 4.6 GB with them). Only a hint: a wrong or
+    // multi-member value just means growing as before.
+    std::size_t start = std::max<std::size_t>(data.size() * 4, 1u << 16);
+    if (data.size() >= 18 && static_cast<unsigned char>(data[0]) == 0x1f &&
+        static_cast<unsigned char>(data[1]) == 0x8b) {
+        const auto* t = reinterpret_cast<const unsigned char*>(data.data() + data.size() - 4);
+        const std::uint32_t isize = t[0] | (t[1] << 8) | (t[2] << 16) | (std::uint32_t{t[3]} << 24);
+        // The true size is ISIZE + k·2^32 (and a concatenated file's last member is part of
+        // the whole), so an ISIZE above the limit means the whole is: refused before inflating.
+        if (isize > max_input_bytes()) {
+            inflateEnd(&zs);
+            throw IOError(std::string(source) + ": gzip data inflates to " +
+                          std::to_string(isize) + " bytes or more, above the limit of " +
+                          limit_text());
+        }
+        start = std::max<std::size_t>(start, std::size_t{isize} + 1);
+    }
     std::string out;
     try {
-        out.resize(std::min<std::size_t>(cap, std::max<std::size_t>(data.size() * 4, 1u << 16)));
+        out.resize(std::min<std::size_t>(cap, start));
     } catch (const std::bad_alloc&) {
         inflateEnd(&zs);
         throw IOError(std::string(source) + ": out of memory inflating gzip data");

@@ -187,15 +187,30 @@ TEST(ReadFile, FilesAboveTheInputLimitAreRefused)
     write_file_atomic(dir / "bomb.off.gz", std::string(1 << 20, '#'));  // about 1 kB on disk
     set_max_input_bytes(100000);
     EXPECT_THROW(read_file(dir / "big.off"), IOError);
-    try {
-        read_file(dir / "bomb.off.gz");
-        ADD_FAILURE();
-    } catch (const IOError& e) {
-        EXPECT_NE(std::string(e.what()).find(
-                      "inflates beyond byte 100000, the limit of 100000 bytes (--max-input-bytes)"),
-                  std::string::npos)
-            << e.what();
-    }
+    auto message = [](const fs::path& p) {
+        try {
+            read_file(p);
+        } catch (const IOError& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    // The gzip trailer's size is above the limit: refused before inflating anything.
+    EXPECT_NE(message(dir / "bomb.off.gz")
+                  .find("gzip data inflates to 1048576 bytes or more, above the limit of 100000 "
+                        "bytes (--max-input-bytes)"),
+              std::string::npos)
+        << message(dir / "bomb.off.gz");
+    // A trailer that lies: the inflation itself stops at the limit.
+    std::string lying = gzip(std::string(1 << 20, '#'));
+    lying.replace(lying.size() - 4, 4, std::string(4, '\0'));
+    write_file_atomic(dir / "lying.off", lying);
+    fs::rename(dir / "lying.off", dir / "lying.off.gz");
+    EXPECT_NE(message(dir / "lying.off.gz")
+                  .find("inflates beyond byte 100000, the limit of 100000 bytes "
+                        "(--max-input-bytes)"),
+              std::string::npos)
+        << message(dir / "lying.off.gz");
     set_max_input_bytes(0);
     EXPECT_EQ(read_file(dir / "bomb.off.gz").size(), std::size_t{1} << 20);
 }
