@@ -383,6 +383,10 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     } catch (const Cancelled&) {
         err << "meshdiff: cancelled\n";
         return Failure;
+    } catch (const std::bad_alloc&) {
+        // Loading names the file and stage itself; this is the rest of the run.
+        err << "meshdiff: error: " << name << ": out of memory\n";
+        return Failure;
     } catch (const std::exception& e) {
         // Escaped: a newline in a file name or plugin id must not forge a second line.
         err << "meshdiff: error: " << escape_control(e.what()) << "\n";
