@@ -179,6 +179,11 @@ constexpr int child_no_dlopen = 120;  // the parent's own dlopen then reports dl
 
 [[noreturn]] void run_child(const fs::path& path)
 {
+    // A crash must end the child by its signal, not run a handler the parent installed (a
+    // sanitizer's or a crash reporter's would report it as an exit status, or hang).
+    for (const int sig : {SIGSEGV, SIGBUS, SIGILL, SIGFPE, SIGABRT, SIGTERM, SIGINT}) {
+        ::signal(sig, SIG_DFL);
+    }
     void* h = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!h) {
         ::_exit(child_no_dlopen);

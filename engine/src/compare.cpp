@@ -193,6 +193,10 @@ CompareOutput run_compare(Registry& reg, const CompareSettings& s, Progress& pro
 CompareOutput compare_meshes(Registry& reg, TriangleMesh base, const TriangleMesh& other,
                              const CompareSettings& s, Progress& progress, double load_seconds)
 {
+    // Meshes built in memory (GUI, Python) skip load_mesh: the supported range and the indices
+    // are checked here too, before the spatial index that overflowed on 1e39 is built.
+    check_mesh(base, s.base.empty() ? "BASE" : s.base);
+    check_mesh(other, s.other.empty() ? "OTHER" : s.other);
     const std::vector<Planned> plan =
         plan_metrics(reg, selected_metrics(reg, s.metrics), s.overrides);
     CompareOutput out;
