@@ -20,6 +20,7 @@
 #include "meshdiff/errors.h"
 #include "meshdiff/limits.h"
 #include "meshdiff/mesh_io.h"
+#include "meshdiff/output_files.h"
 #include "meshdiff/parallel.h"
 #include "meshdiff/render/headless_context.h"
 #include "meshdiff/version.h"
@@ -264,6 +265,9 @@ StudyOutput run_study(Registry& reg, const StudySpec& spec, const fs::path& out_
         });
     });
 
+    // The cache above is written as each combination finishes (a killed study resumes from it);
+    // the outputs a reader opens (tables, plots, figures, the page) appear together at the end.
+    OutputBatch batch;
     StudyOutput out;
     out.rows = std::move(rows);
     write_file_atomic(out_dir / "results.csv", study_csv(out.rows));
@@ -324,6 +328,7 @@ StudyOutput run_study(Registry& reg, const StudySpec& spec, const fs::path& out_
     }
     write_index_html(spec, out.rows, figures, plots, out_dir / "index.html");
     out.files.push_back("index.html");
+    batch.commit();
     return out;
 }
 
