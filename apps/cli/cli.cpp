@@ -347,6 +347,12 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
             return Success;
         }
         const Invocation& in = *parsed;
+        // --max-input-bytes is process-wide: back to the default when the command ends (tests
+        // and the GUI run several commands in one process).
+        struct InputLimitScope
+        {
+            ~InputLimitScope() { set_max_input_bytes(0); }
+        } input_limit_scope;
         // Readers' warnings (input read but not wholly used) go to `err` as one line each,
         // unless --quiet; the previous handler comes back when the command ends.
         struct WarningScope

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "meshdiff/limits.h"
 #include "meshdiff/mesh_io.h"
 #include "test_support.h"
 
@@ -168,6 +169,8 @@ TEST(Cli, ThreadsAndSeedAreBounded)
     EXPECT_EQ(small.status, 1);
     EXPECT_NE(small.err.find("(--max-input-bytes)"), std::string::npos) << small.err;
     EXPECT_EQ(run({"info", tet, "--max-input-bytes", "1G"}).status, 0);
+    EXPECT_EQ(run({"info", tet, "--max-input-bytes", "10"}).status, 1);
+    EXPECT_GE(max_input_bytes(), std::uint64_t{256} << 20);  // the default again after the run
 }
 
 TEST(Cli, AnOutputNeverReplacesAnInputOrAnotherOutput)
