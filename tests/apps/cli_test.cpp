@@ -266,3 +266,37 @@ TEST(Cli, ReaderWarningsAreOneLineEachAndQuietSilencesThem)
     EXPECT_EQ(q.status, 0);
     EXPECT_TRUE(q.err.empty()) << q.err;
 }
+
+TEST(Cli, EveryCommandChecksItsOutputsBeforeTheWork)
+{
+    const fs::path dir = test::temp_dir();
+    const std::string file = (dir / "a_file").string();
+    write_file_atomic(file, "x");
+    for (const std::vector<std::string>& args :
+         {std::vector<std::string>{"render", "gen:torus", "-o", (dir / "no" / "x.png").string()},
+          std::vector<std::string>{"study", file, "--out", file},
+          std::vector<std::string>{"demo", "--out", file},
+          std::vector<std::string>{"simplify", "gen:torus", (dir / "no" / "o.off").string(),
+                                   "--method", "quadric", "--faces", "10"}}) {
+        const auto r = run(args);
+        EXPECT_EQ(r.status, 2) << args[0] << ": " << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    }
+}
+
+TEST(Cli, MoreThreadsThanCoresRunWithoutTbbWarnings)
+{
+    // Any count above the cores printed TBB's two-line "number of workers is limited" warning.
+    const fs::path dir = test::temp_dir();
+    std::string cmd;
+    for (const std::string& part :
+         {std::string("'"), test::cli_path().string(),
+          std::string("' compare gen:torus gen:icosphere --metrics distance,hausdorff --quiet "
+                      "--threads "),
+          std::to_string(max_threads()), std::string(" 2>'"), (dir / "err").string(),
+          std::string("' >/dev/null")}) {
+        cmd += part;
+    }
+    ASSERT_EQ(std::system(cmd.c_str()), 0);
+    EXPECT_EQ(test::read_bytes(dir / "err"), "");
+}
