@@ -61,13 +61,16 @@ std::vector<ParamSpec> generator_params()
 namespace {
 
 //! \brief Refuses a shape whose mesh would not fit in memory, before building it: 24 bytes per
-//! vertex and 12 per triangle, twice (the builders' temporaries; gen:cube?n=4096, 4.8 GB of mesh,
-//! was measured above 9 GB). The counts are doubles: 1e5 x 1e5 torus segments overflow an int.
-void check_size(double vertices, double faces)
+//! vertex and 12 per triangle, times the builder's peak over its result, measured (getrusage,
+//! with 10% to spare): the cube's welding 3.85 (n = 1024: 302 MB of mesh, 1.16 GB peak; so
+//! gen:cube?n=4096 needs about 20 GB), the plane 1.42, the UV sphere and torus 1.04. The counts
+//! are doubles: 1e5 x 1e5 torus segments overflow an int.
+void check_size(double vertices, double faces, double builder_factor)
 {
     char count[32];
     std::snprintf(count, sizeof count, "%.3g triangles", faces);
-    check_memory_estimate(2 * (24 * vertices + 12 * faces), count);  // generate() adds the URI
+    // generate() adds the URI to the message.
+    check_memory_estimate(builder_factor * (24 * vertices + 12 * faces), count);
 }
 
 }  // namespace
@@ -82,7 +85,7 @@ TriangleMesh generate(std::string_view uri, const ParamSet& p)
     try {
         if (name == "sphere") {
             const double slices = n("slices"), stacks = n("stacks");
-            check_size(slices * (stacks - 1) + 2, 2 * slices * (stacks - 1));
+            check_size(slices * (stacks - 1) + 2, 2 * slices * (stacks - 1), 1.15);
             return shapes::uv_sphere(d("radius"), i("slices"), i("stacks"));
         }
         if (name == "icosphere") {
@@ -90,24 +93,24 @@ TriangleMesh generate(std::string_view uri, const ParamSet& p)
         }
         if (name == "torus") {
             const double segments = n("n_major") * n("n_minor");
-            check_size(segments, 2 * segments);
+            check_size(segments, 2 * segments, 1.15);
             return shapes::torus(d("major"), d("minor"), i("n_major"), i("n_minor"));
         }
         if (name == "cube") {
             const double cells = n("n");
-            check_size(6 * (cells + 1) * (cells + 1), 12 * cells * cells);
+            check_size(6 * (cells + 1) * (cells + 1), 12 * cells * cells, 4.25);
             return shapes::cube(d("size"), i("n"));
         }
         if (name == "plane") {
             const double cells = n("n");
-            check_size((cells + 1) * (cells + 1), 2 * cells * cells);
+            check_size((cells + 1) * (cells + 1), 2 * cells * cells, 1.6);
             return shapes::plane_grid(i("n"), i("n"), d("size"));
         }
         if (name == "isosurface") {
             // Two sample planes, and a surface of about 6.4·r² triangles (40,760 at r = 80),
             // with a factor 4 for shapes of more area.
             const double r = n("resolution");
-            check_size(4 * 3.2 * r * r + 2 * (r + 1) * (r + 1) / 3, 4 * 6.4 * r * r);
+            check_size(4 * 3.2 * r * r + 2 * (r + 1) * (r + 1) / 3, 4 * 6.4 * r * r, 2);
             return marching_tetrahedra(demo_field, 0.5, -1.5, 1.5, i("resolution"));
         }
     } catch (const InvalidInputError& e) {

@@ -61,7 +61,7 @@ TEST(Generator, EveryShapeAndUnknownName)
 
 TEST(Generator, ShapesBeyondTheMemoryAreRefusedBeforeBuilding)
 {
-    // 1e5 x 1e5 segments is 2e10 triangles (about 1 TB): refused at once with the estimate.
+    // 1e5 x 1e5 segments is 2e10 triangles (about 0.5 TB): refused at once with the estimate.
     ParamSet p(gen::generator_params());
     p.set("n_major", std::int64_t{100000});
     p.set("n_minor", std::int64_t{100000});
@@ -71,7 +71,7 @@ TEST(Generator, ShapesBeyondTheMemoryAreRefusedBeforeBuilding)
     } catch (const InvalidInputError& e) {
         const std::string what = e.what();
         EXPECT_NE(what.find("gen:torus?n_major=100000&n_minor=100000: 2e+10 triangles: needs "
-                            "about 960 GB of memory, but only "),
+                            "about 552 GB of memory, but only "),
                   std::string::npos)
             << what;
     }
