@@ -208,9 +208,8 @@ std::string gunzip(std::string_view data, std::string_view source)
         // the whole), so an ISIZE above the limit means the whole is: refused before inflating.
         if (isize > max_input_bytes()) {
             inflateEnd(&zs);
-            throw IOError(std::string(source) + ": gzip data inflates to " +
-                          std::to_string(isize) + " bytes or more, above the limit of " +
-                          limit_text());
+            throw IOError(std::string(source) + ": gzip data inflates to " + std::to_string(isize) +
+                          " bytes or more, above the limit of " + limit_text());
         }
         start = std::max<std::size_t>(start, std::size_t{isize} + 1);
     }
