@@ -8,6 +8,7 @@
 #include <numeric>
 
 #include "meshdiff/errors.h"
+#include "meshdiff/limits.h"
 #include "meshdiff/mesh_io.h"
 #include "meshdiff/parallel.h"
 #include "meshdiff/stats.h"
@@ -182,6 +183,7 @@ void run_metrics(Registry& reg, const Comparison& cmp, const std::vector<Planned
 
 CompareOutput run_compare(Registry& reg, const CompareSettings& s, Progress& progress)
 {
+    checked_threads(s.threads);  // before the minutes of loading, not inside the first loop
     const auto t0 = std::chrono::steady_clock::now();
     TriangleMesh base = load_mesh(reg, s.base, s.overrides, progress, s.threads);
     const TriangleMesh other = load_mesh(reg, s.other, s.overrides, progress, s.threads);
@@ -191,6 +193,10 @@ CompareOutput run_compare(Registry& reg, const CompareSettings& s, Progress& pro
 CompareOutput compare_meshes(Registry& reg, TriangleMesh base, const TriangleMesh& other,
                              const CompareSettings& s, Progress& progress, double load_seconds)
 {
+    // Meshes built in memory (GUI, Python) skip load_mesh: the supported range and the indices
+    // are checked here too, before the spatial index that overflowed on 1e39 is built.
+    check_mesh(base, s.base.empty() ? "BASE" : s.base);
+    check_mesh(other, s.other.empty() ? "OTHER" : s.other);
     const std::vector<Planned> plan =
         plan_metrics(reg, selected_metrics(reg, s.metrics), s.overrides);
     CompareOutput out;

@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include "gen.h"
 
+#include <cstdio>
 #include <string>
 
 #include "isosurface.h"
 #include "meshdiff/errors.h"
+#include "meshdiff/limits.h"
 #include "meshdiff/shapes.h"
 
 namespace meshdiff::gen {
@@ -56,29 +58,59 @@ std::vector<ParamSpec> generator_params()
     };
 }
 
+namespace {
+
+//! \brief Refuses a shape whose mesh would not fit in memory, before building it: 24 bytes per
+//! vertex and 12 per triangle, times the builder's peak over its result, measured (getrusage,
+//! with 10% to spare): the cube's welding 3.85 (n = 1024: 302 MB of mesh, 1.16 GB peak; so
+//! gen:cube?n=4096 needs about 20 GB), the plane 1.42, the UV sphere and torus 1.04. The counts
+//! are doubles: 1e5 x 1e5 torus segments overflow an int.
+void check_size(double vertices, double faces, double builder_factor)
+{
+    char count[32];
+    std::snprintf(count, sizeof count, "%.3g triangles", faces);
+    // generate() adds the URI to the message.
+    check_memory_estimate(builder_factor * (24 * vertices + 12 * faces), count);
+}
+
+}  // namespace
+
 TriangleMesh generate(std::string_view uri, const ParamSet& p)
 {
     std::string_view name = uri.substr(uri.find(':') + 1);
     name = name.substr(0, name.find('?'));
     auto i = [&](const char* k) { return static_cast<int>(p.get<std::int64_t>(k)); };
     auto d = [&](const char* k) { return p.get<double>(k); };
+    auto n = [&](const char* k) { return static_cast<double>(p.get<std::int64_t>(k)); };
     try {
         if (name == "sphere") {
+            const double slices = n("slices"), stacks = n("stacks");
+            check_size(slices * (stacks - 1) + 2, 2 * slices * (stacks - 1), 1.15);
             return shapes::uv_sphere(d("radius"), i("slices"), i("stacks"));
         }
         if (name == "icosphere") {
             return shapes::icosphere(d("radius"), i("subdivisions"));
         }
         if (name == "torus") {
+            const double segments = n("n_major") * n("n_minor");
+            check_size(segments, 2 * segments, 1.15);
             return shapes::torus(d("major"), d("minor"), i("n_major"), i("n_minor"));
         }
         if (name == "cube") {
+            const double cells = n("n");
+            check_size(6 * (cells + 1) * (cells + 1), 12 * cells * cells, 4.25);
             return shapes::cube(d("size"), i("n"));
         }
         if (name == "plane") {
+            const double cells = n("n");
+            check_size((cells + 1) * (cells + 1), 2 * cells * cells, 1.6);
             return shapes::plane_grid(i("n"), i("n"), d("size"));
         }
         if (name == "isosurface") {
+            // Two sample planes, and a surface of about 6.4·r² triangles (40,760 at r = 80),
+            // with a factor 4 for shapes of more area.
+            const double r = n("resolution");
+            check_size(4 * 3.2 * r * r + 2 * (r + 1) * (r + 1) / 3, 4 * 6.4 * r * r, 2);
             return marching_tetrahedra(demo_field, 0.5, -1.5, 1.5, i("resolution"));
         }
     } catch (const InvalidInputError& e) {
