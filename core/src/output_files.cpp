@@ -39,9 +39,11 @@ constexpr std::size_t slot_bytes = 4096;
 struct TempSlot
 {
     std::atomic<int> state{0};  // 0 free, 1 being filled or emptied, 2 holds a path
-    char path[slot_bytes];
+    char path[slot_bytes]{};
 };
-TempSlot temp_slots[slot_count];
+// constinit: zero in .bss, never touched until used; a dynamic initialiser wrote all 4 MB at
+// every start (about 10 ms of page faults on this project's VM).
+constinit TempSlot temp_slots[slot_count]{};
 
 int track_temp(const std::string& path)
 {

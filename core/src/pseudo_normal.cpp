@@ -64,26 +64,23 @@ Vec3 pseudo_normal(const MeshAdjacency& adjacency, std::span<const Vec3> face_no
 
 PairNormals::PairNormals(std::span<const ClosestPoint> pairs, const MeshAdjacency& adjacency,
                          std::span<const Vec3> face_normals, int threads)
-    : pairs_(pairs), face_normals_(face_normals)
+    : pairs_(pairs), face_normals_(face_normals), slot_(pairs.size())
 {
+    // Slots in pair order (serial: cheap, and the same at any thread count), then the normals
+    // in parallel.
+    std::vector<std::uint32_t> special;
     for (std::size_t i = 0; i < pairs.size(); ++i) {
         if (pairs[i].face != no_face && feature_of(pairs[i]) != FeatureKind::Face) {
-            vertices_.push_back(static_cast<std::uint32_t>(i));
+            slot_[i] = static_cast<std::uint32_t>(special.size());
+            special.push_back(static_cast<std::uint32_t>(i));
         }
     }
-    normals_.resize(vertices_.size());
-    parallel_for(vertices_.size(), threads, [&](std::size_t b, std::size_t e) {
+    normals_.resize(special.size());
+    parallel_for(special.size(), threads, [&](std::size_t b, std::size_t e) {
         for (std::size_t k = b; k < e; ++k) {
-            normals_[k] = pseudo_normal(adjacency, face_normals, pairs[vertices_[k]]);
+            normals_[k] = pseudo_normal(adjacency, face_normals, pairs[special[k]]);
         }
     });
-}
-
-const Vec3& PairNormals::special(std::size_t i) const
-{
-    return normals_[static_cast<std::size_t>(
-        std::lower_bound(vertices_.begin(), vertices_.end(), static_cast<std::uint32_t>(i)) -
-        vertices_.begin())];
 }
 
 }  // namespace meshdiff

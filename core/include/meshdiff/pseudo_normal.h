@@ -39,7 +39,8 @@ MESHDIFF_CORE_API Vec3 pseudo_normal(const MeshAdjacency& adjacency,
 
 //! \brief n'(q) of every pair of a set of comparison pairs, as pseudo_normal() gives it: the
 //! face normal, read in place, for the pairs inside a face (almost all), and the pseudo-normals
-//! of the few on an edge or at a vertex computed once, in parallel, and kept (28 bytes each),
+//! of the few on an edge or at a vertex computed once, in parallel, and kept (24 bytes each, and
+//! a 4-byte slot per pair),
 //! so that the sign of signed_distance and the normal check read the same n'(q) at no second
 //! cost. Holds views of `pairs` and `face_normals`, which must outlive it.
 class MESHDIFF_CORE_API PairNormals
@@ -57,14 +58,14 @@ public:
     }
     std::size_t size() const { return pairs_.size(); }
     //! Pairs on an edge or at a vertex.
-    std::size_t on_edges_or_vertices() const { return vertices_.size(); }
+    std::size_t on_edges_or_vertices() const { return normals_.size(); }
 
 private:
-    const Vec3& special(std::size_t i) const;
+    const Vec3& special(std::size_t i) const { return normals_[slot_[i]]; }
     std::span<const ClosestPoint> pairs_;
     std::span<const Vec3> face_normals_;
-    std::vector<std::uint32_t> vertices_;  // ascending pair indices on an edge or a vertex
-    std::vector<Vec3> normals_;            // their pseudo-normals
+    std::vector<std::uint32_t> slot_;  // per pair: its index in normals_ (edge or vertex pairs)
+    std::vector<Vec3> normals_;        // the pseudo-normals of the edge and vertex pairs
 };
 
 }  // namespace meshdiff
