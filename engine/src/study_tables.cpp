@@ -241,8 +241,19 @@ std::vector<Table> error_by_faces_tables(const std::vector<StudyRow>& rows)
             for (const DeclaredColumn& c : columns) row.push_back(format_value(column_value(r, c)));
             t.rows.push_back(std::move(row));
         }
+        // Each method's levels together, the methods in the spec's order (the paper's tables
+        // keep their authors' order, not the alphabet's).
+        std::vector<std::string> order;
+        for (const auto& row : t.rows) {
+            if (std::find(order.begin(), order.end(), row[0]) == order.end()) {
+                order.push_back(row[0]);
+            }
+        }
+        const auto rank = [&](const std::string& m) {
+            return std::find(order.begin(), order.end(), m) - order.begin();
+        };
         std::stable_sort(t.rows.begin(), t.rows.end(),
-                         [](const auto& a, const auto& b) { return a[0] < b[0]; });
+                         [&](const auto& a, const auto& b) { return rank(a[0]) < rank(b[0]); });
         out.push_back(std::move(t));
     }
     return out;

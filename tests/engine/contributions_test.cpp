@@ -177,3 +177,30 @@ TEST(Contributions, InteractiveDefaultIsDeclaredByDistanceOnly)
     EXPECT_EQ(engine::interactive_default_metrics(registry(), {}),
               std::vector<std::string>{"metric.distance"});
 }
+
+TEST(Contributions, TablesKeepTheSpecOrderOfMethods)
+{
+    const auto out = compare_spheres({"distance"});
+    engine::StudySpec spec;
+    spec.name = "order";
+    std::vector<engine::StudyRow> rows;
+    // As a study lists them: per level, the methods in the spec's order (not alphabetical).
+    for (const char* level : {"l1", "l2"}) {
+        for (const char* method : {"zeta", "alpha", "mid"}) {
+            engine::StudyRow row;
+            row.dataset = "sphere";
+            row.method = method;
+            row.level = level;
+            row.report = out.report;
+            rows.push_back(row);
+        }
+    }
+    const std::string tables = engine::study_tables_markdown(spec, rows);
+    const auto section = tables.find("error against face count");
+    ASSERT_NE(section, std::string::npos) << tables;
+    const auto at = [&](const char* method) {
+        return tables.find(std::string("| ") + method + " |", section);
+    };
+    EXPECT_LT(at("zeta"), at("alpha")) << tables;
+    EXPECT_LT(at("alpha"), at("mid")) << tables;
+}
