@@ -90,7 +90,8 @@ TEST_P(RealCompare, AgainstASimplifiedSelf)
             // Undefined curvature only where a vertex is flagged as unable to have one.
             const json& flagged = m[c]["flagged"];
             long undefined = 0;
-            for (const char* k : {"degenerate", "unreferenced", "no_two_face_edge"}) {
+            for (const char* k :
+                 {"degenerate", "unreferenced", "no_two_face_edge", "degenerate_neighbour"}) {
                 undefined += flagged.contains(k) ? flagged[k].get<long>() : 0;
             }
             EXPECT_LE(m[c]["base"]["nonfinite"].get<long>(), undefined) << side << " " << c;

@@ -34,6 +34,9 @@ void add_counts(MetricResult& result, const std::string& prefix, const Curvature
     if (with_no_two_face_edge) {
         add("no_two_face_edge", flags.no_two_face_edge);
     }
+    if (flags.degenerate_neighbour > 0) {
+        add("degenerate_neighbour", flags.degenerate_neighbour);
+    }
 }
 
 void add_warning(MetricResult& result, const std::string& mesh, const FieldNaming& naming,
@@ -54,6 +57,7 @@ void add_warning(MetricResult& result, const std::string& mesh, const FieldNamin
     part(flags.degenerate, "degenerate");
     part(flags.unreferenced, "unreferenced");
     part(flags.no_two_face_edge, "without a two-face edge");
+    part(flags.degenerate_neighbour, "next to a zero-area face");
     result.warnings.push_back(text + "); they are NaN and counted as nonfinite");
 }
 
@@ -90,7 +94,8 @@ void append_flags(MetricResult& result, const FieldNaming& naming, const Curvatu
     std::string label = naming.title +
                         " flags of BASE (1 boundary, 2 non-manifold, 4 degenerate, "
                         "8 unreferenced";
-    label += with_no_two_face_edge ? ", 16 no two-face edge)" : ")";
+    label += with_no_two_face_edge ? ", 16 no two-face edge" : "";
+    label += ", 32 next to a zero-area face)";
     result.fields.push_back({vertex_field(naming.metric + "_flags", std::move(label),
                                           FieldKind::Magnitude, "", std::move(bits)),
                              ""});

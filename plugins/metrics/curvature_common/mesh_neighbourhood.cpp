@@ -28,6 +28,7 @@ CurvatureFlags CurvatureFlags::from_bits(std::vector<std::uint8_t> bits)
         out.degenerate += has(b, VertexFlag::Degenerate);
         out.unreferenced += has(b, VertexFlag::Unreferenced);
         out.no_two_face_edge += has(b, VertexFlag::NoTwoFaceEdge);
+        out.degenerate_neighbour += has(b, VertexFlag::DegenerateNeighbour);
     }
     out.bits = std::move(bits);
     return out;

@@ -35,6 +35,10 @@ enum class VertexFlag : std::uint8_t {
     //! Edge curvature only: referenced and not degenerate, but no incident edge has exactly two
     //! non-degenerate faces, so eq. 5 has no term: NaN.
     NoTwoFaceEdge = 16,
+    //! Mean curvature only: not degenerate, but a zero-area face (not a collapsed one) touches
+    //! it, whose cotangents have no limit (on a crease the value depends on how the face
+    //! degenerated): NaN.
+    DegenerateNeighbour = 32,
 };
 
 //! The bit of a flag, to OR into a bitmask.
@@ -50,7 +54,8 @@ constexpr bool has(std::uint8_t bits, VertexFlag flag)
 
 //! The flags that make a curvature value NaN.
 constexpr std::uint8_t undefined_bits =
-    bit(VertexFlag::Degenerate) | bit(VertexFlag::Unreferenced) | bit(VertexFlag::NoTwoFaceEdge);
+    bit(VertexFlag::Degenerate) | bit(VertexFlag::Unreferenced) | bit(VertexFlag::NoTwoFaceEdge) |
+    bit(VertexFlag::DegenerateNeighbour);
 
 //! \brief Per-vertex flags of one mesh and how many vertices carry each flag.
 struct CurvatureFlags
@@ -61,12 +66,16 @@ struct CurvatureFlags
     std::size_t degenerate = 0;
     std::size_t unreferenced = 0;
     std::size_t no_two_face_edge = 0;
+    std::size_t degenerate_neighbour = 0;
 
     //! The flags with counts taken from `bits`.
     static CurvatureFlags from_bits(std::vector<std::uint8_t> bits);
-    //! Vertices whose value is NaN: degenerate + unreferenced + no_two_face_edge (a NaN vertex
-    //! carries exactly one of those three bits).
-    std::size_t undefined() const { return degenerate + unreferenced + no_two_face_edge; }
+    //! Vertices whose value is NaN: degenerate + unreferenced + no_two_face_edge +
+    //! degenerate_neighbour (a NaN vertex carries exactly one of those bits).
+    std::size_t undefined() const
+    {
+        return degenerate + unreferenced + no_two_face_edge + degenerate_neighbour;
+    }
 };
 
 //! \brief Interior angles at the corners a, b, c of a triangle, in radians, each in [0, π].

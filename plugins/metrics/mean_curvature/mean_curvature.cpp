@@ -21,6 +21,23 @@ Normalization normalization_from(std::string_view name)
     throw ParamError("normalization: '" + std::string(name) + "' is not one of standard, paper");
 }
 
+std::vector<std::uint8_t> mean_curvature_flags(const MeshNeighbourhood& nb)
+{
+    std::vector<std::uint8_t> bits = nb.vertex_flags();
+    for (std::size_t v = 0; v < bits.size(); ++v) {
+        if (bits[v] & undefined_bits) {
+            continue;
+        }
+        for (std::uint32_t f : nb.faces_of(v)) {
+            if (nb.face_degenerate(f) && !nb.face_collapsed(f)) {
+                bits[v] |= bit(VertexFlag::DegenerateNeighbour);
+                break;
+            }
+        }
+    }
+    return bits;
+}
+
 std::vector<double> mean_curvature(const MeshNeighbourhood& nb, Normalization normalization,
                                    const std::vector<Vec3>& normals, int threads)
 {
@@ -30,7 +47,7 @@ std::vector<double> mean_curvature(const MeshNeighbourhood& nb, Normalization no
                                 " vertex normals for " + std::to_string(mesh.n_vertices()) +
                                 " vertices");
     }
-    const auto& flags = nb.vertex_flags();
+    const std::vector<std::uint8_t> flags = mean_curvature_flags(nb);
     const auto& area = nb.incident_area();
     // Standard divides by 4·A/3, the paper by 4A.
     const double scale = normalization == Normalization::Standard ? 0.75 : 0.25;
@@ -56,10 +73,6 @@ std::vector<double> mean_curvature(const MeshNeighbourhood& nb, Normalization no
                     const int j = (i + 1) % 3, k = (i + 2) % 3;
                     const Vec3* p[3] = {&mesh.positions[t[0]], &mesh.positions[t[1]],
                                         &mesh.positions[t[2]]};
-                    if (nb.face_degenerate(f)) {
-                        sum += cross(normals[v], *p[k] - *p[j]);
-                        continue;
-                    }
                     // cot γ = (u · w) / |u × w|, and |u × w| is twice the area at every corner.
                     const double twice_area = norm(cross(*p[1] - *p[0], *p[2] - *p[0]));
                     const double cot_j = dot(*p[k] - *p[j], *p[i] - *p[j]) / twice_area;
@@ -81,7 +94,7 @@ std::vector<double> mean_curvature(const TriangleMesh& mesh, Normalization norma
 {
     const MeshNeighbourhood nb(mesh);
     if (flags) {
-        *flags = nb.flags();
+        *flags = CurvatureFlags::from_bits(mean_curvature_flags(nb));
     }
     if (vertex_normals) {
         return mean_curvature(nb, normalization, *vertex_normals);

@@ -25,6 +25,11 @@ enum class Normalization { Standard, Paper };
 //! \throw ParamError for another name.
 Normalization normalization_from(std::string_view name);
 
+//! \brief The vertex flags of the mean curvature: the neighbourhood's, plus DegenerateNeighbour
+//! on every vertex that is not otherwise undefined and touches a zero-area face that is not
+//! collapsed.
+std::vector<std::uint8_t> mean_curvature_flags(const MeshNeighbourhood& neighbourhood);
+
 //! \brief Signed mean curvature per vertex (1/length), eq. 4.
 //!
 //! The magnitude is |Σ_j (cot α_ij + cot β_ij)(p_i − p_j)| / (4A/3) (or / 4A for Paper); the
@@ -33,12 +38,15 @@ Normalization normalization_from(std::string_view name);
 //! their one cotangent and non-manifold edges all of theirs, so boundary and non-manifold
 //! vertices keep a value; note that at a boundary vertex the sum also holds the in-plane
 //! curvature of the boundary, which is why those vertices are flagged.
-//! A degenerate (zero-area) face has no finite cotangents; its term is taken as the limit
-//! n_i × (p_k − p_j) of the identity cot γ_k (p_i − p_j) + cot γ_j (p_i − p_k) = n × (p_k − p_j),
-//! with the vertex normal n_i, so a zero-area sliver inside a flat region leaves H = 0.
+//! A zero-area face has no finite cotangents, and their limit depends on how the face
+//! degenerated (on a crease, a T-junction's sliver taken as n_i × (p_k − p_j) gave |H| = 0 where
+//! the cotangent formula without the sliver gives 9.03): a vertex it touches is undefined (NaN,
+//! flagged DegenerateNeighbour, see mean_curvature_flags). Collapsed faces (a repeated corner
+//! index) have zero area wherever their vertices move and add nothing.
 //! \param vertex_normals unit vertex normals (meshdiff::vertex_normals), one per vertex.
 //! \pre vertex_normals.size() == neighbourhood.mesh().n_vertices()
-//! \return one value per vertex: NaN exactly at degenerate and unreferenced vertices (never ±inf).
+//! \return one value per vertex: NaN exactly where mean_curvature_flags has an undefined bit
+//!         (degenerate, unreferenced, next to a zero-area face), never ±inf.
 //! \param threads as for parallel_for (0 = all cores); the values do not depend on it.
 //! \throw InvalidInputError when vertex_normals has the wrong size.
 std::vector<double> mean_curvature(const MeshNeighbourhood& neighbourhood,

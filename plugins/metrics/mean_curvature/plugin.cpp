@@ -55,7 +55,10 @@ public:
         unsigned_naming.signed_values = false;
         curvature::append_paired_fields(r, cmp, params, progress, unsigned_naming, absolute(base),
                                         absolute(other), "_abs");
-        curvature::append_flags(r, naming, base_nb->flags(), other_nb->flags());
+        curvature::append_flags(
+            r, naming,
+            curvature::CurvatureFlags::from_bits(curvature::mean_curvature_flags(*base_nb)),
+            curvature::CurvatureFlags::from_bits(curvature::mean_curvature_flags(*other_nb)));
         return r;
     }
 };

@@ -169,11 +169,11 @@ TEST(MeanCurvature, PlaneGridIsFlatInsideAndFlagsItsBoundary)
     }
 }
 
-TEST(MeanCurvature, ZeroAreaCapInsideAFlatRegionKeepsItFlat)
+TEST(MeanCurvature, ZeroAreaCapMakesTheVerticesItTouchesUndefined)
 {
     // Triangle (a, b, d) split at the midpoint c of ab into (a, c, d), (c, b, d) and the cap
-    // (a, b, c) of zero area. The cap has no finite cotangents; its limit term must cancel the
-    // halves' so that the interior midpoint stays flat.
+    // (a, b, c) of zero area. The cap has no finite cotangents and their limit depends on how it
+    // degenerated: a, b and c are undefined (NaN, flagged), d and the far corner keep a value.
     // clang-format off
     TriangleMesh m;
     m.positions = {{0, 0, 0}, {2, 0, 0}, {1, 1, 0}, {1, -1, 0}, {1, 0, 0}};
@@ -183,11 +183,33 @@ TEST(MeanCurvature, ZeroAreaCapInsideAFlatRegionKeepsItFlat)
     CurvatureFlags flags;
     const auto h = mean_curvature(m, Normalization::Standard, &flags);
     EXPECT_EQ(flags.degenerate, 0u);
-    EXPECT_FALSE(has(flags.bits[4], VertexFlag::Boundary));
-    EXPECT_NEAR(h[4], 0, 1e-12);
-    for (double x : h) {
-        EXPECT_TRUE(std::isfinite(x));
+    EXPECT_EQ(flags.degenerate_neighbour, 3u);
+    EXPECT_EQ(flags.undefined(), 3u);
+    for (std::uint32_t v : {0u, 1u, 4u}) {
+        EXPECT_TRUE(has(flags.bits[v], VertexFlag::DegenerateNeighbour)) << v;
+        EXPECT_TRUE(std::isnan(h[v])) << v;
     }
+    for (std::uint32_t v : {2u, 3u}) {
+        EXPECT_TRUE(std::isfinite(h[v])) << v;
+    }
+}
+
+TEST(MeanCurvature, TJunctionSliverOnACreaseIsUndefinedNotZero)
+{
+    // A crease (two planes at 90 degrees along the x axis) with a T-junction: the vertex at the
+    // crease's midpoint is joined by a zero-area sliver to the crease's ends. The limit term of
+    // the sliver made |H| = 0 there, a value no surface through that crease has.
+    // clang-format off
+    TriangleMesh m;
+    m.positions = {{-1, 0, 0}, {1, 0, 0}, {0, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    m.faces = {{0, 2, 3}, {2, 1, 3}, {1, 0, 4}, {0, 1, 2}};
+    // clang-format on
+    CurvatureFlags flags;
+    const auto h = mean_curvature(m, Normalization::Standard, &flags);
+    EXPECT_TRUE(has(flags.bits[2], VertexFlag::DegenerateNeighbour));
+    EXPECT_TRUE(std::isnan(h[2]));
+    EXPECT_TRUE(std::isfinite(h[3]));
+    EXPECT_TRUE(std::isfinite(h[4]));
 }
 
 TEST(MeanCurvature, ZeroAreaTriangleAndUnreferencedVertexAreFlaggedNeverInfinite)
@@ -303,7 +325,7 @@ TEST(MeanCurvature, SharedNeighbourhoodGivesTheUncachedValuesAtAnyThreadCount)
     for (const auto normalization : {Normalization::Standard, Normalization::Paper}) {
         CurvatureFlags flags;
         const auto uncached = mean_curvature(base, normalization, &flags);
-        EXPECT_EQ(nb->vertex_flags(), flags.bits);
+        EXPECT_EQ(mean_curvature_flags(*nb), flags.bits);
         EXPECT_GT(flags.degenerate + flags.unreferenced, 0u);
         for (int threads : {1, 2, 4}) {
             EXPECT_TRUE(test::same_bits(
