@@ -55,6 +55,18 @@ int run_compare_command(Registry& reg, const Invocation& in, std::ostream& out)
     if (s.bins < 1 || s.bins > 100000) {
         throw UsageError("--bins must be in [1, 100000]");
     }
+    if (const auto exclude = string_option(in, "stats-exclude")) {
+        std::vector<std::string> names;
+        for (const auto& n : boost::tokenizer<boost::char_separator<char>>(
+                 *exclude, boost::char_separator<char>(","))) {
+            names.push_back(n);
+        }
+        try {
+            s.stats_exclude = engine::stats_exclude_bits(names);
+        } catch (const InvalidInputError& e) {
+            throw UsageError(std::string("--stats-exclude: ") + e.what());
+        }
+    }
     s.overflow_threshold = in.vm["overflow-threshold"].as<double>();
     if (!(s.overflow_threshold > 0) || !std::isfinite(s.overflow_threshold)) {
         throw UsageError("--overflow-threshold must be a finite number > 0");
@@ -178,9 +190,12 @@ Command compare_command()
                     "overflow-threshold", po::value<double>()->default_value(3.4e10, "3.4e10"),
                     "MAX: values of larger magnitude are overflowed, counted apart from the "
                     "statistics (the paper's 3.4e10)")(
-                    "images", po::value<std::string>(),
-                    "write the figures (triptychs, colour bars, histograms, side by side, "
-                    "overlay) to DIR");
+                    "stats-exclude", po::value<std::string>(),
+                    "keep BASE's boundary and/or non_manifold vertices out of every per-vertex "
+                    "statistic (comma-separated; default: none, as the paper); the report counts "
+                    "them")("images", po::value<std::string>(),
+                            "write the figures (triptychs, colour bars, histograms, side by side, "
+                            "overlay) to DIR");
                 add_picture_options(d, "WxH of each view of --images (560x480)");
             },
         .kinds =

@@ -9,6 +9,7 @@
 
 #include "meshdiff/errors.h"
 #include "meshdiff/limits.h"
+#include "meshdiff/mesh_adjacency.h"
 #include "meshdiff/mesh_io.h"
 #include "meshdiff/parallel.h"
 #include "meshdiff/stats.h"
@@ -82,6 +83,31 @@ void run_metrics(Registry& reg, const Comparison& cmp, const std::vector<Planned
     std::vector<double> seconds(plan.size(), 0.0);
     const std::vector<double>& areas = cmp.base_vertex_areas();
     const std::vector<double> no_weights;
+    // The vertices kept out of the Stats (--stats-exclude), from core's marks of BASE.
+    std::vector<std::uint8_t> excluded;
+    if (s.stats_exclude != 0) {
+        const auto marks = shared_adjacency(cmp, cmp.base())->vertex_marks();
+        excluded.resize(marks.size());
+        std::size_t n = 0;
+        for (std::size_t v = 0; v < marks.size(); ++v) {
+            excluded[v] = (marks[v] & s.stats_exclude) != 0;
+            n += excluded[v];
+        }
+        (reverse ? report.settings.stats_excluded_other : report.settings.stats_excluded_base) = n;
+    }
+    // The values and weights of the kept vertices, for a per-vertex field with exclusions.
+    const auto kept = [&](const std::vector<double>& values, const std::vector<double>& weights) {
+        std::pair<std::vector<double>, std::vector<double>> out;
+        for (std::size_t v = 0; v < values.size(); ++v) {
+            if (!excluded[v]) {
+                out.first.push_back(values[v]);
+                if (!weights.empty()) {
+                    out.second.push_back(weights[v]);
+                }
+            }
+        }
+        return out;
+    };
     const bool keep_fields = out != nullptr && s.keep_fields;
     // The metric with the largest declared temporaries runs first (hausdorff's ~55 bytes per
     // face), before any metric leaves shared data in the Comparison's cache: in that order the
@@ -134,7 +160,11 @@ void run_metrics(Registry& reg, const Comparison& cmp, const std::vector<Planned
                     auto& field = r.fields[f];
                     const auto& weights =
                         field.field.location == Location::Vertex ? areas : no_weights;
-                    if (!field.report_key.empty()) {
+                    if (!field.report_key.empty() && !excluded.empty() &&
+                        field.field.location == Location::Vertex) {
+                        auto [values, w] = kept(field.field.values, weights);
+                        stats[f] = summarize(std::move(values), w, s.overflow_threshold, s.bins);
+                    } else if (!field.report_key.empty()) {
                         // A field nobody exports lends its storage to its own statistics.
                         stats[f] = keep_fields ? summarize(field.field.values, weights,
                                                            s.overflow_threshold, s.bins)
@@ -231,6 +261,7 @@ CompareOutput compare_meshes(Registry& reg, TriangleMesh base, const TriangleMes
     settings.threads = s.threads;
     settings.bins = s.bins;
     settings.overflow_threshold = s.overflow_threshold;
+    settings.stats_exclude = stats_exclude_names(s.stats_exclude);
     for (const Planned& p : plan) {
         settings.metrics.push_back(p.info->id);
         settings.versions.emplace_back(p.info->id, p.info->version);
@@ -259,6 +290,34 @@ std::vector<std::string> interactive_default_metrics(Registry& reg, const ParamO
         if (p.declared.interactive_default) {
             out.push_back(p.info->id);
         }
+    }
+    return out;
+}
+
+std::uint8_t stats_exclude_bits(const std::vector<std::string>& names)
+{
+    std::uint8_t bits = 0;
+    for (const std::string& n : names) {
+        if (n == "boundary") {
+            bits |= static_cast<std::uint8_t>(VertexMark::Boundary);
+        } else if (n == "non_manifold") {
+            bits |= static_cast<std::uint8_t>(VertexMark::NonManifold);
+        } else {
+            throw InvalidInputError("stats exclude: '" + n +
+                                    "' is not one of boundary, non_manifold");
+        }
+    }
+    return bits;
+}
+
+std::vector<std::string> stats_exclude_names(std::uint8_t bits)
+{
+    std::vector<std::string> out;
+    if (bits & static_cast<std::uint8_t>(VertexMark::Boundary)) {
+        out.push_back("boundary");
+    }
+    if (bits & static_cast<std::uint8_t>(VertexMark::NonManifold)) {
+        out.push_back("non_manifold");
     }
     return out;
 }

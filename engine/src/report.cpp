@@ -307,6 +307,9 @@ json to_json(const Report& r)
     settings["threads"] = r.settings.threads;
     settings["bins"] = r.settings.bins;
     settings["overflow_threshold"] = r.settings.overflow_threshold;
+    settings["stats_exclude"] = r.settings.stats_exclude;
+    settings["stats_excluded_vertices"] = {{"base", r.settings.stats_excluded_base},
+                                           {"other", r.settings.stats_excluded_other}};
     settings["metrics"] = r.settings.metrics;
     json versions = json::object();
     for (const auto& [id, v] : r.settings.versions) {
@@ -350,7 +353,13 @@ Report report_from_json(const json& j)
     r.settings.seed = member(s, "seed", "settings").get<std::uint64_t>();
     r.settings.threads = member(s, "threads", "settings").get<int>();
     r.settings.bins = member(s, "bins", "settings").get<int>();
-    // Reports written before the setting existed used the default.
+    // Reports written before these settings existed used the defaults.
+    if (s.contains("stats_exclude")) {
+        r.settings.stats_exclude = s["stats_exclude"].get<std::vector<std::string>>();
+        const json& n = member(s, "stats_excluded_vertices", "settings");
+        r.settings.stats_excluded_base = member(n, "base", "settings.stats_excluded_vertices");
+        r.settings.stats_excluded_other = member(n, "other", "settings.stats_excluded_vertices");
+    }
     if (s.contains("overflow_threshold")) {
         r.settings.overflow_threshold =
             read_number(s["overflow_threshold"], "settings.overflow_threshold");

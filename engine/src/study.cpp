@@ -239,6 +239,7 @@ StudyOutput run_study(Registry& reg, const StudySpec& spec, const fs::path& out_
             char max[32];
             std::snprintf(max, sizeof max, "%.17g", spec.overflow_threshold);
             h.text(max);
+            h.text(std::to_string(spec.stats_exclude));
             h.text(std::string(version()));
             const fs::path report_path = out_dir / "cache" / (h.hex() + ".report.json");
             const fs::path fields_path = out_dir / "cache" / (h.hex() + ".fields.ply");
@@ -255,6 +256,7 @@ StudyOutput run_study(Registry& reg, const StudySpec& spec, const fs::path& out_
                 cs.overrides = metric_overrides;
                 cs.seed = spec.seed;
                 cs.overflow_threshold = spec.overflow_threshold;
+                cs.stats_exclude = spec.stats_exclude;
                 cs.threads = 1;  // the combinations are the parallel loop
                 Progress none;
                 CompareOutput out = ref_base ? compare_meshes(reg, reference, simplified, cs, none)

@@ -8,6 +8,7 @@
 
 #include "meshdiff/errors.h"
 #include "meshdiff/mesh_io.h"
+#include "meshdiff/engine/compare.h"
 #include "meshdiff/engine/study.h"
 
 namespace meshdiff::engine {
@@ -167,7 +168,7 @@ StudySpec parse_study_spec(const std::string& text, const fs::path& spec_path,
     }
     r.only_keys(root, "$",
                 {"name", "description", "seed", "base", "data_dir", "datasets", "methods", "levels",
-                 "metrics", "precomputed", "images", "overflow_threshold"});
+                 "metrics", "precomputed", "images", "overflow_threshold", "stats_exclude"});
     StudySpec spec;
     spec.name =
         root.contains("name") ? r.string_at(root["name"], "$.name") : spec_path.stem().string();
@@ -182,6 +183,21 @@ StudySpec parse_study_spec(const std::string& text, const fs::path& spec_path,
             r.fail("$.seed", "expected a non-negative integer");
         }
         spec.seed = root["seed"].get<std::uint64_t>();
+    }
+    if (root.contains("stats_exclude")) {
+        const json& x = root["stats_exclude"];
+        std::vector<std::string> names;
+        if (!x.is_array()) {
+            r.fail("$.stats_exclude", "expected an array of \"boundary\", \"non_manifold\"");
+        }
+        for (std::size_t i = 0; i < x.size(); ++i) {
+            names.push_back(r.string_at(x[i], "$.stats_exclude[" + std::to_string(i) + "]"));
+        }
+        try {
+            spec.stats_exclude = stats_exclude_bits(names);
+        } catch (const InvalidInputError& e) {
+            r.fail("$.stats_exclude", e.what());
+        }
     }
     if (root.contains("overflow_threshold")) {
         const json& t = root["overflow_threshold"];

@@ -8,7 +8,9 @@
 #include <nlohmann/json.hpp>
 
 #include "cli.h"
+#include "meshdiff/errors.h"
 #include "meshdiff/mesh_io.h"
+#include "meshdiff/shapes.h"
 #include "test_support.h"
 
 using namespace meshdiff;
@@ -266,4 +268,47 @@ TEST(Compare, OverflowThresholdIsOneSettingOfTheRun)
         run({"compare", "gen:icosphere", "gen:icosphere", "--overflow-threshold", "-1", "--quiet"});
     EXPECT_EQ(bad.status, 2);
     EXPECT_NE(bad.err.find("--overflow-threshold"), std::string::npos) << bad.err;
+}
+
+TEST(Compare, StatsExcludeKeepsBoundaryVerticesOutAndCountsThem)
+{
+    // A plane grid against the same grid lifted at its rim only: every distance is 0 inside
+    // and 0.5 on the boundary. Excluding the boundary leaves the inside's zeros.
+    const TriangleMesh base = shapes::plane_grid(6, 6, 1.0);
+    TriangleMesh other = base;
+    std::size_t rim = 0;
+    for (Vec3& p : other.positions) {
+        if (p.x == 0 || p.x == 1 || p.y == 0 || p.y == 1) {
+            p.z += 0.5;
+            ++rim;
+        }
+    }
+    Registry reg;
+    reg.load_directory(test::plugin_dir());
+    engine::CompareSettings s;
+    s.base = "grid";
+    s.other = "lifted";
+    s.metrics = {"distance"};
+    const auto all = engine::compare_meshes(reg, base, other, s).report;
+    s.stats_exclude = engine::stats_exclude_bits({"boundary"});
+    const auto inside = engine::compare_meshes(reg, base, other, s).report;
+    const Stats* a = all.metric("distance")->find_stats("field");
+    const Stats* b = inside.metric("distance")->find_stats("field");
+    ASSERT_TRUE(a && b);
+    EXPECT_EQ(a->count, base.n_vertices());
+    EXPECT_EQ(b->count, base.n_vertices() - rim);
+    EXPECT_GT(a->max, 0.1);
+    EXPECT_EQ(b->max, 0.0);
+    EXPECT_EQ(inside.settings.stats_excluded_base, rim);
+    const json j = engine::to_json(inside);
+    EXPECT_EQ(j["settings"]["stats_exclude"], json::array({"boundary"}));
+    EXPECT_EQ(j["settings"]["stats_excluded_vertices"]["base"], rim);
+    EXPECT_EQ(engine::to_json(engine::report_from_json(engine::to_json(inside))),
+              engine::to_json(inside));
+    EXPECT_THROW(engine::stats_exclude_bits({"corner"}), InvalidInputError);
+    // The CLI names the bad value and exits 2.
+    const auto bad = run({"compare", "gen:icosphere", "gen:icosphere", "--stats-exclude",
+                          "boundary,corner", "--quiet"});
+    EXPECT_EQ(bad.status, 2);
+    EXPECT_NE(bad.err.find("corner"), std::string::npos) << bad.err;
 }

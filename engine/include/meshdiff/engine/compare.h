@@ -26,6 +26,10 @@ struct CompareSettings
     //! The run's MAX (DESIGN §3, the paper's 3.4e10): values of larger magnitude are counted
     //! as overflowed by every Stats and make the differences they enter overflowed.
     double overflow_threshold = default_overflow_threshold;
+    //! VertexMark bits (boundary 1, non-manifold 2) of the base mesh's vertices to keep out of
+    //! every per-vertex Stats (`--stats-exclude`; 0, the paper's way, keeps all). The fields keep
+    //! every value; the report gives how many vertices were left out.
+    std::uint8_t stats_exclude = 0;
     //! Full MeshSummary of both inputs (topology, area, volume: two passes over each mesh); when
     //! false the inputs carry only path, counts and bounding box (nothing is written to read it).
     bool full_summaries = true;
@@ -71,6 +75,11 @@ void declare_contributions(Registry& registry, Report& report, const ParamOverri
 //! the user named no metric. \throw ParamError
 std::vector<std::string> interactive_default_metrics(Registry& registry,
                                                      const ParamOverrides& overrides);
+
+//! The VertexMark bits named by `names` ("boundary", "non_manifold"); the names of `bits`.
+//! \throw InvalidInputError naming an unknown name.
+std::uint8_t stats_exclude_bits(const std::vector<std::string>& names);
+std::vector<std::string> stats_exclude_names(std::uint8_t bits);
 
 //! The CSV of DESIGN §4: `vertex,x,y,z,` then one column per field, 17 significant digits.
 std::string fields_csv(const TriangleMesh& base, const std::vector<ScalarField>& fields);

@@ -74,7 +74,10 @@ struct ReportSettings
     std::uint64_t seed = 0;
     int threads = 0;
     int bins = 64;
-    double overflow_threshold = default_overflow_threshold;     //!< the run's MAX
+    double overflow_threshold = default_overflow_threshold;  //!< the run's MAX
+    std::vector<std::string> stats_exclude;                  //!< vertex marks kept out of the Stats
+    //! Vertices left out of the per-vertex Stats: of BASE (forward) and of OTHER (reverse).
+    std::size_t stats_excluded_base = 0, stats_excluded_other = 0;
     std::vector<std::string> metrics;                           //!< ids, report order
     std::vector<std::pair<std::string, std::string>> versions;  //!< id -> version
     std::vector<std::pair<std::string, ParamValue>> params;     //!< "ID.key" -> effective value

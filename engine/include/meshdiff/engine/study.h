@@ -66,6 +66,8 @@ struct StudySpec
     std::uint64_t seed = 0;
     //! The run's MAX for every comparison ("overflow_threshold", CompareSettings).
     double overflow_threshold = default_overflow_threshold;
+    //! VertexMark bits kept out of the Stats ("stats_exclude": ["boundary", "non_manifold"]).
+    std::uint8_t stats_exclude = 0;
     //! "reference": BASE is the reference mesh (error measured from every original vertex);
     //! "simplified": BASE is the method's output.
     std::string base = "reference";
