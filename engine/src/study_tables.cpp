@@ -148,6 +148,27 @@ std::optional<double> column_value(const StudyRow& r, const DeclaredColumn& c)
     return m ? m->value(c.column.path) : std::nullopt;
 }
 
+// A cell of a declared column. A maximum over values of which some overflowed prints as the
+// paper prints it: MAX (here "≥ " the run's threshold) and the overflowed fraction, not the
+// largest value that was kept.
+std::string column_cell(const StudyRow& r, const DeclaredColumn& c)
+{
+    const std::string& path = c.column.path;
+    const MetricReport* m = r.report.metric(c.metric);
+    if (m && path.size() > 4 && path.compare(path.size() - 4, 4, ".max") == 0) {
+        const Stats* st = m->find_stats(path.substr(0, path.size() - 4));
+        if (st && st->overflow > 0) {
+            const double total = static_cast<double>(st->count + st->overflow + st->nonfinite);
+            char buf[96];
+            std::snprintf(buf, sizeof buf, "MAX (≥ %.3g; %.3g%% overflowed)",
+                          r.report.settings.overflow_threshold,
+                          100.0 * static_cast<double>(st->overflow) / total);
+            return buf;
+        }
+    }
+    return format_value(column_value(r, c));
+}
+
 std::vector<const StudyRow*> row_pointers(const std::vector<StudyRow>& rows)
 {
     std::vector<const StudyRow*> out;
@@ -166,7 +187,7 @@ Table quality_table(const StudyGroup& g)
     for (const StudyRow* r : g.rows) {
         std::vector<std::string> row = {r->method, std::to_string(r->faces),
                                         fmt_num(r->time_s, "%.3g"), fmt_num(r->reported_error)};
-        for (const DeclaredColumn& c : columns) row.push_back(format_value(column_value(*r, c)));
+        for (const DeclaredColumn& c : columns) row.push_back(column_cell(*r, c));
         t.rows.push_back(std::move(row));
     }
     return t;
@@ -238,7 +259,7 @@ std::vector<Table> error_by_faces_tables(const std::vector<StudyRow>& rows)
                 continue;
             std::vector<std::string> row = {r.method, r.level, std::to_string(r.faces),
                                             fmt_num(r.time_s, "%.3g"), fmt_num(r.reported_error)};
-            for (const DeclaredColumn& c : columns) row.push_back(format_value(column_value(r, c)));
+            for (const DeclaredColumn& c : columns) row.push_back(column_cell(r, c));
             t.rows.push_back(std::move(row));
         }
         // Each method's levels together, the methods in the spec's order (the paper's tables

@@ -204,3 +204,21 @@ TEST(Contributions, TablesKeepTheSpecOrderOfMethods)
     EXPECT_LT(at("zeta"), at("alpha")) << tables;
     EXPECT_LT(at("alpha"), at("mid")) << tables;
 }
+
+TEST(Contributions, OverflowedMaximaPrintAsMaxWithTheirFraction)
+{
+    // MAX below every curvature of a sphere: every mean-curvature difference overflows, and the
+    // table says so instead of printing a kept value (or nothing).
+    const auto out = compare_spheres({"distance", "mean_curvature"});
+    engine::CompareSettings s;
+    s.base = "fine";
+    s.other = "coarse";
+    s.metrics = {"distance", "mean_curvature"};
+    s.overflow_threshold = 1e-6;
+    const auto over =
+        engine::compare_meshes(registry(), shapes::icosphere(1, 3), shapes::icosphere(1.02, 2), s);
+    const std::string plain = tables_of(out.report);
+    const std::string marked = tables_of(over.report);
+    EXPECT_EQ(plain.find("MAX ("), std::string::npos) << plain;
+    EXPECT_NE(marked.find("MAX (≥ 1e-06; 100% overflowed)"), std::string::npos) << marked;
+}
