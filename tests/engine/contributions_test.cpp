@@ -103,6 +103,16 @@ TEST(Contributions, DeclarationsFollowTheParameters)
     const auto degrees = compare_spheres({"fixture_normal_deviation"});
     EXPECT_NEAR(*degrees.report.metric("fixture_normal_deviation")->value("deviation.mean"),
                 *m.value("deviation.mean") * 180 / M_PI, 1e-9);
+    // The mean curvature's columns name a non-standard normalisation.
+    const auto paper =
+        compare_spheres({"mean_curvature"}, {{"mean_curvature.normalization", "paper"}});
+    EXPECT_EQ(paper.report.metric("mean_curvature")->declared.quality.front().label,
+              "mean (paper scale) avg");
+    EXPECT_EQ(compare_spheres({"mean_curvature"})
+                  .report.metric("mean_curvature")
+                  ->declared.quality.front()
+                  .label,
+              "mean avg");
 }
 
 TEST(Contributions, MeasuresMakeTableTwoAndInputSummariesComeFromDeclaringMetrics)

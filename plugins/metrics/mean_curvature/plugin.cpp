@@ -24,9 +24,12 @@ const curvature::FieldNaming naming{"mean_curvature", "Mean curvature", "1/lengt
 class MeanCurvatureMetric final : public Metric
 {
 public:
-    MetricContributions contributions(const ParamSet&) const override
+    MetricContributions contributions(const ParamSet& params) const override
     {
-        return curvature::curvature_contributions(naming, "mean");
+        // The tables name the normalisation, so that a reader comparing with the paper's
+        // numbers (a third of the standard ones) sees which one a column holds.
+        const bool paper = params.get<std::string>("normalization") == "paper";
+        return curvature::curvature_contributions(naming, paper ? "mean (paper scale)" : "mean");
     }
 
     MetricResult compute(const Comparison& cmp, const ParamSet& params,
