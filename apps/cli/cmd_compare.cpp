@@ -20,10 +20,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<std::string> metric_list(const Invocation& in)
+// The comma-separated names of option `key`; empty when it was not given.
+std::vector<std::string> name_list(const Invocation& in, const char* key)
 {
     std::vector<std::string> names;
-    const auto text = string_option(in, "metrics");
+    const auto text = string_option(in, key);
     if (!text) {
         return names;
     }
@@ -32,7 +33,7 @@ std::vector<std::string> metric_list(const Invocation& in)
         names.push_back(name);
     }
     if (names.empty()) {
-        throw UsageError("--metrics needs at least one metric");
+        throw UsageError(std::string("--") + key + " needs at least one name");
     }
     return names;
 }
@@ -46,7 +47,7 @@ int run_compare_command(Registry& reg, const Invocation& in, std::ostream& out)
     engine::CompareSettings s;
     s.base = in.args[0];
     s.other = in.args[1];
-    s.metrics = metric_list(in);
+    s.metrics = name_list(in, "metrics");
     s.overrides = in.overrides;
     s.both_directions = in.vm["both-directions"].as<bool>();
     s.seed = parse_unsigned(in.vm["seed"].as<std::string>(), "--seed");
@@ -55,17 +56,10 @@ int run_compare_command(Registry& reg, const Invocation& in, std::ostream& out)
     if (s.bins < 1 || s.bins > 100000) {
         throw UsageError("--bins must be in [1, 100000]");
     }
-    if (const auto exclude = string_option(in, "stats-exclude")) {
-        std::vector<std::string> names;
-        for (const auto& n : boost::tokenizer<boost::char_separator<char>>(
-                 *exclude, boost::char_separator<char>(","))) {
-            names.push_back(n);
-        }
-        try {
-            s.stats_exclude = engine::stats_exclude_bits(names);
-        } catch (const InvalidInputError& e) {
-            throw UsageError(std::string("--stats-exclude: ") + e.what());
-        }
+    try {
+        s.stats_exclude = engine::stats_exclude_bits(name_list(in, "stats-exclude"));
+    } catch (const InvalidInputError& e) {
+        throw UsageError(std::string("--stats-exclude: ") + e.what());
     }
     s.overflow_threshold = in.vm["overflow-threshold"].as<double>();
     if (!(s.overflow_threshold > 0) || !std::isfinite(s.overflow_threshold)) {

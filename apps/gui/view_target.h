@@ -12,6 +12,7 @@
 
 #include "meshdiff/render/headless_context.h"
 #include "meshdiff/render/image.h"
+#include "meshdiff/render/renderer.h"
 
 namespace meshdiff::gui {
 
@@ -61,21 +62,7 @@ public:
         glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
         glViewport(0, 0, width_, height_);
     }
-    render::Image read() const
-    {
-        glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
-        glPixelStorei(GL_PACK_ALIGNMENT, 1);
-        Image img(width_, height_);
-        std::vector<render::Rgba8> rows(img.pixels().size());
-        glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
-        glBindFramebuffer(GL_FRAMEBUFFER, 0);
-        const auto w = static_cast<std::size_t>(width_);
-        for (int y = 0; y < height_; ++y) {
-            std::copy_n(rows.begin() + static_cast<std::ptrdiff_t>((height_ - 1 - y) * w), w,
-                        img.pixels().begin() + static_cast<std::ptrdiff_t>(y * w));
-        }
-        return img;
-    }
+    render::Image read() const { return render::read_framebuffer(fbo_, width_, height_); }
     unsigned texture() const { return texture_; }
     int width() const { return width_; }
     int height() const { return height_; }

@@ -45,18 +45,18 @@ void comparison_pairs(const TriangleMesh& base, const TriangleBvh& other_index,
     progress.check(1.0, "comparison pairs");
 }
 
-std::size_t count_normals_opposite(std::span<const ClosestPoint> pairs,
-                                   const std::vector<Vec3>& base_normals,
-                                   const PairNormals& normals, int threads)
+std::size_t count_normals_opposite(const PairNormals& normals,
+                                   const std::vector<Vec3>& base_normals, int threads)
 {
-    if (normals.size() != pairs.size() || base_normals.size() != pairs.size()) {
-        throw InvalidInputError("normal check: the normals do not match the pairs");
+    if (base_normals.size() != normals.size()) {
+        throw InvalidInputError("normal check: " + std::to_string(base_normals.size()) +
+                                " vertex normals for " + std::to_string(normals.size()) + " pairs");
     }
     std::atomic<std::size_t> total{0};
-    parallel_for(pairs.size(), threads, [&](std::size_t b, std::size_t e) {
+    parallel_for(normals.size(), threads, [&](std::size_t b, std::size_t e) {
         std::size_t n = 0;
         for (std::size_t v = b; v < e; ++v) {
-            if (pairs[v].face != no_face && dot(base_normals[v], normals[v]) < 0) {
+            if (dot(base_normals[v], normals[v]) < 0) {
                 ++n;
             }
         }
@@ -65,23 +65,18 @@ std::size_t count_normals_opposite(std::span<const ClosestPoint> pairs,
     return total;
 }
 
-std::size_t count_normals_opposite(const TriangleMesh& base, std::span<const ClosestPoint> pairs,
-                                   const PairNormals& normals, std::vector<double>& scratch,
-                                   int threads)
+std::size_t count_normals_opposite(const TriangleMesh& base, const PairNormals& normals,
+                                   std::vector<double>& scratch, int threads)
 {
-    if (pairs.size() != base.n_vertices() || normals.size() != pairs.size()) {
-        throw InvalidInputError("normal check: " + std::to_string(pairs.size()) + " pairs for " +
+    if (normals.size() != base.n_vertices()) {
+        throw InvalidInputError("normal check: " + std::to_string(normals.size()) + " pairs for " +
                                 std::to_string(base.n_vertices()) + " vertices");
     }
     scratch.assign(base.n_vertices(), 0.0);
     // Faces in order, as vertex_normals sums them: the same sums at any thread count.
     detail::for_corners_by_vertex_range(
         base, threads, [](const Vec3& c) { return c; },
-        [&](const Vec3& c, std::uint32_t v) {
-            if (pairs[v].face != no_face) {
-                scratch[v] += dot(c, normals[v]);
-            }
-        });
+        [&](const Vec3& c, std::uint32_t v) { scratch[v] += dot(c, normals[v]); });
     return static_cast<std::size_t>(
         std::count_if(scratch.begin(), scratch.end(), [](double s) { return s < 0; }));
 }

@@ -100,7 +100,7 @@ std::array<unsigned char, 3> series_color(std::size_t i)
     return tableau[i % tableau.size()];
 }
 
-std::string plot_svg(const Plot& p)
+PlotFrame plot_frame(const Plot& p)
 {
     std::vector<double> xs, ys;
     for (const auto& s : p.series) {
@@ -109,17 +109,22 @@ std::string plot_svg(const Plot& p)
             ys.push_back(y);
         }
     }
-    const PlotAxis ax = plot_axis(xs, p.log_x), ay = plot_axis(ys, p.log_y);
-    const double left = 80, right = 170, top = 40, bottom = 60;
-    const double w = p.width - left - right, h = p.height - top - bottom;
-    auto px = [&](double x) {
-        const double v = p.log_x ? std::log10(x) : x;
-        return left + (v - ax.lo) / (ax.hi - ax.lo) * w;
-    };
-    auto py = [&](double y) {
-        const double v = p.log_y ? std::log10(y) : y;
-        return top + h - (v - ay.lo) / (ay.hi - ay.lo) * h;
-    };
+    PlotFrame f;
+    f.x = plot_axis(xs, p.log_x);
+    f.y = plot_axis(ys, p.log_y);
+    const double right = 170, bottom = 60;  // tick labels below, the legend on the right
+    f.w = p.width - f.left - right;
+    f.h = p.height - f.top - bottom;
+    return f;
+}
+
+std::string plot_svg(const Plot& p)
+{
+    const PlotFrame frame = plot_frame(p);
+    const PlotAxis &ax = frame.x, &ay = frame.y;
+    const double left = frame.left, top = frame.top, w = frame.w, h = frame.h;
+    auto px = [&](double x) { return frame.map_x(p.log_x ? std::log10(x) : x); };
+    auto py = [&](double y) { return frame.map_y(p.log_y ? std::log10(y) : y); };
     char buf[256];
     std::string s;
     std::snprintf(buf, sizeof buf,

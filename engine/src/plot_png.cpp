@@ -14,18 +14,11 @@ void write_plot_png(const Plot& p, const std::filesystem::path& path)
     using render::Rgba8;
     const render::Font& font = render::Font::default_font();
     render::Image img(p.width, p.height);
-    std::vector<double> xs, ys;
-    for (const auto& s : p.series) {
-        for (const auto& [x, y] : s.points) {
-            xs.push_back(x);
-            ys.push_back(y);
-        }
-    }
-    const PlotAxis ax = plot_axis(xs, p.log_x), ay = plot_axis(ys, p.log_y);
-    const double left = 80, right = 170, top = 40, bottom = 60;
-    const double w = p.width - left - right, h = p.height - top - bottom;
-    auto map_x = [&](double v) { return left + (v - ax.lo) / (ax.hi - ax.lo) * w; };
-    auto map_y = [&](double v) { return top + h - (v - ay.lo) / (ay.hi - ay.lo) * h; };
+    const PlotFrame frame = plot_frame(p);
+    const PlotAxis &ax = frame.x, &ay = frame.y;
+    const double left = frame.left, top = frame.top, w = frame.w, h = frame.h;
+    auto map_x = [&](double v) { return frame.map_x(v); };
+    auto map_y = [&](double v) { return frame.map_y(v); };
     const Rgba8 black{0, 0, 0, 255}, grid{221, 221, 221, 255};
     auto label = [](double t, bool log) {
         char buf[32];

@@ -385,16 +385,21 @@ Image OffscreenTarget::read() const
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo_);
     glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT,
                       GL_NEAREST);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+    return read_framebuffer(fbo_, width_, height_);
+}
+
+Image read_framebuffer(unsigned fbo, int width, int height)
+{
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    Image img(width_, height_);
+    Image img(width, height);
     std::vector<Rgba8> rows(img.pixels().size());
-    glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     // GL rows go bottom-up; images top-down.
-    const auto w = static_cast<std::size_t>(width_);
-    for (int y = 0; y < height_; ++y) {
-        std::copy_n(rows.begin() + static_cast<std::ptrdiff_t>((height_ - 1 - y) * w), w,
+    const auto w = static_cast<std::size_t>(width);
+    for (int y = 0; y < height; ++y) {
+        std::copy_n(rows.begin() + static_cast<std::ptrdiff_t>((height - 1 - y) * w), w,
                     img.pixels().begin() + static_cast<std::ptrdiff_t>(y * w));
     }
     return img;

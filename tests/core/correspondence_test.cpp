@@ -155,16 +155,17 @@ TEST(NormalCheck, CountWithoutStoredNormalsEqualsTheCountFromVertexNormals)
     const std::vector<Vec3> fn = face_normals(other);
     const MeshAdjacency adjacency(other);
     const PairNormals normals(pairs, adjacency, fn, 2);
-    const std::size_t want = count_normals_opposite(pairs, vertex_normals(base), normals, 2);
+    const std::size_t want = count_normals_opposite(normals, vertex_normals(base), 2);
     std::vector<double> scratch(7, -1.0);
     for (int threads : {1, 2, 0}) {
-        EXPECT_EQ(count_normals_opposite(base, pairs, normals, scratch, threads), want) << threads;
+        EXPECT_EQ(count_normals_opposite(base, normals, scratch, threads), want) << threads;
     }
     EXPECT_GT(want, base.n_vertices() / 3);
     EXPECT_LT(want, 2 * base.n_vertices() / 3);
     EXPECT_EQ(scratch.size(), base.n_vertices());
     ClosestPoints short_pairs(pairs.begin(), pairs.begin() + 5);
-    EXPECT_THROW(count_normals_opposite(base, short_pairs, normals, scratch), InvalidInputError);
+    const PairNormals short_normals(short_pairs, adjacency, fn, 1);
+    EXPECT_THROW(count_normals_opposite(base, short_normals, scratch), InvalidInputError);
 }
 
 namespace {

@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include "mesh_checks.h"
+
 #include "meshdiff/mesh.h"
 #include "meshdiff/shapes.h"
 #include "meshdiff/closest_point.h"
@@ -20,17 +22,6 @@ namespace {
 
 // Rounding slack of a distance that two different code paths compute.
 constexpr double eps = 1e-12;
-
-// Every vertex moved along its radial direction by a uniform random amount in [-a, a].
-TriangleMesh radial_noise(TriangleMesh m, double a, unsigned seed)
-{
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> u(-a, a);
-    for (Vec3& p : m.positions) {
-        p += normalized(p) * u(rng);
-    }
-    return m;
-}
 
 }  // namespace
 
@@ -84,7 +75,7 @@ TEST(ProjectionBound, NeverBelowTheSampledMaximum)
 {
     // Random triangles around a noisy torus: wherever the projection certifies a bound, it is
     // at least the brute-force maximum of the distance over a dense sample of the triangle.
-    const TriangleMesh other = radial_noise(shapes::torus(1.0, 0.35, 40, 20), 0.02, 5);
+    const TriangleMesh other = test::radial_noise(shapes::torus(1.0, 0.35, 40, 20), 0.02, 5);
     TriangleMesh flipped = other;  // half the faces the other way round: still valid
     for (std::size_t f = 0; f < flipped.faces.size(); f += 2) {
         std::swap(flipped.faces[f][1], flipped.faces[f][2]);

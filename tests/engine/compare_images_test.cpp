@@ -10,10 +10,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "cli.h"
 #include "meshdiff/render/headless_context.h"
 #include "meshdiff/shapes.h"
 #include "meshdiff/engine/render_picture.h"
+#include "cli_run.h"
 #include "test_support.h"
 
 using namespace meshdiff;
@@ -21,21 +21,6 @@ using json = nlohmann::json;
 namespace fs = std::filesystem;
 
 namespace {
-
-struct CliRun
-{
-    int status;
-    std::string out, err;
-};
-
-CliRun run_cli(std::vector<std::string> args)
-{
-    args.push_back("--plugin-dir");
-    args.push_back(test::plugin_dir().string());
-    std::ostringstream out, err;
-    const int status = cli::run(args, out, err);
-    return {status, out.str(), err.str()};
-}
 
 // Skips when there is no headless OpenGL here (CI without Mesa's EGL); says why.
 #define MESHDIFF_REQUIRE_GL()                               \
@@ -103,11 +88,11 @@ TEST(CompareImages, WritesEveryFigureWithCountsOfTheReport)
 {
     MESHDIFF_REQUIRE_GL();
     const fs::path dir = test::temp_dir();
-    const CliRun r =
-        run_cli({"compare", "gen:icosphere?subdivisions=3",
-                 "gen:icosphere?subdivisions=1&radius=1.02", "--metrics", "distance,mean_curvature",
-                 "--report", (dir / "r.json").string(), "--csv", (dir / "r.csv").string(),
-                 "--images", (dir / "img").string(), "--size", "200x160", "--bins", "16"});
+    const test::CliRun r = test::run_cli(
+        {"compare", "gen:icosphere?subdivisions=3", "gen:icosphere?subdivisions=1&radius=1.02",
+         "--metrics", "distance,mean_curvature", "--report", (dir / "r.json").string(), "--csv",
+         (dir / "r.csv").string(), "--images", (dir / "img").string(), "--size", "200x160",
+         "--bins", "16"});
     ASSERT_EQ(r.status, 0) << r.err;
     const json report = json::parse(test::read_bytes(dir / "r.json"));
     // Every CSV column but vertex,x,y,z is a per-vertex field and gets its five files.
@@ -215,11 +200,11 @@ TEST(RenderCommand, FieldFromTheFieldsPlyWithColourBar)
     MESHDIFF_REQUIRE_GL();
     const fs::path dir = test::temp_dir();
     const std::string base = "gen:icosphere?subdivisions=2";
-    CliRun r = run_cli({"compare", base, "gen:cube", "--metrics", "distance", "--fields",
-                        (dir / "f.ply").string(), "--quiet"});
+    test::CliRun r = test::run_cli({"compare", base, "gen:cube", "--metrics", "distance",
+                                    "--fields", (dir / "f.ply").string(), "--quiet"});
     ASSERT_EQ(r.status, 0) << r.err;
-    r = run_cli({"render", base, "--field", "distance", "--from", (dir / "f.ply").string(),
-                 "--size", "320x240", "--view", "10,30", "-o", (dir / "d.png").string()});
+    r = test::run_cli({"render", base, "--field", "distance", "--from", (dir / "f.ply").string(),
+                       "--size", "320x240", "--view", "10,30", "-o", (dir / "d.png").string()});
     ASSERT_EQ(r.status, 0) << r.err;
     const render::Image img = png(dir / "d.png");
     EXPECT_EQ(img.width(), 320);
@@ -232,12 +217,12 @@ TEST(RenderCommand, FieldFromTheFieldsPlyWithColourBar)
     EXPECT_GT(coloured, 1000);
     EXPECT_EQ(img.at(0, 0), (render::Rgba8{255, 255, 255, 255}));
 
-    r = run_cli({"render", base, "--shading", "wireframe", "-o", (dir / "w.png").string()});
+    r = test::run_cli({"render", base, "--shading", "wireframe", "-o", (dir / "w.png").string()});
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(png(dir / "w.png").width(), 1024);
 
-    r = run_cli({"render", base, "--field", "nope", "--from", (dir / "f.ply").string(), "-o",
-                 (dir / "x.png").string()});
+    r = test::run_cli({"render", base, "--field", "nope", "--from", (dir / "f.ply").string(), "-o",
+                       (dir / "x.png").string()});
     EXPECT_EQ(r.status, 1);
     EXPECT_NE(r.err.find("no vertex field 'nope' (has: distance"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(dir / "x.png"));
@@ -252,12 +237,12 @@ TEST(RenderCommand, BadOptionsAreUsageErrors)
                                                                    {"--shading", "phong"}}) {
         std::vector<std::string> args = {"render", "gen:cube", "-o", "/nonexistent/x.png"};
         args.insert(args.end(), extra.begin(), extra.end());
-        const CliRun r = run_cli(args);
+        const test::CliRun r = test::run_cli(args);
         EXPECT_EQ(r.status, 2) << extra[0] << " " << extra[1] << ": " << r.err;
     }
     EXPECT_EQ(engine::parse_view("-45.5,90"), (std::pair{-45.5, 90.0}));
     EXPECT_EQ(engine::parse_size("640x480"), (std::pair{640, 480}));
-    EXPECT_EQ(run_cli({"render", "gen:cube"}).status, 2);  // no -o
+    EXPECT_EQ(test::run_cli({"render", "gen:cube"}).status, 2);  // no -o
 }
 
 }  // namespace

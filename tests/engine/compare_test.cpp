@@ -7,31 +7,16 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "cli.h"
 #include "meshdiff/errors.h"
 #include "meshdiff/mesh_io.h"
 #include "meshdiff/shapes.h"
+#include "cli_run.h"
 #include "test_support.h"
 
 using namespace meshdiff;
 using json = nlohmann::json;
 
 namespace {
-
-struct Run
-{
-    int status;
-    std::string out, err;
-};
-
-Run run(std::vector<std::string> args)
-{
-    args.push_back("--plugin-dir");
-    args.push_back(test::plugin_dir().string());
-    std::ostringstream out, err;
-    const int status = cli::run(args, out, err);
-    return {status, out.str(), err.str()};
-}
 
 const char* stats_keys[] = {"count",    "min",       "max",      "mean", "rms",
                             "stddev",   "median",    "p95",      "p99",  "area_weighted_mean",
@@ -53,7 +38,7 @@ json compare_json(const std::vector<std::string>& extra)
         "compare",  "gen:icosphere?subdivisions=3", "gen:icosphere?subdivisions=2&radius=1.02",
         "--report", (dir / "r.json").string(),      "--quiet"};
     args.insert(args.end(), extra.begin(), extra.end());
-    const auto r = run(args);
+    const auto r = test::run_cli(args);
     EXPECT_EQ(r.status, 0) << r.err;
     return json::parse(test::read_bytes(dir / "r.json"));
 }
@@ -101,7 +86,7 @@ TEST(Compare, ReportHasTheKeysOfDesign)
 TEST(Compare, MeshAgainstItselfIsZeroEverywhere)
 {
     const auto dir = test::temp_dir();
-    const auto r = run(
+    const auto r = test::run_cli(
         {"compare", "gen:torus", "gen:torus", "--report", (dir / "r.json").string(), "--quiet"});
     ASSERT_EQ(r.status, 0) << r.err;
     const json m = json::parse(test::read_bytes(dir / "r.json"))["metrics"];
@@ -128,9 +113,10 @@ TEST(Compare, OnlySelectedMetricsAndBothDirections)
 TEST(Compare, CsvAndFieldsCarryEveryVertexField)
 {
     const auto dir = test::temp_dir();
-    const auto r = run({"compare", "gen:icosphere?subdivisions=2", "gen:icosphere?subdivisions=1",
-                        "--metrics", "distance,gaussian_curvature", "--csv",
-                        (dir / "r.csv").string(), "--fields", (dir / "r.ply").string(), "--quiet"});
+    const auto r =
+        test::run_cli({"compare", "gen:icosphere?subdivisions=2", "gen:icosphere?subdivisions=1",
+                       "--metrics", "distance,gaussian_curvature", "--csv",
+                       (dir / "r.csv").string(), "--fields", (dir / "r.ply").string(), "--quiet"});
     ASSERT_EQ(r.status, 0) << r.err;
     const std::string csv = test::read_bytes(dir / "r.csv");
     const std::string header = csv.substr(0, csv.find('\n'));
@@ -150,14 +136,14 @@ TEST(Compare, CsvAndFieldsCarryEveryVertexField)
 
 TEST(Compare, ErrorsAreOneLineWithStatusOne)
 {
-    auto r = run({"compare", "gen:torus", "/no/such.off"});
+    auto r = test::run_cli({"compare", "gen:torus", "/no/such.off"});
     EXPECT_EQ(r.status, 1);
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-    r = run({"compare", "gen:torus", "gen:torus", "--metrics", "nosuch"});
+    r = test::run_cli({"compare", "gen:torus", "gen:torus", "--metrics", "nosuch"});
     EXPECT_EQ(r.status, 1);
     EXPECT_NE(r.err.find("no metric 'nosuch'"), std::string::npos);
-    EXPECT_EQ(run({"compare", "gen:torus"}).status, 2);
-    r = run({"compare", "gen:torus", "gen:torus", "--set", "distance.mode=fast"});
+    EXPECT_EQ(test::run_cli({"compare", "gen:torus"}).status, 2);
+    r = test::run_cli({"compare", "gen:torus", "gen:torus", "--set", "distance.mode=fast"});
     EXPECT_EQ(r.status, 1);
 }
 
@@ -183,8 +169,8 @@ TEST(Compare, RealMultiresolutionPairGivesSensibleNumbers)
     const auto base = data_path_;
     const auto other = test::shared_data_dir() / "bun_zipper_res4.ply";
     const auto dir = test::temp_dir();
-    const auto r = run({"compare", base.string(), other.string(), "--report",
-                        (dir / "r.json").string(), "--both-directions", "--quiet"});
+    const auto r = test::run_cli({"compare", base.string(), other.string(), "--report",
+                                  (dir / "r.json").string(), "--both-directions", "--quiet"});
     ASSERT_EQ(r.status, 0) << r.err;
     const json j = json::parse(test::read_bytes(dir / "r.json"));
     const double diag = j["inputs"]["base"]["bbox_diagonal"];
@@ -205,7 +191,7 @@ TEST(Compare, InputSummariesEqualThoseOfInfoWhetherOrNotTheirMetricsRan)
     const std::string other = "gen:icosphere?subdivisions=2";
     const auto dir = test::temp_dir();
     auto info = [&](const std::string& mesh) {
-        const auto r = run({"info", mesh, "--json", "--quiet"});
+        const auto r = test::run_cli({"info", mesh, "--json", "--quiet"});
         EXPECT_EQ(r.status, 0) << r.err;
         return json::parse(r.out);
     };
@@ -216,7 +202,7 @@ TEST(Compare, InputSummariesEqualThoseOfInfoWhetherOrNotTheirMetricsRan)
         if (!metrics.empty()) {
             args.insert(args.end(), {"--metrics", metrics});
         }
-        const auto r = run(args);
+        const auto r = test::run_cli(args);
         ASSERT_EQ(r.status, 0) << r.err;
         const json j = json::parse(test::read_bytes(dir / "s.json"));
         int i = 0;
@@ -264,8 +250,8 @@ TEST(Compare, OverflowThresholdIsOneSettingOfTheRun)
     const json& h = j["metrics"]["mean_curvature"]["difference"];
     EXPECT_EQ(h["count"], 0) << h.dump();
     EXPECT_TRUE(h["mean"].is_null());
-    const auto bad =
-        run({"compare", "gen:icosphere", "gen:icosphere", "--overflow-threshold", "-1", "--quiet"});
+    const auto bad = test::run_cli(
+        {"compare", "gen:icosphere", "gen:icosphere", "--overflow-threshold", "-1", "--quiet"});
     EXPECT_EQ(bad.status, 2);
     EXPECT_NE(bad.err.find("--overflow-threshold"), std::string::npos) << bad.err;
 }
@@ -307,8 +293,8 @@ TEST(Compare, StatsExcludeKeepsBoundaryVerticesOutAndCountsThem)
               engine::to_json(inside));
     EXPECT_THROW(engine::stats_exclude_bits({"corner"}), InvalidInputError);
     // The CLI names the bad value and exits 2.
-    const auto bad = run({"compare", "gen:icosphere", "gen:icosphere", "--stats-exclude",
-                          "boundary,corner", "--quiet"});
+    const auto bad = test::run_cli({"compare", "gen:icosphere", "gen:icosphere", "--stats-exclude",
+                                    "boundary,corner", "--quiet"});
     EXPECT_EQ(bad.status, 2);
     EXPECT_NE(bad.err.find("corner"), std::string::npos) << bad.err;
 }

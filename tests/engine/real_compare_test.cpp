@@ -5,6 +5,7 @@
 #include "meshdiff/engine/compare.h"
 
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <tuple>
 
@@ -114,21 +115,27 @@ INSTANTIATE_TEST_SUITE_P(
     [](const ::testing::TestParamInfo<const char*>& info) { return test::param_name(info.param); });
 
 // A mesh against itself: every pair is its own vertex (unreferenced vertices aside), and with the
-// pseudo-normal at vertices (DESIGN §3), no pair has opposite normals (cow.off had 11 with the
-// normal of whichever face the query returned).
-TEST_P(RealCompare, AgainstItselfHasNoOppositeNormals)
+// pseudo-normal at vertices (DESIGN §3) no pair has opposite normals (cow.off had 11 with the
+// normal of whichever face the query returned). Consistently oriented manifold meshes only.
+TEST(RealCompareSelf, AgainstItselfHasNoOppositeNormals)
 {
-    MESHDIFF_REQUIRE_DATA(GetParam());
-    if (std::string(GetParam()) != "cow.off" && std::string(GetParam()) != "bun_zipper.ply" &&
-        std::string(GetParam()) != "fandisk.off") {
-        GTEST_SKIP() << "the closed, consistently oriented meshes only";
-    }
     Registry reg;
     reg.load_directory(test::plugin_dir());
-    engine::CompareSettings s;
-    s.base = data_path_.string();
-    s.other = data_path_.string();
-    s.metrics = {"distance"};
-    const json r = engine::to_json(engine::run_compare(reg, s).report);
-    EXPECT_EQ(r["metrics"]["distance"]["normals_opposite"], 0);
+    std::size_t checked = 0;
+    for (const char* name : {"cow.off", "bun_zipper.ply", "fandisk.off"}) {
+        const std::filesystem::path path = test::shared_data_dir() / name;
+        if (test::shared_data_dir().empty() || !std::filesystem::exists(path)) {
+            continue;
+        }
+        engine::CompareSettings s;
+        s.base = path.string();
+        s.other = path.string();
+        s.metrics = {"distance"};
+        const json r = engine::to_json(engine::run_compare(reg, s).report);
+        EXPECT_EQ(r["metrics"]["distance"]["normals_opposite"], 0) << name;
+        ++checked;
+    }
+    if (checked == 0) {
+        GTEST_SKIP() << "real meshes not found (set MESHDIFF_DATA)";
+    }
 }

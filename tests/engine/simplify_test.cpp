@@ -8,31 +8,16 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "cli.h"
 #include "meshdiff/errors.h"
 #include "meshdiff/mesh_io.h"
 #include "meshdiff/registry.h"
 #include "meshdiff/shapes.h"
+#include "cli_run.h"
 #include "test_support.h"
 
 using namespace meshdiff;
 
 namespace {
-
-struct CliRun
-{
-    int status;
-    std::string out, err;
-};
-
-CliRun run(std::vector<std::string> args)
-{
-    args.push_back("--plugin-dir");
-    args.push_back(test::plugin_dir().string());
-    std::ostringstream out, err;
-    const int status = cli::run(args, out, err);
-    return {status, out.str(), err.str()};
-}
 
 constexpr const char* sphere = "gen:icosphere?subdivisions=4";  // 5120 faces
 
@@ -77,8 +62,9 @@ TEST(SimplifyCommand, WritesTheMeshAndAReportThatAgree)
     const auto dir = test::temp_dir();
     const auto out_path = dir / "out.ply";
     const auto report_path = dir / "r.json";
-    const CliRun r = run({"simplify", sphere, out_path.string(), "--method", "quadric", "--faces",
-                          "1000", "--report", report_path.string()});
+    const test::CliRun r =
+        test::run_cli({"simplify", sphere, out_path.string(), "--method", "quadric", "--faces",
+                       "1000", "--report", report_path.string()});
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
     EXPECT_NE(r.out.find("simplifier.quadric: 5120 -> "), std::string::npos) << r.out;
@@ -101,8 +87,8 @@ TEST(SimplifyCommand, SameInputSameBytes)
 {
     const auto dir = test::temp_dir();
     for (const char* name : {"a.ply", "b.ply"}) {
-        ASSERT_EQ(run({"simplify", sphere, (dir / name).string(), "--method", "simplifier.quadric",
-                       "--ratio", "0.3"})
+        ASSERT_EQ(test::run_cli({"simplify", sphere, (dir / name).string(), "--method",
+                                 "simplifier.quadric", "--ratio", "0.3"})
                       .status,
                   0);
     }
@@ -112,14 +98,18 @@ TEST(SimplifyCommand, SameInputSameBytes)
 TEST(SimplifyCommand, BadUsageIsStatusTwo)
 {
     const std::string out = (test::temp_dir() / "o.ply").string();
-    EXPECT_EQ(run({"simplify", sphere, out, "--faces", "10"}).status, 2);        // no method
-    EXPECT_EQ(run({"simplify", sphere, out, "--method", "quadric"}).status, 2);  // no target
+    EXPECT_EQ(test::run_cli({"simplify", sphere, out, "--faces", "10"}).status, 2);  // no method
+    EXPECT_EQ(test::run_cli({"simplify", sphere, out, "--method", "quadric"}).status,
+              2);  // no target
+    EXPECT_EQ(test::run_cli({"simplify", sphere, out, "--method", "quadric", "--faces", "10",
+                             "--ratio", "0.5"})
+                  .status,
+              2);
     EXPECT_EQ(
-        run({"simplify", sphere, out, "--method", "quadric", "--faces", "10", "--ratio", "0.5"})
-            .status,
+        test::run_cli({"simplify", sphere, out, "--method", "quadric", "--max-error", "x%"}).status,
         2);
-    EXPECT_EQ(run({"simplify", sphere, out, "--method", "quadric", "--max-error", "x%"}).status, 2);
-    EXPECT_EQ(run({"simplify", sphere, "--method", "quadric", "--faces", "10"}).status, 2);
+    EXPECT_EQ(test::run_cli({"simplify", sphere, "--method", "quadric", "--faces", "10"}).status,
+              2);
 }
 
 TEST(SimplifyCommand, FailuresAreOneLineAndWriteNothing)
@@ -131,7 +121,7 @@ TEST(SimplifyCommand, FailuresAreOneLineAndWriteNothing)
              {"simplify", sphere, (dir / "a.ply").string(), "--method", "quadric", "--ratio", "2"},
              {"simplify", "/nonexistent.off", (dir / "a.ply").string(), "--method", "quadric",
               "--faces", "10"}}) {
-        const CliRun r = run(args);
+        const test::CliRun r = test::run_cli(args);
         EXPECT_EQ(r.status, 1) << args[4];
         EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     }

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <map>
+#include <random>
 
 #include "meshdiff/shapes.h"
 
@@ -74,6 +75,16 @@ TriangleMesh rigidly_moved(TriangleMesh m)
     for (Vec3& p : m.positions) {
         // Rodrigues' formula.
         p = p * c + cross(axis, p) * s + axis * (dot(axis, p) * (1 - c)) + Vec3{3, -2, 5};
+    }
+    return m;
+}
+
+TriangleMesh radial_noise(TriangleMesh m, double a, unsigned seed)
+{
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-a, a);
+    for (Vec3& p : m.positions) {
+        p += normalized(p) * u(rng);
     }
     return m;
 }

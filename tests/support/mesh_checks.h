@@ -23,6 +23,10 @@ double winding_number(const TriangleMesh& m, const Vec3& p);
 //! (1.5, 0, 0) that shares the first one's vertex 0: one pinched, non-manifold vertex.
 TriangleMesh pinched_spheres(int small_subdivisions);
 
+//! Every vertex moved along its radial direction (from the origin) by a uniform random amount
+//! in [-a, a], drawn from `seed`.
+TriangleMesh radial_noise(TriangleMesh m, double a, unsigned seed);
+
 //! A rigid motion: rotation about the axis (1, 2, 3) by 0.7 rad, then translation (3, -2, 5).
 TriangleMesh rigidly_moved(TriangleMesh m);
 

@@ -41,9 +41,9 @@ MESHDIFF_CORE_API void comparison_pairs(const TriangleMesh& base, const Triangle
 //! the other mesh at q (PairNormals: the face normal inside a face, the angle-weighted
 //! pseudo-normal on an edge or at a vertex, DESIGN §3), counted on up to `threads` threads
 //! (0 = all cores). \throw InvalidInputError when the sizes disagree.
-MESHDIFF_CORE_API std::size_t count_normals_opposite(std::span<const ClosestPoint> pairs,
+MESHDIFF_CORE_API std::size_t count_normals_opposite(const PairNormals& normals,
                                                      const std::vector<Vec3>& base_normals,
-                                                     const PairNormals& normals, int threads = 0);
+                                                     int threads = 0);
 
 //! \brief count_normals_opposite with base vertex normals that are never stored: n(p) is the
 //! normalised area-weighted sum of the normals of p's faces (vertex_normals), so the sign of
@@ -51,12 +51,11 @@ MESHDIFF_CORE_API std::size_t count_normals_opposite(std::span<const ClosestPoin
 //! which one serial scatter over base's faces sums into one double per vertex (a third of the
 //! memory of the normals: 12 MB less on a 515k-vertex base). Equal to the count from
 //! vertex_normals up to rounding where the product is within rounding of 0.
-//! \param normals n'(q) of `pairs`.
+//! \param normals n'(q) of the pairs, one per base vertex.
 //! \param scratch resized to base.n_vertices() and overwritten (the caller's field storage).
 //! \param threads 0 = all cores; the sums, and so the count, are the same at any count.
-//! \pre pairs holds one pair per base vertex. \throw InvalidInputError when sizes disagree.
+//! \throw InvalidInputError when the sizes disagree.
 MESHDIFF_CORE_API std::size_t count_normals_opposite(const TriangleMesh& base,
-                                                     std::span<const ClosestPoint> pairs,
                                                      const PairNormals& normals,
                                                      std::vector<double>& scratch, int threads = 1);
 

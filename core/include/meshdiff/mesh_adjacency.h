@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 // The one static adjacency of a triangle mesh that core offers every plugin: vertex -> faces in
-// CSR form, edge -> faces per face side, and boundary and non-manifold marks per vertex. Built
-// once per mesh of a comparison through the Comparison's cache (shared_adjacency), so that the
-// Hausdorff refiner and the three curvature metrics of one run share one build.
+// CSR form with boundary and non-manifold marks per vertex (MeshAdjacency), and the face across
+// each side of every face (FaceSides). MeshAdjacency is built once per mesh of a comparison
+// through the Comparison's cache (shared_adjacency), so that metric.hausdorff, metric.distance
+// and the three curvature metrics of one run share one build.
 //
 // Adjacencies that stay private, and why (issue 14): metric.topology keeps its own star because
 // it marks fan roots in it in place during its one counting sweep and pairs the two half-edges
@@ -35,15 +36,13 @@ enum class VertexMark : std::uint8_t {
 };
 
 //! \brief Neighbours in a triangle mesh, as they are (non-manifold and inconsistently oriented
-//! meshes included): 12 bytes per face for the stars and 12 for the face sides, plus 5 per
-//! vertex. Immutable once built; safe to read from any number of threads.
+//! meshes included): 12 bytes per face for the stars, plus 5 per vertex. Immutable once built
+//! (the marks are made on first use); safe to read from any number of threads.
 //!
 //! Edges and marks: an edge is a pair of distinct vertices of a face. For the vertex marks,
 //! faces with a repeated corner index (collapsed) have no edges and join no fan, which are the
-//! definitions of the curvature metrics' vertex flags (paper §3.2). `across` instead counts every
-//! face that holds both ends of an edge, collapsed ones included, so that a user of it (the
-//! projection bound of metric.hausdorff and simplifier.envelope) never takes an edge for a
-//! two-face one when a third face touches it.
+//! definitions of the curvature metrics' vertex flags (paper §3.2). FaceSides instead counts
+//! every face that holds both ends of an edge, collapsed ones included.
 //!
 //! \note Holds a reference to the mesh, which must outlive it.
 class MESHDIFF_CORE_API MeshAdjacency

@@ -50,18 +50,21 @@ public:
     //! \pre every pair's face is no_face or a face of adjacency.mesh().
     PairNormals(std::span<const ClosestPoint> pairs, const MeshAdjacency& adjacency,
                 std::span<const Vec3> face_normals, int threads = 0);
-    //! n'(q) of pair i. \pre i < size() and pair i has a face.
+    //! n'(q) of pair i; the zero vector for a pair with no face (it faces no way).
+    //! \pre i < size().
     const Vec3& operator[](std::size_t i) const
     {
         const ClosestPoint& q = pairs_[i];
-        return q.bary[0] > 0 && q.bary[1] > 0 && q.bary[2] > 0 ? face_normals_[q.face] : special(i);
+        if (q.face == no_face) {
+            return zero_;
+        }
+        return q.bary[0] > 0 && q.bary[1] > 0 && q.bary[2] > 0 ? face_normals_[q.face]
+                                                               : normals_[slot_[i]];
     }
     std::size_t size() const { return pairs_.size(); }
-    //! Pairs on an edge or at a vertex.
-    std::size_t on_edges_or_vertices() const { return normals_.size(); }
 
 private:
-    const Vec3& special(std::size_t i) const { return normals_[slot_[i]]; }
+    static constexpr Vec3 zero_{0, 0, 0};
     std::span<const ClosestPoint> pairs_;
     std::span<const Vec3> face_normals_;
     std::vector<std::uint32_t> slot_;  // per pair: its index in normals_ (edge or vertex pairs)

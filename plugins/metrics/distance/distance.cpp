@@ -44,8 +44,8 @@ DistanceFields exact_distance(const Comparison& cmp, NormalCheck check, Progress
     // written, and the base's vertex normals are never made. Reject made them for the pairs.
     out.normals_opposite =
         check == NormalCheck::Count
-            ? count_normals_opposite(base, pairs, normals, out.signed_distance, cmp.threads())
-            : count_normals_opposite(pairs, cmp.base_vertex_normals(), normals, cmp.threads());
+            ? count_normals_opposite(base, normals, out.signed_distance, cmp.threads())
+            : count_normals_opposite(normals, cmp.base_vertex_normals(), cmp.threads());
     out.unsigned_distance.resize(pairs.size());
     out.signed_distance.resize(pairs.size());
     parallel_for(pairs.size(), cmp.threads(), [&](std::size_t b, std::size_t e) {

@@ -560,30 +560,31 @@ OneSided Refiner<Index>::run()
     return std::move(out_);
 }
 
-// The adjacency of `other` and its face sides: those given in `settings`, or the call's own.
+// The adjacency of `other` (the one given in `settings`, or the call's own) and its face sides,
+// which only this call reads: built here and freed on return.
 struct Neighbours
 {
     std::unique_ptr<const MeshAdjacency> own_adjacency;
-    std::unique_ptr<const FaceSides> own_sides;
     const MeshAdjacency* adjacency;
-    const FaceSides* sides;
+    FaceSides sides;
 
     Neighbours(const TriangleMesh& other, const Settings& settings)
+        : adjacency(adjacency_of(other, settings, own_adjacency)),
+          sides(*adjacency, settings.threads)
     {
-        if (settings.adjacency && &settings.adjacency->mesh() != &other) {
-            throw InvalidInputError("hausdorff: the adjacency given is not of the other mesh");
+    }
+
+    static const MeshAdjacency* adjacency_of(const TriangleMesh& other, const Settings& settings,
+                                             std::unique_ptr<const MeshAdjacency>& own)
+    {
+        if (settings.adjacency) {
+            if (&settings.adjacency->mesh() != &other) {
+                throw InvalidInputError("hausdorff: the adjacency given is not of the other mesh");
+            }
+            return settings.adjacency;
         }
-        if (settings.sides && settings.sides->size() != other.n_faces()) {
-            throw InvalidInputError("hausdorff: the face sides given are not of the other mesh");
-        }
-        if (!settings.adjacency) {
-            own_adjacency = std::make_unique<const MeshAdjacency>(other, settings.threads);
-        }
-        adjacency = settings.adjacency ? settings.adjacency : own_adjacency.get();
-        if (!settings.sides) {
-            own_sides = std::make_unique<const FaceSides>(*adjacency, settings.threads);
-        }
-        sides = settings.sides ? settings.sides : own_sides.get();
+        own = std::make_unique<const MeshAdjacency>(other, settings.threads);
+        return own.get();
     }
 };
 
@@ -602,7 +603,7 @@ OneSided one_sided(const TriangleMesh& s, const TriangleBvh& other_index,
         throw InvalidInputError("hausdorff: the tolerance must be finite and > 0");
     }
     const Neighbours n(other_index.mesh(), settings);
-    Refiner<TriangleBvh> r(s, other_index.mesh(), other_index, vertex_pairs, *n.adjacency, *n.sides,
+    Refiner<TriangleBvh> r(s, other_index.mesh(), other_index, vertex_pairs, *n.adjacency, n.sides,
                            settings, progress);
     return r.run();
 }
@@ -615,7 +616,7 @@ OneSided one_sided(const TriangleMesh& s, const TriangleMesh& other, const Setti
     }
     const MortonBvh index(other);
     const Neighbours n(other, settings);
-    Refiner<MortonBvh> r(s, other, index, {}, *n.adjacency, *n.sides, settings, progress);
+    Refiner<MortonBvh> r(s, other, index, {}, *n.adjacency, n.sides, settings, progress);
     return r.run();
 }
 

@@ -34,10 +34,10 @@ struct Settings
     //! stays bounded whatever the input; 0 = max(65536, (faces of S + faces of S') / 2), about
     //! 72 bytes per input triangle with the heap. Either limit leaves `converged` false.
     std::size_t max_pending = 0;
-    //! The adjacency of S' (shared_adjacency of a comparison) and its face sides, each null to
-    //! build it for the call and free it on return. \pre null or built from S'.
+    //! The adjacency of S' (shared_adjacency of a comparison), or null to build one for the
+    //! call and free it on return; the face sides are always the call's own. \pre null or
+    //! built from S'.
     const MeshAdjacency* adjacency = nullptr;
-    const FaceSides* sides = nullptr;
 };
 
 //! \brief One direction h(S, S') = max over points p of the surface S of d(p, S').

@@ -21,25 +21,40 @@ Normalization normalization_from(std::string_view name)
     throw ParamError("normalization: '" + std::string(name) + "' is not one of standard, paper");
 }
 
-std::vector<std::uint8_t> mean_curvature_flags(const MeshNeighbourhood& nb)
+namespace {
+
+std::vector<std::uint8_t> flags_of(const MeshNeighbourhood& nb, int threads)
 {
     std::vector<std::uint8_t> bits = nb.vertex_flags();
-    for (std::size_t v = 0; v < bits.size(); ++v) {
-        if (bits[v] & undefined_bits) {
-            continue;
-        }
-        for (std::uint32_t f : nb.faces_of(v)) {
-            if (nb.face_degenerate(f) && !nb.face_collapsed(f)) {
-                bits[v] |= bit(VertexFlag::DegenerateNeighbour);
-                break;
+    parallel_for(
+        bits.size(), threads,
+        [&](std::size_t begin, std::size_t end) {
+            for (std::size_t v = begin; v < end; ++v) {
+                if (bits[v] & undefined_bits) {
+                    continue;
+                }
+                for (std::uint32_t f : nb.faces_of(v)) {
+                    if (nb.face_degenerate(f) && !nb.face_collapsed(f)) {
+                        bits[v] |= bit(VertexFlag::DegenerateNeighbour);
+                        break;
+                    }
+                }
             }
-        }
-    }
+        },
+        4096);
     return bits;
 }
 
+}  // namespace
+
+std::vector<std::uint8_t> mean_curvature_flags(const MeshNeighbourhood& nb)
+{
+    return flags_of(nb, 1);
+}
+
 std::vector<double> mean_curvature(const MeshNeighbourhood& nb, Normalization normalization,
-                                   const std::vector<Vec3>& normals, int threads)
+                                   const std::vector<Vec3>& normals, int threads,
+                                   std::vector<std::uint8_t>* flags_out)
 {
     const TriangleMesh& mesh = nb.mesh();
     if (normals.size() != mesh.n_vertices()) {
@@ -47,7 +62,7 @@ std::vector<double> mean_curvature(const MeshNeighbourhood& nb, Normalization no
                                 " vertex normals for " + std::to_string(mesh.n_vertices()) +
                                 " vertices");
     }
-    const std::vector<std::uint8_t> flags = mean_curvature_flags(nb);
+    std::vector<std::uint8_t> flags = flags_of(nb, threads);
     const auto& area = nb.incident_area();
     // Standard divides by 4·A/3, the paper by 4A.
     const double scale = normalization == Normalization::Standard ? 0.75 : 0.25;
@@ -86,6 +101,9 @@ std::vector<double> mean_curvature(const MeshNeighbourhood& nb, Normalization no
             }
         },
         1024);
+    if (flags_out) {
+        *flags_out = std::move(flags);
+    }
     return h;
 }
 
@@ -93,13 +111,15 @@ std::vector<double> mean_curvature(const TriangleMesh& mesh, Normalization norma
                                    CurvatureFlags* flags, const std::vector<Vec3>* vertex_normals)
 {
     const MeshNeighbourhood nb(mesh);
+    std::vector<std::uint8_t> bits;
+    std::vector<double> h =
+        vertex_normals
+            ? mean_curvature(nb, normalization, *vertex_normals, 1, &bits)
+            : mean_curvature(nb, normalization, meshdiff::vertex_normals(mesh), 1, &bits);
     if (flags) {
-        *flags = CurvatureFlags::from_bits(mean_curvature_flags(nb));
+        *flags = CurvatureFlags::from_bits(std::move(bits));
     }
-    if (vertex_normals) {
-        return mean_curvature(nb, normalization, *vertex_normals);
-    }
-    return mean_curvature(nb, normalization, meshdiff::vertex_normals(mesh));
+    return h;
 }
 
 }  // namespace meshdiff::curvature

@@ -48,10 +48,12 @@ std::vector<std::uint8_t> mean_curvature_flags(const MeshNeighbourhood& neighbou
 //! \return one value per vertex: NaN exactly where mean_curvature_flags has an undefined bit
 //!         (degenerate, unreferenced, next to a zero-area face), never ±inf.
 //! \param threads as for parallel_for (0 = all cores); the values do not depend on it.
+//! \param flags when not null, receives the mean_curvature_flags the values were made with.
 //! \throw InvalidInputError when vertex_normals has the wrong size.
 std::vector<double> mean_curvature(const MeshNeighbourhood& neighbourhood,
                                    Normalization normalization,
-                                   const std::vector<Vec3>& vertex_normals, int threads = 1);
+                                   const std::vector<Vec3>& vertex_normals, int threads = 1,
+                                   std::vector<std::uint8_t>* flags = nullptr);
 
 //! \brief As above for a mesh, building its neighbourhood; O(V + F log d).
 //! \param flags when not null, receives the classification of every vertex.

@@ -42,12 +42,13 @@ public:
         // The neighbourhoods the three curvature metrics share (built by the first of them) and
         // the comparison's cached vertex normals: the same ones every metric of the run uses.
         const auto base_nb = curvature::shared_neighbourhood(cmp, cmp.base());
-        const auto base = curvature::mean_curvature(*base_nb, normalization,
-                                                    cmp.base_vertex_normals(), cmp.threads());
+        std::vector<std::uint8_t> base_flags, other_flags;
+        const auto base = curvature::mean_curvature(
+            *base_nb, normalization, cmp.base_vertex_normals(), cmp.threads(), &base_flags);
         progress.check(0.2, "mean curvature of BASE");
         const auto other_nb = curvature::shared_neighbourhood(cmp, cmp.other());
-        const auto other = curvature::mean_curvature(*other_nb, normalization,
-                                                     cmp.other_vertex_normals(), cmp.threads());
+        const auto other = curvature::mean_curvature(
+            *other_nb, normalization, cmp.other_vertex_normals(), cmp.threads(), &other_flags);
         progress.check(0.4, "mean curvature of OTHER");
         MetricResult r;
         curvature::append_paired_fields(r, cmp, params, progress, naming, base, other);
@@ -58,10 +59,9 @@ public:
         unsigned_naming.signed_values = false;
         curvature::append_paired_fields(r, cmp, params, progress, unsigned_naming, absolute(base),
                                         absolute(other), "_abs");
-        curvature::append_flags(
-            r, naming,
-            curvature::CurvatureFlags::from_bits(curvature::mean_curvature_flags(*base_nb)),
-            curvature::CurvatureFlags::from_bits(curvature::mean_curvature_flags(*other_nb)));
+        curvature::append_flags(r, naming,
+                                curvature::CurvatureFlags::from_bits(std::move(base_flags)),
+                                curvature::CurvatureFlags::from_bits(std::move(other_flags)));
         return r;
     }
 };

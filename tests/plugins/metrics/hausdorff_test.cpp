@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "mesh_checks.h"
+
 #include "meshdiff/comparison.h"
 #include "meshdiff/errors.h"
 #include "meshdiff/mesh.h"
@@ -77,17 +79,6 @@ TriangleMesh translated(TriangleMesh m, const Vec3& t)
     return m;
 }
 
-// Every vertex moved along its radial direction by a uniform random amount in [-a, a].
-TriangleMesh radial_noise(TriangleMesh m, double a, unsigned seed)
-{
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> u(-a, a);
-    for (Vec3& p : m.positions) {
-        p += normalized(p) * u(rng);
-    }
-    return m;
-}
-
 // Checks one direction against the brute-force estimate `brute` (a lower bound of h):
 // brute <= h <= upper and h - tol <= upper - tol <= lower.
 void expect_bounds(const hausdorff::OneSided& h, double brute, double tol)
@@ -103,7 +94,7 @@ void expect_bounds(const hausdorff::OneSided& h, double brute, double tol)
 
 TEST(Hausdorff, MeshAgainstItselfIsZero)
 {
-    const TriangleMesh m = radial_noise(shapes::icosphere(1.0, 2), 0.05, 1);
+    const TriangleMesh m = test::radial_noise(shapes::icosphere(1.0, 2), 0.05, 1);
     const Comparison cmp(m, m);
     const hausdorff::Result r = hausdorff::compute(cmp, 1e-4);
     EXPECT_LE(r.base_to_other.lower, eps);
@@ -183,9 +174,9 @@ TEST(Hausdorff, RandomPairsAgreeWithBruteForce)
         TriangleMesh a, b;
     };
     const Case cases[] = {
-        {radial_noise(shapes::icosphere(1.0, 2), 0.03, 7), shapes::icosphere(1.0, 3)},
-        {radial_noise(shapes::icosphere(1.0, 1), 0.1, 8),
-         radial_noise(shapes::icosphere(1.1, 2), 0.05, 9)},
+        {test::radial_noise(shapes::icosphere(1.0, 2), 0.03, 7), shapes::icosphere(1.0, 3)},
+        {test::radial_noise(shapes::icosphere(1.0, 1), 0.1, 8),
+         test::radial_noise(shapes::icosphere(1.1, 2), 0.05, 9)},
         {shapes::torus(1.0, 0.3, 12, 8), shapes::torus(1.0, 0.3, 30, 14)},
         {translated(shapes::torus(1.0, 0.3, 16, 10), {0.02, -0.03, 0.05}),
          shapes::torus(1.05, 0.25, 24, 12)},
@@ -221,7 +212,7 @@ TEST(Hausdorff, CoincidentSurfacesWithOtherTriangulationsAreZero)
 
 TEST(Hausdorff, SameResultAtAnyThreadCount)
 {
-    const TriangleMesh a = radial_noise(shapes::icosphere(1.0, 3), 0.02, 3);
+    const TriangleMesh a = test::radial_noise(shapes::icosphere(1.0, 3), 0.02, 3);
     const TriangleMesh b = shapes::torus(0.9, 0.4, 40, 20);
     const Comparison one(a, b, 0, 1), two(a, b, 0, 2);
     const hausdorff::Result r1 = hausdorff::compute(one, 1e-4);
@@ -295,7 +286,7 @@ TEST(Hausdorff, LocatedVerticesAgreeWithExactPairs)
 {
     // The vertex pass without pairs (descent + exact queries where needed) against all-exact
     // pairs: both intervals are proven, so they overlap, and both meet the tolerance.
-    const TriangleMesh fine = radial_noise(shapes::icosphere(1.0, 4), 0.01, 21);
+    const TriangleMesh fine = test::radial_noise(shapes::icosphere(1.0, 4), 0.01, 21);
     const TriangleMesh coarse = shapes::icosphere(1.02, 2);
     const TriangleBvh index(coarse);
     const ClosestPoints pairs = index.closest_all(fine.positions, 1);
@@ -323,7 +314,7 @@ TEST(Hausdorff, PendingLimitStopsWithValidBounds)
     // A coarse sphere over a bumpy one with a tiny tolerance and room for 8 pending
     // sub-triangles: refinement stops early, the interval is wider but still holds.
     const TriangleMesh coarse = shapes::icosphere(1.0, 1);
-    const TriangleMesh bumpy = radial_noise(shapes::icosphere(1.0, 3), 0.05, 4);
+    const TriangleMesh bumpy = test::radial_noise(shapes::icosphere(1.0, 3), 0.05, 4);
     const TriangleBvh index(bumpy);
     const ClosestPoints pairs = index.closest_all(coarse.positions, 1);
     hausdorff::Settings s{.tolerance = 1e-9, .threads = 1, .max_pending = 8};
@@ -360,7 +351,7 @@ TEST(MortonBvh, SameDistancesAsCoreBvh)
 {
     // Exactness: the light index answers with core's distance, with and without a search
     // radius, for points near and far, on a mesh with degenerate faces too.
-    TriangleMesh m = radial_noise(shapes::torus(1.0, 0.3, 30, 12), 0.05, 2);
+    TriangleMesh m = test::radial_noise(shapes::torus(1.0, 0.3, 30, 12), 0.05, 2);
     m.faces.push_back({0, 0, 1});
     m.faces.push_back({2, 3, 3});
     const TriangleBvh core(m);

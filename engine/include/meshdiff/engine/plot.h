@@ -35,6 +35,19 @@ struct PlotAxis
 };
 PlotAxis plot_axis(std::vector<double> values, bool log);
 
+//! \brief Where a plot's data go on its canvas, the same for the SVG and the PNG: the axes of all
+//! series' points, the margins (room for tick labels and the legend) and the plot area.
+struct PlotFrame
+{
+    PlotAxis x, y;
+    double left = 80, top = 40;  //!< margins before the plot area, pixels
+    double w = 0, h = 0;         //!< the plot area, pixels
+    //! The canvas position of axis units (log10 units on a log axis).
+    double map_x(double v) const { return left + (v - x.lo) / (x.hi - x.lo) * w; }
+    double map_y(double v) const { return top + h - (v - y.lo) / (y.hi - y.lo) * h; }
+};
+PlotFrame plot_frame(const Plot& plot);
+
 //! Distinct colours for up to 10 series (Tableau 10), cycling beyond.
 std::array<unsigned char, 3> series_color(std::size_t i);
 

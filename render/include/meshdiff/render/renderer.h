@@ -117,6 +117,10 @@ private:
     unsigned msaa_fbo_ = 0, msaa_color_ = 0, msaa_depth_ = 0, fbo_ = 0, color_ = 0;
 };
 
+//! \brief The width × height RGBA pixels of framebuffer `fbo` (single-sampled), row 0 at the top
+//! (GL's rows go bottom-up). Leaves the default framebuffer bound. \pre a current GL context.
+Image read_framebuffer(unsigned fbo, int width, int height);
+
 //! Renders `meshes` into a new width × height image: OffscreenTarget + MeshRenderer::draw.
 Image render_to_image(const MeshRenderer& renderer, const std::vector<const GpuMesh*>& meshes,
                       const Camera& camera, const DrawStyle& style, int width, int height);
