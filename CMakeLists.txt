@@ -16,12 +16,18 @@ option(MESHDIFF_FUZZ "Build libFuzzer targets (clang only)" OFF)
 option(MESHDIFF_TESTS "Build the tests" ON)
 option(MESHDIFF_BENCH "Build the benchmarks (bench/run.sh)" OFF)
 
-# One layout for build and install trees: bin/ next to lib/meshdiff/plugins (DESIGN §1).
+include(GNUInstallDirs)
+# One layout for build and install trees: bin/ and lib/ side by side, the plugins in
+# lib/meshdiff/plugins next to libmeshdiff_core.so, where the registry looks (DESIGN §1).
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(MESHDIFF_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/lib/meshdiff/plugins)
+set(MESHDIFF_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/meshdiff/plugins)
 set(CMAKE_BUILD_RPATH_USE_ORIGIN ON)
 set(CMAKE_BUILD_RPATH "$ORIGIN/../lib;$ORIGIN/../..")
+# Installed executables find the libraries relative to themselves, so a prefix can move.
+file(RELATIVE_PATH MESHDIFF_BIN_TO_LIB ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+set(CMAKE_INSTALL_RPATH "$ORIGIN/${MESHDIFF_BIN_TO_LIB}")
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
 if(MESHDIFF_SANITIZE OR MESHDIFF_FUZZ)
@@ -48,20 +54,25 @@ endif()
 include(cmake/meshdiff_plugin.cmake)
 
 add_subdirectory(core)
+add_library(meshdiff::core ALIAS meshdiff_core)
 file(GLOB MESHDIFF_PLUGIN_DIRS LIST_DIRECTORIES true
      ${CMAKE_SOURCE_DIR}/plugins/readers/* ${CMAKE_SOURCE_DIR}/plugins/metrics/*
      ${CMAKE_SOURCE_DIR}/plugins/mappings/* ${CMAKE_SOURCE_DIR}/plugins/simplifiers/*)
 list(SORT MESHDIFF_PLUGIN_DIRS)
-set(MESHDIFF_ALL_PLUGINS "" CACHE INTERNAL "")
 foreach(dir ${MESHDIFF_PLUGIN_DIRS})
   if(EXISTS ${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
 endforeach()
+# Every plugin module target, for the executables and tests that need them built first.
+get_property(MESHDIFF_ALL_PLUGINS GLOBAL PROPERTY MESHDIFF_ALL_PLUGINS)
 add_subdirectory(render)
 add_subdirectory(engine)
+add_library(meshdiff::engine ALIAS meshdiff_engine)
 add_subdirectory(apps/cli)
 add_subdirectory(apps/gui)
+
+include(cmake/meshdiff_install.cmake)
 
 if(MESHDIFF_TESTS)
   enable_testing()

@@ -5,10 +5,17 @@ add_library(meshdiff_core SHARED
   src/parallel.cpp src/geometry.cpp src/closest_point.cpp src/triangle_bvh.cpp
   src/point_kd_tree.cpp src/mesh_adjacency.cpp src/pseudo_normal.cpp src/limits.cpp src/output_files.cpp
   src/warnings.cpp src/projection_bound.cpp src/correspondence.cpp src/comparison.cpp)
-target_include_directories(meshdiff_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_compile_definitions(meshdiff_core PUBLIC BOOST_DLL_USE_STD_FS
-  MESHDIFF_BUILD_KIND="${MESHDIFF_BUILD_KIND}")
+# The build kind of the ABI stamp is a generated, installed header (meshdiff/build_kind.h), so an
+# out-of-tree plugin stamps it without a compile definition.
+set(MESHDIFF_GENERATED_INCLUDE ${CMAKE_BINARY_DIR}/generated/include)
+configure_file(build_kind.h.in ${MESHDIFF_GENERATED_INCLUDE}/meshdiff/build_kind.h @ONLY)
+target_include_directories(meshdiff_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${MESHDIFF_GENERATED_INCLUDE}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_definitions(meshdiff_core PUBLIC BOOST_DLL_USE_STD_FS)
 target_link_libraries(meshdiff_core PUBLIC Boost::headers ${CMAKE_DL_LIBS}
   PRIVATE ZLIB::ZLIB TBB::tbb nanoflann::nanoflann)
 set_target_properties(meshdiff_core PROPERTIES CXX_VISIBILITY_PRESET hidden
-  VISIBILITY_INLINES_HIDDEN ON OUTPUT_NAME meshdiff_core)
+  VISIBILITY_INLINES_HIDDEN ON OUTPUT_NAME meshdiff_core EXPORT_NAME core
+  INSTALL_RPATH "$ORIGIN")

@@ -5,10 +5,12 @@
 set(OpenGL_GL_PREFERENCE GLVND)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 
-add_library(meshdiff_render STATIC
+# An OBJECT library: its code is linked into libmeshdiff_engine.so only, so every front end
+# (CLI, GUI, Python) shares one copy of it.
+add_library(meshdiff_render OBJECT
   src/image.cpp src/font.cpp src/camera.cpp src/figures.cpp
   src/headless_context.cpp src/renderer.cpp)
-target_include_directories(meshdiff_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(meshdiff_render PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 # Debian's libstb-dev ships the implementations of stb_image, stb_image_write and stb_truetype
 # in libstb.so; the headers are under <stb/...>.
 find_library(MESHDIFF_STB_LIBRARY stb REQUIRED)

@@ -20,7 +20,7 @@ function(meshdiff_add_test name)
   # Integration tests load the real plugins and run the CLI: build them first.
   add_dependencies(${name} meshdiff ${MESHDIFF_ALL_PLUGINS} meshdiff_fixture_plugins)
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 30
-    PROPERTIES ENVIRONMENT "MESHDIFF_PLUGIN_PATH=")
+    PROPERTIES ENVIRONMENT "MESHDIFF_PLUGIN_PATH=;MESHDIFF_USER_PLUGIN_DIR=")
 endfunction()
 
 add_subdirectory(fixtures)

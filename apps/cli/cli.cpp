@@ -160,9 +160,10 @@ namespace {
 
 const std::vector<Command>& commands()
 {
-    static const std::vector<Command> all = {plugins_command(),  info_command(),  compare_command(),
-                                             simplify_command(), study_command(), render_command(),
-                                             demo_command()};
+    static const std::vector<Command> all = {
+        plugins_command(),  info_command(),         compare_command(),
+        simplify_command(), study_command(),        render_command(),
+        demo_command(),     check_plugin_command(), new_plugin_command()};
     return all;
 }
 
@@ -367,9 +368,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
         Registry reg;
         std::vector<fs::path> extra(in.plugin_dirs.begin(), in.plugin_dirs.end());
         const std::vector<ComponentKind> kinds = kinds_for(*c, in);
-        for (const auto& dir : Registry::default_plugin_dirs(extra)) {
-            reg.load_directory(dir, kinds);
-        }
+        reg.load_default_folders(extra, kinds);
         for (const auto& d : in.plugin_dirs) {
             if (!fs::is_directory(d)) {
                 throw UsageError("--plugin-dir " + d + ": no such folder");

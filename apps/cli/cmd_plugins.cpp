@@ -39,6 +39,7 @@ void print_json(const Registry& reg, std::ostream& out)
         j["description"] = c->description;
         j["version"] = c->version;
         j["library"] = reg.origin(*c);
+        j["source"] = reg.origin_source(*c);
         if (!c->extensions.empty()) {
             j["extensions"] = c->extensions;
         }
@@ -58,6 +59,17 @@ void print_json(const Registry& reg, std::ostream& out)
     out << json{{"components", list}, {"load_errors", errors}}.dump(2) << "\n";
 }
 
+// The folders searched, in order, and whether each exists: where a new plugin has to go.
+void print_folders(const std::vector<Registry::Folder>& folders, std::ostream& out)
+{
+    out << "\nplugin folders, in load order:\n";
+    for (const auto& f : folders) {
+        std::error_code ec;
+        out << "  " << f.path.string() << " (" << f.source << ")"
+            << (std::filesystem::is_directory(f.path, ec) ? "" : " (absent)") << "\n";
+    }
+}
+
 void print_text(const Registry& reg, std::ostream& out)
 {
     std::optional<ComponentKind> kind;
@@ -74,6 +86,9 @@ void print_text(const Registry& reg, std::ostream& out)
             out << " " << s << ":";
         }
         out << "\n      " << c->description << "\n";
+        const std::string& source = reg.origin_source(*c);
+        out << "      from " << reg.origin(*c) << (source.empty() ? "" : " (" + source + ")")
+            << "\n";
         for (const auto& p : c->params) {
             out << "      --set " << c->short_name() << "." << p.key << "="
                 << format_param(p.default_value) << "  [" << to_string(p.type);
@@ -113,6 +128,9 @@ Command plugins_command()
                         print_json(reg, out);
                     } else {
                         print_text(reg, out);
+                        print_folders(Registry::plugin_folders(
+                                          {in.plugin_dirs.begin(), in.plugin_dirs.end()}),
+                                      out);
                     }
                     return 0;
                 }};

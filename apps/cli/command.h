@@ -65,6 +65,8 @@ Command simplify_command();
 Command study_command();
 Command demo_command();
 Command render_command();
+Command check_plugin_command();
+Command new_plugin_command();
 
 //! A string option's value, if given.
 std::optional<std::string> string_option(const Invocation& in, const char* key);

@@ -7,9 +7,7 @@ namespace meshdiff::gui {
 App::App(const AppOptions& o, GLFWwindow* window) : window_(window), options_(o)
 {
     std::vector<std::filesystem::path> extra(o.plugin_dirs.begin(), o.plugin_dirs.end());
-    for (const auto& dir : Registry::default_plugin_dirs(extra)) {
-        reg_.load_directory(dir);
-    }
+    reg_.load_default_folders(extra);
     for (const auto& e : reg_.load_errors()) {
         std::cout << "meshdiff-gui: warning: plugin " << e.path << ": " << e.reason << std::endl;
     }

@@ -18,6 +18,10 @@ MetricContributions Metric::contributions(const ParamSet&) const
 }
 Mapping::~Mapping() = default;
 Simplifier::~Simplifier() = default;
+TargetSupport Simplifier::target_support(const ParamSet&) const
+{
+    return {};
+}
 
 Progress::Progress(Callback callback) : callback_(std::move(callback)) {}
 Progress::~Progress() = default;

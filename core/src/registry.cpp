@@ -9,7 +9,6 @@
 #include <mutex>
 #include <set>
 
-#include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
 
 #include "plugin_preflight.h"
@@ -67,6 +66,7 @@ struct Registry::Slot
 {
     Registrar::Entry entry;
     std::string origin;
+    std::string source;  // Folder::source, "" when not loaded from a folder
     std::once_flag once;
     std::unique_ptr<Reader> reader;
     std::unique_ptr<Writer> writer;
@@ -83,13 +83,35 @@ Registry::~Registry()
     slots_.clear();
 }
 
-std::vector<fs::path> Registry::default_plugin_dirs(const std::vector<fs::path>& extra)
+namespace {
+
+// The folder of libmeshdiff_core.so itself (dladdr on one of its functions): the installed
+// plugins lie beside it whatever the host executable is (python3, a test runner).
+fs::path core_library_dir()
 {
-    std::vector<fs::path> dirs;
+    Dl_info info{};
+    if (::dladdr(reinterpret_cast<const void*>(&core_abi_stamp), &info) == 0 || !info.dli_fname) {
+        return {};
+    }
     std::error_code ec;
-    const fs::path exe = boost::dll::program_location(ec);
-    if (!ec) {
-        dirs.push_back(exe.parent_path() / ".." / "lib" / "meshdiff" / "plugins");
+    const fs::path lib = fs::weakly_canonical(fs::path(info.dli_fname), ec);
+    return (ec ? fs::path(info.dli_fname) : lib).parent_path();
+}
+
+}  // namespace
+
+std::vector<Registry::Folder> Registry::plugin_folders(const std::vector<fs::path>& extra)
+{
+    std::vector<Folder> dirs;
+    if (const fs::path core = core_library_dir(); !core.empty()) {
+        dirs.push_back({core / "meshdiff" / "plugins", "installed"});
+    }
+    if (const char* user = std::getenv("MESHDIFF_USER_PLUGIN_DIR")) {
+        if (*user) {
+            dirs.push_back({fs::path(user), "user"});
+        }
+    } else if (const char* home = std::getenv("HOME"); home && *home) {
+        dirs.push_back({fs::path(home) / ".local" / "lib" / "meshdiff" / "plugins", "user"});
     }
     if (const char* env = std::getenv("MESHDIFF_PLUGIN_PATH")) {
         std::string_view rest(env);
@@ -97,19 +119,45 @@ std::vector<fs::path> Registry::default_plugin_dirs(const std::vector<fs::path>&
             const auto colon = rest.find(':');
             const auto part = rest.substr(0, colon);
             if (!part.empty()) {
-                dirs.emplace_back(std::string(part));
+                dirs.push_back({fs::path(std::string(part)), "MESHDIFF_PLUGIN_PATH"});
             }
             rest = colon == std::string_view::npos ? std::string_view{} : rest.substr(colon + 1);
         }
     }
-    dirs.insert(dirs.end(), extra.begin(), extra.end());
+    for (const auto& e : extra) {
+        dirs.push_back({e, "--plugin-dir"});
+    }
     return dirs;
 }
 
-void Registry::load_directory(const fs::path& dir, const std::vector<ComponentKind>& kinds)
+std::vector<fs::path> Registry::default_plugin_dirs(const std::vector<fs::path>& extra)
+{
+    std::vector<fs::path> out;
+    for (auto& f : plugin_folders(extra)) {
+        out.push_back(std::move(f.path));
+    }
+    return out;
+}
+
+void Registry::load_default_folders(const std::vector<fs::path>& extra,
+                                    const std::vector<ComponentKind>& kinds)
+{
+    for (const auto& f : plugin_folders(extra)) {
+        load_directory(f.path, kinds, f.source);
+    }
+}
+
+void Registry::load_directory(const fs::path& dir, const std::vector<ComponentKind>& kinds,
+                              const std::string& source)
 {
     std::error_code ec;
-    if (!fs::is_directory(dir, ec)) {
+    const fs::file_status st = fs::status(dir, ec);
+    if (!fs::exists(st)) {
+        return;  // an optional folder (the user's, one of MESHDIFF_PLUGIN_PATH) need not exist
+    }
+    const std::string where = source.empty() ? std::string("plugin folder") : source + " folder";
+    if (!fs::is_directory(st)) {
+        load_errors_.push_back({dir.string(), where + " is not a folder: not searched"});
         return;
     }
     // Whether a file name says it holds a component of a kind nobody asked for.
@@ -119,18 +167,24 @@ void Registry::load_directory(const fs::path& dir, const std::vector<ComponentKi
                std::find(kinds.begin(), kinds.end(), *kind) == kinds.end();
     };
     std::vector<fs::path> files;
-    for (const auto& e : fs::directory_iterator(dir, ec)) {
-        if (e.path().extension() == ".so" && !unwanted(e.path().filename().string())) {
-            files.push_back(e.path());
+    fs::directory_iterator it(dir, ec);
+    for (; !ec && it != fs::directory_iterator(); it.increment(ec)) {
+        const fs::path& p = it->path();
+        if (p.extension() == ".so" && !unwanted(p.filename().string())) {
+            files.push_back(p);
         }
+    }
+    if (ec) {
+        // Skipped in silence before: a plugin folder the user cannot read hid every plugin in it.
+        load_errors_.push_back({dir.string(), "cannot read " + where + ": " + ec.message()});
     }
     std::sort(files.begin(), files.end());
     for (const auto& f : files) {
-        load_library(f);
+        load_library(f, source);
     }
 }
 
-void Registry::load_library(const fs::path& path)
+void Registry::load_library(const fs::path& path, const std::string& source)
 {
     // The same file reached through two folders (exe-relative and --plugin-dir) loads once.
     std::error_code canon_ec;
@@ -221,7 +275,7 @@ void Registry::load_library(const fs::path& path)
         return;
     }
     libraries_.push_back(lib);
-    add_entries(registrar.entries(), p);
+    add_entries(registrar.entries(), p, source);
 }
 
 void Registry::add_builtin(RegisterFunction* fn, const std::string& origin)
@@ -236,7 +290,8 @@ void Registry::add_builtin(RegisterFunction* fn, const std::string& origin)
     add_entries(registrar.entries(), origin);
 }
 
-void Registry::add_entries(const std::vector<Registrar::Entry>& entries, const std::string& origin)
+void Registry::add_entries(const std::vector<Registrar::Entry>& entries, const std::string& origin,
+                           const std::string& source)
 {
     for (const auto& e : entries) {
         try {
@@ -260,6 +315,7 @@ void Registry::add_entries(const std::vector<Registrar::Entry>& entries, const s
         auto slot = std::make_unique<Slot>();
         slot->entry = e;
         slot->origin = origin;
+        slot->source = source;
         slots_.push_back(std::move(slot));
     }
 }
@@ -283,6 +339,16 @@ const std::string& Registry::origin(const ComponentInfo& info) const
     for (const auto& s : slots_) {
         if (&s->entry.info == &info) {
             return s->origin;
+        }
+    }
+    throw Error(info.id + ": not a component of this registry");
+}
+
+const std::string& Registry::origin_source(const ComponentInfo& info) const
+{
+    for (const auto& s : slots_) {
+        if (&s->entry.info == &info) {
+            return s->source;
         }
     }
     throw Error(info.id + ": not a component of this registry");

@@ -90,6 +90,21 @@ json target_json(const TargetSpec& spec, const SimplifyTarget& t, std::size_t in
 
 }  // namespace
 
+void check_target_supported(const TargetSupport& support, const SimplifyTarget& target)
+{
+    if (target.kind == SimplifyTarget::Kind::MaxError &&
+        support.max_error == TargetSupport::ErrorBound::Unsupported) {
+        throw ParamError("cannot aim at a max error: it declares face and ratio targets only" +
+                         (support.note.empty() ? std::string() : " (" + support.note + ")") +
+                         "; give --faces or --ratio");
+    }
+    if (target.kind != SimplifyTarget::Kind::MaxError && !support.faces) {
+        throw ParamError("cannot aim at a face count: it declares max-error targets only" +
+                         (support.note.empty() ? std::string() : " (" + support.note + ")") +
+                         "; give --max-error");
+    }
+}
+
 SimplifyRun run_simplify(Registry& registry, const TriangleMesh& input, std::string_view input_name,
                          std::string_view method, const TargetSpec& target,
                          const ParamOverrides& overrides, Progress& progress)
@@ -101,6 +116,7 @@ SimplifyRun run_simplify(Registry& registry, const TriangleMesh& input, std::str
     SimplifyRun run;
     const auto start = std::chrono::steady_clock::now();
     run.result = Registry::invoke(info, [&] {
+        check_target_supported(simplifier.target_support(params), t);
         SimplifyResult r = simplifier.simplify(input, t, params, progress);
         check_mesh(r.mesh, info.id + " output");
         if (r.vertex_origin.size() != r.mesh.n_vertices()) {

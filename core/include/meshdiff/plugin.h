@@ -11,9 +11,16 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <vector>
 
+// Boost.DLL must use std::filesystem like core does; set here so no plugin author has to.
+#ifndef BOOST_DLL_USE_STD_FS
+#define BOOST_DLL_USE_STD_FS
+#endif
 #include <boost/dll/alias.hpp>
+
+#include "meshdiff/build_kind.h"
 
 #include "meshdiff/component.h"
 #include "meshdiff/export.h"
@@ -23,9 +30,6 @@
 #include "meshdiff/simplifier.h"
 #include "meshdiff/version.h"
 
-#ifndef MESHDIFF_BUILD_KIND
-#define MESHDIFF_BUILD_KIND "unknown"
-#endif
 #if defined(__clang__)
 #define MESHDIFF_COMPILER_ID "Clang " __clang_version__
 #elif defined(__GNUC__)
@@ -77,6 +81,26 @@ public:
     void add_mapping(ComponentInfo info, MappingFactory factory);
     void add_simplifier(ComponentInfo info, SimplifierFactory factory);
 
+    //! Registers T, default-constructed on first use; the kind follows from T's base class
+    //! (Reader, Writer, Metric, Mapping or Simplifier).
+    template <class T>
+    void add(ComponentInfo info)
+    {
+        if constexpr (std::is_base_of_v<Reader, T>) {
+            add_reader(std::move(info), [] { return std::unique_ptr<Reader>(new T); });
+        } else if constexpr (std::is_base_of_v<Writer, T>) {
+            add_writer(std::move(info), [] { return std::unique_ptr<Writer>(new T); });
+        } else if constexpr (std::is_base_of_v<Metric, T>) {
+            add_metric(std::move(info), [] { return std::unique_ptr<Metric>(new T); });
+        } else if constexpr (std::is_base_of_v<Mapping, T>) {
+            add_mapping(std::move(info), [] { return std::unique_ptr<Mapping>(new T); });
+        } else {
+            static_assert(std::is_base_of_v<Simplifier, T>,
+                          "T must derive from Reader, Writer, Metric, Mapping or Simplifier");
+            add_simplifier(std::move(info), [] { return std::unique_ptr<Simplifier>(new T); });
+        }
+    }
+
     const std::vector<Entry>& entries() const { return entries_; }
 
 private:
@@ -93,6 +117,17 @@ using RegisterFunction = void(Registrar&);
         MESHDIFF_API_VERSION, static_cast<std::uint32_t>(sizeof(double)), MESHDIFF_COMPILER_ID, \
             MESHDIFF_BUILD_KIND                                                                 \
     }
+
+//! \brief A plugin of one component in one line, at namespace scope:
+//!   MESHDIFF_PLUGIN_COMPONENT(NormalAngle, {.id = "metric.normal_angle", .display_name = ...});
+//! registers class T with that ComponentInfo (its kind from T's base) and declares the entry
+//! point. The braces may hold commas: the info is the rest of the arguments.
+#define MESHDIFF_PLUGIN_COMPONENT(T, ...)                                      \
+    static void meshdiff_register_component_(::meshdiff::Registrar& registrar) \
+    {                                                                          \
+        registrar.add<T>(::meshdiff::ComponentInfo __VA_ARGS__);               \
+    }                                                                          \
+    MESHDIFF_PLUGIN(meshdiff_register_component_)
 
 //! Declares a plugin's entry point. Use once per plugin library, at namespace scope.
 #define MESHDIFF_PLUGIN(register_fn)                                                 \

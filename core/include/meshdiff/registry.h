@@ -48,20 +48,43 @@ public:
     Registry(const Registry&) = delete;
     Registry& operator=(const Registry&) = delete;
 
-    //! The folders of DESIGN §1: `<exe>/../lib/meshdiff/plugins`, then every folder of
-    //! MESHDIFF_PLUGIN_PATH (':'-separated), then `extra`.
+    //! \brief One folder plugins are loaded from, and why it is searched.
+    struct Folder
+    {
+        std::filesystem::path path;
+        //! "installed" (next to libmeshdiff_core.so), "user", "MESHDIFF_PLUGIN_PATH" or
+        //! "--plugin-dir"; shown by `meshdiff plugins`.
+        std::string source;
+    };
+
+    //! \brief The folders of DESIGN §1, in load order (the first of two equal ids wins):
+    //! 1. `<dir of libmeshdiff_core.so>/meshdiff/plugins`: the installed (or built) plugins,
+    //!    found from the core library rather than the executable, so any host (python3, a test
+    //!    runner) finds them;
+    //! 2. the user's folder: MESHDIFF_USER_PLUGIN_DIR if set (empty: none), else
+    //!    `$HOME/.local/lib/meshdiff/plugins`;
+    //! 3. every folder of MESHDIFF_PLUGIN_PATH (':'-separated);
+    //! 4. `extra` (the command line's --plugin-dir).
+    static std::vector<Folder> plugin_folders(const std::vector<std::filesystem::path>& extra = {});
+    //! The paths of plugin_folders(extra).
     static std::vector<std::filesystem::path> default_plugin_dirs(
         const std::vector<std::filesystem::path>& extra = {});
 
-    //! \brief Loads every `*.so` of `dir` in name order. A missing folder is not an error.
+    //! \brief Loads every `*.so` of `dir` in name order. A missing folder is not an error; one
+    //! that exists but cannot be listed (permissions, not a folder) is a LoadError naming it.
     //! \param kinds empty: every file. Otherwise a file named after a component id of another
     //!        kind (`simplifier.draco.so` when Simplifier is not listed) is skipped; a file of
     //!        any other name loads. Libraries plugins pull in cost start-up time (OpenMesh and
     //!        Draco for the simplifiers: ~10 ms of a compare).
+    //! \param source recorded for each component loaded from here (see origin_source).
     void load_directory(const std::filesystem::path& dir,
-                        const std::vector<ComponentKind>& kinds = {});
+                        const std::vector<ComponentKind>& kinds = {},
+                        const std::string& source = {});
+    //! Loads every folder of plugin_folders(extra) with its source.
+    void load_default_folders(const std::vector<std::filesystem::path>& extra = {},
+                              const std::vector<ComponentKind>& kinds = {});
     //! Loads one library; failures are recorded in load_errors().
-    void load_library(const std::filesystem::path& path);
+    void load_library(const std::filesystem::path& path, const std::string& source = {});
     //! Registers components linked into the program itself (tests, static builds).
     void add_builtin(RegisterFunction* fn, const std::string& origin);
 
@@ -71,6 +94,9 @@ public:
     std::vector<const ComponentInfo*> components(std::optional<ComponentKind> kind = {}) const;
     //! \return the library path or origin a component came from.
     const std::string& origin(const ComponentInfo& info) const;
+    //! \return the Folder::source of the folder a component was loaded from; "" for a library
+    //! loaded by path or a builtin.
+    const std::string& origin_source(const ComponentInfo& info) const;
 
     //! Finds a component by full id ("metric.distance") or short name ("distance").
     //! \throw Error "no metric 'foo' (known: distance, hausdorff)"
@@ -101,7 +127,8 @@ public:
 
 private:
     struct Slot;
-    void add_entries(const std::vector<Registrar::Entry>& entries, const std::string& origin);
+    void add_entries(const std::vector<Registrar::Entry>& entries, const std::string& origin,
+                     const std::string& source = {});
     Slot& slot(const ComponentInfo& info);
 
     std::vector<std::shared_ptr<boost::dll::shared_library>> libraries_;  // first: destroyed last

@@ -50,11 +50,36 @@ struct SimplifyResult
     std::vector<std::pair<std::string, double>> scalars;
 };
 
+//! \brief How a simplifier meets each kind of target, for these parameters. The engine refuses a
+//! target kind the method does not support before calling it, and `meshdiff check-plugin`
+//! holds the method to what it declares here.
+struct TargetSupport
+{
+    //! FaceCount and Ratio targets. For a target T the method can reach (the kit asks for
+    //! 10 % and 25 % of a 20k-face sphere), the output's face count F meets
+    //! |F - T| <= face_tolerance * T. Infinity: the face count is not aimed at (say why in
+    //! `note`: Draco keeps every face).
+    bool faces = true;
+    double face_tolerance = 0.05;
+    //! What a MaxError target bounds: nothing (the engine refuses the target), the method's own
+    //! error estimate SimplifyResult::reported_error (a quadric error), or the distance of every
+    //! input vertex to the output surface and of every output vertex to the input surface (what
+    //! a vertex-tracking method proves; check-plugin measures it exactly), in mesh units.
+    enum class ErrorBound { Unsupported, Reported, VertexDistance };
+    ErrorBound max_error = ErrorBound::Unsupported;
+    //! Relative slack on the bound: the error is at most (1 + error_tolerance) * value.
+    double error_tolerance = 0.01;
+    std::string note;  //!< one sentence shown by check-plugin next to a loose declaration
+};
+
 //! \brief A mesh simplifier. Warns rather than fails when it cannot reach the target.
 class MESHDIFF_CORE_API Simplifier
 {
 public:
     virtual ~Simplifier();
+    //! What targets the method honours, and how closely, for `params`. The default: face and
+    //! ratio targets within 5 %, no max-error target. \throw ParamError
+    virtual TargetSupport target_support(const ParamSet& params) const;
     //! \pre check_mesh(input). \throw InvalidInputError, ParamError, Cancelled
     virtual SimplifyResult simplify(const TriangleMesh& input, const SimplifyTarget& target,
                                     const ParamSet& params, Progress& progress) const = 0;

@@ -10,8 +10,9 @@
 //! headers, plugin.h, registry.h, and the types they pass: closest_point.h's ClosestPoint): a
 //! plugin built against another value is refused at load time. 2: ClosestPoint without its point.
 //! 3: ReadInput::threads. 4: Metric::contributions. 5: comparison pairs passed as
-//! std::span<const ClosestPoint> (no allocator in the ABI); MeshAdjacency.
-#define MESHDIFF_API_VERSION 5u
+//! std::span<const ClosestPoint> (no allocator in the ABI); MeshAdjacency. 6: the SDK:
+//! Simplifier::target_support, Registrar::add<T>, Registry folders with their sources.
+#define MESHDIFF_API_VERSION 6u
 
 namespace meshdiff {
 //! \return the tool version, "X.Y.Z", written into every report.

@@ -1,3 +1,4 @@
 # SPDX-License-Identifier: MIT
-meshdiff_add_plugin(mapping animation ALGO_SOURCES animation.cpp PLUGIN_SOURCES plugin.cpp
+meshdiff_add_plugin(animation mapping SOURCES plugin.cpp
+  ALGO_SOURCES animation.cpp
   LIBS mapping_colormap_common)

@@ -1,3 +1,4 @@
 # SPDX-License-Identifier: MIT
-meshdiff_add_plugin(mapping glyph ALGO_SOURCES glyph.cpp PLUGIN_SOURCES plugin.cpp
+meshdiff_add_plugin(glyph mapping SOURCES plugin.cpp
+  ALGO_SOURCES glyph.cpp
   LIBS mapping_colormap_common)

@@ -1,3 +1,4 @@
 # SPDX-License-Identifier: MIT
-meshdiff_add_plugin(mapping overlay ALGO_SOURCES overlay.cpp PLUGIN_SOURCES plugin.cpp
+meshdiff_add_plugin(overlay mapping SOURCES plugin.cpp
+  ALGO_SOURCES overlay.cpp
   LIBS mapping_colormap_common)

@@ -1,3 +1,4 @@
 # SPDX-License-Identifier: MIT
-meshdiff_add_plugin(mapping transparency ALGO_SOURCES transparency.cpp PLUGIN_SOURCES plugin.cpp
+meshdiff_add_plugin(transparency mapping SOURCES plugin.cpp
+  ALGO_SOURCES transparency.cpp
   LIBS mapping_colormap_common)

@@ -1,2 +1,3 @@
 # SPDX-License-Identifier: MIT
-meshdiff_add_plugin(metric area_volume ALGO_SOURCES area_volume.cpp PLUGIN_SOURCES plugin.cpp)
+meshdiff_add_plugin(area_volume metric SOURCES plugin.cpp
+  ALGO_SOURCES area_volume.cpp)

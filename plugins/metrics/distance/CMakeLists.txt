@@ -1,2 +1,3 @@
 # SPDX-License-Identifier: MIT
-meshdiff_add_plugin(metric distance ALGO_SOURCES distance.cpp PLUGIN_SOURCES plugin.cpp)
+meshdiff_add_plugin(distance metric SOURCES plugin.cpp
+  ALGO_SOURCES distance.cpp)

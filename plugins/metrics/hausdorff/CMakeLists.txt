@@ -1,3 +1,3 @@
 # SPDX-License-Identifier: MIT
-meshdiff_add_plugin(metric hausdorff ALGO_SOURCES hausdorff.cpp morton_bvh.cpp
-                    PLUGIN_SOURCES plugin.cpp)
+meshdiff_add_plugin(hausdorff metric SOURCES plugin.cpp
+  ALGO_SOURCES hausdorff.cpp morton_bvh.cpp)

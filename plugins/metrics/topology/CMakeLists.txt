@@ -1,2 +1,3 @@
 # SPDX-License-Identifier: MIT
-meshdiff_add_plugin(metric topology ALGO_SOURCES topology.cpp PLUGIN_SOURCES plugin.cpp)
+meshdiff_add_plugin(topology metric SOURCES plugin.cpp
+  ALGO_SOURCES topology.cpp)

@@ -1,2 +1,3 @@
 # SPDX-License-Identifier: MIT
-meshdiff_add_plugin(reader gen ALGO_SOURCES gen.cpp isosurface.cpp PLUGIN_SOURCES plugin.cpp)
+meshdiff_add_plugin(gen reader SOURCES plugin.cpp
+  ALGO_SOURCES gen.cpp isosurface.cpp)

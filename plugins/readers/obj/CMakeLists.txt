@@ -1,2 +1,3 @@
 # SPDX-License-Identifier: MIT
-meshdiff_add_plugin(reader obj ALGO_SOURCES obj_reader.cpp PLUGIN_SOURCES plugin.cpp)
+meshdiff_add_plugin(obj reader SOURCES plugin.cpp
+  ALGO_SOURCES obj_reader.cpp)

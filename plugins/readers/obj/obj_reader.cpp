@@ -428,7 +428,9 @@ private:
 
 TriangleMesh read_obj(const ReadInput& input, Progress& progress)
 {
-    return Parser(input, progress).run();
+    TriangleMesh mesh = Parser(input, progress).run();
+    progress.check(1.0, "reading OBJ");  // the contract kit's "progress reaches 100 %"
+    return mesh;
 }
 
 std::string write_obj(const TriangleMesh& mesh)

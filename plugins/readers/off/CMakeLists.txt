@@ -1,2 +1,3 @@
 # SPDX-License-Identifier: MIT
-meshdiff_add_plugin(reader off ALGO_SOURCES off_reader.cpp PLUGIN_SOURCES plugin.cpp)
+meshdiff_add_plugin(off reader SOURCES plugin.cpp
+  ALGO_SOURCES off_reader.cpp)

@@ -305,6 +305,7 @@ TriangleMesh read_body(Source& in, const Header& h, const std::string& source, P
     for (std::size_t i = 0; i < face_fields.fields.size(); ++i) {
         mesh.set_face_field(face_fields.fields[i], std::move(b.face_values[i]));
     }
+    progress.check(1.0, "reading PLY");  // the contract kit's "progress reaches 100 %"
     return std::move(b.mesh);
 }
 

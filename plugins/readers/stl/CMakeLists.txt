@@ -1,2 +1,3 @@
 # SPDX-License-Identifier: MIT
-meshdiff_add_plugin(reader stl ALGO_SOURCES stl_reader.cpp PLUGIN_SOURCES plugin.cpp)
+meshdiff_add_plugin(stl reader SOURCES plugin.cpp
+  ALGO_SOURCES stl_reader.cpp)

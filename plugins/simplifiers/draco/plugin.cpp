@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Adapter: registers simplifier.draco.
+#include <limits>
+
 #include "draco_coder.h"
 #include "meshdiff/plugin.h"
 
@@ -10,6 +12,16 @@ using namespace meshdiff;
 class DracoSimplifier final : public Simplifier
 {
 public:
+    // A coder keeps every face; a max error picks the quantization, whose proven bound moves no
+    // vertex, hence no point of a face, farther than the error.
+    TargetSupport target_support(const ParamSet&) const override
+    {
+        return {.faces = true,
+                .face_tolerance = std::numeric_limits<double>::infinity(),
+                .max_error = TargetSupport::ErrorBound::VertexDistance,
+                .note = "compression: every face is kept, whatever the face target"};
+    }
+
     SimplifyResult simplify(const TriangleMesh& input, const SimplifyTarget& target,
                             const ParamSet& params, Progress& progress) const override
     {

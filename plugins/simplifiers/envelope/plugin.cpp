@@ -15,6 +15,12 @@ using namespace meshdiff;
 class EnvelopeSimplifier final : public Simplifier
 {
 public:
+    // Its two-sided bound holds for every point of both surfaces, so for their vertices.
+    TargetSupport target_support(const ParamSet&) const override
+    {
+        return {.max_error = TargetSupport::ErrorBound::VertexDistance};
+    }
+
     SimplifyResult simplify(const TriangleMesh& input, const SimplifyTarget& target,
                             const ParamSet& params, Progress& progress) const override
     {

@@ -12,6 +12,13 @@ using namespace meshdiff;
 class JadeSimplifier final : public Simplifier
 {
 public:
+    // reported_error bounds the distance of every input vertex to the output, whose vertices
+    // are input vertices (jade.h).
+    TargetSupport target_support(const ParamSet&) const override
+    {
+        return {.max_error = TargetSupport::ErrorBound::VertexDistance};
+    }
+
     SimplifyResult simplify(const TriangleMesh& input, const SimplifyTarget& target,
                             const ParamSet& params, Progress& progress) const override
     {

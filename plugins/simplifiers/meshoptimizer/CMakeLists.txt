@@ -1,4 +1,5 @@
 # SPDX-License-Identifier: MIT
 find_package(meshoptimizer REQUIRED CONFIG)
-meshdiff_add_plugin(simplifier meshoptimizer ALGO_SOURCES meshopt_simplifier.cpp
-  PLUGIN_SOURCES plugin.cpp LIBS meshoptimizer::meshoptimizer)
+meshdiff_add_plugin(meshoptimizer simplifier SOURCES plugin.cpp
+  ALGO_SOURCES meshopt_simplifier.cpp
+  LIBS meshoptimizer::meshoptimizer)

@@ -10,6 +10,13 @@ using namespace meshdiff;
 class MeshoptSimplifier final : public Simplifier
 {
 public:
+    // A max error bounds the method's own estimate (meshoptimizer's relative error times the mesh
+    // extent), not a distance.
+    TargetSupport target_support(const ParamSet&) const override
+    {
+        return {.max_error = TargetSupport::ErrorBound::Reported};
+    }
+
     SimplifyResult simplify(const TriangleMesh& input, const SimplifyTarget& target,
                             const ParamSet& params, Progress& progress) const override
     {

@@ -10,6 +10,13 @@ using namespace meshdiff;
 class OpenMeshSimplifier final : public Simplifier
 {
 public:
+    // A max error bounds the method's own estimate (the quadric module's RMS error times the
+    // diagonal), not a distance.
+    TargetSupport target_support(const ParamSet&) const override
+    {
+        return {.max_error = TargetSupport::ErrorBound::Reported};
+    }
+
     SimplifyResult simplify(const TriangleMesh& input, const SimplifyTarget& target,
                             const ParamSet& params, Progress& progress) const override
     {

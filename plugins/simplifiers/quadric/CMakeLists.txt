@@ -2,7 +2,6 @@
 # quadric.cpp: settings and the entry point; editable_mesh.h: the mesh and its collapse checks;
 # heap_schedule.cpp and pass_schedule.cpp: the two collapse orders; the plane quadric is
 # simplifier_common's (shared with simplifier.envelope).
-meshdiff_add_plugin(simplifier quadric
+meshdiff_add_plugin(quadric simplifier SOURCES plugin.cpp
   ALGO_SOURCES quadric.cpp heap_schedule.cpp pass_schedule.cpp
-  PLUGIN_SOURCES plugin.cpp
   LIBS simplifier_common)

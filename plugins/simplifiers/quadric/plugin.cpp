@@ -19,6 +19,13 @@ quadric::Placement placement_from(const std::string& name)
 class QuadricSimplifier final : public Simplifier
 {
 public:
+    // A max error bounds the method's own estimate (the quadric error of the collapses), not a
+    // distance.
+    TargetSupport target_support(const ParamSet&) const override
+    {
+        return {.max_error = TargetSupport::ErrorBound::Reported};
+    }
+
     SimplifyResult simplify(const TriangleMesh& input, const SimplifyTarget& target,
                             const ParamSet& params, Progress& progress) const override
     {

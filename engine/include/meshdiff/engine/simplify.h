@@ -31,6 +31,10 @@ TargetSpec parse_max_error(std::string_view text);
 //! ratio outside (0, 1] or a negative or non-finite error.
 SimplifyTarget resolve_target(const TargetSpec& spec, const TriangleMesh& input);
 
+//! Refuses a target of a kind the method does not declare (Simplifier::target_support).
+//! \throw ParamError naming the kind and the option to use instead.
+void check_target_supported(const TargetSupport& support, const SimplifyTarget& target);
+
 //! \brief One simplification and what it reports.
 struct SimplifyRun
 {

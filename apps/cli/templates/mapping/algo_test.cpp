@@ -1,0 +1,26 @@
+// Tests of @kind@.@name@: the colour of known values, and the contract kit.
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include <meshdiff/testing.h>
+
+#include "@name@.h"
+
+TEST(@Name @, ColoursFollowTheThreshold)
+{
+    const auto out =
+        @name @ ::map({-1.0, 2.0, std::numeric_limits<double>::quiet_NaN(), 1e40}, 0.5, 3.4e10);
+    ASSERT_EQ(out.colors.size(), 4u);
+    EXPECT_EQ(out.colors[0], @name @ ::below);
+    EXPECT_EQ(out.colors[1], @name @ ::above);
+    EXPECT_EQ(out.colors[2], @name @ ::undefined);
+    EXPECT_EQ(out.colors[3], @name @ ::overflow);
+    EXPECT_EQ(out.legend.size(), 2u);
+}
+
+TEST(@Name @, PassesThePluginContract)
+{
+    meshdiff::testing::expect_plugin_contract(PLUGIN_FILE);
+}

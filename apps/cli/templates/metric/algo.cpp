@@ -1,0 +1,19 @@
+#include "@name@.h"
+
+#include <meshdiff/parallel.h>
+
+namespace @name @{
+
+    std::vector<double> compute(const meshdiff::Comparison& cmp, meshdiff::Progress& progress){
+        const auto pairs = cmp.pairs(meshdiff::NormalCheck::Count, progress);
+std::vector<double> out(pairs.size());
+meshdiff::parallel_for(pairs.size(), cmp.threads(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+        out[i] = pairs[i].distance;
+    }
+});
+progress.check(1.0, "@name@");
+return out;
+}
+
+}  // namespace @name@
