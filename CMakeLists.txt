@@ -53,6 +53,8 @@ endif()
 
 include(cmake/meshdiff_plugin.cmake)
 
+# Generated headers (meshdiff/build_kind.h), in the build tree and installed.
+set(MESHDIFF_GENERATED_INCLUDE ${CMAKE_BINARY_DIR}/generated/include)
 add_subdirectory(core)
 add_library(meshdiff::core ALIAS meshdiff_core)
 file(GLOB MESHDIFF_PLUGIN_DIRS LIST_DIRECTORIES true

@@ -7,7 +7,6 @@ add_library(meshdiff_core SHARED
   src/warnings.cpp src/projection_bound.cpp src/correspondence.cpp src/comparison.cpp)
 # The build kind of the ABI stamp is a generated, installed header (meshdiff/build_kind.h), so an
 # out-of-tree plugin stamps it without a compile definition.
-set(MESHDIFF_GENERATED_INCLUDE ${CMAKE_BINARY_DIR}/generated/include)
 configure_file(build_kind.h.in ${MESHDIFF_GENERATED_INCLUDE}/meshdiff/build_kind.h @ONLY)
 target_include_directories(meshdiff_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -72,3 +72,18 @@ foreach(kind reader metric mapping simplifier)
     meshdiff_add_test(${kind}_integration_tests SOURCES ${integration} LIBS ${extra})
   endif()
 endforeach()
+
+# The contract kit on every in-tree plugin (meshdiff check-plugin), with the small sample files
+# of tests/data/samples for the readers that have no writer.
+foreach(target ${MESHDIFF_ALL_PLUGINS})
+  string(REGEX REPLACE "_plugin$" "" stem ${target})
+  add_test(NAME check_plugin.${stem}
+    COMMAND meshdiff check-plugin $<TARGET_FILE:${target}> --data ${CMAKE_SOURCE_DIR}/tests/data/samples)
+  set_tests_properties(check_plugin.${stem} PROPERTIES
+    ENVIRONMENT "MESHDIFF_PLUGIN_PATH=;MESHDIFF_USER_PLUGIN_DIR=")
+endforeach()
+
+# The SDK from an install tree: out-of-tree examples, check-plugin, new-plugin (tests/sdk).
+add_test(NAME sdk.install_build_and_use_out_of_tree_plugins
+  COMMAND bash ${CMAKE_SOURCE_DIR}/tests/sdk/sdk_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+set_tests_properties(sdk.install_build_and_use_out_of_tree_plugins PROPERTIES TIMEOUT 900)

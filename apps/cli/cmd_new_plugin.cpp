@@ -96,10 +96,12 @@ Command new_plugin_command()
                     up = false;
                 }
                 auto fill = [&](std::string text) {
-                    text = replace_all(std::move(text), "@name@", name);
-                    text = replace_all(std::move(text), "@Name@", camel);
-                    text = replace_all(std::move(text), "@kind@", kind);
-                    return replace_all(std::move(text), "@title@", title);
+                    // The templates are valid C++ (clang-format keeps them so) with these
+                    // placeholders.
+                    text = replace_all(std::move(text), "TemplateName", camel);
+                    text = replace_all(std::move(text), "template_name", name);
+                    text = replace_all(std::move(text), "template_kind", kind);
+                    return replace_all(std::move(text), "Template Title", title);
                 };
                 const std::vector<std::pair<std::string, std::string>> files = {
                     {"CMakeLists.txt.in", "CMakeLists.txt"},

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <array>
+#include <set>
 #include <unordered_map>
 
 namespace vertex_clustering {
@@ -14,14 +16,23 @@ meshdiff::SimplifyResult cluster(const meshdiff::TriangleMesh& input, double cel
                                  meshdiff::Progress& progress)
 {
     const meshdiff::Aabb box = meshdiff::bounding_box(input);
-    // Cell coordinates of a point, packed in 63 bits (21 per axis; finer grids clamp, which only
-    // merges cells beyond 2 million per side).
+    // The cell of a point: three signed cell indices (a cell a millionth of the box still has
+    // exact indices; 64 bits hold any finite ratio check_mesh admits).
+    using Cell = std::array<std::int64_t, 3>;
+    struct CellHash
+    {
+        std::size_t operator()(const Cell& c) const
+        {
+            return static_cast<std::size_t>(
+                static_cast<std::uint64_t>(c[0]) * 0x9e3779b97f4a7c15ULL ^
+                static_cast<std::uint64_t>(c[1]) * 0xc2b2ae3d27d4eb4fULL ^
+                static_cast<std::uint64_t>(c[2]) * 0x165667b19e3779f9ULL);
+        }
+    };
     auto key = [&](const Vec3& p) {
-        auto axis = [&](double x, double lo) {
-            const double c = std::floor((x - lo) / cell);
-            return static_cast<std::uint64_t>(std::clamp(c, 0.0, 2097151.0));
-        };
-        return axis(p.x, box.min.x) << 42 | axis(p.y, box.min.y) << 21 | axis(p.z, box.min.z);
+        return Cell{static_cast<std::int64_t>(std::floor((p.x - box.min.x) / cell)),
+                    static_cast<std::int64_t>(std::floor((p.y - box.min.y) / cell)),
+                    static_cast<std::int64_t>(std::floor((p.z - box.min.z) / cell))};
     };
     // Only referenced vertices take part: an unreferenced one would add an isolated output vertex.
     std::vector<char> used(input.n_vertices(), 0);
@@ -30,7 +41,7 @@ meshdiff::SimplifyResult cluster(const meshdiff::TriangleMesh& input, double cel
             used[v] = 1;
         }
     }
-    std::unordered_map<std::uint64_t, std::uint32_t> cell_index;
+    std::unordered_map<Cell, std::uint32_t, CellHash> cell_index;
     std::vector<std::uint32_t> vertex_cell(input.n_vertices(), 0);
     meshdiff::SimplifyResult r;
     std::vector<double> count;
@@ -62,18 +73,16 @@ meshdiff::SimplifyResult cluster(const meshdiff::TriangleMesh& input, double cel
         }
     }
     // Faces of three distinct cells, each once (two input faces can land on one cell triple).
-    std::unordered_map<std::uint64_t, char> seen;
+    std::set<std::array<std::uint32_t, 3>> seen;
     for (const Face& f : input.faces) {
         const Face t{vertex_cell[f[0]], vertex_cell[f[1]], vertex_cell[f[2]]};
         if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) {
             continue;
         }
-        // The same triangle with either orientation is one: hash the sorted triple.
-        std::array<std::uint64_t, 3> s{t[0], t[1], t[2]};
+        // The same triangle with either orientation is one: keyed by the sorted triple.
+        std::array<std::uint32_t, 3> s{t[0], t[1], t[2]};
         std::sort(s.begin(), s.end());
-        const std::uint64_t h = (s[0] * 0x9e3779b97f4a7c15ULL) ^ (s[1] * 0xc2b2ae3d27d4eb4fULL) ^
-                                (s[2] * 0x165667b19e3779f9ULL);
-        if (seen.emplace(h, 1).second) {
+        if (seen.insert(s).second) {
             r.mesh.faces.push_back(t);
         }
     }

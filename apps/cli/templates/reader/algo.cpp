@@ -1,4 +1,4 @@
-#include "@name@.h"
+#include "template_name.h"
 
 #include <charconv>
 #include <cmath>
@@ -6,20 +6,21 @@
 
 #include <meshdiff/errors.h>
 
-namespace @name @{
+namespace template_name {
 
-    namespace {
+namespace {
 
-        // The next whitespace-separated token of `line` from `pos`, or "".
-        std::string_view token(std::string_view line, std::size_t& pos){
-            while (pos < line.size() &&
-                   (line[pos] == ' ' || line[pos] == '\t' || line[pos] == '\r')){++pos;
-}
-const std::size_t start = pos;
-while (pos < line.size() && line[pos] != ' ' && line[pos] != '\t' && line[pos] != '\r') {
-    ++pos;
-}
-return line.substr(start, pos - start);
+// The next whitespace-separated token of `line` from `pos`, or "".
+std::string_view token(std::string_view line, std::size_t& pos)
+{
+    while (pos < line.size() && (line[pos] == ' ' || line[pos] == '\t' || line[pos] == '\r')) {
+        ++pos;
+    }
+    const std::size_t start = pos;
+    while (pos < line.size() && line[pos] != ' ' && line[pos] != '\t' && line[pos] != '\r') {
+        ++pos;
+    }
+    return line.substr(start, pos - start);
 }
 
 }  // namespace
@@ -90,7 +91,7 @@ meshdiff::TriangleMesh read(std::string_view bytes, const std::string& source,
 
 std::string write(const meshdiff::TriangleMesh& mesh)
 {
-    std::string out = "# @name@\n";
+    std::string out = "# template_name\n";
     char buf[96];
     for (const auto& p : mesh.positions) {
         std::snprintf(buf, sizeof buf, "v %.17g %.17g %.17g\n", p.x, p.y, p.z);
@@ -103,4 +104,4 @@ std::string write(const meshdiff::TriangleMesh& mesh)
     return out;
 }
 
-}  // namespace @name@
+}  // namespace template_name

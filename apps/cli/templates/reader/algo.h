@@ -1,6 +1,6 @@
-// @kind@.@name@: the algorithm, as plain functions the test calls directly: a line-based text
-// format, `v X Y Z` per vertex and `f I J K` per triangle (0-based indices), `#` comments.
-// Replace with your format.
+// template_kind.template_name: the algorithm, as plain functions the test calls directly: a
+// line-based text format, `v X Y Z` per vertex and `f I J K` per triangle (0-based indices), `#`
+// comments. Replace with your format.
 #pragma once
 
 #include <string>
@@ -9,13 +9,13 @@
 #include <meshdiff/mesh.h>
 #include <meshdiff/progress.h>
 
-namespace @name @{
+namespace template_name {
 
-    //! \throw meshdiff::IOError "SOURCE:LINE: what" on a syntax error,
-    //!        meshdiff::InvalidInputError on an index out of range or a non-finite coordinate.
-    meshdiff::TriangleMesh read(std::string_view bytes, const std::string& source,
-                                meshdiff::Progress& progress);
+//! \throw meshdiff::IOError "SOURCE:LINE: what" on a syntax error,
+//!        meshdiff::InvalidInputError on an index out of range or a non-finite coordinate.
+meshdiff::TriangleMesh read(std::string_view bytes, const std::string& source,
+                            meshdiff::Progress& progress);
 //! The file of `mesh`, which read() reads back exactly (17 significant digits).
 std::string write(const meshdiff::TriangleMesh& mesh);
 
-}  // namespace @name@
+}  // namespace template_name

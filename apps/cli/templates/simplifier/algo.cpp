@@ -1,13 +1,13 @@
-#include "@name@.h"
+#include "template_name.h"
 
 #include <algorithm>
 #include <queue>
 #include <tuple>
 #include <vector>
 
-namespace @name @{
+namespace template_name {
 
-    using meshdiff::Face;
+using meshdiff::Face;
 using meshdiff::Vec3;
 
 meshdiff::SimplifyResult simplify(const meshdiff::TriangleMesh& input, std::size_t target_faces,
@@ -82,7 +82,7 @@ meshdiff::SimplifyResult simplify(const meshdiff::TriangleMesh& input, std::size
         if (++collapses % 1024 == 0) {
             progress.check(static_cast<double>(input.n_faces() - live) /
                                static_cast<double>(std::max<std::size_t>(to_remove, 1)),
-                           "@name@");
+                           "template_name");
         }
     }
     // The surviving vertices in input order, and the faces over them.
@@ -107,8 +107,8 @@ meshdiff::SimplifyResult simplify(const meshdiff::TriangleMesh& input, std::size
         r.warnings.push_back("target " + std::to_string(target_faces) +
                              " not reached: " + std::to_string(r.mesh.faces.size()) + " faces");
     }
-    progress.check(1.0, "@name@");
+    progress.check(1.0, "template_name");
     return r;
 }
 
-}  // namespace @name@
+}  // namespace template_name

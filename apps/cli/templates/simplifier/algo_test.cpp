@@ -1,4 +1,4 @@
-// Tests of @kind@.@name@: the face target on a sphere, and the contract kit.
+// Tests of template_kind.template_name: the face target on a sphere, and the contract kit.
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -6,12 +6,12 @@
 #include <meshdiff/shapes.h>
 #include <meshdiff/testing.h>
 
-#include "@name@.h"
+#include "template_name.h"
 
-TEST(@Name @, ReachesTheFaceTargetNearTheSphere)
+TEST(TemplateName, ReachesTheFaceTargetNearTheSphere)
 {
     const auto sphere = meshdiff::shapes::icosphere(1.0, 4);
-    const auto r = @name @ ::simplify(sphere, 1000, meshdiff::Progress::none());
+    const auto r = template_name::simplify(sphere, 1000, meshdiff::Progress::none());
     EXPECT_LE(r.mesh.n_faces(), 1000u);
     EXPECT_GE(r.mesh.n_faces(), 990u);
     for (const auto& p : r.mesh.positions) {
@@ -19,7 +19,7 @@ TEST(@Name @, ReachesTheFaceTargetNearTheSphere)
     }
 }
 
-TEST(@Name @, PassesThePluginContract)
+TEST(TemplateName, PassesThePluginContract)
 {
     meshdiff::testing::expect_plugin_contract(PLUGIN_FILE);
 }
