@@ -1,0 +1,564 @@
+// SPDX-License-Identifier: MIT
+#include "msdm2.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <memory>
+#include <mutex>
+#include <numbers>
+#include <string>
+
+#include "meshdiff/errors.h"
+#include "meshdiff/parallel.h"
+
+namespace meshdiff::msdm2 {
+
+namespace {
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+// Per-thread working memory of the ball walks: visit marks (one per vertex, reset by bumping the
+// stamp), the walk's stack and the window's samples. One per concurrent chunk, reused.
+struct Sample
+{
+    double c1, w1, c2, w2;
+};
+
+struct Scratch
+{
+    std::vector<std::uint32_t> mark;
+    std::uint32_t stamp = 0;
+    std::vector<std::uint32_t> stack;
+    std::vector<Sample> samples;
+
+    void next_walk()
+    {
+        if (++stamp == 0) {
+            std::fill(mark.begin(), mark.end(), 0);
+            stamp = 1;
+        }
+    }
+    bool visit(std::uint32_t v)
+    {
+        if (mark[v] == stamp) {
+            return false;
+        }
+        mark[v] = stamp;
+        return true;
+    }
+};
+
+class ScratchPool
+{
+public:
+    explicit ScratchPool(std::size_t n_vertices) : n_(n_vertices) {}
+    std::unique_ptr<Scratch> take()
+    {
+        {
+            std::lock_guard lock(mutex_);
+            if (!free_.empty()) {
+                auto s = std::move(free_.back());
+                free_.pop_back();
+                return s;
+            }
+        }
+        auto s = std::make_unique<Scratch>();
+        s->mark.assign(n_, 0);
+        return s;
+    }
+    void give(std::unique_ptr<Scratch> s)
+    {
+        std::lock_guard lock(mutex_);
+        free_.push_back(std::move(s));
+    }
+
+private:
+    std::size_t n_;
+    std::mutex mutex_;
+    std::vector<std::unique_ptr<Scratch>> free_;
+};
+
+// body(v, scratch) for every v < n, in parallel; each vertex's result depends only on v.
+template <class Body>
+void for_vertices(std::size_t n, int threads, ScratchPool& pool, Body&& body)
+{
+    parallel_for(n, threads, [&](std::size_t b, std::size_t e) {
+        std::unique_ptr<Scratch> s = pool.take();
+        for (std::size_t v = b; v < e; ++v) {
+            body(static_cast<std::uint32_t>(v), *s);
+        }
+        pool.give(std::move(s));
+    });
+}
+
+Vec3 unit_normal(const TriangleMesh& m, std::uint32_t f)
+{
+    const Face& t = m.faces[f];
+    const Vec3& a = m.positions[t[0]];
+    return normalized(cross(m.positions[t[1]] - a, m.positions[t[2]] - a));
+}
+
+// Whether face f holds the directed edge a -> b.
+bool holds(const Face& t, std::uint32_t a, std::uint32_t b)
+{
+    for (int k = 0; k < 3; ++k) {
+        if (t[k] == a && t[(k + 1) % 3] == b) {
+            return true;
+        }
+    }
+    return false;
+}
+
+// β(v -> w) of an edge with exactly the two faces fa and fb (EdgeGraph).
+double edge_angle(const TriangleMesh& m, std::uint32_t v, std::uint32_t w, std::uint32_t fa,
+                  std::uint32_t fb)
+{
+    const Face& ta = m.faces[fa];
+    const Face& tb = m.faces[fb];
+    std::uint32_t f1, f2;  // f1 holds w -> v, f2 holds v -> w
+    if (holds(ta, w, v) && holds(tb, v, w)) {
+        f1 = fa;
+        f2 = fb;
+    } else if (holds(tb, w, v) && holds(ta, v, w)) {
+        f1 = fb;
+        f2 = fa;
+    } else {
+        return 0;  // the two faces disagree on the orientation: no signed angle
+    }
+    const Vec3 e = m.positions[w] - m.positions[v];
+    const double len = norm(e);
+    if (!(len > 0)) {
+        return 0;
+    }
+    const double sine = dot(cross(unit_normal(m, f1), unit_normal(m, f2)), e) / len;
+    // The reference's asin of the sine (so a dihedral angle above 90 degrees folds back).
+    return sine >= 1 ? std::numbers::pi / 2 : (sine <= -1 ? -std::numbers::pi / 2 : std::asin(sine));
+}
+
+// The sum of the two largest eigenvalue magnitudes of the symmetric matrix
+// [[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]] (closed form, Smith 1961).
+double two_largest_magnitudes(const std::array<double, 6>& m)
+{
+    const double xx = m[0], xy = m[1], xz = m[2], yy = m[3], yz = m[4], zz = m[5];
+    double e[3];
+    const double p1 = xy * xy + xz * xz + yz * yz;
+    if (p1 == 0) {
+        e[0] = xx;
+        e[1] = yy;
+        e[2] = zz;
+    } else {
+        const double q = (xx + yy + zz) / 3;
+        const double a = xx - q, b = yy - q, c = zz - q;
+        const double p2 = a * a + b * b + c * c + 2 * p1;
+        const double p = std::sqrt(p2 / 6);
+        // det(A - qI) / (2 p^3)
+        const double det = a * (b * c - yz * yz) - xy * (xy * c - yz * xz) + xz * (xy * yz - b * xz);
+        const double r = std::clamp(det / (2 * p * p * p), -1.0, 1.0);
+        const double phi = std::acos(r) / 3;
+        e[0] = q + 2 * p * std::cos(phi);
+        e[2] = q + 2 * p * std::cos(phi + 2 * std::numbers::pi / 3);
+        e[1] = 3 * q - e[0] - e[2];
+    }
+    const double a0 = std::abs(e[0]), a1 = std::abs(e[1]), a2 = std::abs(e[2]);
+    return a0 + a1 + a2 - std::min({a0, a1, a2});
+}
+
+// The reference's clipping of the edge p -> p + vec by the sphere of radius r about o (MSDM2's
+// variant, sphere_clip_vector_msdm2). Returns false when p + vec is inside (the walk goes on to
+// it); otherwise true with `ratio` the fraction of the edge inside (1 where the reference keeps
+// the whole edge after a rounding failure).
+bool clip_window(const Vec3& po, const Vec3& vec, double a, double r2, double& ratio)
+{
+    const double b = 2 * dot(vec, po);
+    const double c = dot(po, po) - r2;
+    const double delta = b * b - 4 * a * c;
+    if (delta < 0) {
+        ratio = 1;
+        return true;
+    }
+    double t = (-b + std::sqrt(delta)) / (2 * a);
+    if (t < 0) {
+        ratio = 1;
+        return true;
+    }
+    if (t >= 1) {
+        return false;
+    }
+    ratio = t < 1e-16 ? 0.01 : t;
+    return true;
+}
+
+double largest_side(const TriangleMesh& m)
+{
+    const Aabb box = bounding_box(m);
+    const Vec3 d = box.max - box.min;
+    return std::max({d.x, d.y, d.z});
+}
+
+// One direction's inputs: the pivot, its graph, the closest points of its vertices on the other
+// mesh and their positions.
+struct Pivot
+{
+    const TriangleMesh& mesh;
+    const TriangleMesh& other;
+    const EdgeGraph& graph;
+    std::span<const ClosestPoint> pairs;
+    double largest_side;
+    std::vector<Vec3> nearest;  // q(p) per pivot vertex
+};
+
+std::vector<Vec3> nearest_points(const TriangleMesh& other, std::span<const ClosestPoint> pairs,
+                                 int threads)
+{
+    std::vector<Vec3> q(pairs.size());
+    parallel_for(pairs.size(), threads, [&](std::size_t b, std::size_t e) {
+        for (std::size_t v = b; v < e; ++v) {
+            q[v] = pairs[v].point(other);
+        }
+    });
+    return q;
+}
+
+std::vector<double> matched_values(const Pivot& d, std::span<const double> other_values,
+                                   int threads)
+{
+    std::vector<double> out(d.mesh.n_vertices());
+    parallel_for(out.size(), threads, [&](std::size_t b, std::size_t e) {
+        for (std::size_t v = b; v < e; ++v) {
+            out[v] = matched_value(d.other, d.pairs[v], d.mesh.positions[v], other_values);
+        }
+    });
+    return out;
+}
+
+// Adds local_s(p) of one scale to `local` for every vertex of the pivot.
+// k1: the pivot's curvature; k2: the other's, matched (K'); h: the window radius.
+void add_windows(const Pivot& d, std::span<const double> k1, std::span<const double> k2, double h,
+                 ScratchPool& pool, int threads, std::vector<double>& local)
+{
+    const auto& pos = d.mesh.positions;
+    const auto& near = d.nearest;
+    const double h2 = h * h;
+    const double sigma = h / 2;
+    const double inv_two_var = 1 / (2 * sigma * sigma);
+    for_vertices(d.mesh.n_vertices(), threads, pool, [&](std::uint32_t v0, Scratch& s) {
+        const Vec3 o = pos[v0];
+        const Vec3 o2 = near[v0];
+        s.next_walk();
+        s.samples.clear();
+        s.stack.clear();
+        bool same = true;  // every sample has the same values on both sides
+        auto add = [&](double c1, const Vec3& x1, double c2, const Vec3& x2) {
+            const double d1 = squared_norm(x1 - o);
+            const double d2 = squared_norm(x2 - o2);
+            same = same && c1 == c2 && d1 == d2;
+            s.samples.push_back({c1, std::exp(-d1 * inv_two_var), c2, std::exp(-d2 * inv_two_var)});
+        };
+        add(k1[v0], o, k2[v0], o2);
+        s.visit(v0);
+        s.stack.push_back(v0);
+        while (!s.stack.empty()) {
+            const std::uint32_t u = s.stack.back();
+            s.stack.pop_back();
+            const Vec3 p = pos[u];
+            const Vec3 po = p - o;
+            for (std::uint32_t w : d.graph.neighbours(u)) {
+                const Vec3 vec = pos[w] - p;
+                if (u != v0 && !(dot(vec, po) > 0)) {
+                    continue;  // only edges that lead away from the centre
+                }
+                const double a = dot(vec, vec);
+                double ratio = 1;
+                if (a == 0) {
+                    // a zero-length edge: the reference takes the far end's values, no further
+                    add(k1[w], pos[w], k2[w], near[w]);
+                    continue;
+                }
+                if (!clip_window(po, vec, a, h2, ratio)) {
+                    if (s.visit(w)) {
+                        s.stack.push_back(w);
+                        add(k1[w], pos[w], k2[w], near[w]);
+                    }
+                    continue;
+                }
+                // The edge leaves the ball: a sample where it does, interpolated alike on both
+                // sides (the image of the point moves with the images of the edge's ends).
+                add((1 - ratio) * k1[u] + ratio * k1[w], p + ratio * vec,
+                    (1 - ratio) * k2[u] + ratio * k2[w], near[u] + ratio * (near[w] - near[u]));
+            }
+        }
+        double sw1 = 0, sw2 = 0, m1 = 0, m2 = 0;
+        for (const Sample& x : s.samples) {
+            sw1 += x.w1;
+            sw2 += x.w2;
+            m1 += x.c1 * x.w1;
+            m2 += x.c2 * x.w2;
+        }
+        m1 /= sw1;
+        m2 /= sw2;
+        double var1 = 0, var2 = 0, cov = 0;
+        for (const Sample& x : s.samples) {
+            const double d1 = x.c1 - m1, d2 = x.c2 - m2;
+            var1 += x.w1 * d1 * d1;
+            var2 += x.w2 * d2 * d2;
+            cov += x.w2 * d1 * d2;
+        }
+        var1 /= sw1;
+        var2 /= sw2;
+        cov /= sw1;
+        const double s1 = std::sqrt(var1), s2 = std::sqrt(var2);
+        const double s12 = std::sqrt(var1 * var2);
+        const double luminance = std::abs(m1 - m2) / (std::max(m1, m2) + 1);
+        const double contrast = std::abs(s1 - s2) / (std::max(s1, s2) + 1);
+        const double structure = same ? 0.0 : std::abs(s12 - cov) / (s12 + 1);
+        local[v0] += (luminance + contrast + 0.5 * structure) / 2.5;
+    });
+}
+
+Direction finish(std::vector<double> local, const MeshAdjacency& adjacency, int scales,
+                 double exponent)
+{
+    Direction d;
+    double sum = 0;
+    std::size_t n = 0;
+    for (std::size_t v = 0; v < local.size(); ++v) {
+        if (adjacency.faces_of(v).empty()) {
+            local[v] = nan;
+            ++d.undefined;
+            continue;
+        }
+        local[v] /= scales;
+        sum += std::pow(local[v], exponent);
+        ++n;
+    }
+    d.global = n > 0 ? std::pow(sum / static_cast<double>(n), 1 / exponent) : nan;
+    d.local = std::move(local);
+    return d;
+}
+
+void check_settings(const Settings& s)
+{
+    auto require = [](bool ok, const char* what) {
+        if (!ok) {
+            throw InvalidInputError(std::string("msdm2: ") + what);
+        }
+    };
+    require(s.scales >= 1 && s.scales <= 100, "scales must be in 1..100");
+    require(std::isfinite(s.base_radius) && s.base_radius > 0, "base_radius must be > 0");
+    require(std::isfinite(s.radius_step) && s.radius_step >= 0, "radius_step must be >= 0");
+    require(std::isfinite(s.window_factor) && s.window_factor > 0, "window_factor must be > 0");
+    require(std::isfinite(s.pooling_exponent) && s.pooling_exponent > 0,
+            "pooling_exponent must be > 0");
+}
+
+}  // namespace
+
+EdgeGraph::EdgeGraph(const MeshAdjacency& adjacency, int threads)
+    : mesh_(&adjacency.mesh()), offsets_(adjacency.mesh().n_vertices() + 1, 0)
+{
+    const std::size_t n = mesh_->n_vertices();
+    parallel_for(n, threads, [&](std::size_t b, std::size_t e) {
+        std::vector<std::uint64_t> scratch;
+        for (std::size_t v = b; v < e; ++v) {
+            std::uint32_t count = 0;
+            for_each_edge_of(adjacency, static_cast<std::uint32_t>(v), scratch,
+                             [&](std::uint32_t, const std::uint64_t*, std::size_t) { ++count; });
+            offsets_[v + 1] = count;
+        }
+    });
+    for (std::size_t v = 0; v < n; ++v) {
+        offsets_[v + 1] += offsets_[v];
+    }
+    neighbours_.resize(offsets_[n]);
+    angles_.resize(offsets_[n]);
+    parallel_for(n, threads, [&](std::size_t b, std::size_t e) {
+        std::vector<std::uint64_t> scratch;
+        for (std::size_t v = b; v < e; ++v) {
+            std::uint32_t i = offsets_[v];
+            const auto vv = static_cast<std::uint32_t>(v);
+            for_each_edge_of(adjacency, vv, scratch,
+                             [&](std::uint32_t w, const std::uint64_t* halves, std::size_t k) {
+                                 neighbours_[i] = w;
+                                 angles_[i] = k == 2 ? static_cast<float>(edge_angle(
+                                                           *mesh_, vv, w,
+                                                           static_cast<std::uint32_t>(halves[0]),
+                                                           static_cast<std::uint32_t>(halves[1])))
+                                                     : 0.0f;
+                                 ++i;
+                             });
+        }
+    });
+}
+
+std::size_t EdgeGraph::memory_bytes() const
+{
+    return offsets_.capacity() * sizeof(std::uint32_t) +
+           neighbours_.capacity() * sizeof(std::uint32_t) + angles_.capacity() * sizeof(float);
+}
+
+std::vector<double> curvature(const EdgeGraph& graph, double radius, double scale, int threads)
+{
+    const auto& pos = graph.mesh().positions;
+    const std::size_t n = graph.n_vertices();
+    const double r2 = radius * radius;
+    const double area = std::numbers::pi * r2;
+    std::vector<double> k(n);
+    ScratchPool pool(n);
+    for_vertices(n, threads, pool, [&](std::uint32_t v0, Scratch& s) {
+        const Vec3 o = pos[v0];
+        std::array<double, 6> t{};  // xx, xy, xz, yy, yz, zz
+        s.next_walk();
+        s.stack.clear();
+        s.visit(v0);
+        s.stack.push_back(v0);
+        while (!s.stack.empty()) {
+            const std::uint32_t u = s.stack.back();
+            s.stack.pop_back();
+            const Vec3 p = pos[u];
+            const Vec3 po = p - o;
+            const auto nb = graph.neighbours(u);
+            const auto beta = graph.angles(u);
+            for (std::size_t i = 0; i < nb.size(); ++i) {
+                const std::uint32_t w = nb[i];
+                Vec3 vec = pos[w] - p;
+                if (u != v0 && !(dot(vec, po) > 0)) {
+                    continue;  // only edges that lead away from the centre
+                }
+                const double a = dot(vec, vec);
+                bool inside = true;  // the far end is inside the ball: the walk goes on to it
+                if (a > 0) {
+                    // The reference's curvature clipping (sphere_clip_vector): no t < 0 test.
+                    const double b = 2 * dot(vec, po);
+                    const double c = dot(po, po) - r2;
+                    const double delta = b * b - 4 * a * c;
+                    if (delta < 0) {
+                        inside = false;
+                    } else {
+                        const double tt = (-b + std::sqrt(delta)) / (2 * a);
+                        if (tt < 1) {
+                            vec *= tt;
+                            inside = false;
+                        }
+                    }
+                    const double len = norm(vec);
+                    if (beta[i] != 0 && len > 0) {
+                        const double f = beta[i] / len;
+                        t[0] += f * vec.x * vec.x;
+                        t[1] += f * vec.x * vec.y;
+                        t[2] += f * vec.x * vec.z;
+                        t[3] += f * vec.y * vec.y;
+                        t[4] += f * vec.y * vec.z;
+                        t[5] += f * vec.z * vec.z;
+                    }
+                }
+                if (inside && s.visit(w)) {
+                    s.stack.push_back(w);
+                }
+            }
+        }
+        for (double& x : t) {
+            x /= area;
+        }
+        k[v0] = scale * two_largest_magnitudes(t) / 2;
+    });
+    return k;
+}
+
+double matched_value(const TriangleMesh& other, const ClosestPoint& pair, const Vec3& p,
+                     std::span<const double> values)
+{
+    const Face& f = other.faces[pair.face];
+    const Vec3& x1 = other.positions[f[0]];
+    const Vec3& x2 = other.positions[f[1]];
+    const Vec3& x3 = other.positions[f[2]];
+    const double c1 = values[f[0]], c2 = values[f[1]], c3 = values[f[2]];
+    const double t1 = norm(x1 - p), t2 = norm(x2 - p), t3 = norm(x3 - p);
+    // p at a corner: that corner's value, the limit of the weights below (and exact, so that a
+    // mesh against itself reads its own values).
+    if (t1 == 0) {
+        return c1;
+    }
+    if (t2 == 0) {
+        return c2;
+    }
+    if (t3 == 0) {
+        return c3;
+    }
+    const double l1 = norm(x3 - x2), l2 = norm(x1 - x3), l3 = norm(x1 - x2);
+    auto heron = [](double a, double b, double c) {
+        const double s = (a + b + c) / 2;
+        const double q = s * (s - a) * (s - b) * (s - c);
+        return q > 0 ? std::sqrt(q) : 0.0;
+    };
+    const double a1 = heron(l1, t2, t3), a2 = heron(l2, t3, t1), a3 = heron(l3, t1, t2);
+    const double sum = a1 + a2 + a3;
+    return sum > 0 ? (a1 * c1 + a2 * c2 + a3 * c3) / sum : (c1 + c2 + c3) / 3;
+}
+
+Result compute(const Comparison& cmp, const Settings& settings, bool both_directions,
+               Progress& progress)
+{
+    check_settings(settings);
+    const int threads = cmp.threads();
+    const TriangleMesh& base = cmp.base();
+    const TriangleMesh& other = cmp.other();
+    const auto base_adjacency = shared_adjacency(cmp, base);
+    const auto other_adjacency = shared_adjacency(cmp, other);
+    const EdgeGraph base_graph(*base_adjacency, threads);
+    const EdgeGraph other_graph(*other_adjacency, threads);
+    progress.check(0.05, "msdm2: edge graphs");
+
+    Pivot forward{base, other, base_graph, cmp.pairs(NormalCheck::Count, progress),
+                  largest_side(base), {}};
+    forward.nearest = nearest_points(other, forward.pairs, threads);
+    std::optional<Pivot> backward;
+    if (both_directions) {
+        backward.emplace(Pivot{other, base, other_graph,
+                               cmp.reversed().pairs(NormalCheck::Count, progress),
+                               largest_side(other), {}});
+        backward->nearest = nearest_points(base, backward->pairs, threads);
+    }
+    progress.check(0.15, "msdm2: comparison pairs");
+
+    ScratchPool base_pool(base.n_vertices());
+    ScratchPool other_pool(other.n_vertices());
+    std::vector<double> forward_local(base.n_vertices(), 0.0);
+    std::vector<double> backward_local(both_directions ? other.n_vertices() : 0, 0.0);
+    const int n = settings.scales;
+    for (int s = 0; s < n; ++s) {
+        const double fraction = settings.base_radius + s * settings.radius_step;
+        // Both meshes' curvature at the radius of the pivot's scale, in units of its side L.
+        const double rf = fraction * forward.largest_side;
+        std::vector<double> kb = curvature(base_graph, rf, forward.largest_side, threads);
+        std::vector<double> ko = curvature(other_graph, rf, forward.largest_side, threads);
+        {
+            const std::vector<double> matched = matched_values(forward, ko, threads);
+            add_windows(forward, kb, matched, settings.window_factor * rf, base_pool, threads,
+                        forward_local);
+        }
+        progress.check(0.15 + 0.85 * (s + 0.5) / n, "msdm2: BASE to OTHER");
+        if (backward) {
+            const double rb = fraction * backward->largest_side;
+            if (backward->largest_side != forward.largest_side) {
+                kb = curvature(base_graph, rb, backward->largest_side, threads);
+                ko = curvature(other_graph, rb, backward->largest_side, threads);
+            }
+            const std::vector<double> matched = matched_values(*backward, kb, threads);
+            add_windows(*backward, ko, matched, settings.window_factor * rb, other_pool, threads,
+                        backward_local);
+        }
+        progress.check(0.15 + 0.85 * (s + 1.0) / n, "msdm2: OTHER to BASE");
+    }
+    Result r;
+    r.base_to_other =
+        finish(std::move(forward_local), *base_adjacency, n, settings.pooling_exponent);
+    if (backward) {
+        r.other_to_base =
+            finish(std::move(backward_local), *other_adjacency, n, settings.pooling_exponent);
+        r.symmetric = (r.base_to_other.global + r.other_to_base->global) / 2;
+    }
+    return r;
+}
+
+}  // namespace meshdiff::msdm2
