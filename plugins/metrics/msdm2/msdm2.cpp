@@ -133,7 +133,8 @@ double edge_angle(const TriangleMesh& m, std::uint32_t v, std::uint32_t w, std::
     }
     const double sine = dot(cross(unit_normal(m, f1), unit_normal(m, f2)), e) / len;
     // The reference's asin of the sine (so a dihedral angle above 90 degrees folds back).
-    return sine >= 1 ? std::numbers::pi / 2 : (sine <= -1 ? -std::numbers::pi / 2 : std::asin(sine));
+    return sine >= 1 ? std::numbers::pi / 2
+                     : (sine <= -1 ? -std::numbers::pi / 2 : std::asin(sine));
 }
 
 // The sum of the two largest eigenvalue magnitudes of the symmetric matrix
@@ -153,7 +154,8 @@ double two_largest_magnitudes(const std::array<double, 6>& m)
         const double p2 = a * a + b * b + c * c + 2 * p1;
         const double p = std::sqrt(p2 / 6);
         // det(A - qI) / (2 p^3)
-        const double det = a * (b * c - yz * yz) - xy * (xy * c - yz * xz) + xz * (xy * yz - b * xz);
+        const double det =
+            a * (b * c - yz * yz) - xy * (xy * c - yz * xz) + xz * (xy * yz - b * xz);
         const double r = std::clamp(det / (2 * p * p * p), -1.0, 1.0);
         const double phi = std::acos(r) / 3;
         e[0] = q + 2 * p * std::cos(phi);
@@ -203,6 +205,7 @@ struct Pivot
     const TriangleMesh& mesh;
     const TriangleMesh& other;
     const EdgeGraph& graph;
+    const MeshAdjacency& other_adjacency;
     std::span<const ClosestPoint> pairs;
     double largest_side;
     std::vector<Vec3> nearest;  // q(p) per pivot vertex
@@ -226,7 +229,8 @@ std::vector<double> matched_values(const Pivot& d, std::span<const double> other
     std::vector<double> out(d.mesh.n_vertices());
     parallel_for(out.size(), threads, [&](std::size_t b, std::size_t e) {
         for (std::size_t v = b; v < e; ++v) {
-            out[v] = matched_value(d.other, d.pairs[v], d.mesh.positions[v], other_values);
+            out[v] =
+                matched_value(d.other_adjacency, d.pairs[v], d.mesh.positions[v], other_values);
         }
     });
     return out;
@@ -377,16 +381,16 @@ EdgeGraph::EdgeGraph(const MeshAdjacency& adjacency, int threads)
         for (std::size_t v = b; v < e; ++v) {
             std::uint32_t i = offsets_[v];
             const auto vv = static_cast<std::uint32_t>(v);
-            for_each_edge_of(adjacency, vv, scratch,
-                             [&](std::uint32_t w, const std::uint64_t* halves, std::size_t k) {
-                                 neighbours_[i] = w;
-                                 angles_[i] = k == 2 ? static_cast<float>(edge_angle(
-                                                           *mesh_, vv, w,
-                                                           static_cast<std::uint32_t>(halves[0]),
-                                                           static_cast<std::uint32_t>(halves[1])))
-                                                     : 0.0f;
-                                 ++i;
-                             });
+            for_each_edge_of(
+                adjacency, vv, scratch,
+                [&](std::uint32_t w, const std::uint64_t* halves, std::size_t k) {
+                    neighbours_[i] = w;
+                    angles_[i] = k == 2 ? static_cast<float>(edge_angle(
+                                              *mesh_, vv, w, static_cast<std::uint32_t>(halves[0]),
+                                              static_cast<std::uint32_t>(halves[1])))
+                                        : 0.0f;
+                    ++i;
+                });
         }
     });
 }
@@ -465,10 +469,10 @@ std::vector<double> curvature(const EdgeGraph& graph, double radius, double scal
     return k;
 }
 
-double matched_value(const TriangleMesh& other, const ClosestPoint& pair, const Vec3& p,
-                     std::span<const double> values)
+double face_matched_value(const TriangleMesh& other, std::uint32_t face, const Vec3& p,
+                          std::span<const double> values)
 {
-    const Face& f = other.faces[pair.face];
+    const Face& f = other.faces[face];
     const Vec3& x1 = other.positions[f[0]];
     const Vec3& x2 = other.positions[f[1]];
     const Vec3& x3 = other.positions[f[2]];
@@ -496,6 +500,43 @@ double matched_value(const TriangleMesh& other, const ClosestPoint& pair, const 
     return sum > 0 ? (a1 * c1 + a2 * c2 + a3 * c3) / sum : (c1 + c2 + c3) / 3;
 }
 
+double matched_value(const MeshAdjacency& other, const ClosestPoint& pair, const Vec3& p,
+                     std::span<const double> values)
+{
+    const TriangleMesh& mesh = other.mesh();
+    const Face& f = mesh.faces[pair.face];
+    const int zeros = (pair.bary[0] == 0) + (pair.bary[1] == 0) + (pair.bary[2] == 0);
+    if (zeros == 0) {
+        return face_matched_value(mesh, pair.face, p, values);
+    }
+    // q on an edge or at a vertex: the faces that share it, averaged (see the header).
+    std::uint32_t a = 0, b = 0;  // the corners of nonzero weight (a == b at a vertex)
+    bool first = true;
+    for (int k = 0; k < 3; ++k) {
+        if (pair.bary[k] != 0) {
+            (first ? a : b) = f[k];
+            if (first) {
+                b = f[k];
+            }
+            first = false;
+        }
+    }
+    if (zeros == 2 && mesh.positions[a] == p) {
+        return values[a];
+    }
+    double sum = 0;
+    int n = 0;
+    for (std::uint32_t g : other.faces_of(a)) {
+        const Face& t = mesh.faces[g];
+        if (other.face_collapsed(g) || (t[0] != b && t[1] != b && t[2] != b)) {
+            continue;
+        }
+        sum += face_matched_value(mesh, g, p, values);
+        ++n;
+    }
+    return n > 0 ? sum / n : face_matched_value(mesh, pair.face, p, values);
+}
+
 Result compute(const Comparison& cmp, const Settings& settings, bool both_directions,
                Progress& progress)
 {
@@ -509,14 +550,23 @@ Result compute(const Comparison& cmp, const Settings& settings, bool both_direct
     const EdgeGraph other_graph(*other_adjacency, threads);
     progress.check(0.05, "msdm2: edge graphs");
 
-    Pivot forward{base, other, base_graph, cmp.pairs(NormalCheck::Count, progress),
-                  largest_side(base), {}};
+    Pivot forward{base,
+                  other,
+                  base_graph,
+                  *other_adjacency,
+                  cmp.pairs(NormalCheck::Count, progress),
+                  largest_side(base),
+                  {}};
     forward.nearest = nearest_points(other, forward.pairs, threads);
     std::optional<Pivot> backward;
     if (both_directions) {
-        backward.emplace(Pivot{other, base, other_graph,
+        backward.emplace(Pivot{other,
+                               base,
+                               other_graph,
+                               *base_adjacency,
                                cmp.reversed().pairs(NormalCheck::Count, progress),
-                               largest_side(other), {}});
+                               largest_side(other),
+                               {}});
         backward->nearest = nearest_points(base, backward->pairs, threads);
     }
     progress.check(0.15, "msdm2: comparison pairs");

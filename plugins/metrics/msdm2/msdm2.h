@@ -48,11 +48,11 @@ namespace meshdiff::msdm2 {
 //! bounding box (the reference's `maxdim`), so a mesh and a scaled copy of it give one value.
 struct Settings
 {
-    int scales = 3;                 //!< number of scales S (the reference: 3)
-    double base_radius = 0.002;     //!< curvature radius of the first scale (fraction of L)
-    double radius_step = 0.001;     //!< added to the curvature radius at each further scale
-    double window_factor = 5;       //!< window radius / curvature radius (the reference: 5)
-    double pooling_exponent = 3;    //!< Minkowski exponent k of the global pooling
+    int scales = 3;               //!< number of scales S (the reference: 3)
+    double base_radius = 0.002;   //!< curvature radius of the first scale (fraction of L)
+    double radius_step = 0.001;   //!< added to the curvature radius at each further scale
+    double window_factor = 5;     //!< window radius / curvature radius (the reference: 5)
+    double pooling_exponent = 3;  //!< Minkowski exponent k of the global pooling
 };
 
 //! \brief The edges of a mesh as the ball walks read them: per vertex its distinct neighbours
@@ -99,11 +99,21 @@ private:
 //! \pre radius > 0.
 std::vector<double> curvature(const EdgeGraph& graph, double radius, double scale, int threads);
 
-//! \brief The closest-point value of a per-vertex field of `other` at pivot vertex `p`
-//! (K'(p) of the header): the corners of `pair.face` weighted by the areas (Heron) of the
-//! triangles that the unprojected p makes with the opposite sides, the reference's rule; the
-//! plain mean when all three areas are 0, and a corner's own value when p is at that corner.
-double matched_value(const TriangleMesh& other, const ClosestPoint& pair, const Vec3& p,
+//! \brief The reference's rule on one face: the value of a per-vertex field of `other` at
+//! pivot vertex position `p`, the corners of `face` weighted by the areas (Heron) of the
+//! triangles that the unprojected p makes with the opposite sides; the plain mean when all three
+//! areas are 0, and a corner's own value when p is at that corner.
+double face_matched_value(const TriangleMesh& other, std::uint32_t face, const Vec3& p,
+                          std::span<const double> values);
+
+//! \brief K'(p) of the header: face_matched_value on the face of `pair` when the closest point q
+//! is inside it; when q is on an edge or at a vertex, the mean of face_matched_value over the
+//! faces sharing that edge or vertex (collapsed ones left out), so that the value does not
+//! depend on which of them the closest-point query returned (the reference takes whichever its
+//! AABB tree met first, which makes its map noisy where q is a vertex: a vertex displaced along
+//! its normal). A vertex p that is exactly at q's vertex reads that vertex's value.
+//! \param other the adjacency of the mesh the pair is on.
+double matched_value(const MeshAdjacency& other, const ClosestPoint& pair, const Vec3& p,
                      std::span<const double> values);
 
 //! The result of one direction.
