@@ -6,11 +6,13 @@
 #include <cmath>
 #include <memory>
 #include <mutex>
+#include <bit>
 #include <numbers>
 #include <string>
 
 #include "meshdiff/errors.h"
 #include "meshdiff/parallel.h"
+#include "meshdiff/triangle_bvh.h"
 
 namespace meshdiff::msdm2 {
 
@@ -198,30 +200,77 @@ double largest_side(const TriangleMesh& m)
     return std::max({d.x, d.y, d.z});
 }
 
-// One direction's inputs: the pivot, its graph, the closest points of its vertices on the other
-// mesh and their positions.
+// The closest points of the pivot's vertices on the other mesh, compactly: q and its face, with
+// the corners of nonzero barycentric weight in the face index's top bits (TriangleBvh holds fewer
+// than 2^29 faces). 28 bytes per vertex where a ClosestPoint and q would take 64.
+struct Matches
+{
+    std::vector<Vec3> nearest;
+    std::vector<std::uint32_t> face_corners;
+    static constexpr std::uint32_t face_mask = (1u << 29) - 1;
+};
+
+Matches compact(const TriangleMesh& other, std::span<const ClosestPoint> pairs, int threads)
+{
+    Matches m;
+    m.nearest.resize(pairs.size());
+    m.face_corners.resize(pairs.size());
+    parallel_for(pairs.size(), threads, [&](std::size_t b, std::size_t e) {
+        for (std::size_t v = b; v < e; ++v) {
+            const ClosestPoint& c = pairs[v];
+            std::uint32_t corners = 0;
+            for (int k = 0; k < 3; ++k) {
+                corners |= c.bary[k] != 0 ? 1u << k : 0u;
+            }
+            m.nearest[v] = c.point(other);
+            m.face_corners[v] = c.face | corners << 29;
+        }
+    });
+    return m;
+}
+
+// The matches of BASE's vertices come from the Comparison's pairs, which the engine makes before
+// any metric; those of OTHER's vertices from a tree of our own, dropped as soon as they are made,
+// where the Comparison's reversed pairs would keep BASE's tree and 40-byte pairs for the whole
+// run (NOTES.md: memory).
+Matches match(const Comparison& cmp, bool reversed, int threads, Progress& progress)
+{
+    if (!reversed) {
+        return compact(cmp.other(), cmp.pairs(NormalCheck::Count, progress), threads);
+    }
+    const TriangleMesh& pivot = cmp.other();
+    const TriangleMesh& other = cmp.base();
+    const TriangleBvh tree(other, threads);
+    progress.check(0.02, "msdm2: closest points of OTHER");
+    Matches m;
+    m.nearest.resize(pivot.n_vertices());
+    m.face_corners.resize(pivot.n_vertices());
+    parallel_for(pivot.n_vertices(), threads, [&](std::size_t b, std::size_t e) {
+        std::uint32_t hint = no_face;
+        for (std::size_t v = b; v < e; ++v) {
+            // The exact closest point whatever the hint (the previous vertex's face, usually
+            // near), as the Comparison's pairs, so the matches do not depend on the chunks.
+            const ClosestPoint c = tree.closest_from(pivot.positions[v], hint);
+            hint = c.face;
+            std::uint32_t corners = 0;
+            for (int k = 0; k < 3; ++k) {
+                corners |= c.bary[k] != 0 ? 1u << k : 0u;
+            }
+            m.nearest[v] = c.point(other);
+            m.face_corners[v] = c.face | corners << 29;
+        }
+    });
+    return m;
+}
+
+// One direction's inputs: the pivot, its graph, the other mesh's adjacency and the matches.
 struct Pivot
 {
     const TriangleMesh& mesh;
-    const TriangleMesh& other;
     const EdgeGraph& graph;
     const MeshAdjacency& other_adjacency;
-    std::span<const ClosestPoint> pairs;
-    double largest_side;
-    std::vector<Vec3> nearest;  // q(p) per pivot vertex
+    const Matches& matches;
 };
-
-std::vector<Vec3> nearest_points(const TriangleMesh& other, std::span<const ClosestPoint> pairs,
-                                 int threads)
-{
-    std::vector<Vec3> q(pairs.size());
-    parallel_for(pairs.size(), threads, [&](std::size_t b, std::size_t e) {
-        for (std::size_t v = b; v < e; ++v) {
-            q[v] = pairs[v].point(other);
-        }
-    });
-    return q;
-}
 
 std::vector<double> matched_values(const Pivot& d, std::span<const double> other_values,
                                    int threads)
@@ -229,8 +278,10 @@ std::vector<double> matched_values(const Pivot& d, std::span<const double> other
     std::vector<double> out(d.mesh.n_vertices());
     parallel_for(out.size(), threads, [&](std::size_t b, std::size_t e) {
         for (std::size_t v = b; v < e; ++v) {
-            out[v] =
-                matched_value(d.other_adjacency, d.pairs[v], d.mesh.positions[v], other_values);
+            const std::uint32_t fc = d.matches.face_corners[v];
+            out[v] = matched_value(d.other_adjacency, fc & Matches::face_mask,
+                                   static_cast<std::uint8_t>(fc >> 29), d.mesh.positions[v],
+                                   other_values);
         }
     });
     return out;
@@ -242,7 +293,7 @@ void add_windows(const Pivot& d, std::span<const double> k1, std::span<const dou
                  ScratchPool& pool, int threads, std::vector<double>& local)
 {
     const auto& pos = d.mesh.positions;
-    const auto& near = d.nearest;
+    const auto& near = d.matches.nearest;
     const double h2 = h * h;
     const double sigma = h / 2;
     const double inv_two_var = 1 / (2 * sigma * sigma);
@@ -401,14 +452,18 @@ std::size_t EdgeGraph::memory_bytes() const
            neighbours_.capacity() * sizeof(std::uint32_t) + angles_.capacity() * sizeof(float);
 }
 
-std::vector<double> curvature(const EdgeGraph& graph, double radius, double scale, int threads)
+namespace {
+
+// curvature() with the walks' working memory from `pool`. \pre pool's vertex count >= the
+// graph's.
+std::vector<double> curvature(const EdgeGraph& graph, double radius, double scale, int threads,
+                              ScratchPool& pool)
 {
     const auto& pos = graph.mesh().positions;
     const std::size_t n = graph.n_vertices();
     const double r2 = radius * radius;
     const double area = std::numbers::pi * r2;
     std::vector<double> k(n);
-    ScratchPool pool(n);
     for_vertices(n, threads, pool, [&](std::uint32_t v0, Scratch& s) {
         const Vec3 o = pos[v0];
         std::array<double, 6> t{};  // xx, xy, xz, yy, yz, zz
@@ -469,6 +524,14 @@ std::vector<double> curvature(const EdgeGraph& graph, double radius, double scal
     return k;
 }
 
+}  // namespace
+
+std::vector<double> curvature(const EdgeGraph& graph, double radius, double scale, int threads)
+{
+    ScratchPool pool(graph.n_vertices());
+    return curvature(graph, radius, scale, threads, pool);
+}
+
 double face_matched_value(const TriangleMesh& other, std::uint32_t face, const Vec3& p,
                           std::span<const double> values)
 {
@@ -500,20 +563,20 @@ double face_matched_value(const TriangleMesh& other, std::uint32_t face, const V
     return sum > 0 ? (a1 * c1 + a2 * c2 + a3 * c3) / sum : (c1 + c2 + c3) / 3;
 }
 
-double matched_value(const MeshAdjacency& other, const ClosestPoint& pair, const Vec3& p,
-                     std::span<const double> values)
+double matched_value(const MeshAdjacency& other, std::uint32_t face, std::uint8_t corners,
+                     const Vec3& p, std::span<const double> values)
 {
     const TriangleMesh& mesh = other.mesh();
-    const Face& f = mesh.faces[pair.face];
-    const int zeros = (pair.bary[0] == 0) + (pair.bary[1] == 0) + (pair.bary[2] == 0);
-    if (zeros == 0) {
-        return face_matched_value(mesh, pair.face, p, values);
+    const Face& f = mesh.faces[face];
+    const int zeros = 3 - std::popcount(static_cast<unsigned>(corners & 7u));
+    if (zeros == 0 || zeros == 3) {
+        return face_matched_value(mesh, face, p, values);
     }
     // q on an edge or at a vertex: the faces that share it, averaged (see the header).
     std::uint32_t a = 0, b = 0;  // the corners of nonzero weight (a == b at a vertex)
     bool first = true;
     for (int k = 0; k < 3; ++k) {
-        if (pair.bary[k] != 0) {
+        if ((corners >> k & 1u) != 0) {
             (first ? a : b) = f[k];
             if (first) {
                 b = f[k];
@@ -534,8 +597,36 @@ double matched_value(const MeshAdjacency& other, const ClosestPoint& pair, const
         sum += face_matched_value(mesh, g, p, values);
         ++n;
     }
-    return n > 0 ? sum / n : face_matched_value(mesh, pair.face, p, values);
+    return n > 0 ? sum / n : face_matched_value(mesh, face, p, values);
 }
+
+namespace {
+
+// MSDM2 with `pivot` as the pivot (see the header sketch).
+Direction one_direction(const Comparison& cmp, bool reversed, const Matches& matches,
+                        const EdgeGraph& pivot_graph, const EdgeGraph& other_graph,
+                        const MeshAdjacency& pivot_adjacency, const MeshAdjacency& other_adjacency,
+                        const Settings& settings, int threads, ScratchPool& pool,
+                        Progress& progress, double from, double to)
+{
+    const TriangleMesh& pivot = reversed ? cmp.other() : cmp.base();
+    const double side = largest_side(pivot);
+    const Pivot d{pivot, pivot_graph, other_adjacency, matches};
+    std::vector<double> local(pivot.n_vertices(), 0.0);
+    const int n = settings.scales;
+    for (int s = 0; s < n; ++s) {
+        // Both meshes' curvature at the radius of the pivot's scale, in units of its side L.
+        const double r = (settings.base_radius + s * settings.radius_step) * side;
+        const std::vector<double> kp = curvature(pivot_graph, r, side, threads, pool);
+        const std::vector<double> matched =
+            matched_values(d, curvature(other_graph, r, side, threads, pool), threads);
+        add_windows(d, kp, matched, settings.window_factor * r, pool, threads, local);
+        progress.check(from + (to - from) * (s + 1.0) / n, "msdm2: windows");
+    }
+    return finish(std::move(local), pivot_adjacency, n, settings.pooling_exponent);
+}
+
+}  // namespace
 
 Result compute(const Comparison& cmp, const Settings& settings, bool both_directions,
                Progress& progress)
@@ -544,68 +635,25 @@ Result compute(const Comparison& cmp, const Settings& settings, bool both_direct
     const int threads = cmp.threads();
     const TriangleMesh& base = cmp.base();
     const TriangleMesh& other = cmp.other();
+    // OTHER's matches first: the tree they need is freed before the graphs take its memory.
+    std::optional<Matches> backward;
+    if (both_directions) {
+        backward = match(cmp, true, threads, progress);
+    }
     const auto base_adjacency = shared_adjacency(cmp, base);
     const auto other_adjacency = shared_adjacency(cmp, other);
     const EdgeGraph base_graph(*base_adjacency, threads);
     const EdgeGraph other_graph(*other_adjacency, threads);
     progress.check(0.05, "msdm2: edge graphs");
-
-    Pivot forward{base,
-                  other,
-                  base_graph,
-                  *other_adjacency,
-                  cmp.pairs(NormalCheck::Count, progress),
-                  largest_side(base),
-                  {}};
-    forward.nearest = nearest_points(other, forward.pairs, threads);
-    std::optional<Pivot> backward;
-    if (both_directions) {
-        backward.emplace(Pivot{other,
-                               base,
-                               other_graph,
-                               *base_adjacency,
-                               cmp.reversed().pairs(NormalCheck::Count, progress),
-                               largest_side(other),
-                               {}});
-        backward->nearest = nearest_points(base, backward->pairs, threads);
-    }
-    progress.check(0.15, "msdm2: comparison pairs");
-
-    ScratchPool base_pool(base.n_vertices());
-    ScratchPool other_pool(other.n_vertices());
-    std::vector<double> forward_local(base.n_vertices(), 0.0);
-    std::vector<double> backward_local(both_directions ? other.n_vertices() : 0, 0.0);
-    const int n = settings.scales;
-    for (int s = 0; s < n; ++s) {
-        const double fraction = settings.base_radius + s * settings.radius_step;
-        // Both meshes' curvature at the radius of the pivot's scale, in units of its side L.
-        const double rf = fraction * forward.largest_side;
-        std::vector<double> kb = curvature(base_graph, rf, forward.largest_side, threads);
-        std::vector<double> ko = curvature(other_graph, rf, forward.largest_side, threads);
-        {
-            const std::vector<double> matched = matched_values(forward, ko, threads);
-            add_windows(forward, kb, matched, settings.window_factor * rf, base_pool, threads,
-                        forward_local);
-        }
-        progress.check(0.15 + 0.85 * (s + 0.5) / n, "msdm2: BASE to OTHER");
-        if (backward) {
-            const double rb = fraction * backward->largest_side;
-            if (backward->largest_side != forward.largest_side) {
-                kb = curvature(base_graph, rb, backward->largest_side, threads);
-                ko = curvature(other_graph, rb, backward->largest_side, threads);
-            }
-            const std::vector<double> matched = matched_values(*backward, kb, threads);
-            add_windows(*backward, ko, matched, settings.window_factor * rb, other_pool, threads,
-                        backward_local);
-        }
-        progress.check(0.15 + 0.85 * (s + 1.0) / n, "msdm2: OTHER to BASE");
-    }
+    ScratchPool pool(std::max(base.n_vertices(), other.n_vertices()));
     Result r;
-    r.base_to_other =
-        finish(std::move(forward_local), *base_adjacency, n, settings.pooling_exponent);
-    if (backward) {
+    r.base_to_other = one_direction(cmp, false, match(cmp, false, threads, progress), base_graph,
+                                    other_graph, *base_adjacency, *other_adjacency, settings,
+                                    threads, pool, progress, 0.05, both_directions ? 0.5 : 1.0);
+    if (both_directions) {
         r.other_to_base =
-            finish(std::move(backward_local), *other_adjacency, n, settings.pooling_exponent);
+            one_direction(cmp, true, *backward, other_graph, base_graph, *other_adjacency,
+                          *base_adjacency, settings, threads, pool, progress, 0.5, 1.0);
         r.symmetric = (r.base_to_other.global + r.other_to_base->global) / 2;
     }
     return r;

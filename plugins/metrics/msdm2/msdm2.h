@@ -106,15 +106,15 @@ std::vector<double> curvature(const EdgeGraph& graph, double radius, double scal
 double face_matched_value(const TriangleMesh& other, std::uint32_t face, const Vec3& p,
                           std::span<const double> values);
 
-//! \brief K'(p) of the header: face_matched_value on the face of `pair` when the closest point q
-//! is inside it; when q is on an edge or at a vertex, the mean of face_matched_value over the
+//! \brief K'(p) of the header: face_matched_value on `face` when the closest point q is inside it
+//! (`corners`, the bitmask of the corners with nonzero barycentric weight, is 7); when q is on an edge or at a vertex, the mean of face_matched_value over the
 //! faces sharing that edge or vertex (collapsed ones left out), so that the value does not
 //! depend on which of them the closest-point query returned (the reference takes whichever its
 //! AABB tree met first, which makes its map noisy where q is a vertex: a vertex displaced along
 //! its normal). A vertex p that is exactly at q's vertex reads that vertex's value.
 //! \param other the adjacency of the mesh the pair is on.
-double matched_value(const MeshAdjacency& other, const ClosestPoint& pair, const Vec3& p,
-                     std::span<const double> values);
+double matched_value(const MeshAdjacency& other, std::uint32_t face, std::uint8_t corners,
+                     const Vec3& p, std::span<const double> values);
 
 //! The result of one direction.
 struct Direction
