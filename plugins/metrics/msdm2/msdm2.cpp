@@ -276,12 +276,21 @@ std::vector<double> matched_values(const Pivot& d, std::span<const double> other
                                    int threads)
 {
     std::vector<double> out(d.mesh.n_vertices());
+    const TriangleMesh& other = d.other_adjacency.mesh();
     parallel_for(out.size(), threads, [&](std::size_t b, std::size_t e) {
         for (std::size_t v = b; v < e; ++v) {
             const std::uint32_t fc = d.matches.face_corners[v];
+            const Vec3& p = d.mesh.positions[v];
+            // A vertex at the position of the other mesh's vertex of the same index reads that
+            // vertex: the closest point is ambiguous where sheets touch (a mesh against itself
+            // with coincident vertices), and this reading makes such a mesh score 0.
+            if (d.matches.nearest[v] == p && v < other.n_vertices() && other.positions[v] == p &&
+                !d.other_adjacency.faces_of(v).empty()) {
+                out[v] = other_values[v];
+                continue;
+            }
             out[v] = matched_value(d.other_adjacency, fc & Matches::face_mask,
-                                   static_cast<std::uint8_t>(fc >> 29), d.mesh.positions[v],
-                                   other_values);
+                                   static_cast<std::uint8_t>(fc >> 29), p, other_values);
         }
     });
     return out;
