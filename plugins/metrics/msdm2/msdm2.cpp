@@ -27,12 +27,33 @@ struct Sample
     double c1, w1, c2, w2;
 };
 
+// A vertex a window walk reached: the first scale whose ball holds it and its squared distances
+// to the centre and (its image) to the centre's image.
+struct Reached
+{
+    std::uint32_t v;
+    int level;
+    double d1, d2;
+};
+
+// Where the edge u -> w leaves the ball of one scale: the fraction `ratio` of the edge and the
+// squared distances of the point and its image.
+struct Crossing
+{
+    std::uint32_t u, w;
+    int scale;
+    double ratio, d1, d2;
+};
+
 struct Scratch
 {
     std::vector<std::uint32_t> mark;
     std::uint32_t stamp = 0;
     std::vector<std::uint32_t> stack;
+    std::vector<int> stack_levels;
     std::vector<Sample> samples;
+    std::vector<Reached> reached;
+    std::vector<Crossing> crossings;
 
     void next_walk()
     {
@@ -272,10 +293,79 @@ struct Pivot
     const Matches& matches;
 };
 
-std::vector<double> matched_values(const Pivot& d, std::span<const double> other_values,
-                                   int threads)
+template <class T>
+double face_matched_value_of(const TriangleMesh& other, std::uint32_t face, const Vec3& p,
+                             std::span<const T> values)
 {
-    std::vector<double> out(d.mesh.n_vertices());
+    const Face& f = other.faces[face];
+    const Vec3& x1 = other.positions[f[0]];
+    const Vec3& x2 = other.positions[f[1]];
+    const Vec3& x3 = other.positions[f[2]];
+    const double c1 = values[f[0]], c2 = values[f[1]], c3 = values[f[2]];
+    const double t1 = norm(x1 - p), t2 = norm(x2 - p), t3 = norm(x3 - p);
+    // p at a corner: that corner's value, the limit of the weights below (and exact, so that a
+    // mesh against itself reads its own values).
+    if (t1 == 0) {
+        return c1;
+    }
+    if (t2 == 0) {
+        return c2;
+    }
+    if (t3 == 0) {
+        return c3;
+    }
+    const double l1 = norm(x3 - x2), l2 = norm(x1 - x3), l3 = norm(x1 - x2);
+    auto heron = [](double a, double b, double c) {
+        const double s = (a + b + c) / 2;
+        const double q = s * (s - a) * (s - b) * (s - c);
+        return q > 0 ? std::sqrt(q) : 0.0;
+    };
+    const double a1 = heron(l1, t2, t3), a2 = heron(l2, t3, t1), a3 = heron(l3, t1, t2);
+    const double sum = a1 + a2 + a3;
+    return sum > 0 ? (a1 * c1 + a2 * c2 + a3 * c3) / sum : (c1 + c2 + c3) / 3;
+}
+
+template <class T>
+double matched_value_of(const MeshAdjacency& other, std::uint32_t face, std::uint8_t corners,
+                        const Vec3& p, std::span<const T> values)
+{
+    const TriangleMesh& mesh = other.mesh();
+    const Face& f = mesh.faces[face];
+    const int zeros = 3 - std::popcount(static_cast<unsigned>(corners & 7u));
+    if (zeros == 0 || zeros == 3) {
+        return face_matched_value_of(mesh, face, p, values);
+    }
+    // q on an edge or at a vertex: the faces that share it, averaged (see the header).
+    std::uint32_t a = 0, b = 0;  // the corners of nonzero weight (a == b at a vertex)
+    bool first = true;
+    for (int k = 0; k < 3; ++k) {
+        if ((corners >> k & 1u) != 0) {
+            (first ? a : b) = f[k];
+            if (first) {
+                b = f[k];
+            }
+            first = false;
+        }
+    }
+    if (zeros == 2 && mesh.positions[a] == p) {
+        return values[a];
+    }
+    double sum = 0;
+    int n = 0;
+    for (std::uint32_t g : other.faces_of(a)) {
+        const Face& t = mesh.faces[g];
+        if (other.face_collapsed(g) || (t[0] != b && t[1] != b && t[2] != b)) {
+            continue;
+        }
+        sum += face_matched_value_of(mesh, g, p, values);
+        ++n;
+    }
+    return n > 0 ? sum / n : face_matched_value_of(mesh, face, p, values);
+}
+
+std::vector<float> matched_values(const Pivot& d, std::span<const float> other_values, int threads)
+{
+    std::vector<float> out(d.mesh.n_vertices());
     const TriangleMesh& other = d.other_adjacency.mesh();
     parallel_for(out.size(), threads, [&](std::size_t b, std::size_t e) {
         for (std::size_t v = b; v < e; ++v) {
@@ -289,42 +379,61 @@ std::vector<double> matched_values(const Pivot& d, std::span<const double> other
                 out[v] = other_values[v];
                 continue;
             }
-            out[v] = matched_value(d.other_adjacency, fc & Matches::face_mask,
-                                   static_cast<std::uint8_t>(fc >> 29), p, other_values);
+            out[v] = matched_value_of(d.other_adjacency, fc & Matches::face_mask,
+                                      static_cast<std::uint8_t>(fc >> 29), p, other_values);
         }
     });
     return out;
 }
 
-// Adds local_s(p) of one scale to `local` for every vertex of the pivot.
-// k1: the pivot's curvature; k2: the other's, matched (K'); h: the window radius.
-void add_windows(const Pivot& d, std::span<const double> k1, std::span<const double> k2, double h,
+// Adds Σ_s local_s(p) to `local` for every vertex p of the pivot, all scales from one walk.
+// k1[s]: the pivot's curvature at scale s; k2[s]: the other's, matched (K'); h[s]: the window
+// radii, non-decreasing.
+//
+// One walk at the largest radius serves every scale: an outward edge leads farther from the
+// centre (|w − o|² = |u − o|² + 2 (w − u)·(u − o) + |w − u|²), so the vertices a walk of radius
+// h reaches are those of the largest walk within h of the centre, and the samples of scale s are
+// the centre, the reached vertices inside h[s] and the points where edges from those cross the
+// sphere of radius h[s] (inside-ness tested on the squared distance, where the reference solves
+// its quadratic: the same up to rounding at the sphere).
+void add_windows(const Pivot& d, const std::vector<std::vector<float>>& k1,
+                 const std::vector<std::vector<float>>& k2, const std::vector<double>& h,
                  ScratchPool& pool, int threads, std::vector<double>& local)
 {
     const auto& pos = d.mesh.positions;
     const auto& near = d.matches.nearest;
-    const double h2 = h * h;
-    const double sigma = h / 2;
-    const double inv_two_var = 1 / (2 * sigma * sigma);
+    const int n = static_cast<int>(h.size());
+    std::vector<double> h2(h.size()), inv_two_var(h.size());
+    for (int s = 0; s < n; ++s) {
+        h2[s] = h[s] * h[s];
+        const double sigma = h[s] / 2;  // the reference's Gaussian: half the window radius
+        inv_two_var[s] = 1 / (2 * sigma * sigma);
+    }
+    // The first scale whose ball holds a point at squared distance d2 (n: none).
+    auto level_of = [&](double dist2) {
+        int s = 0;
+        while (s < n && !(dist2 <= h2[s])) {
+            ++s;
+        }
+        return s;
+    };
     for_vertices(d.mesh.n_vertices(), threads, pool, [&](std::uint32_t v0, Scratch& s) {
         const Vec3 o = pos[v0];
         const Vec3 o2 = near[v0];
         s.next_walk();
-        s.samples.clear();
+        s.reached.clear();
+        s.crossings.clear();
         s.stack.clear();
-        bool same = true;  // every sample has the same values on both sides
-        auto add = [&](double c1, const Vec3& x1, double c2, const Vec3& x2) {
-            const double d1 = squared_norm(x1 - o);
-            const double d2 = squared_norm(x2 - o2);
-            same = same && c1 == c2 && d1 == d2;
-            s.samples.push_back({c1, std::exp(-d1 * inv_two_var), c2, std::exp(-d2 * inv_two_var)});
-        };
-        add(k1[v0], o, k2[v0], o2);
+        s.reached.push_back({v0, 0, 0.0, 0.0});
         s.visit(v0);
         s.stack.push_back(v0);
+        s.stack_levels.clear();
+        s.stack_levels.push_back(0);
         while (!s.stack.empty()) {
             const std::uint32_t u = s.stack.back();
+            const int lu = s.stack_levels.back();
             s.stack.pop_back();
+            s.stack_levels.pop_back();
             const Vec3 p = pos[u];
             const Vec3 po = p - o;
             for (std::uint32_t w : d.graph.neighbours(u)) {
@@ -333,50 +442,87 @@ void add_windows(const Pivot& d, std::span<const double> k1, std::span<const dou
                     continue;  // only edges that lead away from the centre
                 }
                 const double a = dot(vec, vec);
-                double ratio = 1;
+                auto cross_at = [&](int scale, double ratio) {
+                    // Interpolated alike on both sides: the image of the point moves with the
+                    // images of the edge's ends.
+                    const Vec3 x1 = p + ratio * vec;
+                    const Vec3 x2 = near[u] + ratio * (near[w] - near[u]);
+                    s.crossings.push_back(
+                        {u, w, scale, ratio, squared_norm(x1 - o), squared_norm(x2 - o2)});
+                };
                 if (a == 0) {
-                    // a zero-length edge: the reference takes the far end's values, no further
-                    add(k1[w], pos[w], k2[w], near[w]);
-                    continue;
-                }
-                if (!clip_window(po, vec, a, h2, ratio)) {
-                    if (s.visit(w)) {
-                        s.stack.push_back(w);
-                        add(k1[w], pos[w], k2[w], near[w]);
+                    // A zero-length edge: the reference takes the far end's values, no further.
+                    for (int sc = lu; sc < n; ++sc) {
+                        cross_at(sc, 1.0);
                     }
                     continue;
                 }
-                // The edge leaves the ball: a sample where it does, interpolated alike on both
-                // sides (the image of the point moves with the images of the edge's ends).
-                add((1 - ratio) * k1[u] + ratio * k1[w], p + ratio * vec,
-                    (1 - ratio) * k2[u] + ratio * k2[w], near[u] + ratio * (near[w] - near[u]));
+                const double dw = squared_norm(pos[w] - o);
+                const int lw = level_of(dw);
+                if (lw < n && s.visit(w)) {
+                    s.stack.push_back(w);
+                    s.stack_levels.push_back(lw);
+                    s.reached.push_back({w, lw, dw, squared_norm(near[w] - o2)});
+                }
+                // The edge leaves the balls of the scales lu .. lw - 1: a sample where it does.
+                for (int sc = lu; sc < lw; ++sc) {
+                    double ratio = 1;
+                    if (!clip_window(po, vec, a, h2[sc], ratio)) {
+                        ratio = 1;  // inside by rounding: the far end
+                    }
+                    cross_at(sc, ratio);
+                }
             }
         }
-        double sw1 = 0, sw2 = 0, m1 = 0, m2 = 0;
-        for (const Sample& x : s.samples) {
-            sw1 += x.w1;
-            sw2 += x.w2;
-            m1 += x.c1 * x.w1;
-            m2 += x.c2 * x.w2;
+        double total = 0;
+        for (int sc = 0; sc < n; ++sc) {
+            const std::vector<float>& c1 = k1[sc];
+            const std::vector<float>& c2 = k2[sc];
+            s.samples.clear();
+            bool same = true;  // every sample has the same values on both sides
+            auto add = [&](double x1, double d1, double x2, double d2) {
+                same = same && x1 == x2 && d1 == d2;
+                s.samples.push_back(
+                    {x1, std::exp(-d1 * inv_two_var[sc]), x2, std::exp(-d2 * inv_two_var[sc])});
+            };
+            for (const Reached& r : s.reached) {
+                if (r.level <= sc) {
+                    add(c1[r.v], r.d1, c2[r.v], r.d2);
+                }
+            }
+            for (const Crossing& c : s.crossings) {
+                if (c.scale == sc) {
+                    add((1 - c.ratio) * c1[c.u] + c.ratio * c1[c.w], c.d1,
+                        (1 - c.ratio) * c2[c.u] + c.ratio * c2[c.w], c.d2);
+                }
+            }
+            double sw1 = 0, sw2 = 0, m1 = 0, m2 = 0;
+            for (const Sample& x : s.samples) {
+                sw1 += x.w1;
+                sw2 += x.w2;
+                m1 += x.c1 * x.w1;
+                m2 += x.c2 * x.w2;
+            }
+            m1 /= sw1;
+            m2 /= sw2;
+            double var1 = 0, var2 = 0, cov = 0;
+            for (const Sample& x : s.samples) {
+                const double d1 = x.c1 - m1, d2 = x.c2 - m2;
+                var1 += x.w1 * d1 * d1;
+                var2 += x.w2 * d2 * d2;
+                cov += x.w2 * d1 * d2;
+            }
+            var1 /= sw1;
+            var2 /= sw2;
+            cov /= sw1;
+            const double s1 = std::sqrt(var1), s2 = std::sqrt(var2);
+            const double s12 = std::sqrt(var1 * var2);
+            const double luminance = std::abs(m1 - m2) / (std::max(m1, m2) + 1);
+            const double contrast = std::abs(s1 - s2) / (std::max(s1, s2) + 1);
+            const double structure = same ? 0.0 : std::abs(s12 - cov) / (s12 + 1);
+            total += (luminance + contrast + 0.5 * structure) / 2.5;
         }
-        m1 /= sw1;
-        m2 /= sw2;
-        double var1 = 0, var2 = 0, cov = 0;
-        for (const Sample& x : s.samples) {
-            const double d1 = x.c1 - m1, d2 = x.c2 - m2;
-            var1 += x.w1 * d1 * d1;
-            var2 += x.w2 * d2 * d2;
-            cov += x.w2 * d1 * d2;
-        }
-        var1 /= sw1;
-        var2 /= sw2;
-        cov /= sw1;
-        const double s1 = std::sqrt(var1), s2 = std::sqrt(var2);
-        const double s12 = std::sqrt(var1 * var2);
-        const double luminance = std::abs(m1 - m2) / (std::max(m1, m2) + 1);
-        const double contrast = std::abs(s1 - s2) / (std::max(s1, s2) + 1);
-        const double structure = same ? 0.0 : std::abs(s12 - cov) / (s12 + 1);
-        local[v0] += (luminance + contrast + 0.5 * structure) / 2.5;
+        local[v0] = total;
     });
 }
 
@@ -465,14 +611,15 @@ namespace {
 
 // curvature() with the walks' working memory from `pool`. \pre pool's vertex count >= the
 // graph's.
-std::vector<double> curvature(const EdgeGraph& graph, double radius, double scale, int threads,
-                              ScratchPool& pool)
+template <class T>
+std::vector<T> curvature_of(const EdgeGraph& graph, double radius, double scale, int threads,
+                            ScratchPool& pool)
 {
     const auto& pos = graph.mesh().positions;
     const std::size_t n = graph.n_vertices();
     const double r2 = radius * radius;
     const double area = std::numbers::pi * r2;
-    std::vector<double> k(n);
+    std::vector<T> k(n);
     for_vertices(n, threads, pool, [&](std::uint32_t v0, Scratch& s) {
         const Vec3 o = pos[v0];
         std::array<double, 6> t{};  // xx, xy, xz, yy, yz, zz
@@ -528,7 +675,7 @@ std::vector<double> curvature(const EdgeGraph& graph, double radius, double scal
         for (double& x : t) {
             x /= area;
         }
-        k[v0] = scale * two_largest_magnitudes(t) / 2;
+        k[v0] = static_cast<T>(scale * two_largest_magnitudes(t) / 2);
     });
     return k;
 }
@@ -538,75 +685,19 @@ std::vector<double> curvature(const EdgeGraph& graph, double radius, double scal
 std::vector<double> curvature(const EdgeGraph& graph, double radius, double scale, int threads)
 {
     ScratchPool pool(graph.n_vertices());
-    return curvature(graph, radius, scale, threads, pool);
+    return curvature_of<double>(graph, radius, scale, threads, pool);
 }
 
 double face_matched_value(const TriangleMesh& other, std::uint32_t face, const Vec3& p,
                           std::span<const double> values)
 {
-    const Face& f = other.faces[face];
-    const Vec3& x1 = other.positions[f[0]];
-    const Vec3& x2 = other.positions[f[1]];
-    const Vec3& x3 = other.positions[f[2]];
-    const double c1 = values[f[0]], c2 = values[f[1]], c3 = values[f[2]];
-    const double t1 = norm(x1 - p), t2 = norm(x2 - p), t3 = norm(x3 - p);
-    // p at a corner: that corner's value, the limit of the weights below (and exact, so that a
-    // mesh against itself reads its own values).
-    if (t1 == 0) {
-        return c1;
-    }
-    if (t2 == 0) {
-        return c2;
-    }
-    if (t3 == 0) {
-        return c3;
-    }
-    const double l1 = norm(x3 - x2), l2 = norm(x1 - x3), l3 = norm(x1 - x2);
-    auto heron = [](double a, double b, double c) {
-        const double s = (a + b + c) / 2;
-        const double q = s * (s - a) * (s - b) * (s - c);
-        return q > 0 ? std::sqrt(q) : 0.0;
-    };
-    const double a1 = heron(l1, t2, t3), a2 = heron(l2, t3, t1), a3 = heron(l3, t1, t2);
-    const double sum = a1 + a2 + a3;
-    return sum > 0 ? (a1 * c1 + a2 * c2 + a3 * c3) / sum : (c1 + c2 + c3) / 3;
+    return face_matched_value_of(other, face, p, values);
 }
 
 double matched_value(const MeshAdjacency& other, std::uint32_t face, std::uint8_t corners,
                      const Vec3& p, std::span<const double> values)
 {
-    const TriangleMesh& mesh = other.mesh();
-    const Face& f = mesh.faces[face];
-    const int zeros = 3 - std::popcount(static_cast<unsigned>(corners & 7u));
-    if (zeros == 0 || zeros == 3) {
-        return face_matched_value(mesh, face, p, values);
-    }
-    // q on an edge or at a vertex: the faces that share it, averaged (see the header).
-    std::uint32_t a = 0, b = 0;  // the corners of nonzero weight (a == b at a vertex)
-    bool first = true;
-    for (int k = 0; k < 3; ++k) {
-        if ((corners >> k & 1u) != 0) {
-            (first ? a : b) = f[k];
-            if (first) {
-                b = f[k];
-            }
-            first = false;
-        }
-    }
-    if (zeros == 2 && mesh.positions[a] == p) {
-        return values[a];
-    }
-    double sum = 0;
-    int n = 0;
-    for (std::uint32_t g : other.faces_of(a)) {
-        const Face& t = mesh.faces[g];
-        if (other.face_collapsed(g) || (t[0] != b && t[1] != b && t[2] != b)) {
-            continue;
-        }
-        sum += face_matched_value(mesh, g, p, values);
-        ++n;
-    }
-    return n > 0 ? sum / n : face_matched_value(mesh, face, p, values);
+    return matched_value_of(other, face, corners, p, values);
 }
 
 namespace {
@@ -621,17 +712,23 @@ Direction one_direction(const Comparison& cmp, bool reversed, const Matches& mat
     const TriangleMesh& pivot = reversed ? cmp.other() : cmp.base();
     const double side = largest_side(pivot);
     const Pivot d{pivot, pivot_graph, other_adjacency, matches};
-    std::vector<double> local(pivot.n_vertices(), 0.0);
     const int n = settings.scales;
+    // The curvatures of every scale (floats: the statistics need them together), then one walk
+    // per vertex for all scales.
+    std::vector<std::vector<float>> kp(n), matched(n);
+    std::vector<double> windows(n);
     for (int s = 0; s < n; ++s) {
         // Both meshes' curvature at the radius of the pivot's scale, in units of its side L.
         const double r = (settings.base_radius + s * settings.radius_step) * side;
-        const std::vector<double> kp = curvature(pivot_graph, r, side, threads, pool);
-        const std::vector<double> matched =
-            matched_values(d, curvature(other_graph, r, side, threads, pool), threads);
-        add_windows(d, kp, matched, settings.window_factor * r, pool, threads, local);
-        progress.check(from + (to - from) * (s + 1.0) / n, "msdm2: windows");
+        kp[s] = curvature_of<float>(pivot_graph, r, side, threads, pool);
+        matched[s] =
+            matched_values(d, curvature_of<float>(other_graph, r, side, threads, pool), threads);
+        windows[s] = settings.window_factor * r;
+        progress.check(from + (to - from) * 0.3 * (s + 1.0) / n, "msdm2: curvature");
     }
+    std::vector<double> local(pivot.n_vertices(), 0.0);
+    add_windows(d, kp, matched, windows, pool, threads, local);
+    progress.check(to, "msdm2: windows");
     return finish(std::move(local), pivot_adjacency, n, settings.pooling_exponent);
 }
 
