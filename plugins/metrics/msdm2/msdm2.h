@@ -107,19 +107,20 @@ double face_matched_value(const TriangleMesh& other, std::uint32_t face, const V
                           std::span<const double> values);
 
 //! \brief K'(p) of the header: face_matched_value on `face` when the closest point q is inside it
-//! (`corners`, the bitmask of the corners with nonzero barycentric weight, is 7); when q is on an edge or at a vertex, the mean of face_matched_value over the
-//! faces sharing that edge or vertex (collapsed ones left out), so that the value does not
-//! depend on which of them the closest-point query returned (the reference takes whichever its
-//! AABB tree met first, which makes its map noisy where q is a vertex: a vertex displaced along
-//! its normal). A vertex p that is exactly at q's vertex reads that vertex's value.
-//! \param other the adjacency of the mesh the pair is on.
+//! (`corners`, the bitmask of the corners with nonzero barycentric weight, is 7); when q is on an
+//! edge or at a vertex, the mean of face_matched_value over the faces sharing that edge or vertex
+//! (collapsed ones left out), so that the value does not depend on which of them the closest-point
+//! query returned (the reference takes whichever its AABB tree met first, which makes its map noisy
+//! where q is a vertex: a vertex displaced along its normal). A vertex p that is exactly at q's
+//! vertex reads that vertex's value. \param other the adjacency of the mesh the pair is on.
 double matched_value(const MeshAdjacency& other, std::uint32_t face, std::uint8_t corners,
                      const Vec3& p, std::span<const double> values);
 
 //! The result of one direction.
 struct Direction
 {
-    //! local(p) per pivot vertex, in [0, 1]; NaN for an unreferenced vertex (no face uses it).
+    //! local(p) per pivot vertex, >= 0 (0: identical windows; mostly below 1, the structure term
+    //! passes 1 where the two curvatures are anti-correlated); NaN for an unreferenced vertex.
     std::vector<double> local;
     //! MSDM2(P, O): the pooled value over the vertices with a finite local value (NaN if none).
     double global = std::numeric_limits<double>::quiet_NaN();

@@ -183,7 +183,8 @@ void register_components(Registrar& r)
              "three radii, OTHER's curvature read at each vertex's closest point, Gaussian-"
              "weighted curvature mean, contrast and structure differences over windows of five "
              "times the radius, averaged over the scales and pooled with exponent 3. Field "
-             "msdm2: the local distortion of BASE against OTHER, in [0, 1] (0: identical); "
+             "msdm2: the local distortion of BASE against OTHER (0: identical; mostly below 1, the "
+             "structure term passes 1 where the curvatures are anti-correlated); "
              "scalars base_to_other, other_to_base and symmetric (their mean). Unreferenced "
              "vertices are NaN.",
          .version = "1.0",
