@@ -3,12 +3,15 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <mutex>
-#include <bit>
 #include <numbers>
+#include <span>
 #include <string>
+#include <vector>
 
 #include "meshdiff/errors.h"
 #include "meshdiff/parallel.h"
@@ -20,8 +23,7 @@ namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
-// Per-thread working memory of the ball walks: visit marks (one per vertex, reset by bumping the
-// stamp), the walk's stack and the window's samples. One per concurrent chunk, reused.
+// One sample of a window at one scale: the curvature and Gaussian weight on each side.
 struct Sample
 {
     double c1, w1, c2, w2;
@@ -45,6 +47,9 @@ struct Crossing
     double ratio, d1, d2;
 };
 
+// Per-thread working memory of the ball walks: visit marks (one per vertex, reset by bumping the
+// stamp), the walk's stack and the window's samples. One per concurrent chunk, reused, so that
+// no walk allocates once the buffers have grown.
 struct Scratch
 {
     std::vector<std::uint32_t> mark;
@@ -202,7 +207,7 @@ bool clip_window(const Vec3& po, const Vec3& vec, double a, double r2, double& r
         ratio = 1;
         return true;
     }
-    double t = (-b + std::sqrt(delta)) / (2 * a);
+    const double t = (-b + std::sqrt(delta)) / (2 * a);
     if (t < 0) {
         ratio = 1;
         return true;
@@ -229,6 +234,16 @@ struct Matches
     std::vector<Vec3> nearest;
     std::vector<std::uint32_t> face_corners;
     static constexpr std::uint32_t face_mask = (1u << 29) - 1;
+
+    void set(std::size_t v, const ClosestPoint& c, const TriangleMesh& other)
+    {
+        std::uint32_t corners = 0;
+        for (int k = 0; k < 3; ++k) {
+            corners |= c.bary[k] != 0 ? 1u << k : 0u;
+        }
+        nearest[v] = c.point(other);
+        face_corners[v] = c.face | corners << 29;
+    }
 };
 
 Matches compact(const TriangleMesh& other, std::span<const ClosestPoint> pairs, int threads)
@@ -238,13 +253,7 @@ Matches compact(const TriangleMesh& other, std::span<const ClosestPoint> pairs, 
     m.face_corners.resize(pairs.size());
     parallel_for(pairs.size(), threads, [&](std::size_t b, std::size_t e) {
         for (std::size_t v = b; v < e; ++v) {
-            const ClosestPoint& c = pairs[v];
-            std::uint32_t corners = 0;
-            for (int k = 0; k < 3; ++k) {
-                corners |= c.bary[k] != 0 ? 1u << k : 0u;
-            }
-            m.nearest[v] = c.point(other);
-            m.face_corners[v] = c.face | corners << 29;
+            m.set(v, pairs[v], other);
         }
     });
     return m;
@@ -273,12 +282,7 @@ Matches match(const Comparison& cmp, bool reversed, int threads, Progress& progr
             // near), as the Comparison's pairs, so the matches do not depend on the chunks.
             const ClosestPoint c = tree.closest_from(pivot.positions[v], hint);
             hint = c.face;
-            std::uint32_t corners = 0;
-            for (int k = 0; k < 3; ++k) {
-                corners |= c.bary[k] != 0 ? 1u << k : 0u;
-            }
-            m.nearest[v] = c.point(other);
-            m.face_corners[v] = c.face | corners << 29;
+            m.set(v, c, other);
         }
     });
     return m;
