@@ -70,9 +70,11 @@ public:
         c.plot_rank = 50;
         c.figures = {"msdm2"};
         c.cached_keys = {adjacency_cache_key()};
-        // Both edge graphs (about 12 bytes per face each), the curvature and matched values of
-        // one scale, the local maps, the closest points and one visit mark per vertex and thread.
-        c.temporary_bytes_per_face = 50;
+        // Beyond the shared pairs and adjacencies: both edge graphs (about 13 bytes per face
+        // each), the matches of both directions (14), OTHER's closest-point tree while its
+        // matches are made (about 19), the per-scale curvatures and the local map (about 10);
+        // 37 MB on the 269k + 269k-face igea pair.
+        c.temporary_bytes_per_face = 70;
         return c;
     }
 
