@@ -227,8 +227,12 @@ CompareOutput compare_meshes(Registry& reg, TriangleMesh base, const TriangleMes
     // are checked here too, before the spatial index that overflowed on 1e39 is built.
     check_mesh(base, s.base.empty() ? "BASE" : s.base);
     check_mesh(other, s.other.empty() ? "OTHER" : s.other);
-    const std::vector<Planned> plan =
-        plan_metrics(reg, selected_metrics(reg, s.metrics), s.overrides);
+    std::vector<Planned> plan = plan_metrics(reg, selected_metrics(reg, s.metrics), s.overrides);
+    if (s.metrics.empty()) {
+        // "Every metric" is every metric that does not ask to be named (an expensive one beyond
+        // the paper, such as MSDM2).
+        std::erase_if(plan, [](const Planned& p) { return !p.declared.run_by_default; });
+    }
     CompareOutput out;
     Report& report = out.report;
     report.tool_version = std::string(version());

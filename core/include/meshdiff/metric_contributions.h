@@ -74,6 +74,10 @@ struct MetricContributions
     //! Whether an interactive front end runs the metric when the user named none: cheap and
     //! telling on first sight (metric.distance); the GUI's first comparison runs these.
     bool interactive_default = false;
+    //! Whether a run that names no metric (`compare` without --metrics, a study without
+    //! "metrics") includes it. False for a metric too slow to add to every run unasked
+    //! (metric.msdm2); it still runs when named.
+    bool run_by_default = true;
 };
 
 }  // namespace meshdiff

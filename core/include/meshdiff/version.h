@@ -11,7 +11,8 @@
 //! plugin built against another value is refused at load time. 2: ClosestPoint without its point.
 //! 3: ReadInput::threads. 4: Metric::contributions. 5: comparison pairs passed as
 //! std::span<const ClosestPoint> (no allocator in the ABI); MeshAdjacency. 6: the SDK:
-//! Simplifier::target_support, Registrar::add<T>, Registry folders with their sources.
+//! Simplifier::target_support, Registrar::add<T>, Registry folders with their sources,
+//! MetricContributions::run_by_default.
 #define MESHDIFF_API_VERSION 6u
 
 namespace meshdiff {

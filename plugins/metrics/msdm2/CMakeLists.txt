@@ -1,2 +1,2 @@
 # SPDX-License-Identifier: MIT
-meshdiff_add_plugin(metric msdm2 ALGO_SOURCES msdm2.cpp PLUGIN_SOURCES plugin.cpp)
+meshdiff_add_plugin(msdm2 metric SOURCES plugin.cpp ALGO_SOURCES msdm2.cpp)

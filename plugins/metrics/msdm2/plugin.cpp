@@ -2,9 +2,13 @@
 // Adapter: registers metric.msdm2. Uses core's public headers only (meshdiff/...), as a plugin
 // written out of tree would.
 #include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
 #include <string>
 #include <utility>
 
+#include "meshdiff/comparison.h"
 #include "meshdiff/mesh_adjacency.h"
 #include "meshdiff/plugin.h"
 #include "msdm2.h"
@@ -27,6 +31,24 @@ msdm2::Settings settings_from(const ParamSet& params)
     s.window_factor = params.get<double>("window_factor");
     s.pooling_exponent = params.get<double>("pooling_exponent");
     return s;
+}
+
+// What a run with both directions leaves for the reverse run of `--both-directions` (OTHER as
+// BASE): its pivot's local map and the two global values, so that the second run reads the
+// first's passes instead of computing them again (issue 22). Taken once, then empty.
+struct Handoff
+{
+    mutable std::mutex mutex;
+    mutable std::optional<msdm2::Result> result;
+};
+
+std::string handoff_key(const ParamSet& params)
+{
+    std::string key = "metric.msdm2.handoff";
+    for (const auto& [k, v] : params.values()) {
+        key += ";" + k + "=" + format_param(v);
+    }
+    return key;
 }
 
 // Boundary, non-manifold and unreferenced counts of one mesh (core's marks), as the curvature
@@ -75,6 +97,9 @@ public:
         // matches are made (about 19), the per-scale curvatures and the local map (about 10);
         // 37 MB on the 269k + 269k-face igea pair.
         c.temporary_bytes_per_face = 70;
+        // About 1.8 s for a 269k + 269k-face pair on 2 cores, more than every other metric
+        // together: it runs when named (--metrics msdm2), not in every compare.
+        c.run_by_default = false;
         return c;
     }
 
@@ -84,7 +109,37 @@ public:
         check_mesh(cmp.base(), "BASE");
         check_mesh(cmp.other(), "OTHER");
         const bool both = both_directions(params);
-        msdm2::Result m = msdm2::compute(cmp, settings_from(params), both, progress);
+        msdm2::Result m;
+        const std::string key = handoff_key(params);
+        auto handoff = [&](const TriangleMesh& pivot) {
+            return cmp.cached<Handoff>(pivot, key, [] { return std::make_shared<Handoff>(); });
+        };
+        std::optional<msdm2::Result> earlier;
+        if (both) {
+            const auto mine = handoff(cmp.base());
+            const std::lock_guard lock(mine->mutex);
+            earlier.swap(mine->result);
+        }
+        if (earlier) {
+            m = std::move(*earlier);
+            progress.check(1.0, "MSDM2 (from the forward run)");
+        } else {
+            m = msdm2::compute(cmp, settings_from(params), both, progress);
+            if (both && m.other_to_base) {
+                // The reverse run's BASE-to-OTHER is this run's OTHER-to-BASE: hand it over with
+                // its map (moved: this run reports only BASE's map).
+                msdm2::Result swapped;
+                swapped.base_to_other = std::move(*m.other_to_base);
+                swapped.other_to_base =
+                    msdm2::Direction{{}, m.base_to_other.global, m.base_to_other.undefined};
+                swapped.symmetric = m.symmetric;
+                m.other_to_base = msdm2::Direction{
+                    {}, swapped.base_to_other.global, swapped.base_to_other.undefined};
+                const auto theirs = handoff(cmp.other());
+                const std::lock_guard lock(theirs->mutex);
+                theirs->result = std::move(swapped);
+            }
+        }
         MetricResult r;
         r.scalars.emplace_back("base_to_other", m.base_to_other.global);
         if (m.other_to_base) {

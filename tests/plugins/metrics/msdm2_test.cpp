@@ -371,3 +371,34 @@ TEST(Msdm2, PluginReportsTheThreeValuesAndTheField)
     }
     EXPECT_EQ(metric.contributions(params).quality[0].path, "base_to_other");
 }
+
+// --both-directions: the reverse run (OTHER as BASE, on the Comparison's reversed view) reads the
+// forward run's passes: the same numbers swapped and OTHER's map, without computing again (its
+// progress sees only the final report).
+TEST(Msdm2, TheReverseRunReusesTheForwardPasses)
+{
+    Registry registry;
+    registry.load_directory(test::plugin_dir());
+    const ComponentInfo& info = registry.find(ComponentKind::Metric, "msdm2");
+    const Metric& metric = registry.metric(info);
+    const TriangleMesh a = shapes::icosphere(1.0, 3);
+    const TriangleMesh b = normal_noise(a, 0.005);
+    const Comparison cmp(b, a);
+    const ParamSet params(info.params);
+    const MetricResult forward = metric.compute(cmp, params, Progress::none());
+    int reports = 0;
+    Progress counting([&](double, std::string_view) { return ++reports > 0; });
+    const MetricResult reverse = metric.compute(cmp.reversed(), params, counting);
+    EXPECT_EQ(reports, 1);
+    EXPECT_EQ(test::scalar_of(reverse, "base_to_other"), test::scalar_of(forward, "other_to_base"));
+    EXPECT_EQ(test::scalar_of(reverse, "other_to_base"), test::scalar_of(forward, "base_to_other"));
+    EXPECT_EQ(test::scalar_of(reverse, "symmetric"), test::scalar_of(forward, "symmetric"));
+    // OTHER's map as a fresh computation with the roles swapped gives it.
+    const Comparison swapped(a, b);
+    EXPECT_EQ(test::field_of(reverse, "field")->field.values,
+              msdm2::compute(swapped, {}, false).base_to_other.local);
+    // Taken once: a second reverse run computes again, with the same result.
+    const MetricResult again = metric.compute(cmp.reversed(), params, Progress::none());
+    EXPECT_EQ(test::field_of(again, "field")->field.values,
+              test::field_of(reverse, "field")->field.values);
+}
