@@ -83,7 +83,11 @@ foreach(target ${MESHDIFF_ALL_PLUGINS})
     ENVIRONMENT "MESHDIFF_PLUGIN_PATH=;MESHDIFF_USER_PLUGIN_DIR=")
 endforeach()
 
-# The SDK from an install tree: out-of-tree examples, check-plugin, new-plugin (tests/sdk).
-add_test(NAME sdk.install_build_and_use_out_of_tree_plugins
-  COMMAND bash ${CMAKE_SOURCE_DIR}/tests/sdk/sdk_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
-set_tests_properties(sdk.install_build_and_use_out_of_tree_plugins PROPERTIES TIMEOUT 900)
+# The SDK from an install tree: out-of-tree examples, check-plugin, new-plugin (tests/sdk). Not in
+# the sanitizer build: plugins and tests built out of tree without -fsanitize cannot run against
+# an instrumented engine (the ASan runtime must come first), and the Release suite covers it.
+if(NOT MESHDIFF_SANITIZE)
+  add_test(NAME sdk.install_build_and_use_out_of_tree_plugins
+    COMMAND bash ${CMAKE_SOURCE_DIR}/tests/sdk/sdk_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+  set_tests_properties(sdk.install_build_and_use_out_of_tree_plugins PROPERTIES TIMEOUT 900)
+endif()

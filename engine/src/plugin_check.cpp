@@ -62,13 +62,15 @@ bool same_value(double a, double b)
 
 void check_progress_and_cancel(Recorder& rec, const std::function<void(Progress&)>& run)
 {
-    double last = -1;
+    double last = -1, first = -1;
     std::size_t reports = 0;
     double full_seconds = 0;
     bool ran = false;
     rec.check("progress reaches 100 % on the large input", [&] {
         Progress progress([&](double fraction, std::string_view) {
-            ++reports;
+            if (reports++ == 0) {
+                first = fraction;
+            }
             last = std::max(last, fraction);
             return true;
         });
@@ -78,8 +80,11 @@ void check_progress_and_cancel(Recorder& rec, const std::function<void(Progress&
         ran = true;
         char buf[96];
         if (reports == 0) {
-            std::snprintf(buf, sizeof buf, "no progress reported in %.2f s", full_seconds);
-            return full_seconds > 0.1 ? bad(buf) : ok(std::string(buf) + " (under 0.1 s)");
+            std::snprintf(buf, sizeof buf,
+                          "no progress reported in %.2f s (at least a final "
+                          "100 %% is due)",
+                          full_seconds);
+            return bad(buf);
         }
         if (last < 0.999) {
             std::snprintf(buf, sizeof buf, "the last report said %.1f %%, not 100 %%", 100 * last);
@@ -95,17 +100,20 @@ void check_progress_and_cancel(Recorder& rec, const std::function<void(Progress&
         if (full_seconds <= 0.1) {
             return skip("the full run takes under 0.1 s");
         }
+        // Asked to stop at its first report, the component must end in Cancelled; and that
+        // first report must come early by its own account (below half of the work), else
+        // stopping there saves nothing. Judged on the component's reports, not on timings.
         Progress stop([](double, std::string_view) { return false; });
         const auto start = std::chrono::steady_clock::now();
         try {
             run(stop);
         } catch (const Cancelled&) {
-            const double s = seconds_since(start);
-            char buf[128];
-            std::snprintf(buf, sizeof buf, "stopped after %.3f s of a %.2f s run", s, full_seconds);
-            // Asked to stop at its first report, a component that checks now and then stops
-            // long before the end; one that only reports at the end does not.
-            return s <= 0.05 + 0.75 * full_seconds ? ok(buf) : bad(buf);
+            char buf[160];
+            std::snprintf(buf, sizeof buf,
+                          "stopped after %.3f s of a %.2f s run; first report at %.1f %%",
+                          seconds_since(start), full_seconds, 100 * first);
+            return first < 0.5 ? ok(buf)
+                               : bad(std::string(buf) + ": it reports too late to be stopped");
         }
         char buf[128];
         std::snprintf(buf, sizeof buf,

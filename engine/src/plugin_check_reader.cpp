@@ -16,6 +16,7 @@
 #include "meshdiff/errors.h"
 #include "meshdiff/mesh_io.h"
 #include "meshdiff/reader.h"
+#include "meshdiff/warnings.h"
 #include "plugin_check_detail.h"
 
 namespace meshdiff::engine::check {
@@ -130,8 +131,12 @@ std::string run_corpus(const Reader& reader, const ComponentInfo& info, const Pa
         ::close(fds[0]);
         // A reader that allocates what a header claims ends in bad_alloc here, not in the OOM
         // killer: 4 GiB of address space is plenty for the kit's files.
+#ifndef __SANITIZE_ADDRESS__  // AddressSanitizer's shadow memory alone is far larger
         rlimit lim{std::uint64_t{4} << 30, std::uint64_t{4} << 30};
         ::setrlimit(RLIMIT_AS, &lim);
+#endif
+        // The variants' warnings ("ignored a header line") are expected: not on the terminal.
+        set_warning_handler([](const std::string&) {});
         auto say = [&](const std::string& line) {
             const std::string l = line + "\n";
             (void)!::write(fds[1], l.data(), l.size());

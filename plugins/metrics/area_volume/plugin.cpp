@@ -26,10 +26,12 @@ public:
         return c;
     }
 
-    MetricResult compute(const Comparison& cmp, const ParamSet&, Progress&) const override
+    MetricResult compute(const Comparison& cmp, const ParamSet&, Progress& progress) const override
     {
         const auto b = area_volume::measure(cmp.base());
+        progress.check(0.5, "area and volume");
         const auto o = &cmp.base() == &cmp.other() ? b : area_volume::measure(cmp.other());
+        progress.check(1.0, "area and volume");
         MetricResult r;
         auto change = [&](const std::string& key, double x, double y) {
             r.scalars.emplace_back(key + ".base", x);

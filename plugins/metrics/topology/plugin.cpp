@@ -66,16 +66,18 @@ public:
         return c;
     }
 
-    MetricResult compute(const Comparison& cmp, const ParamSet&, Progress&) const override
+    MetricResult compute(const Comparison& cmp, const ParamSet&, Progress& progress) const override
     {
         MetricResult r;
         const auto base = topology::count_topology(cmp.base(), cmp.threads());
+        progress.check(0.5, "topology");
         add_counts(r, "base", base);
         // A mesh against itself (`info`, summaries) is counted once.
         add_counts(r, "other",
                    &cmp.base() == &cmp.other()
                        ? base
                        : topology::count_topology(cmp.other(), cmp.threads()));
+        progress.check(1.0, "topology");
         return r;
     }
 };

@@ -10,9 +10,11 @@ using namespace meshdiff;
 class OffReader final : public Reader
 {
 public:
-    TriangleMesh read(const ReadInput& input, const ParamSet&, Progress&) const override
+    TriangleMesh read(const ReadInput& input, const ParamSet&, Progress& progress) const override
     {
-        return off::read_off(input);
+        TriangleMesh mesh = off::read_off(input);
+        progress.check(1.0, "reading OFF");  // the contract kit's "progress reaches 100 %"
+        return mesh;
     }
 };
 
