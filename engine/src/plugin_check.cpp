@@ -60,6 +60,20 @@ bool same_value(double a, double b)
     return (std::isnan(a) && std::isnan(b)) || a == b;
 }
 
+bool same_mesh(const TriangleMesh& a, const TriangleMesh& b)
+{
+    if (a.faces != b.faces || a.positions.size() != b.positions.size()) {
+        return false;
+    }
+    for (std::size_t i = 0; i < a.positions.size(); ++i) {
+        const Vec3 &p = a.positions[i], &q = b.positions[i];
+        if (!(same_value(p.x, q.x) && same_value(p.y, q.y) && same_value(p.z, q.z))) {
+            return false;
+        }
+    }
+    return true;
+}
+
 void check_progress_and_cancel(Recorder& rec, const std::function<void(Progress&)>& run)
 {
     double last = -1, first = -1;

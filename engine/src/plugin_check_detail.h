@@ -61,6 +61,8 @@ std::vector<int> kit_thread_counts();
 
 //! NaN equals NaN: results are compared value by value.
 bool same_value(double a, double b);
+//! The same faces and, value by value, the same positions.
+bool same_mesh(const TriangleMesh& a, const TriangleMesh& b);
 
 //! Seconds since `start`.
 inline double seconds_since(std::chrono::steady_clock::time_point start)

@@ -262,11 +262,7 @@ void check_reader(Registry& reg, const ComponentInfo& info, const PluginCheckOpt
                 check_mesh(m, name);
                 if (t == 1) {
                     first = std::move(m);
-                } else if (m.faces != first.faces || m.positions.size() != first.positions.size() ||
-                           !std::equal(m.positions.begin(), m.positions.end(),
-                                       first.positions.begin(), [](const Vec3& a, const Vec3& b) {
-                                           return a.x == b.x && a.y == b.y && a.z == b.z;
-                                       })) {
+                } else if (!same_mesh(m, first)) {
                     return bad(name + ": another mesh at " + std::to_string(t) + " threads");
                 }
             }

@@ -81,18 +81,15 @@ double vertex_distance(const TriangleMesh& from, const TriangleMesh& to)
     return d;
 }
 
-bool same_mesh(const TriangleMesh& a, const TriangleMesh& b)
+// A target kind the method does not declare: the engine must refuse it.
+Verdict refusal(const TargetSupport& support, const SimplifyTarget& target)
 {
-    if (a.faces != b.faces || a.positions.size() != b.positions.size()) {
-        return false;
+    try {
+        check_target_supported(support, target);
+    } catch (const ParamError& e) {
+        return ok(std::string("refused by the engine: ") + e.what());
     }
-    for (std::size_t i = 0; i < a.positions.size(); ++i) {
-        const Vec3 &p = a.positions[i], &q = b.positions[i];
-        if (!(same_value(p.x, q.x) && same_value(p.y, q.y) && same_value(p.z, q.z))) {
-            return false;
-        }
-    }
-    return true;
+    return bad("declared unsupported, yet not refused");
 }
 
 }  // namespace
@@ -135,12 +132,7 @@ void check_simplifier(Registry& reg, const ComponentInfo& info, const PluginChec
         const SimplifyTarget t{kind, value};
         rec.check(std::string("target ") + label + " honoured or refused", [&, t] {
             if (!support.faces) {
-                try {
-                    check_target_supported(support, t);
-                } catch (const ParamError& e) {
-                    return ok(std::string("refused by the engine: ") + e.what());
-                }
-                return bad("declared unsupported, yet not refused");
+                return refusal(support, t);
             }
             const SimplifyResult r = run(input, t, Progress::none());
             if (const std::string p = output_problem(input, r); !p.empty()) {
@@ -166,12 +158,7 @@ void check_simplifier(Registry& reg, const ComponentInfo& info, const PluginChec
     rec.check("max-error target honoured or refused", [&] {
         const SimplifyTarget tiny{SimplifyTarget::Kind::MaxError, 1e-7 * diag};
         if (support.max_error == TargetSupport::ErrorBound::Unsupported) {
-            try {
-                check_target_supported(support, tiny);
-            } catch (const ParamError& e) {
-                return ok(std::string("refused by the engine: ") + e.what());
-            }
-            return bad("declared unsupported, yet not refused");
+            return refusal(support, tiny);
         }
         // A bound far below every collapse's error keeps the mesh: a method that ignores the
         // bound simplifies anyway.
