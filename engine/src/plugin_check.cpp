@@ -76,6 +76,13 @@ bool same_mesh(const TriangleMesh& a, const TriangleMesh& b)
 
 void check_progress_and_cancel(Recorder& rec, const std::function<void(Progress&)>& run)
 {
+    // "Runs longer than about 0.1 s" means in a Release build: AddressSanitizer's build runs
+    // the same work 5-10 times slower, and the same components must be judged.
+#ifdef __SANITIZE_ADDRESS__
+    constexpr double slow_seconds = 1.0;
+#else
+    constexpr double slow_seconds = 0.1;
+#endif
     double last = -1, first = -1;
     std::size_t reports = 0;
     double full_seconds = 0;
@@ -111,8 +118,9 @@ void check_progress_and_cancel(Recorder& rec, const std::function<void(Progress&
         if (!ran) {
             return skip("the full run failed");
         }
-        if (full_seconds <= 0.1) {
-            return skip("the full run takes under 0.1 s");
+        if (full_seconds <= slow_seconds) {
+            return skip("the full run takes under " + std::to_string(slow_seconds).substr(0, 3) +
+                        " s");
         }
         // Asked to stop at its first report, the component must end in Cancelled; and that
         // first report must come early by its own account (below half of the work), else
