@@ -2,7 +2,7 @@
 // `meshdiff new-plugin KIND NAME [--dir D]`: a plugin folder that builds as it is against an
 // installed meshdiff: CMakeLists.txt (find_package(meshdiff)), plugin.cpp, the algorithm as
 // NAME.h/.cpp and NAME_test.cpp (its own tests and the contract kit). The files are the
-// templates of apps/cli/templates/, compiled into the CLI (plugin_templates.cpp, generated).
+// templates of sdk/templates/, compiled into the CLI (plugin_templates.cpp, generated).
 #include <algorithm>
 #include <cctype>
 #include <filesystem>

@@ -30,13 +30,6 @@ std::vector<const ComponentInfo*> selected_metrics(const Registry& reg,
                                                    const std::vector<std::string>& names)
 {
     std::vector<const ComponentInfo*> out;
-    if (names.empty()) {
-        out = reg.components(ComponentKind::Metric);
-        if (out.empty()) {
-            throw Error("no metric plugin is loaded");
-        }
-        return out;
-    }
     for (const auto& n : names) {
         const ComponentInfo* info = &reg.find(ComponentKind::Metric, n);
         if (std::find(out.begin(), out.end(), info) == out.end()) {
@@ -227,12 +220,10 @@ CompareOutput compare_meshes(Registry& reg, TriangleMesh base, const TriangleMes
     // are checked here too, before the spatial index that overflowed on 1e39 is built.
     check_mesh(base, s.base.empty() ? "BASE" : s.base);
     check_mesh(other, s.other.empty() ? "OTHER" : s.other);
-    std::vector<Planned> plan = plan_metrics(reg, selected_metrics(reg, s.metrics), s.overrides);
-    if (s.metrics.empty()) {
-        // "Every metric" is every metric that does not ask to be named (an expensive one beyond
-        // the paper, such as MSDM2).
-        std::erase_if(plan, [](const Planned& p) { return !p.declared.run_by_default; });
-    }
+    const std::vector<Planned> plan = plan_metrics(
+        reg,
+        selected_metrics(reg, s.metrics.empty() ? default_metrics(reg, s.overrides) : s.metrics),
+        s.overrides);
     CompareOutput out;
     Report& report = out.report;
     report.tool_version = std::string(version());
@@ -285,6 +276,22 @@ void declare_contributions(Registry& reg, Report& report, const ParamOverrides& 
             }
         }
     }
+}
+
+std::vector<std::string> default_metrics(Registry& reg, const ParamOverrides& overrides)
+{
+    std::vector<std::string> out;
+    for (const Planned& p : plan_metrics(reg, reg.components(ComponentKind::Metric), overrides)) {
+        if (p.declared.run_by_default) {
+            out.push_back(p.info->id);
+        }
+    }
+    if (out.empty()) {
+        throw Error(reg.components(ComponentKind::Metric).empty()
+                        ? "no metric plugin is loaded"
+                        : "every loaded metric runs only when named (give --metrics)");
+    }
+    return out;
 }
 
 std::vector<std::string> interactive_default_metrics(Registry& reg, const ParamOverrides& overrides)

@@ -147,23 +147,16 @@ void check_progress_and_cancel(Recorder& rec, const std::function<void(Progress&
 
 namespace {
 
-// Checks beyond validate_info (which the registry ran): what a reader of the help or a widget
-// needs from each parameter.
+// Checks beyond validate_info (which the registry ran, with every ParamSpec's range and
+// default): what a widget needs from each parameter.
 Verdict param_problems(const ComponentInfo& info)
 {
     for (const ParamSpec& p : info.params) {
         if (p.type == ParamType::Choice && p.choices.size() < 2) {
             return bad("parameter " + p.key + ": a choice needs at least two choices");
         }
-        if (p.min && p.max && *p.min > *p.max) {
-            return bad("parameter " + p.key + ": min > max");
-        }
-        if (p.type == ParamType::Double && p.min && p.max &&
-            !(std::isfinite(*p.min) && std::isfinite(*p.max))) {
-            return bad("parameter " + p.key + ": range not finite");
-        }
-        if (p.help.size() < 8) {
-            return bad("parameter " + p.key + ": help '" + p.help + "' says nothing");
+        if ((p.min && !std::isfinite(*p.min)) || (p.max && !std::isfinite(*p.max))) {
+            return bad("parameter " + p.key + ": range not finite (a slider needs both ends)");
         }
     }
     try {

@@ -97,10 +97,8 @@ void check_mapping(Registry& reg, const ComponentInfo& info, const PluginCheckOp
             !std::isfinite(out.range.hi)) {
             return bad("range not finite or lo > hi");
         }
-        for (const std::vector<float>* v : {&out.reveal}) {
-            if (!v->empty() && v->size() != n) {
-                return bad("reveal has " + std::to_string(v->size()) + " values");
-            }
+        if (!out.reveal.empty() && out.reveal.size() != n) {
+            return bad("reveal has " + std::to_string(out.reveal.size()) + " values");
         }
         if (!out.blend_target.empty() && out.blend_target.size() != n) {
             return bad("blend_target has " + std::to_string(out.blend_target.size()) + " points");

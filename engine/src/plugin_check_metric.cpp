@@ -96,29 +96,6 @@ bool per_mesh_key(const std::string& key)
     return false;
 }
 
-// Whether a column path resolves in a metric's report: a Stats entry, one of its numbers, a
-// scalar, or an interval (<path>.lower and <path>.upper).
-bool resolves(const MetricReport& m, const std::string& path)
-{
-    static const std::set<std::string> stat_names{"mean",  "max",      "min",
-                                                  "rms",   "stddev",   "median",
-                                                  "p95",   "p99",      "area_weighted_mean",
-                                                  "count", "overflow", "nonfinite"};
-    if (m.find_stats(path)) {
-        return true;
-    }
-    auto scalar = [&](const std::string& p) {
-        return std::any_of(m.scalars.begin(), m.scalars.end(),
-                           [&](const auto& s) { return s.first == p; });
-    };
-    if (scalar(path) || (scalar(path + ".lower") && scalar(path + ".upper"))) {
-        return true;
-    }
-    const auto dot = path.rfind('.');
-    return dot != std::string::npos && stat_names.count(path.substr(dot + 1)) &&
-           m.find_stats(path.substr(0, dot));
-}
-
 }  // namespace
 
 void check_metric(Registry& reg, const ComponentInfo& info, const PluginCheckOptions& options,
@@ -313,14 +290,14 @@ void check_metric(Registry& reg, const ComponentInfo& info, const PluginCheckOpt
         for (const auto* list :
              {&declared.summary, &declared.quality, &declared.gui, &declared.plot}) {
             for (const MetricColumn& col : *list) {
-                if (!resolves(*m, col.path)) {
+                if (!m->reports(col.path)) {
                     return bad("column '" + col.path + "' is not in the report");
                 }
             }
         }
         for (const MetricMeasure& meas : declared.measures) {
             for (const char* part : {".base", ".other", ".change_pct"}) {
-                if (!resolves(*m, meas.key + part)) {
+                if (!m->reports(meas.key + part)) {
                     return bad("measure scalar '" + meas.key + part + "' is not reported");
                 }
             }

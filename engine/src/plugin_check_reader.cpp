@@ -116,8 +116,8 @@ std::vector<Case> mutations(const std::string& name, const std::string& bytes, s
 }
 
 // Runs each case in a child process; returns "" or what went wrong, naming the case.
-std::string run_corpus(const Reader& reader, const ComponentInfo& info, const ParamSet& params,
-                       const std::vector<Case>& cases, const std::string& ext)
+std::string run_corpus(const Reader& reader, const ParamSet& params, const std::vector<Case>& cases,
+                       const std::string& ext)
 {
     int fds[2];
     if (::pipe(fds) != 0) {
@@ -197,7 +197,6 @@ std::string run_corpus(const Reader& reader, const ComponentInfo& info, const Pa
             done = true;
         }
     }
-    (void)info;
     if (!done) {
         const std::string what =
             WIFSIGNALED(status)
@@ -296,7 +295,7 @@ void check_reader(Registry& reg, const ComponentInfo& info, const PluginCheckOpt
         if (cases.empty()) {
             return skip("no sample file to mutate (give --data DIR)");
         }
-        const std::string problem = run_corpus(reader, info, params, cases, ext);
+        const std::string problem = run_corpus(reader, params, cases, ext);
         return problem.empty() ? ok(std::to_string(cases.size()) + " inputs") : bad(problem);
     });
 

@@ -25,27 +25,18 @@ TriangleMesh simplifier_input(int subdivisions)
     return m;
 }
 
-// What is wrong with an output, or "".
+// What is wrong with an output, or "": core's mesh invariants (indices in range, finite
+// coordinates), then what a simplifier owes beyond them.
 std::string output_problem(const TriangleMesh& input, const SimplifyResult& r)
 {
     const TriangleMesh& m = r.mesh;
-    if (m.faces.empty()) {
-        return "the output has no faces";
-    }
-    for (std::size_t v = 0; v < m.n_vertices(); ++v) {
-        const Vec3& p = m.positions[v];
-        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
-            return "output vertex " + std::to_string(v) + " is not finite";
-        }
+    try {
+        check_mesh(m, "the output");
+    } catch (const InvalidInputError& e) {
+        return e.what();
     }
     for (std::size_t f = 0; f < m.n_faces(); ++f) {
         const Face& t = m.faces[f];
-        for (std::uint32_t v : t) {
-            if (v >= m.n_vertices()) {
-                return "output face " + std::to_string(f) + " uses vertex " + std::to_string(v) +
-                       " of " + std::to_string(m.n_vertices());
-            }
-        }
         if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) {
             return "output face " + std::to_string(f) + " repeats a corner";
         }

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "meshdiff/engine/report.h"
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #include "meshdiff/errors.h"
 
@@ -11,31 +13,34 @@ using json = nlohmann::ordered_json;
 
 namespace {
 
-//! The numbers of a Stats by their JSON names.
+//! The numbers of a Stats, by their JSON names, in this order.
+constexpr std::string_view stat_names[] = {
+    "min",   "max",      "mean",     "rms", "stddev", "median", "p95", "p99", "area_weighted_mean",
+    "count", "overflow", "nonfinite"};
+
 std::optional<double> stat_value(const Stats& s, std::string_view name)
 {
-    const std::pair<std::string_view, double> numbers[] = {
-        {"min", s.min},
-        {"max", s.max},
-        {"mean", s.mean},
-        {"rms", s.rms},
-        {"stddev", s.stddev},
-        {"median", s.median},
-        {"p95", s.p95},
-        {"p99", s.p99},
-        {"area_weighted_mean", s.area_weighted_mean},
-        {"count", double(s.count)},
-        {"overflow", double(s.overflow)},
-        {"nonfinite", double(s.nonfinite)},
-    };
-    for (const auto& [key, v] : numbers) {
-        if (key == name) {
+    const double numbers[] = {s.min,
+                              s.max,
+                              s.mean,
+                              s.rms,
+                              s.stddev,
+                              s.median,
+                              s.p95,
+                              s.p99,
+                              s.area_weighted_mean,
+                              double(s.count),
+                              double(s.overflow),
+                              double(s.nonfinite)};
+    static_assert(std::size(numbers) == std::size(stat_names));
+    for (std::size_t i = 0; i < std::size(stat_names); ++i) {
+        if (stat_names[i] == name) {
             // A Stats over no values has no numbers but its counts (DESIGN §3).
-            const bool count = key == "count" || key == "overflow" || key == "nonfinite";
-            if ((s.count == 0 && !count) || !std::isfinite(v)) {
+            const bool count = i >= 9;
+            if ((s.count == 0 && !count) || !std::isfinite(numbers[i])) {
                 return std::nullopt;
             }
-            return v;
+            return numbers[i];
         }
     }
     return std::nullopt;
@@ -211,6 +216,22 @@ std::optional<double> MetricReport::value(std::string_view path) const
     }
     const Stats* s = find_stats(path.substr(0, dot));
     return s ? stat_value(*s, path.substr(dot + 1)) : std::nullopt;
+}
+
+bool MetricReport::reports(std::string_view path) const
+{
+    auto scalar = [&](std::string_view p) {
+        return std::any_of(scalars.begin(), scalars.end(),
+                           [&](const auto& sc) { return sc.first == p; });
+    };
+    const std::string p(path);
+    if (find_stats(path) || scalar(path) || (scalar(p + ".lower") && scalar(p + ".upper"))) {
+        return true;
+    }
+    const auto dot = path.rfind('.');
+    return dot != std::string_view::npos && find_stats(path.substr(0, dot)) &&
+           std::find(std::begin(stat_names), std::end(stat_names), path.substr(dot + 1)) !=
+               std::end(stat_names);
 }
 
 std::optional<Interval> MetricReport::interval(std::string_view path) const

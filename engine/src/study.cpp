@@ -228,8 +228,8 @@ StudyOutput run_study(Registry& reg, const StudySpec& spec, const fs::path& out_
             for (const auto& m : spec.metrics) h.text(m);
             h.text(overrides_text(metric_overrides));
             if (spec.metrics.empty()) {
-                for (const ComponentInfo* info : reg.components(ComponentKind::Metric)) {
-                    h.text(component_text(reg, ComponentKind::Metric, info->id, metric_overrides));
+                for (const std::string& id : default_metrics(reg, metric_overrides)) {
+                    h.text(component_text(reg, ComponentKind::Metric, id, metric_overrides));
                 }
             }
             for (const auto& m : spec.metrics) {

@@ -70,6 +70,10 @@ CompareOutput compare_meshes(Registry& registry, TriangleMesh base, const Triang
 //! loaded keep none. \throw ParamError
 void declare_contributions(Registry& registry, Report& report, const ParamOverrides& overrides);
 
+//! The ids of the loaded metrics a run that names none runs (MetricContributions::run_by_default
+//! for their parameters in `overrides`), in registry order.
+//! \throw Error when there is none; ParamError
+std::vector<std::string> default_metrics(Registry& registry, const ParamOverrides& overrides);
 //! The ids of the loaded metrics that declare MetricContributions::interactive_default for
 //! their parameters in `overrides`, in registry order: what an interactive front end runs when
 //! the user named no metric. \throw ParamError

@@ -67,6 +67,9 @@ struct MetricReport
     std::optional<double> value(std::string_view path) const;
     //! "<path>.lower" and "<path>.upper" as one interval, when both were reported.
     std::optional<Interval> interval(std::string_view path) const;
+    //! Whether `path` names something the metric reported, finite or not: a Stats entry, one of
+    //! its numbers, a scalar, or an interval (the paths MetricContributions may declare).
+    bool reports(std::string_view path) const;
 };
 
 struct ReportSettings
