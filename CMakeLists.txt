@@ -15,6 +15,14 @@ option(MESHDIFF_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitiz
 option(MESHDIFF_FUZZ "Build libFuzzer targets (clang only)" OFF)
 option(MESHDIFF_TESTS "Build the tests" ON)
 option(MESHDIFF_BENCH "Build the benchmarks (bench/run.sh)" OFF)
+# Not in sanitizer builds: an instrumented module cannot load into an uninstrumented python3
+# without LD_PRELOAD of the ASan runtime (BUILD-NOTES); the Release pass tests it.
+if(MESHDIFF_SANITIZE OR MESHDIFF_FUZZ)
+  set(python_default OFF)
+else()
+  set(python_default ON)
+endif()
+option(MESHDIFF_PYTHON "Build the Python module (pybind11)" ${python_default})
 
 include(GNUInstallDirs)
 # One layout for build and install trees: bin/ and lib/ side by side, the plugins in
@@ -73,6 +81,16 @@ add_subdirectory(engine)
 add_library(meshdiff::engine ALIAS meshdiff_engine)
 add_subdirectory(apps/cli)
 add_subdirectory(apps/gui)
+if(MESHDIFF_PYTHON)
+  # Debian's python3, the one python3-numpy serves, not a pyenv one first on PATH (BUILD-NOTES).
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(Python 3 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG REQUIRED)
+  add_subdirectory(python)
+endif()
 
 include(cmake/meshdiff_install.cmake)
 

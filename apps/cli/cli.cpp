@@ -219,27 +219,6 @@ std::string command_usage(const Command& c)
     return s.str();
 }
 
-// Every --set key must name a loaded component and one of its parameters: a typo is an error,
-// not a silently ignored setting.
-void check_overrides(const Registry& reg, const ParamOverrides& overrides)
-{
-    for (const auto& [k, v] : overrides) {
-        const auto last = k.rfind('.');
-        const std::string id = k.substr(0, last);
-        const ComponentInfo* hit = nullptr;
-        for (const auto* c : reg.components()) {
-            if (c->id == id || (id.find('.') == std::string::npos && c->short_name() == id)) {
-                hit = c;
-                break;
-            }
-        }
-        if (!hit) {
-            throw ParamError("--set " + k + ": no component '" + id + "'");
-        }
-        Registry::params_for(*hit, {{k, v}});
-    }
-}
-
 //! The command's kinds plus the kind of every --set key; a short key ("quadric.schedule") may
 //! name any kind, so then every kind loads.
 std::vector<ComponentKind> kinds_for(const Command& c, const Invocation& in)
@@ -380,7 +359,11 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
                     << escape_control(e.reason) << "\n";
             }
         }
-        check_overrides(reg, in.overrides);
+        try {
+            reg.check_overrides(in.overrides);
+        } catch (const ParamError& e) {
+            throw ParamError(std::string("--set ") + e.what());
+        }
         return c->run(reg, in, out);
     } catch (const UsageError& e) {
         err << "meshdiff: " << escape_control(e.what()) << " (see " << name << " --help)\n";

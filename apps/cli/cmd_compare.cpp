@@ -125,10 +125,10 @@ int run_compare_command(Registry& reg, const Invocation& in, std::ostream& out)
         write_file_atomic(*report, engine::to_json(r.report).dump(2) + "\n");
     }
     if (csv) {
-        write_file_atomic(*csv, engine::fields_csv(r.base, r.vertex_fields));
+        write_file_atomic(*csv, engine::fields_csv(*r.base, r.vertex_fields));
     }
     if (fields) {
-        TriangleMesh m = r.base;
+        TriangleMesh m = *r.base;
         for (const auto& f : r.vertex_fields) {
             m.set_vertex_field(f.name, f.values);
         }

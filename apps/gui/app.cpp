@@ -194,7 +194,10 @@ void App::request_compare()
     set_status("comparing " + s.base + " with " + s.other);
     worker_.start("compare", [this, s, cached](Progress& progress) -> std::function<void()> {
         const auto t0 = std::chrono::steady_clock::now();
-        TriangleMesh base = cached ? *cached : load_mesh(reg_, s.base, s.overrides, progress);
+        std::shared_ptr<const TriangleMesh> base =
+            cached ? cached
+                   : std::make_shared<const TriangleMesh>(
+                         load_mesh(reg_, s.base, s.overrides, progress));
         TriangleMesh other = load_mesh(reg_, s.other, s.overrides, progress);
         const double load_s =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -205,7 +208,7 @@ void App::request_compare()
         h->other_name = s.other;
         return [this, h, path = s.base] {
             if (loaded_base_path_ != path) {
-                loaded_base_ = std::make_shared<const TriangleMesh>(h->out.base);
+                loaded_base_ = h->out.base;
                 loaded_base_path_ = path;
             }
             finish_result(h, std::filesystem::path(h->other_name).filename().string());
@@ -241,12 +244,15 @@ void App::request_simplify()
     worker_.start(
         "simplify",
         [this, s, cached, method, ratio](Progress& progress) mutable -> std::function<void()> {
-            TriangleMesh base = cached ? *cached : load_mesh(reg_, s.base, s.overrides, progress);
+            std::shared_ptr<const TriangleMesh> base =
+                cached ? cached
+                       : std::make_shared<const TriangleMesh>(
+                             load_mesh(reg_, s.base, s.overrides, progress));
             engine::TargetSpec target;
             target.kind = SimplifyTarget::Kind::Ratio;
             target.value = ratio;
             engine::SimplifyRun run =
-                engine::run_simplify(reg_, base, s.base, method, target, s.overrides, progress);
+                engine::run_simplify(reg_, *base, s.base, method, target, s.overrides, progress);
             auto h = std::make_shared<CompareOutputHolder>();
             h->simplify_line = engine::format_simplify_line(run.summary);
             h->other = std::move(run.result.mesh);
@@ -258,7 +264,7 @@ void App::request_simplify()
             h->other_name = s.other;
             return [this, h, path = s.base, base = std::move(base)]() mutable {
                 if (loaded_base_path_ != path) {
-                    loaded_base_ = std::make_shared<const TriangleMesh>(std::move(base));
+                    loaded_base_ = std::move(base);
                     loaded_base_path_ = path;
                 }
                 finish_result(h, h->other_name);
@@ -270,7 +276,7 @@ void App::finish_result(std::shared_ptr<CompareOutputHolder> h, const std::strin
 {
     results_.push_back({name, h});
     select_result(results_.size() - 1);
-    std::string msg = "done: " + name + " (" + std::to_string(h->out.base.n_faces()) + " / " +
+    std::string msg = "done: " + name + " (" + std::to_string(h->out.base->n_faces()) + " / " +
                       std::to_string(h->other.n_faces()) + " faces)";
     if (!h->simplify_line.empty()) {
         msg += "; " + h->simplify_line;
@@ -318,7 +324,7 @@ Aabb App::scene_box() const
         return {{-1, -1, -1}, {1, 1, 1}};
     }
     const auto& h = *results_[current_].holder;
-    return render::box_union(bounding_box(h.out.base), bounding_box(h.other));
+    return render::box_union(bounding_box(*h.out.base), bounding_box(h.other));
 }
 
 //! Uploads what changed and runs the mapping, on the UI thread (GL). It may run while the worker
@@ -334,10 +340,10 @@ void App::remap()
     }
     const auto& h = *results_[current_].holder;
     try {
-        if (uploaded_base_ != &h.out.base) {
-            gpu_base_ = std::make_unique<GpuMesh>(h.out.base, h.out.base.colors);
-            gpu_diff_ = std::make_unique<GpuMesh>(h.out.base);
-            uploaded_base_ = &h.out.base;
+        if (uploaded_base_ != h.out.base.get()) {
+            gpu_base_ = std::make_unique<GpuMesh>(*h.out.base, h.out.base->colors);
+            gpu_diff_ = std::make_unique<GpuMesh>(*h.out.base);
+            uploaded_base_ = h.out.base.get();
         }
         if (uploaded_other_ != &h.other) {
             gpu_other_ = std::make_unique<GpuMesh>(h.other, h.other.colors);
@@ -347,11 +353,11 @@ void App::remap()
         gpu_extra_.reset();
         mapped_ = MappingOutput{};
         if (!f) {
-            gpu_diff_->set_colors(std::vector<Rgba>(h.out.base.n_vertices(), neutral));
+            gpu_diff_->set_colors(std::vector<Rgba>(h.out.base->n_vertices(), neutral));
             return;
         }
         const ComponentInfo& info = active_mapping();
-        MappingInput in{h.out.base, *f};
+        MappingInput in{*h.out.base, *f};
         in.other = &h.other;
         mapped_ = engine::apply_mapping(reg_, info, editors_.at(info.id).overrides(), in);
         map_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
@@ -378,7 +384,7 @@ void App::remap()
         set_error(e.what());
         mapped_ = MappingOutput{};
         if (gpu_diff_) {
-            gpu_diff_->set_colors(std::vector<Rgba>(h.out.base.n_vertices(), neutral));
+            gpu_diff_->set_colors(std::vector<Rgba>(h.out.base->n_vertices(), neutral));
         }
     }
 }

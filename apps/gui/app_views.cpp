@@ -95,7 +95,7 @@ void App::pick(const ViewSlot& v, double px, double py)
     const ViewCamera cam = orbit_camera(scene_box(), orbit_, double(v.w) / v.h);
     const Ray ray = pixel_ray(cam, px, py, int(v.w), int(v.h));
     const bool on_base = v.kind != ViewKind::Other;
-    const TriangleMesh& mesh = on_base ? h.out.base : h.other;
+    const TriangleMesh& mesh = on_base ? *h.out.base : h.other;
     const Vec3 offset = v.kind == ViewKind::Difference ? mapped_.mesh_offset : Vec3{0, 0, 0};
     const auto hit = pick_vertex(mesh, ray, offset);
     if (!hit) {
@@ -109,7 +109,7 @@ void App::pick(const ViewSlot& v, double px, double py)
     // The comparison pair of a vertex is its closest point on the other surface (paper §3).
     auto& bvh = on_base ? h.other_bvh : h.base_bvh;
     if (!bvh) {
-        bvh = std::make_unique<TriangleBvh>(on_base ? h.other : h.out.base);
+        bvh = std::make_unique<TriangleBvh>(on_base ? h.other : *h.out.base);
     }
     p.partner = bvh->closest(p.position);
     p.partner_point = p.partner.point(bvh->mesh());

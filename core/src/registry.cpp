@@ -503,6 +503,24 @@ const Simplifier& Registry::simplifier(const ComponentInfo& info)
     return instance(s.once, s.simplifier, s.entry.simplifier, info);
 }
 
+void Registry::check_overrides(const ParamOverrides& overrides) const
+{
+    for (const auto& [k, v] : overrides) {
+        const std::string id = k.substr(0, k.rfind('.'));
+        const ComponentInfo* hit = nullptr;
+        for (const auto* c : components()) {
+            if (c->id == id || (id.find('.') == std::string::npos && c->short_name() == id)) {
+                hit = c;
+                break;
+            }
+        }
+        if (!hit) {
+            throw ParamError(k + ": no component '" + id + "'");
+        }
+        params_for(*hit, {{k, v}});
+    }
+}
+
 ParamSet Registry::params_for(const ComponentInfo& info, const ParamOverrides& overrides)
 {
     ParamSet set(info.params);

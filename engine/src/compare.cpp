@@ -210,15 +210,20 @@ CompareOutput run_compare(Registry& reg, const CompareSettings& s, Progress& pro
     const auto t0 = std::chrono::steady_clock::now();
     TriangleMesh base = load_mesh(reg, s.base, s.overrides, progress, s.threads);
     const TriangleMesh other = load_mesh(reg, s.other, s.overrides, progress, s.threads);
-    return compare_meshes(reg, std::move(base), other, s, progress, seconds_since(t0));
+    return compare_meshes(reg, std::make_shared<const TriangleMesh>(std::move(base)), other, s,
+                          progress, seconds_since(t0));
 }
 
-CompareOutput compare_meshes(Registry& reg, TriangleMesh base, const TriangleMesh& other,
-                             const CompareSettings& s, Progress& progress, double load_seconds)
+CompareOutput compare_meshes(Registry& reg, std::shared_ptr<const TriangleMesh> base,
+                             const TriangleMesh& other, const CompareSettings& s,
+                             Progress& progress, double load_seconds)
 {
+    if (!base) {
+        throw Error("compare_meshes: no BASE mesh");
+    }
     // Meshes built in memory (GUI, Python) skip load_mesh: the supported range and the indices
     // are checked here too, before the spatial index that overflowed on 1e39 is built.
-    check_mesh(base, s.base.empty() ? "BASE" : s.base);
+    check_mesh(*base, s.base.empty() ? "BASE" : s.base);
     check_mesh(other, s.other.empty() ? "OTHER" : s.other);
     const std::vector<Planned> plan = plan_metrics(
         reg,
@@ -233,7 +238,7 @@ CompareOutput compare_meshes(Registry& reg, TriangleMesh base, const TriangleMes
         out.other = other;
     }
 
-    const Comparison cmp(out.base, other, s.seed, s.threads, s.overflow_threshold);
+    const Comparison cmp(*out.base, other, s.seed, s.threads, s.overflow_threshold);
     // The shared work, done once and timed on its own: both indices and the comparison pairs.
     auto t0 = std::chrono::steady_clock::now();
     cmp.pairs(NormalCheck::Count, progress);
@@ -249,7 +254,7 @@ CompareOutput compare_meshes(Registry& reg, TriangleMesh base, const TriangleMes
     if (s.both_directions) {
         run_metrics(reg, cmp.reversed(), plan, s, progress, report, true, true, nullptr, nullptr);
     }
-    report.base = mesh_summary(reg, out.base, s.base, s.full_summaries, &known, "base");
+    report.base = mesh_summary(reg, *out.base, s.base, s.full_summaries, &known, "base");
     report.other = mesh_summary(reg, other, s.other, s.full_summaries, &known, "other");
     ReportSettings& settings = report.settings;
     settings.seed = s.seed;

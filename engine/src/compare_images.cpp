@@ -208,7 +208,7 @@ std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const 
 
     const HeadlessContext context;
     const MeshRenderer renderer;
-    GpuMesh base(r.base);
+    GpuMesh base(*r.base);
     const GpuMesh other(r.other);
     const double aspect = double(s.panel_width) / s.panel_height;
     // One camera for both meshes (the union of their boxes): the pictures line up.
@@ -224,17 +224,17 @@ std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const 
     const std::string base_name = display_name(s.base_name);
     const std::string other_name = display_name(s.other_name);
     const Image base_plain =
-        labelled(font, view({&base}, camera), faces_label("BASE", base_name, r.base), px);
+        labelled(font, view({&base}, camera), faces_label("BASE", base_name, *r.base), px);
     const Image other_plain =
         labelled(font, view({&other}, camera), faces_label("OTHER", other_name, r.other), px);
 
-    const std::vector<double> weights = vertex_areas(r.base);
+    const std::vector<double> weights = vertex_areas(*r.base);
     for (const ScalarField& field : r.vertex_fields) {
         const Stats stats =
             summarize(field.values, weights, r.report.settings.overflow_threshold, s.bins);
         const ComponentInfo& info = choose_mapping(reg, s.mapping, field.kind);
         const MappingOutput mapped = apply_mapping(
-            reg, info, s.overrides, {.mesh = r.base, .field = field, .other = &r.other});
+            reg, info, s.overrides, {.mesh = *r.base, .field = field, .other = &r.other});
         const ColorBar bar = field_color_bar(field, mapped, stats);
         const std::string stem = file_stem(field.name);
 
@@ -280,7 +280,7 @@ std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const 
         info && !r.vertex_fields.empty()) {
         const MappingOutput mapped =
             apply_mapping(reg, *info, s.overrides,
-                          {.mesh = r.base, .field = r.vertex_fields.front(), .other = &r.other});
+                          {.mesh = *r.base, .field = r.vertex_fields.front(), .other = &r.other});
         base.set_colors(mapped.colors);
         base.set_offset(mapped.mesh_offset);
         std::vector<const GpuMesh*> meshes = {&base};
@@ -315,14 +315,14 @@ std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const 
         info && !r.vertex_fields.empty()) {
         const ScalarField& field = r.vertex_fields.front();
         const MappingOutput mapped =
-            apply_mapping(reg, *info, s.overrides, {.mesh = r.base, .field = field});
-        if (mapped.reveal.size() == r.base.n_vertices() &&
-            mapped.colors.size() == r.base.n_vertices()) {
+            apply_mapping(reg, *info, s.overrides, {.mesh = *r.base, .field = field});
+        if (mapped.reveal.size() == r.base->n_vertices() &&
+            mapped.colors.size() == r.base->n_vertices()) {
             constexpr int frames = 5;
             std::vector<Image> strip;
             for (int k = 1; k <= frames; ++k) {
                 const float t = float(k) / frames;
-                std::vector<Rgba> colors(r.base.n_vertices(), Rgba{0.75f, 0.75f, 0.75f, 1});
+                std::vector<Rgba> colors(r.base->n_vertices(), Rgba{0.75f, 0.75f, 0.75f, 1});
                 for (std::size_t i = 0; i < colors.size(); ++i) {
                     if (mapped.reveal[i] <= t) {
                         colors[i] = mapped.colors[i];
@@ -359,7 +359,7 @@ std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const 
             };
             for (int k = 0; k < movie_frames; ++k) {
                 const float t = float(k + 1) / movie_frames;
-                std::vector<Rgba> colors(r.base.n_vertices(), Rgba{0.75f, 0.75f, 0.75f, 1});
+                std::vector<Rgba> colors(r.base->n_vertices(), Rgba{0.75f, 0.75f, 0.75f, 1});
                 for (std::size_t i = 0; i < colors.size(); ++i) {
                     if (mapped.reveal[i] <= t) {
                         colors[i] = mapped.colors[i];
@@ -371,20 +371,20 @@ std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const 
             base.set_colors({});
             if (r.other.n_faces() > 0) {
                 const TriangleBvh other_index(r.other);
-                const ClosestPoints pairs = other_index.closest_all(r.base.positions, 0);
+                const ClosestPoints pairs = other_index.closest_all(r.base->positions, 0);
                 ParamOverrides blend = s.overrides;
                 blend[info->id + ".mode"] = "blend";
                 const MappingOutput moved = apply_mapping(
                     reg, *info, blend,
-                    {.mesh = r.base, .field = field, .other = &r.other, .pairs = pairs});
+                    {.mesh = *r.base, .field = field, .other = &r.other, .pairs = pairs});
                 for (int k = 0;
-                     k < movie_frames && moved.blend_target.size() == r.base.n_vertices(); ++k) {
+                     k < movie_frames && moved.blend_target.size() == r.base->n_vertices(); ++k) {
                     const double t = double(k) / (movie_frames - 1);
                     TriangleMesh m;
-                    m.faces = r.base.faces;
-                    m.positions.resize(r.base.n_vertices());
+                    m.faces = r.base->faces;
+                    m.positions.resize(r.base->n_vertices());
                     for (std::size_t i = 0; i < m.positions.size(); ++i) {
-                        m.positions[i] = (1 - t) * r.base.positions[i] + t * moved.blend_target[i];
+                        m.positions[i] = (1 - t) * r.base->positions[i] + t * moved.blend_target[i];
                     }
                     const GpuMesh g(m, moved.colors);
                     write_png(frame_name("blend", k + 1), view({&g}, camera), written);

@@ -84,30 +84,44 @@ Image render_picture(Registry& reg, const RenderSettings& s)
     if (!s.mapping.empty() && s.field.empty()) {
         throw ParamError("--mapping needs --field NAME (the values to map)");
     }
+    if (s.field.empty()) {
+        return render_mesh_picture(reg, mesh, nullptr, s);
+    }
+    std::optional<TriangleMesh> source_mesh;
+    if (!s.from.empty()) {
+        source_mesh = load_mesh(reg, s.from, s.overrides);
+    }
+    const TriangleMesh& source = source_mesh ? *source_mesh : mesh;
+    const std::string& source_name = s.from.empty() ? s.mesh : s.from;
+    const NamedField* named = source.vertex_field(s.field);
+    if (!named) {
+        throw InvalidInputError(source_name + ": no vertex field '" + s.field +
+                                "' (has: " + field_names(source) + ")");
+    }
+    if (source.n_vertices() != mesh.n_vertices()) {
+        throw InvalidInputError(source_name + ": " + std::to_string(source.n_vertices()) +
+                                " vertices, but " + s.mesh + " has " +
+                                std::to_string(mesh.n_vertices()));
+    }
+    return render_mesh_picture(reg, mesh, named, s);
+}
+
+Image render_mesh_picture(Registry& reg, const TriangleMesh& mesh, const NamedField* named,
+                          const RenderSettings& s)
+{
+    if (named && named->values.size() != mesh.n_vertices()) {
+        throw InvalidInputError("field '" + named->name + "': " +
+                                std::to_string(named->values.size()) + " values, but the mesh has " +
+                                std::to_string(mesh.n_vertices()) + " vertices");
+    }
     const HeadlessContext context;
     const MeshRenderer renderer;
     GpuMesh gpu(mesh, mesh.colors);
     std::optional<GpuMesh> extra;
     std::optional<ColorBar> bar;
-    if (!s.field.empty()) {
-        std::optional<TriangleMesh> source_mesh;
-        if (!s.from.empty()) {
-            source_mesh = load_mesh(reg, s.from, s.overrides);
-        }
-        const TriangleMesh& source = source_mesh ? *source_mesh : mesh;
-        const std::string& source_name = s.from.empty() ? s.mesh : s.from;
-        const NamedField* named = source.vertex_field(s.field);
-        if (!named) {
-            throw InvalidInputError(source_name + ": no vertex field '" + s.field +
-                                    "' (has: " + field_names(source) + ")");
-        }
-        if (source.n_vertices() != mesh.n_vertices()) {
-            throw InvalidInputError(source_name + ": " + std::to_string(source.n_vertices()) +
-                                    " vertices, but " + s.mesh + " has " +
-                                    std::to_string(mesh.n_vertices()));
-        }
+    if (named) {
         ScalarField field;
-        field.name = s.field;
+        field.name = named->name;
         field.values = named->values;
         bool negative = false, positive = false;
         for (double v : field.values) {

@@ -124,12 +124,13 @@ StudyOutput run_study(Registry& reg, const StudySpec& spec, const fs::path& out_
     }
 
     // Load each reference once; the combinations share them read-only.
-    std::vector<TriangleMesh> references(spec.datasets.size());
+    std::vector<std::shared_ptr<const TriangleMesh>> references(spec.datasets.size());
     std::vector<std::string> reference_hash(spec.datasets.size());
     for (std::size_t i = 0; i < spec.datasets.size(); ++i) {
-        references[i] = load_mesh(reg, spec.datasets[i].source, {}, progress);
+        references[i] = std::make_shared<const TriangleMesh>(
+            load_mesh(reg, spec.datasets[i].source, {}, progress));
         Hasher h;
-        hash_mesh(h, references[i]);
+        hash_mesh(h, *references[i]);
         reference_hash[i] = h.hex();
     }
     auto dataset_index = [&](const StudyDataset* d) {
@@ -164,7 +165,7 @@ StudyOutput run_study(Registry& reg, const StudySpec& spec, const fs::path& out_
         tbb::parallel_for(std::size_t{0}, combos.size(), [&](std::size_t i) {
             const Combination& c = combos[i];
             const std::size_t di = dataset_index(c.dataset);
-            const TriangleMesh& reference = references[di];
+            const TriangleMesh& reference = *references[di];
             StudyRow& row = rows[i];
             row.dataset = c.dataset->name;
             TriangleMesh simplified;
@@ -259,10 +260,14 @@ StudyOutput run_study(Registry& reg, const StudySpec& spec, const fs::path& out_
                 cs.stats_exclude = spec.stats_exclude;
                 cs.threads = 1;  // the combinations are the parallel loop
                 Progress none;
-                CompareOutput out = ref_base ? compare_meshes(reg, reference, simplified, cs, none)
-                                             : compare_meshes(reg, simplified, reference, cs, none);
+                CompareOutput out =
+                    ref_base ? compare_meshes(reg, references[di], simplified, cs, none)
+                             : compare_meshes(reg,
+                                              std::make_shared<const TriangleMesh>(
+                                                  std::move(simplified)),
+                                              reference, cs, none);
                 row.report = std::move(out.report);
-                TriangleMesh fields = std::move(out.base);
+                TriangleMesh fields = *out.base;
                 for (const auto& f : out.vertex_fields) fields.set_vertex_field(f.name, f.values);
                 save_mesh(reg, fields, fields_path);
                 write_file_atomic(report_path, to_json(row.report).dump(2) + "\n");

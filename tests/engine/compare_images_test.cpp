@@ -153,12 +153,12 @@ TEST(CompareImages, OverflowIsLeftOutOfTheRangeAndCountedInTheLegend)
     Registry reg;
     reg.load_directory(test::plugin_dir());
     engine::CompareOutput result;
-    result.base = shapes::plane_grid(8, 8, 1.0);
+    result.base = std::make_shared<const TriangleMesh>(shapes::plane_grid(8, 8, 1.0));
     result.other = shapes::plane_grid(4, 4, 1.0);
     ScalarField f;
     f.name = "mean_curvature_difference";
     f.unit = "1/length";
-    for (std::size_t i = 0; i < result.base.n_vertices(); ++i) {
+    for (std::size_t i = 0; i < result.base->n_vertices(); ++i) {
         f.values.push_back(double(i % 7));
     }
     f.values[3] = 1e40;  // the paper's Table 1: a curvature that went to "infinity"
@@ -183,7 +183,7 @@ TEST(CompareImages, OverflowIsLeftOutOfTheRangeAndCountedInTheLegend)
     // The range is that of the finite, non-overflowed values: 0..6.
     const MappingOutput mapped =
         engine::apply_mapping(reg, engine::choose_mapping(reg, "", FieldKind::Magnitude), {},
-                              {.mesh = result.base, .field = f});
+                              {.mesh = *result.base, .field = f});
     EXPECT_EQ(mapped.range.lo, 0);
     EXPECT_EQ(mapped.range.hi, 6);
     EXPECT_NE(svg.find(">6</text>"), std::string::npos);
@@ -192,7 +192,7 @@ TEST(CompareImages, OverflowIsLeftOutOfTheRangeAndCountedInTheLegend)
     for (auto c : csv_counts(test::read_bytes(s.dir / "mean_curvature_difference_histogram.csv"))) {
         total += c;
     }
-    EXPECT_EQ(total, result.base.n_vertices() - 2);
+    EXPECT_EQ(total, result.base->n_vertices() - 2);
 }
 
 TEST(RenderCommand, FieldFromTheFieldsPlyWithColourBar)

@@ -120,6 +120,11 @@ public:
     //! \throw ParamError for an unknown key of this component or a bad value.
     static ParamSet params_for(const ComponentInfo& info, const ParamOverrides& overrides);
 
+    //! Checks that every key of `overrides` names a loaded component ("ID.key" or "SHORT.key")
+    //! and one of its parameters with a valid value: a typo is an error, not an ignored setting.
+    //! \throw ParamError "KEY: no component 'ID'" or the error of params_for.
+    void check_overrides(const ParamOverrides& overrides) const;
+
     //! \brief Calls `fn` and tags every exception with the component id: a meshdiff error keeps
     //! its type with "ID: " before its message; any other exception becomes Error.
     template <class F>

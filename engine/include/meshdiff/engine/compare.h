@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -44,7 +45,9 @@ struct CompareSettings
 struct CompareOutput
 {
     Report report;
-    TriangleMesh base;   //!< BASE as loaded
+    //! BASE as loaded, shared with the caller of compare_meshes (the GUI and the Python module
+    //! keep it without a copy); never null after a run.
+    std::shared_ptr<const TriangleMesh> base;
     TriangleMesh other;  //!< OTHER as loaded when settings.keep_other, else empty
     std::vector<ScalarField> vertex_fields;  //!< every per-vertex field, CSV column order
     //! The Stats of each of vertex_fields as the report has them (histogram included); empty
@@ -61,9 +64,17 @@ CompareOutput run_compare(Registry& registry, const CompareSettings& settings,
 //! \brief The same on meshes already loaded; `s.base` and `s.other` only name them in the
 //! report. `load_seconds` is reported as timings_s.load.
 //! \pre both meshes pass check_mesh. \throw InvalidInputError, ParamError, Error, Cancelled
-CompareOutput compare_meshes(Registry& registry, TriangleMesh base, const TriangleMesh& other,
-                             const CompareSettings& settings, Progress& progress = Progress::none(),
-                             double load_seconds = 0);
+CompareOutput compare_meshes(Registry& registry, std::shared_ptr<const TriangleMesh> base,
+                             const TriangleMesh& other, const CompareSettings& settings,
+                             Progress& progress = Progress::none(), double load_seconds = 0);
+//! The same on a BASE the run may keep (moved into CompareOutput::base).
+inline CompareOutput compare_meshes(Registry& registry, TriangleMesh base,
+                                    const TriangleMesh& other, const CompareSettings& settings,
+                                    Progress& progress = Progress::none(), double load_seconds = 0)
+{
+    return compare_meshes(registry, std::make_shared<const TriangleMesh>(std::move(base)), other,
+                          settings, progress, load_seconds);
+}
 
 //! Fills every MetricReport::declared of `report` from the loaded metrics, for their parameters
 //! in `overrides` (reports read back from JSON carry no declarations). Metrics that are not

@@ -32,6 +32,12 @@ struct RenderSettings
 //!        counts that differ), ParamError, Error (unknown mapping), GraphicsError.
 render::Image render_picture(Registry& registry, const RenderSettings& settings);
 
+//! \brief The picture of a mesh in memory (settings.mesh, field and from are not read), coloured
+//! by `field` when it is not null (one value per vertex; its name labels the colour bar).
+//! \throw InvalidInputError (a field of another length), ParamError, Error, GraphicsError.
+render::Image render_mesh_picture(Registry& registry, const TriangleMesh& mesh,
+                                  const NamedField* field, const RenderSettings& settings);
+
 //! render_picture, then the PNG to settings.output. \throw as render_picture, IOError.
 void run_render(Registry& registry, const RenderSettings& settings);
 
