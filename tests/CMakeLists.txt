@@ -91,3 +91,11 @@ if(NOT MESHDIFF_SANITIZE)
     COMMAND bash ${CMAKE_SOURCE_DIR}/tests/sdk/sdk_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
   set_tests_properties(sdk.install_build_and_use_out_of_tree_plugins PROPERTIES TIMEOUT 900)
 endif()
+
+# The Python module (tests/python, pytest) against this build's package and command line tool.
+if(MESHDIFF_PYTHON)
+  add_test(NAME python.pytest
+    COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.pytest PROPERTIES TIMEOUT 600
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;MESHDIFF_CLI=$<TARGET_FILE:meshdiff>;MESHDIFF_PLUGIN_PATH=;MESHDIFF_USER_PLUGIN_DIR=")
+endif()

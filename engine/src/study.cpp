@@ -167,6 +167,9 @@ StudyOutput run_study(Registry& reg, const StudySpec& spec, const fs::path& out_
             const std::size_t di = dataset_index(c.dataset);
             const TriangleMesh& reference = *references[di];
             StudyRow& row = rows[i];
+            // The combinations run at once: each reports nothing of its own, but stops when
+            // the study is cancelled (Ctrl-C in Python, the GUI's cancel).
+            Progress task([&progress](double, std::string_view) { return !progress.cancelled(); });
             row.dataset = c.dataset->name;
             TriangleMesh simplified;
             std::string simplified_hash;
@@ -202,9 +205,8 @@ StudyOutput run_study(Registry& reg, const StudySpec& spec, const fs::path& out_
                     summary = read_json_file(summary_path);
                     row.simplify_cached = true;
                 } else {
-                    Progress none;
                     SimplifyRun run = run_simplify(reg, reference, c.dataset->source, c.method->id,
-                                                   c.level->target, c.method->params, none);
+                                                   c.level->target, c.method->params, task);
                     simplified = std::move(run.result.mesh);
                     summary = run.summary;
                     save_mesh(reg, simplified, mesh_path);
@@ -259,13 +261,12 @@ StudyOutput run_study(Registry& reg, const StudySpec& spec, const fs::path& out_
                 cs.overflow_threshold = spec.overflow_threshold;
                 cs.stats_exclude = spec.stats_exclude;
                 cs.threads = 1;  // the combinations are the parallel loop
-                Progress none;
                 CompareOutput out =
-                    ref_base ? compare_meshes(reg, references[di], simplified, cs, none)
+                    ref_base ? compare_meshes(reg, references[di], simplified, cs, task)
                              : compare_meshes(reg,
                                               std::make_shared<const TriangleMesh>(
                                                   std::move(simplified)),
-                                              reference, cs, none);
+                                              reference, cs, task);
                 row.report = std::move(out.report);
                 TriangleMesh fields = *out.base;
                 for (const auto& f : out.vertex_fields) fields.set_vertex_field(f.name, f.values);

@@ -675,11 +675,13 @@ PYBIND11_MODULE(_meshdiff, m)
                                })
         .def_property_readonly("metrics",
                                [](const ReportHandle& r) {
-                                   return to_py(engine::to_json(r.out->report)["metrics"]);
+                                   ordered_json j = engine::to_json(r.out->report)["metrics"];
+                                   j.erase("reverse");  // Report.reverse
+                                   return to_py(j);
                                })
         .def_property_readonly("reverse",
                                [](const ReportHandle& r) -> py::object {
-                                   const ordered_json j = engine::to_json(r.out->report);
+                                   const ordered_json j = engine::to_json(r.out->report)["metrics"];
                                    return j.contains("reverse") ? to_py(j["reverse"]) : py::none();
                                })
         .def_property_readonly("inputs",
