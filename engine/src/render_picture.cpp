@@ -110,9 +110,9 @@ Image render_mesh_picture(Registry& reg, const TriangleMesh& mesh, const NamedFi
                           const RenderSettings& s)
 {
     if (named && named->values.size() != mesh.n_vertices()) {
-        throw InvalidInputError("field '" + named->name + "': " +
-                                std::to_string(named->values.size()) + " values, but the mesh has " +
-                                std::to_string(mesh.n_vertices()) + " vertices");
+        throw InvalidInputError(
+            "field '" + named->name + "': " + std::to_string(named->values.size()) +
+            " values, but the mesh has " + std::to_string(mesh.n_vertices()) + " vertices");
     }
     const HeadlessContext context;
     const MeshRenderer renderer;

@@ -263,10 +263,9 @@ StudyOutput run_study(Registry& reg, const StudySpec& spec, const fs::path& out_
                 cs.threads = 1;  // the combinations are the parallel loop
                 CompareOutput out =
                     ref_base ? compare_meshes(reg, references[di], simplified, cs, task)
-                             : compare_meshes(reg,
-                                              std::make_shared<const TriangleMesh>(
-                                                  std::move(simplified)),
-                                              reference, cs, task);
+                             : compare_meshes(
+                                   reg, std::make_shared<const TriangleMesh>(std::move(simplified)),
+                                   reference, cs, task);
                 row.report = std::move(out.report);
                 TriangleMesh fields = *out.base;
                 for (const auto& f : out.vertex_fields) fields.set_vertex_field(f.name, f.values);

@@ -113,7 +113,7 @@ def save(mesh: Mesh, path, params=None) -> None:
 
 def compare(base, other, metrics=None, params=None, both_directions=False, seed=None,
             threads=0, progress=None, *, bins=64, stats_exclude=None,
-            overflow_threshold=3.4e10) -> Report:
+            overflow_threshold=3.4e10, keep_fields=True) -> Report:
     """BASE against OTHER: the paper's comparison, the run of ``meshdiff compare``.
 
     base, other: Meshes or paths / URIs (loaded as by ``meshdiff compare``).
@@ -124,6 +124,9 @@ def compare(base, other, metrics=None, params=None, both_directions=False, seed=
     threads: 0 uses every core; the numbers are the same at any count.
     progress: None or a callable (fraction, message); returning False cancels.
     bins, stats_exclude, overflow_threshold: as --bins, --stats-exclude, --overflow-threshold.
+    keep_fields: False frees each field once its statistics are taken (``Report.fields`` and
+    ``Report.stats`` are then empty; ``Report.metrics`` has every number): the memory of
+    ``meshdiff compare --report``, for large scans.
 
     Returns a Report: ``fields`` (numpy per BASE vertex), ``stats``, ``hausdorff``,
     ``metrics``, ``to_json()`` (the text of ``--report``), ``to_csv()`` (of ``--csv``).
@@ -134,7 +137,7 @@ def compare(base, other, metrics=None, params=None, both_directions=False, seed=
     return _meshdiff._compare(base, other, _names(metrics, "metrics"), _params(params),
                               bool(both_directions), seed, _threads(threads), int(bins),
                               _names(stats_exclude, "stats_exclude"),
-                              float(overflow_threshold), progress)
+                              float(overflow_threshold), bool(keep_fields), progress)
 
 
 def simplify(mesh, method="quadric", *, faces=None, ratio=None, max_error=None, params=None,

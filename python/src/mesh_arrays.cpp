@@ -38,7 +38,10 @@ std::string shape_text(const py::array& a)
     return s.str();
 }
 
-std::string dtype_text(const py::array& a) { return py::str(a.dtype()); }
+std::string dtype_text(const py::array& a)
+{
+    return py::str(a.dtype());
+}
 
 // Calls fn(reader) with a reader of element (i, j) as double (V) or int64 (F) for the dtype.
 template <class Out, class Fn>
@@ -57,23 +60,32 @@ void with_reader(const py::array& a, const std::string& what, bool integers_only
         };
     };
     if (kind == 'f' && !integers_only) {
-        if (size == 8) return fn(make(double{}));
-        if (size == 4) return fn(make(float{}));
+        if (size == 8)
+            return fn(make(double{}));
+        if (size == 4)
+            return fn(make(float{}));
     } else if (kind == 'i') {
-        if (size == 8) return fn(make(std::int64_t{}));
-        if (size == 4) return fn(make(std::int32_t{}));
-        if (size == 2) return fn(make(std::int16_t{}));
-        if (size == 1) return fn(make(std::int8_t{}));
+        if (size == 8)
+            return fn(make(std::int64_t{}));
+        if (size == 4)
+            return fn(make(std::int32_t{}));
+        if (size == 2)
+            return fn(make(std::int16_t{}));
+        if (size == 1)
+            return fn(make(std::int8_t{}));
     } else if (kind == 'u') {
-        if (size == 8) return fn(make(std::uint64_t{}));
-        if (size == 4) return fn(make(std::uint32_t{}));
-        if (size == 2) return fn(make(std::uint16_t{}));
-        if (size == 1) return fn(make(std::uint8_t{}));
+        if (size == 8)
+            return fn(make(std::uint64_t{}));
+        if (size == 4)
+            return fn(make(std::uint32_t{}));
+        if (size == 2)
+            return fn(make(std::uint16_t{}));
+        if (size == 1)
+            return fn(make(std::uint8_t{}));
     }
-    throw InvalidInputError(what + ": dtype " + dtype_text(a) + " is not supported (" +
-                            (integers_only ? "give int32 or int64 indices"
-                                           : "give float32 or float64") +
-                            ")");
+    throw InvalidInputError(
+        what + ": dtype " + dtype_text(a) + " is not supported (" +
+        (integers_only ? "give int32 or int64 indices" : "give float32 or float64") + ")");
 }
 
 void require_rows_of_3(const py::array& a, const std::string& what)
@@ -115,8 +127,8 @@ TriangleMesh mesh_from_arrays(const py::handle& V_obj, const py::handle& F_obj)
                 const std::int64_t v = at(i, c);
                 if (v < 0 || v >= n) {
                     throw InvalidInputError("F: row " + std::to_string(i) + " uses vertex " +
-                                            std::to_string(v) + ", but V has " +
-                                            std::to_string(n) + " rows");
+                                            std::to_string(v) + ", but V has " + std::to_string(n) +
+                                            " rows");
                 }
                 f[static_cast<std::size_t>(c)] = static_cast<std::uint32_t>(v);
             }

@@ -76,27 +76,34 @@ PyObject* plugin_load_error = nullptr;
 py::object to_py(const ordered_json& j)
 {
     switch (j.type()) {
-    case ordered_json::value_t::null: return py::none();
-    case ordered_json::value_t::boolean: return py::bool_(j.get<bool>());
-    case ordered_json::value_t::number_integer: return py::int_(j.get<std::int64_t>());
-    case ordered_json::value_t::number_unsigned: return py::int_(j.get<std::uint64_t>());
-    case ordered_json::value_t::number_float: return py::float_(j.get<double>());
-    case ordered_json::value_t::string: return py::str(j.get<std::string>());
-    case ordered_json::value_t::array: {
-        py::list l;
-        for (const auto& e : j) {
-            l.append(to_py(e));
+        case ordered_json::value_t::null:
+            return py::none();
+        case ordered_json::value_t::boolean:
+            return py::bool_(j.get<bool>());
+        case ordered_json::value_t::number_integer:
+            return py::int_(j.get<std::int64_t>());
+        case ordered_json::value_t::number_unsigned:
+            return py::int_(j.get<std::uint64_t>());
+        case ordered_json::value_t::number_float:
+            return py::float_(j.get<double>());
+        case ordered_json::value_t::string:
+            return py::str(j.get<std::string>());
+        case ordered_json::value_t::array: {
+            py::list l;
+            for (const auto& e : j) {
+                l.append(to_py(e));
+            }
+            return l;
         }
-        return l;
-    }
-    case ordered_json::value_t::object: {
-        py::dict d;
-        for (const auto& [k, v] : j.items()) {
-            d[py::str(k)] = to_py(v);
+        case ordered_json::value_t::object: {
+            py::dict d;
+            for (const auto& [k, v] : j.items()) {
+                d[py::str(k)] = to_py(v);
+            }
+            return d;
         }
-        return d;
-    }
-    default: return py::none();
+        default:
+            return py::none();
     }
 }
 
@@ -275,7 +282,7 @@ ReportHandle compare(const py::handle& base_obj, const py::handle& other_obj,
                      const std::vector<std::string>& metrics, const ParamOverrides& params,
                      bool both_directions, std::uint64_t seed, int threads, int bins,
                      const std::vector<std::string>& stats_exclude, double overflow_threshold,
-                     const py::object& progress)
+                     bool keep_fields, const py::object& progress)
 {
     MeshArg base = mesh_arg(base_obj, "base");
     MeshArg other = mesh_arg(other_obj, "other");
@@ -296,6 +303,7 @@ ReportHandle compare(const py::handle& base_obj, const py::handle& other_obj,
         throw ParamError("overflow_threshold must be a finite number > 0");
     }
     s.overflow_threshold = overflow_threshold;
+    s.keep_fields = keep_fields;
     auto out = long_call(progress, [&](Progress& p) {
         std::shared_lock lock(registry_mutex());
         Registry& reg = registry();
@@ -307,8 +315,8 @@ ReportHandle compare(const py::handle& base_obj, const py::handle& other_obj,
         }
         const auto t0 = std::chrono::steady_clock::now();
         if (!base.mesh) {
-            base.mesh = std::make_shared<const TriangleMesh>(
-                load_mesh(reg, base.name, params, p, threads));
+            base.mesh =
+                std::make_shared<const TriangleMesh>(load_mesh(reg, base.name, params, p, threads));
         }
         if (!other.mesh) {
             other.mesh = std::make_shared<const TriangleMesh>(
@@ -322,8 +330,8 @@ ReportHandle compare(const py::handle& base_obj, const py::handle& other_obj,
     return {std::move(out)};
 }
 
-py::tuple simplify(const py::handle& input_obj, const std::string& method,
-                   const std::string& kind, const py::object& value, const ParamOverrides& params,
+py::tuple simplify(const py::handle& input_obj, const std::string& method, const std::string& kind,
+                   const py::object& value, const ParamOverrides& params,
                    const py::object& progress)
 {
     MeshArg input = mesh_arg(input_obj, "mesh");
@@ -335,10 +343,9 @@ py::tuple simplify(const py::handle& input_obj, const std::string& method,
         target.kind = SimplifyTarget::Kind::Ratio;
         target.value = value.cast<double>();
     } else if (kind == "max_error") {
-        target = py::isinstance<py::str>(value)
-                     ? engine::parse_max_error(value.cast<std::string>())
-                     : engine::TargetSpec{SimplifyTarget::Kind::MaxError, value.cast<double>(),
-                                          false};
+        target = py::isinstance<py::str>(value) ? engine::parse_max_error(value.cast<std::string>())
+                                                : engine::TargetSpec{SimplifyTarget::Kind::MaxError,
+                                                                     value.cast<double>(), false};
     } else {
         throw ParamError("give exactly one of faces, ratio or max_error");
     }
@@ -348,21 +355,21 @@ py::tuple simplify(const py::handle& input_obj, const std::string& method,
         reg.check_overrides(params);
         require_components(reg, ComponentKind::Simplifier, {method});
         if (!input.mesh) {
-            input.mesh = std::make_shared<const TriangleMesh>(load_mesh(reg, input.name, params, p));
+            input.mesh =
+                std::make_shared<const TriangleMesh>(load_mesh(reg, input.name, params, p));
         } else {
             check_mesh(*input.mesh, input.name.empty() ? "mesh" : input.name);
         }
         return std::make_shared<engine::SimplifyRun>(engine::run_simplify(
-            reg, *input.mesh, input.name.empty() ? "mesh" : input.name, method, target, params,
-            p));
+            reg, *input.mesh, input.name.empty() ? "mesh" : input.name, method, target, params, p));
     });
     py::dict info = to_py(run->summary);
     info["time_s"] = run->seconds;
     info["reported_error"] = run->result.reported_error;
     info["warnings"] = run->result.warnings;
-    const py::array origin = py::array_t<std::uint32_t>(
-        static_cast<py::ssize_t>(run->result.vertex_origin.size()),
-        run->result.vertex_origin.data());
+    const py::array origin =
+        py::array_t<std::uint32_t>(static_cast<py::ssize_t>(run->result.vertex_origin.size()),
+                                   run->result.vertex_origin.data());
     info["vertex_origin"] = origin;
     auto mesh = std::make_shared<const TriangleMesh>(std::move(run->result.mesh));
     return py::make_tuple(mesh_object(std::move(mesh), ""), info);
@@ -374,9 +381,9 @@ py::array image_array(render::Image image)
     py::capsule free_image(owned, [](void* p) { delete static_cast<render::Image*>(p); });
     const auto h = static_cast<py::ssize_t>(owned->height());
     const auto w = static_cast<py::ssize_t>(owned->width());
-    return py::array_t<std::uint8_t>({h, w, py::ssize_t{4}}, {w * 4, py::ssize_t{4}, py::ssize_t{1}},
-                                     reinterpret_cast<const std::uint8_t*>(owned->pixels().data()),
-                                     free_image);
+    return py::array_t<std::uint8_t>(
+        {h, w, py::ssize_t{4}}, {w * 4, py::ssize_t{4}, py::ssize_t{1}},
+        reinterpret_cast<const std::uint8_t*>(owned->pixels().data()), free_image);
 }
 
 py::array render_mesh(const MeshHandle& mesh, const py::object& field, const std::string& mapping,
@@ -437,8 +444,8 @@ py::array render_mesh(const MeshHandle& mesh, const py::object& field, const std
 void write_png(const fs::path& path, const py::array& image)
 {
     const py::array a = py::array::ensure(image);
-    if (!a || a.ndim() != 3 || (a.shape(2) != 3 && a.shape(2) != 4) ||
-        a.dtype().kind() != 'u' || a.itemsize() != 1) {
+    if (!a || a.ndim() != 3 || (a.shape(2) != 3 && a.shape(2) != 4) || a.dtype().kind() != 'u' ||
+        a.itemsize() != 1) {
         throw InvalidInputError("image: expected a (height, width, 3 or 4) uint8 array");
     }
     const int h = static_cast<int>(a.shape(0)), w = static_cast<int>(a.shape(1));
@@ -447,22 +454,25 @@ void write_png(const fs::path& path, const py::array& image)
     const auto* base = static_cast<const std::uint8_t*>(a.data());
     for (int y = 0; y < h; ++y) {
         for (int x = 0; x < w; ++x) {
-            auto at = [&](py::ssize_t k) { return base[y * a.strides(0) + x * a.strides(1) + k * a.strides(2)]; };
+            auto at = [&](py::ssize_t k) {
+                return base[y * a.strides(0) + x * a.strides(1) + k * a.strides(2)];
+            };
             img.set(x, y, {at(0), at(1), at(2), c == 4 ? at(3) : std::uint8_t{255}});
         }
     }
     img.write_png(path);
 }
 
-std::string study(const std::optional<std::string>& spec_text, const fs::path& spec_path, const fs::path& out,
-                  int threads, bool quiet, const py::object& progress)
+std::string study(const std::optional<std::string>& spec_text, const fs::path& spec_path,
+                  const fs::path& out, int threads, bool quiet, const py::object& progress)
 {
     return long_call(progress, [&](Progress& p) {
         std::shared_lock lock(registry_mutex());
         Registry& reg = registry();
-        const engine::StudySpec spec = engine::parse_study_spec(
-            spec_text ? *spec_text : read_file(spec_path), spec_path, reg);
-        const engine::StudyOutput r = engine::run_study(reg, spec, out, threads, quiet, std::cerr, p);
+        const engine::StudySpec spec =
+            engine::parse_study_spec(spec_text ? *spec_text : read_file(spec_path), spec_path, reg);
+        const engine::StudyOutput r =
+            engine::run_study(reg, spec, out, threads, quiet, std::cerr, p);
         return engine::study_csv(r.rows);
     });
 }
@@ -537,8 +547,8 @@ PYBIND11_MODULE(_meshdiff, m)
         new_exception(m, "ComputationError", py::make_tuple(base, builtins.attr("RuntimeError")),
                       "A computation that failed (a plugin's error, no OpenGL for render).");
     const auto computation = py::reinterpret_borrow<py::object>(computation_error);
-    cancelled_error = new_exception(m, "Cancelled", computation,
-                                    "The progress callable returned False.");
+    cancelled_error =
+        new_exception(m, "Cancelled", computation, "The progress callable returned False.");
     plugin_load_error = new_exception(m, "PluginLoadError", computation,
                                       "A plugin library that could not be loaded.");
     mesh_warning = PyErr_NewExceptionWithDoc("meshdiff.MeshWarning",
@@ -567,15 +577,16 @@ PYBIND11_MODULE(_meshdiff, m)
                  if (!fields.is_none()) {
                      for (const auto& [k, v] : fields.cast<py::dict>()) {
                          const std::string name = py::str(k);
-                         mesh.set_vertex_field(
-                             name, values_from_array(v, mesh.n_vertices(), "fields['" + name + "']"));
+                         mesh.set_vertex_field(name, values_from_array(v, mesh.n_vertices(),
+                                                                       "fields['" + name + "']"));
                      }
                  }
                  if (!face_fields.is_none()) {
                      for (const auto& [k, v] : face_fields.cast<py::dict>()) {
                          const std::string name = py::str(k);
-                         mesh.set_face_field(name, values_from_array(v, mesh.n_faces(),
-                                                                     "face_fields['" + name + "']"));
+                         mesh.set_face_field(
+                             name,
+                             values_from_array(v, mesh.n_faces(), "face_fields['" + name + "']"));
                      }
                  }
                  check_mesh(mesh, "Mesh", false);
@@ -586,14 +597,16 @@ PYBIND11_MODULE(_meshdiff, m)
         .def_property_readonly("V",
                                [](py::object self) {
                                    const auto& h = self.cast<const MeshHandle&>();
-                                   return readonly_view(reinterpret_cast<const double*>(h.mesh->positions.data()),
-                                                        h.mesh->n_vertices(), 3, self);
+                                   return readonly_view(
+                                       reinterpret_cast<const double*>(h.mesh->positions.data()),
+                                       h.mesh->n_vertices(), 3, self);
                                })
         .def_property_readonly("F",
                                [](py::object self) {
                                    const auto& h = self.cast<const MeshHandle&>();
-                                   return readonly_view(reinterpret_cast<const std::uint32_t*>(h.mesh->faces.data()),
-                                                        h.mesh->n_faces(), 3, self);
+                                   return readonly_view(
+                                       reinterpret_cast<const std::uint32_t*>(h.mesh->faces.data()),
+                                       h.mesh->n_faces(), 3, self);
                                })
         .def_property_readonly("fields",
                                [](py::object self) {
@@ -608,16 +621,20 @@ PYBIND11_MODULE(_meshdiff, m)
         .def_property_readonly("normals",
                                [](py::object self) -> py::object {
                                    const auto& h = self.cast<const MeshHandle&>();
-                                   if (h.mesh->normals.empty()) return py::none();
-                                   return readonly_view(reinterpret_cast<const double*>(h.mesh->normals.data()),
-                                                        h.mesh->n_vertices(), 3, self);
+                                   if (h.mesh->normals.empty())
+                                       return py::none();
+                                   return readonly_view(
+                                       reinterpret_cast<const double*>(h.mesh->normals.data()),
+                                       h.mesh->n_vertices(), 3, self);
                                })
         .def_property_readonly("colors",
                                [](py::object self) -> py::object {
                                    const auto& h = self.cast<const MeshHandle&>();
-                                   if (h.mesh->colors.empty()) return py::none();
-                                   return readonly_view(reinterpret_cast<const float*>(h.mesh->colors.data()),
-                                                        h.mesh->n_vertices(), 4, self);
+                                   if (h.mesh->colors.empty())
+                                       return py::none();
+                                   return readonly_view(
+                                       reinterpret_cast<const float*>(h.mesh->colors.data()),
+                                       h.mesh->n_vertices(), 4, self);
                                })
         .def_property_readonly("n_vertices",
                                [](const MeshHandle& h) { return h.mesh->n_vertices(); })
@@ -632,8 +649,8 @@ PYBIND11_MODULE(_meshdiff, m)
         .def("summary",
              [](const MeshHandle& h) {
                  std::shared_lock lock(registry_mutex());
-                 return to_py(engine::to_json(engine::mesh_summary(
-                     registry(), *h.mesh, h.name.empty() ? "mesh" : h.name)));
+                 return to_py(engine::to_json(
+                     engine::mesh_summary(registry(), *h.mesh, h.name.empty() ? "mesh" : h.name)));
              })
         .def("__repr__", [](const MeshHandle& h) {
             return "<meshdiff.Mesh " + (h.name.empty() ? std::string() : h.name + ": ") +
@@ -663,16 +680,18 @@ PYBIND11_MODULE(_meshdiff, m)
                                    }
                                    return d;
                                })
-        .def_property_readonly("hausdorff",
-                               [](const ReportHandle& r) -> py::object {
-                                   const auto* h = r.out->report.metric("hausdorff");
-                                   if (!h) return py::none();
-                                   py::dict d;
-                                   for (const char* k : {"base_to_other", "other_to_base", "symmetric"}) {
-                                       d[k] = interval_tuple(h, k);
-                                   }
-                                   return d;
-                               })
+        .def_property_readonly(
+            "hausdorff",
+            [](const ReportHandle& r) -> py::object {
+                const auto* h = r.out->report.metric("hausdorff");
+                if (!h)
+                    return py::none();
+                py::dict d;
+                for (const char* k : {"base_to_other", "other_to_base", "symmetric"}) {
+                    d[k] = interval_tuple(h, k);
+                }
+                return d;
+            })
         .def_property_readonly("metrics",
                                [](const ReportHandle& r) {
                                    ordered_json j = engine::to_json(r.out->report)["metrics"];
@@ -684,29 +703,28 @@ PYBIND11_MODULE(_meshdiff, m)
                                    const ordered_json j = engine::to_json(r.out->report)["metrics"];
                                    return j.contains("reverse") ? to_py(j["reverse"]) : py::none();
                                })
-        .def_property_readonly("inputs",
-                               [](const ReportHandle& r) {
-                                   return to_py(engine::to_json(r.out->report)["inputs"]);
-                               })
-        .def_property_readonly("settings",
-                               [](const ReportHandle& r) {
-                                   return to_py(engine::to_json(r.out->report)["settings"]);
-                               })
+        .def_property_readonly(
+            "inputs",
+            [](const ReportHandle& r) { return to_py(engine::to_json(r.out->report)["inputs"]); })
+        .def_property_readonly(
+            "settings",
+            [](const ReportHandle& r) { return to_py(engine::to_json(r.out->report)["settings"]); })
         .def_property_readonly("timings",
                                [](const ReportHandle& r) {
                                    py::dict d;
-                                   for (const auto& [k, v] : r.out->report.timings) d[py::str(k)] = v;
+                                   for (const auto& [k, v] : r.out->report.timings)
+                                       d[py::str(k)] = v;
                                    return d;
                                })
-        .def_property_readonly("base",
-                               [](const ReportHandle& r) {
-                                   return mesh_object(r.out->base, r.out->report.base.path);
-                               })
-        .def("to_json",
-             [](const ReportHandle& r, int indent) {
-                 return engine::to_json(r.out->report).dump(indent) + "\n";
-             },
-             py::arg("indent") = 2)
+        .def_property_readonly(
+            "base",
+            [](const ReportHandle& r) { return mesh_object(r.out->base, r.out->report.base.path); })
+        .def(
+            "to_json",
+            [](const ReportHandle& r, int indent) {
+                return engine::to_json(r.out->report).dump(indent) + "\n";
+            },
+            py::arg("indent") = 2)
         .def("to_dict", [](const ReportHandle& r) { return to_py(engine::to_json(r.out->report)); })
         .def("to_csv",
              [](const ReportHandle& r) {
@@ -715,7 +733,8 @@ PYBIND11_MODULE(_meshdiff, m)
         .def("summary", [](const ReportHandle& r) { return engine::format_report(r.out->report); })
         .def("__repr__", [](const ReportHandle& r) {
             std::string names;
-            for (const auto& mr : r.out->report.metrics) names += (names.empty() ? "" : ", ") + mr.key;
+            for (const auto& mr : r.out->report.metrics)
+                names += (names.empty() ? "" : ", ") + mr.key;
             return "<meshdiff.Report " + r.out->report.base.path + " vs " +
                    r.out->report.other.path + ": " + names + ">";
         });

@@ -203,3 +203,25 @@ def test_debians_python_imports_it_without_pythonpath():
     # this very build, not another install
     assert out.stdout.split()[0] == meshdiff.__file__
     assert int(out.stdout.split()[1]) == len(meshdiff.plugins())
+
+
+def test_the_example_script_runs_on_the_built_in_data(tmp_path):
+    script = pathlib.Path(__file__).resolve().parents[2] / "examples" / "python" / \
+        "compare_series.py"
+    out = subprocess.run([sys.executable, str(script), "gen:torus", "--methods",
+                          "quadric,meshoptimizer", "--out", str(tmp_path)],
+                         capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    assert "quadric" in out.stdout and "meshoptimizer" in out.stdout
+    lines = (tmp_path / "series.csv").read_text().splitlines()
+    assert len(lines) == 1 + 2 * 3
+
+
+def test_the_readme_example_runs(data, tmp_path, monkeypatch):
+    readme = (pathlib.Path(__file__).resolve().parents[2] / "README.md").read_text()
+    section = readme[readme.index("## Python: `import meshdiff`"):]
+    code = section[section.index("```python\n") + 10:section.index("```\n", 10)]
+    monkeypatch.chdir(tmp_path)
+    exec(compile(code.replace("../shared/data", str(data)), "README.md", "exec"), {})
+    assert (tmp_path / "r.json").stat().st_size > 0
+    assert (tmp_path / "distance.png").read_bytes()[:4] == b"\x89PNG"

@@ -140,3 +140,11 @@ def test_the_same_numbers_at_any_thread_count(sphere, coarse_sphere):
     for name in one.fields:
         np.testing.assert_array_equal(one.fields[name], two.fields[name], err_msg=name)
     assert one.metrics == two.metrics
+
+
+def test_keep_fields_false_keeps_the_statistics_only(sphere, coarse_sphere):
+    kept = meshdiff.compare(sphere, coarse_sphere, metrics=["distance"], seed=2)
+    freed = meshdiff.compare(sphere, coarse_sphere, metrics=["distance"], seed=2,
+                             keep_fields=False)
+    assert freed.fields == {} and freed.stats == {}
+    assert freed.metrics == kept.metrics

@@ -53,6 +53,23 @@ grep -q "metric.normal_angle" "$work/plugins.txt" || fail "plugins does not list
 grep -q "simplifier.vertex_clustering" "$work/plugins.txt" || fail "plugins does not list the simplifier"
 grep -q "metric.normal_angle.so (--plugin-dir)" "$work/plugins.txt" || fail "plugins does not say where it came from"
 grep -q "$prefix/lib/meshdiff/plugins (installed)" "$work/plugins.txt" || fail "installed folder not found from libmeshdiff_core"
+# The Python module from the prefix: it finds the installed plugins from libmeshdiff_core.so
+# (the host is /usr/bin/python3), and load_plugins adds an out-of-tree one.
+pkg=$(find "$prefix/lib" -path "*-packages/meshdiff/__init__.py" | head -1)
+if [ -n "$pkg" ]; then
+  PYTHONPATH=$(dirname "$(dirname "$pkg")") /usr/bin/python3 - "$prefix" "$work/normal_angle/plugins" \
+    > "$work/python.txt" 2>&1 <<'PY' || { cat "$work/python.txt"; fail "python module from the prefix"; }
+import sys, meshdiff
+prefix, extra = sys.argv[1], sys.argv[2]
+assert meshdiff.__file__.startswith(prefix), meshdiff.__file__
+files = {p["id"]: p["file"] for p in meshdiff.plugins()}
+assert files["metric.distance"].startswith(prefix + "/lib/meshdiff/plugins"), files["metric.distance"]
+assert meshdiff.load_plugins(extra) == ["metric.normal_angle"]
+r = meshdiff.compare("gen:sphere?subdivisions=4", "gen:torus", metrics=["normal_angle"])
+assert r.stats, r
+print("python ok")
+PY
+fi
 "$md" compare 'gen:sphere?subdivisions=4' 'gen:torus' --metrics normal_angle,distance "${dirs[@]}" \
   > "$work/compare.txt"
 grep -q "^normal_angle.field: mean" "$work/compare.txt" || { cat "$work/compare.txt"; fail "compare"; }
