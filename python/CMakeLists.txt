@@ -2,7 +2,8 @@
 # (the extension next to __init__.py), installed into Debian's dist-packages layout.
 set(MESHDIFF_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/meshdiff)
 
-pybind11_add_module(meshdiff_python MODULE
+# NO_EXTRAS: no LTO pass (the work is in the engine; LTO only slowed the build).
+pybind11_add_module(meshdiff_python MODULE NO_EXTRAS
   src/module.cpp
   src/mesh_arrays.cpp)
 target_link_libraries(meshdiff_python PRIVATE meshdiff_engine meshdiff_core)
