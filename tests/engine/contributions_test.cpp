@@ -115,6 +115,42 @@ TEST(Contributions, DeclarationsFollowTheParameters)
               "mean avg");
 }
 
+TEST(Contributions, MeanCurvatureAtBothScalesGivesTheStandardAndThePaperFieldsBitForBit)
+{
+    const ParamOverrides both_scales{{"mean_curvature.normalization", "both"}};
+    const auto both = compare_spheres({"mean_curvature"}, both_scales);
+    const auto standard = compare_spheres({"mean_curvature"});
+    const auto paper =
+        compare_spheres({"mean_curvature"}, {{"mean_curvature.normalization", "paper"}});
+    auto field = [](const engine::CompareOutput& out, const std::string& name) {
+        for (const auto& f : out.vertex_fields) {
+            if (f.name == name) {
+                return f.values;
+            }
+        }
+        ADD_FAILURE() << "no field " << name;
+        return std::vector<double>{};
+    };
+    for (const char* part : {"base", "other", "difference"}) {
+        const std::string name = std::string("mean_curvature_") + part;
+        EXPECT_EQ(field(both, name), field(standard, name)) << name;
+        EXPECT_EQ(field(both, name + "_paper"), field(paper, name)) << name;
+    }
+    // On the unit icosphere H = 1 (standard) and 1/3 (the paper's eq. 4 as printed), within
+    // the discretisation error of 1280 faces.
+    const auto* m = both.report.metric("mean_curvature");
+    EXPECT_NEAR(*m->value("base.median"), 1.0, 0.02);
+    EXPECT_NEAR(*m->value("base_paper.median"), 1.0 / 3, 0.02 / 3);
+    const auto& q = m->declared.quality;
+    ASSERT_EQ(q.size(), 4u);
+    EXPECT_EQ(q[0].label, "mean (standard) avg");
+    EXPECT_EQ(q[2].label, "mean (paper scale) avg");
+    EXPECT_EQ(q[2].path, "difference_paper.mean");
+    EXPECT_TRUE(m->reports(q[2].path));
+    const std::string tables = tables_of(both.report);
+    EXPECT_NE(tables.find("mean (paper scale) max"), std::string::npos) << tables;
+}
+
 TEST(Contributions, MeasuresMakeTableTwoAndInputSummariesComeFromDeclaringMetrics)
 {
     const auto out = compare_spheres({"area_volume", "topology"});

@@ -106,15 +106,17 @@ void append_flags(MetricResult& result, const FieldNaming& naming, const Curvatu
 }
 
 MetricContributions curvature_contributions(const FieldNaming& naming,
-                                            const std::string& short_title)
+                                            const std::string& short_title,
+                                            const std::string& suffix)
 {
     MetricContributions c;
-    c.summary = {{"difference", naming.title + " difference", naming.unit, Better::Lower}};
-    c.quality = {{"difference.mean", short_title + " avg", naming.unit, Better::Lower},
-                 {"difference.max", short_title + " max", naming.unit, Better::Lower}};
+    const std::string key = "difference" + suffix;
+    c.summary = {{key, naming.title + " difference", naming.unit, Better::Lower}};
+    c.quality = {{key + ".mean", short_title + " avg", naming.unit, Better::Lower},
+                 {key + ".max", short_title + " max", naming.unit, Better::Lower}};
     c.gui = c.quality;
     c.cached_keys = {neighbourhood_cache_key(), adjacency_cache_key()};
-    c.figures = {naming.metric + "_difference"};
+    c.figures = {naming.metric + "_difference" + suffix};
     return c;
 }
 

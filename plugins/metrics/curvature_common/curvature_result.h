@@ -51,7 +51,9 @@ void append_flags(MetricResult& result, const FieldNaming& naming, const Curvatu
 //! console summary, its average and maximum difference in the study's quality table and in the
 //! GUI (labelled "<short_title> avg" / "<short_title> max", as the paper's Tables 1 and 3), and
 //! the shared neighbourhoods as a cached key.
+//! `suffix` names the fields of append_paired_fields with that suffix ("_paper").
 MetricContributions curvature_contributions(const FieldNaming& naming,
-                                            const std::string& short_title);
+                                            const std::string& short_title,
+                                            const std::string& suffix = "");
 
 }  // namespace meshdiff::curvature

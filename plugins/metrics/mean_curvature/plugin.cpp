@@ -21,6 +21,13 @@ std::vector<double> absolute(std::vector<double> v)
 
 const curvature::FieldNaming naming{"mean_curvature", "Mean curvature", "1/length", true};
 
+curvature::FieldNaming paper_naming()
+{
+    curvature::FieldNaming n = naming;
+    n.title = "Mean curvature (paper scale)";
+    return n;
+}
+
 class MeanCurvatureMetric final : public Metric
 {
 public:
@@ -28,8 +35,19 @@ public:
     {
         // The tables name the normalisation, so that a reader comparing with the paper's
         // numbers (a third of the standard ones) sees which one a column holds.
-        const bool paper = params.get<std::string>("normalization") == "paper";
-        return curvature::curvature_contributions(naming, paper ? "mean (paper scale)" : "mean");
+        const std::string n = params.get<std::string>("normalization");
+        if (n != "both") {
+            return curvature::curvature_contributions(naming,
+                                                      n == "paper" ? "mean (paper scale)" : "mean");
+        }
+        // Both scales side by side (the paper-* specs): the standard columns, then the paper's.
+        MetricContributions c = curvature::curvature_contributions(naming, "mean (standard)");
+        const MetricContributions paper =
+            curvature::curvature_contributions(paper_naming(), "mean (paper scale)", "_paper");
+        c.summary.insert(c.summary.end(), paper.summary.begin(), paper.summary.end());
+        c.quality.insert(c.quality.end(), paper.quality.begin(), paper.quality.end());
+        c.gui = c.quality;
+        return c;
     }
 
     MetricResult compute(const Comparison& cmp, const ParamSet& params,
@@ -37,8 +55,10 @@ public:
     {
         check_mesh(cmp.base(), "BASE");
         check_mesh(cmp.other(), "OTHER");
+        const std::string chosen = params.get<std::string>("normalization");
+        const bool both = chosen == "both";
         const auto normalization =
-            curvature::normalization_from(params.get<std::string>("normalization"));
+            both ? curvature::Normalization::Standard : curvature::normalization_from(chosen);
         // The neighbourhoods the three curvature metrics share (built by the first of them) and
         // the comparison's cached vertex normals: the same ones every metric of the run uses.
         const auto base_nb = curvature::shared_neighbourhood(cmp, cmp.base());
@@ -59,6 +79,19 @@ public:
         unsigned_naming.signed_values = false;
         curvature::append_paired_fields(r, cmp, params, progress, unsigned_naming, absolute(base),
                                         absolute(other), "_abs");
+        if (both) {
+            // Computed again at the paper's scale rather than divided by 3, so that these
+            // fields are bit for bit those of a normalization=paper run.
+            const auto base_paper =
+                curvature::mean_curvature(*base_nb, curvature::Normalization::Paper,
+                                          cmp.base_vertex_normals(), cmp.threads());
+            const auto other_paper =
+                curvature::mean_curvature(*other_nb, curvature::Normalization::Paper,
+                                          cmp.other_vertex_normals(), cmp.threads());
+            progress.check(0.8, "mean curvature at the paper's scale");
+            curvature::append_paired_fields(r, cmp, params, progress, paper_naming(), base_paper,
+                                            other_paper, "_paper");
+        }
         curvature::append_flags(r, naming,
                                 curvature::CurvatureFlags::from_bits(std::move(base_flags)),
                                 curvature::CurvatureFlags::from_bits(std::move(other_flags)));
@@ -73,10 +106,11 @@ std::vector<ParamSpec> params()
          .label = "Normalization",
          .help = "standard: divide the cotangent sum of eq. 4 by 4 A/3 (A the incident triangle "
                  "area), so a sphere of radius r gives 1/r; paper: divide by 4 A as eq. 4 is "
-                 "written, which gives a third of that.",
+                 "written, which gives a third of that; both: the standard fields and, under "
+                 "*_paper, the paper's.",
          .type = ParamType::Choice,
          .default_value = std::string("standard"),
-         .choices = {"standard", "paper"}},
+         .choices = {"standard", "paper", "both"}},
     };
     for (auto& s : pair_param_specs()) {
         p.push_back(std::move(s));
@@ -92,7 +126,8 @@ void register_components(Registrar& r)
                       "Per vertex of both meshes: the cotangent formula of the mean curvature "
                       "normal (paper §3.2, eq. 4, after Desbrun et al.), |sum of (cot a + cot b)"
                       "(p_i - p_j)| / (4 A/3) with A the incident triangle area (normalization="
-                      "standard: 1/r on a sphere of radius r; paper: / 4A, a third of it), signed "
+                      "standard: 1/r on a sphere of radius r; paper: / 4A, a third of it; both: "
+                      "the two, the paper's under *_paper), signed "
                       "by the vertex normal. OTHER's values are read at the comparison pairs "
                       "(paper §3.4) and differenced; the report has the signed values and, under "
                       "*_abs, the absolute ones. Degenerate and unreferenced vertices are NaN and "
