@@ -51,7 +51,7 @@ def interrupt_delays():
 
 
 CHILD = r"""
-import resource, sys, numpy as np, meshdiff
+import sys, numpy as np, meshdiff
 V, F, V2, F2 = (np.load(sys.argv[1] + n) for n in ("/V.npy", "/F.npy", "/V2.npy", "/F2.npy"))
 before = next(int(l.split()[1]) for l in open("/proc/self/status") if l.startswith("VmRSS"))
 r = meshdiff.compare(meshdiff.Mesh(V, F), meshdiff.Mesh(V2, F2), seed=1,

@@ -75,6 +75,17 @@ std::pair<int, int> parse_size(std::string_view text)
     return {w, h};
 }
 
+const NamedField& find_vertex_field(const TriangleMesh& mesh, std::string_view name,
+                                    std::string_view source)
+{
+    const NamedField* f = mesh.vertex_field(name);
+    if (!f) {
+        throw InvalidInputError(std::string(source) + ": no vertex field '" + std::string(name) +
+                                "' (has: " + field_names(mesh) + ")");
+    }
+    return *f;
+}
+
 Image render_picture(Registry& reg, const RenderSettings& s)
 {
     const TriangleMesh mesh = load_mesh(reg, s.mesh, s.overrides);
@@ -93,17 +104,13 @@ Image render_picture(Registry& reg, const RenderSettings& s)
     }
     const TriangleMesh& source = source_mesh ? *source_mesh : mesh;
     const std::string& source_name = s.from.empty() ? s.mesh : s.from;
-    const NamedField* named = source.vertex_field(s.field);
-    if (!named) {
-        throw InvalidInputError(source_name + ": no vertex field '" + s.field +
-                                "' (has: " + field_names(source) + ")");
-    }
+    const NamedField& named = find_vertex_field(source, s.field, source_name);
     if (source.n_vertices() != mesh.n_vertices()) {
         throw InvalidInputError(source_name + ": " + std::to_string(source.n_vertices()) +
                                 " vertices, but " + s.mesh + " has " +
                                 std::to_string(mesh.n_vertices()));
     }
-    return render_mesh_picture(reg, mesh, named, s);
+    return render_mesh_picture(reg, mesh, &named, s);
 }
 
 Image render_mesh_picture(Registry& reg, const TriangleMesh& mesh, const NamedField* named,

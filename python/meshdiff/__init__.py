@@ -51,8 +51,6 @@ for _line in _meshdiff.load_errors:
 
 
 def _param_text(key, value):
-    if isinstance(value, bool):
-        return "true" if value else "false"
     if hasattr(value, "item") and not isinstance(value, (str, bytes)):
         value = value.item()  # numpy scalars
     if isinstance(value, bool):
@@ -155,12 +153,11 @@ def simplify(mesh, method="quadric", *, faces=None, ratio=None, max_error=None, 
     if len(targets) != 1:
         raise UsageError("simplify: give exactly one of faces=, ratio= or max_error=")
     kind, value = targets[0]
-    if kind == "faces" and (isinstance(value, bool) or not isinstance(value, int)):
-        if not (isinstance(value, float) and value.is_integer()):
-            raise UsageError(f"faces must be a whole number, got {value!r}")
-    if not isinstance(value, (int, float, str)) or isinstance(value, bool) or \
-            (isinstance(value, str) and kind != "max_error"):
+    number = isinstance(value, (int, float)) and not isinstance(value, bool)
+    if not (number or (kind == "max_error" and isinstance(value, str))):
         raise UsageError(f"{kind}: expected a number, got {value!r}")
+    if kind == "faces" and not float(value).is_integer():
+        raise UsageError(f"faces must be a whole number, got {value!r}")
     return _meshdiff._simplify(mesh, method, kind, value, _params(params), progress)
 
 
@@ -182,10 +179,10 @@ def render(mesh, field=None, mapping=None, params=None, size=(1024, 768), view=(
             field = (field, report.fields[field])
     elif not isinstance(mesh, Mesh):
         mesh = load(mesh)
-    if isinstance(field, str) and field not in mesh.fields:
-        pass  # the engine names the fields there are
-    elif field is not None and not isinstance(field, (str, tuple)):
-        field = ("field", field)
+    if isinstance(field, tuple) and len(field) != 2:
+        raise UsageError("field: a tuple must be (name, values)")
+    if field is not None and not isinstance(field, (str, tuple)):
+        field = ("field", field)  # an array: its colour bar is labelled "field"
     try:
         width, height = (int(v) for v in size)
         azimuth, elevation = (float(v) for v in view)

@@ -105,6 +105,9 @@ TriangleMesh mesh_from_arrays(const py::handle& V_obj, const py::handle& F_obj)
     require_rows_of_3(F, "F");
     TriangleMesh mesh;
     const auto n = V.shape(0), m = F.shape(0);
+    if (n > static_cast<py::ssize_t>(UINT32_MAX)) {
+        throw InvalidInputError("V: " + std::to_string(n) + " rows, more than 2^32 - 1");
+    }
     mesh.positions.resize(static_cast<std::size_t>(n));
     with_reader<double>(V, "V", false, [&](auto at) {
         for (py::ssize_t i = 0; i < n; ++i) {
@@ -134,9 +137,6 @@ TriangleMesh mesh_from_arrays(const py::handle& V_obj, const py::handle& F_obj)
             }
         }
     });
-    if (n > static_cast<py::ssize_t>(UINT32_MAX)) {
-        throw InvalidInputError("V: " + std::to_string(n) + " rows, more than 2^32 - 1");
-    }
     return mesh;
 }
 

@@ -43,8 +43,7 @@ pybind11::array readonly_view(const T* data, std::size_t rows, std::size_t cols,
         strides.push_back(sizeof(T));
     }
     pybind11::array a(pybind11::dtype::of<T>(), shape, strides, data, owner);
-    pybind11::detail::array_proxy(a.ptr())->flags &=
-        ~pybind11::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+    a.attr("setflags")(pybind11::arg("write") = false);
     return a;
 }
 

@@ -141,18 +141,13 @@ MeshArg mesh_arg(const py::handle& obj, const char* what)
 struct ReportHandle
 {
     std::shared_ptr<const engine::CompareOutput> out;
+    //! to_json(out->report), made once off the GIL: metrics, inputs, settings and to_json read it.
+    std::shared_ptr<const ordered_json> json;
 };
 
-py::dict field_views(const std::vector<ScalarField>& fields, const py::handle& owner)
-{
-    py::dict d;
-    for (const auto& f : fields) {
-        d[py::str(f.name)] = readonly_view(f.values.data(), f.values.size(), 1, owner);
-    }
-    return d;
-}
-
-py::dict named_field_views(const std::vector<NamedField>& fields, const py::handle& owner)
+// Read-only views of ScalarFields (a report's) or NamedFields (a mesh's), kept alive by `owner`.
+template <class Field>
+py::dict field_views(const std::vector<Field>& fields, const py::handle& owner)
 {
     py::dict d;
     for (const auto& f : fields) {
@@ -213,8 +208,11 @@ py::list plugins_list()
     return out;
 }
 
-py::list load_plugins(const fs::path& dir)
+// Without the GIL: the lock waits for running computations to finish, and other Python
+// threads go on meanwhile.
+std::vector<std::string> load_plugins(const fs::path& dir)
 {
+    py::gil_scoped_release release;
     std::unique_lock lock(registry_mutex());
     Registry& reg = registry();
     if (!fs::is_directory(dir)) {
@@ -230,10 +228,10 @@ py::list load_plugins(const fs::path& dir)
         const LoadError& e = reg.load_errors()[errors_before];
         throw PluginLoadError(e.path + ": " + e.reason);
     }
-    py::list added;
+    std::vector<std::string> added;
     for (const auto* c : reg.components()) {
         if (!before.count(c->id)) {
-            added.append(c->id);
+            added.push_back(c->id);
         }
     }
     return added;
@@ -245,12 +243,10 @@ void require_components(const Registry& reg, ComponentKind kind,
                         const std::vector<std::string>& names)
 {
     for (const auto& name : names) {
-        if (!reg.try_find(kind, name)) {
-            try {
-                reg.find(kind, name);
-            } catch (const Error& e) {
-                throw ParamError(e.what());
-            }
+        try {
+            reg.find(kind, name);
+        } catch (const Error& e) {
+            throw ParamError(e.what());
         }
     }
 }
@@ -304,14 +300,19 @@ ReportHandle compare(const py::handle& base_obj, const py::handle& other_obj,
     }
     s.overflow_threshold = overflow_threshold;
     s.keep_fields = keep_fields;
-    auto out = long_call(progress, [&](Progress& p) {
+    return long_call(progress, [&](Progress& p) {
         std::shared_lock lock(registry_mutex());
         Registry& reg = registry();
         reg.check_overrides(params);
         require_components(reg, ComponentKind::Metric, metrics);
+        auto with_json = [](engine::CompareOutput out) {
+            auto shared = std::make_shared<const engine::CompareOutput>(std::move(out));
+            return ReportHandle{
+                shared, std::make_shared<const ordered_json>(engine::to_json(shared->report))};
+        };
         if (!base.mesh && !other.mesh) {
             // Both from files: the very run of `meshdiff compare`, load timing included.
-            return std::make_shared<const engine::CompareOutput>(engine::run_compare(reg, s, p));
+            return with_json(engine::run_compare(reg, s, p));
         }
         const auto t0 = std::chrono::steady_clock::now();
         if (!base.mesh) {
@@ -324,10 +325,8 @@ ReportHandle compare(const py::handle& base_obj, const py::handle& other_obj,
         }
         const double load_s =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        return std::make_shared<const engine::CompareOutput>(
-            engine::compare_meshes(reg, base.mesh, *other.mesh, s, p, load_s));
+        return with_json(engine::compare_meshes(reg, base.mesh, *other.mesh, s, p, load_s));
     });
-    return {std::move(out)};
 }
 
 py::tuple simplify(const py::handle& input_obj, const std::string& method, const std::string& kind,
@@ -363,10 +362,7 @@ py::tuple simplify(const py::handle& input_obj, const std::string& method, const
         return std::make_shared<engine::SimplifyRun>(engine::run_simplify(
             reg, *input.mesh, input.name.empty() ? "mesh" : input.name, method, target, params, p));
     });
-    py::dict info = to_py(run->summary);
-    info["time_s"] = run->seconds;
-    info["reported_error"] = run->result.reported_error;
-    info["warnings"] = run->result.warnings;
+    py::dict info = to_py(run->summary);  // time_s, reported_error, warnings, counts, ...
     const py::array origin =
         py::array_t<std::uint32_t>(static_cast<py::ssize_t>(run->result.vertex_origin.size()),
                                    run->result.vertex_origin.data());
@@ -405,28 +401,19 @@ py::array render_mesh(const MeshHandle& mesh, const py::object& field, const std
     s.azimuth = azimuth;
     s.elevation = elevation;
     s.shading = render::parse_shading(shading);
-    std::optional<NamedField> values;
+    // A field of the mesh is used in place; values from Python are copied once.
+    const NamedField* chosen = nullptr;
+    std::optional<NamedField> given;
     if (py::isinstance<py::str>(field)) {
-        const std::string name = field.cast<std::string>();
-        const NamedField* f = mesh.mesh->vertex_field(name);
-        if (!f) {
-            std::string names;
-            for (const auto& v : mesh.mesh->vertex_fields) {
-                names += (names.empty() ? "" : ", ") + v.name;
-            }
-            throw InvalidInputError("mesh has no vertex field '" + name +
-                                    "' (has: " + (names.empty() ? "none" : names) + ")");
-        }
-        values = *f;
-    } else if (py::isinstance<py::tuple>(field) && py::len(field) == 2) {
-        // (name, values): the name labels the colour bar
-        const auto t = field.cast<py::tuple>();
-        const std::string name = py::str(t[0]);
-        values = NamedField{name, values_from_array(t[1], mesh.mesh->n_vertices(), "field")};
+        chosen = &engine::find_vertex_field(*mesh.mesh, field.cast<std::string>(), "mesh");
     } else if (!field.is_none()) {
-        values = NamedField{"field", values_from_array(field, mesh.mesh->n_vertices(), "field")};
+        // (name, values), as meshdiff.render passes it: the name labels the colour bar
+        const auto t = field.cast<py::tuple>();
+        given =
+            NamedField{py::str(t[0]), values_from_array(t[1], mesh.mesh->n_vertices(), "field")};
+        chosen = &*given;
     }
-    if (!values && !mapping.empty()) {
+    if (!chosen && !mapping.empty()) {
         throw ParamError("a mapping needs a field (the values to map)");
     }
     const std::shared_ptr<const TriangleMesh> m = mesh.mesh;
@@ -436,7 +423,7 @@ py::array render_mesh(const MeshHandle& mesh, const py::object& field, const std
         if (!mapping.empty()) {
             require_components(registry(), ComponentKind::Mapping, {mapping});
         }
-        return engine::render_mesh_picture(registry(), *m, values ? &*values : nullptr, s);
+        return engine::render_mesh_picture(registry(), *m, chosen, s);
     });
     return image_array(std::move(image));
 }
@@ -610,12 +597,12 @@ PYBIND11_MODULE(_meshdiff, m)
                                })
         .def_property_readonly("fields",
                                [](py::object self) {
-                                   return named_field_views(
+                                   return field_views(
                                        self.cast<const MeshHandle&>().mesh->vertex_fields, self);
                                })
         .def_property_readonly("face_fields",
                                [](py::object self) {
-                                   return named_field_views(
+                                   return field_views(
                                        self.cast<const MeshHandle&>().mesh->face_fields, self);
                                })
         .def_property_readonly("normals",
@@ -648,9 +635,13 @@ PYBIND11_MODULE(_meshdiff, m)
                                })
         .def("summary",
              [](const MeshHandle& h) {
-                 std::shared_lock lock(registry_mutex());
-                 return to_py(engine::to_json(
-                     engine::mesh_summary(registry(), *h.mesh, h.name.empty() ? "mesh" : h.name)));
+                 // topology, area and volume: passes over the whole mesh, off the GIL
+                 const auto summary = long_call(py::none(), [&](Progress&) {
+                     std::shared_lock lock(registry_mutex());
+                     return engine::to_json(engine::mesh_summary(registry(), *h.mesh,
+                                                                 h.name.empty() ? "mesh" : h.name));
+                 });
+                 return to_py(summary);
              })
         .def("__repr__", [](const MeshHandle& h) {
             return "<meshdiff.Mesh " + (h.name.empty() ? std::string() : h.name + ": ") +
@@ -694,21 +685,20 @@ PYBIND11_MODULE(_meshdiff, m)
             })
         .def_property_readonly("metrics",
                                [](const ReportHandle& r) {
-                                   ordered_json j = engine::to_json(r.out->report)["metrics"];
+                                   ordered_json j = r.json->at("metrics");
                                    j.erase("reverse");  // Report.reverse
                                    return to_py(j);
                                })
         .def_property_readonly("reverse",
                                [](const ReportHandle& r) -> py::object {
-                                   const ordered_json j = engine::to_json(r.out->report)["metrics"];
-                                   return j.contains("reverse") ? to_py(j["reverse"]) : py::none();
+                                   const ordered_json& j = r.json->at("metrics");
+                                   return j.contains("reverse") ? to_py(j.at("reverse"))
+                                                                : py::none();
                                })
-        .def_property_readonly(
-            "inputs",
-            [](const ReportHandle& r) { return to_py(engine::to_json(r.out->report)["inputs"]); })
-        .def_property_readonly(
-            "settings",
-            [](const ReportHandle& r) { return to_py(engine::to_json(r.out->report)["settings"]); })
+        .def_property_readonly("inputs",
+                               [](const ReportHandle& r) { return to_py(r.json->at("inputs")); })
+        .def_property_readonly("settings",
+                               [](const ReportHandle& r) { return to_py(r.json->at("settings")); })
         .def_property_readonly("timings",
                                [](const ReportHandle& r) {
                                    py::dict d;
@@ -721,11 +711,9 @@ PYBIND11_MODULE(_meshdiff, m)
             [](const ReportHandle& r) { return mesh_object(r.out->base, r.out->report.base.path); })
         .def(
             "to_json",
-            [](const ReportHandle& r, int indent) {
-                return engine::to_json(r.out->report).dump(indent) + "\n";
-            },
+            [](const ReportHandle& r, int indent) { return r.json->dump(indent) + "\n"; },
             py::arg("indent") = 2)
-        .def("to_dict", [](const ReportHandle& r) { return to_py(engine::to_json(r.out->report)); })
+        .def("to_dict", [](const ReportHandle& r) { return to_py(*r.json); })
         .def("to_csv",
              [](const ReportHandle& r) {
                  return engine::fields_csv(*r.out->base, r.out->vertex_fields);

@@ -95,7 +95,8 @@ def test_simplify_meets_its_target_and_reports(sphere):
     out, info = meshdiff.simplify(sphere, "quadric", faces=1000)
     assert abs(out.n_faces - 1000) <= 50
     assert info["reported_error"] >= 0 and info["time_s"] >= 0
-    assert info["input"]["faces"] == sphere.n_faces if "input" in info else True
+    assert info["input"]["faces"] == sphere.n_faces
+    assert info["output"]["faces"] == out.n_faces
     assert isinstance(info["warnings"], list)
     assert len(info["vertex_origin"]) in (0, out.n_vertices)
     half, _ = meshdiff.simplify(sphere, "quadric", ratio=0.5)

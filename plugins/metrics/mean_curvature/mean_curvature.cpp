@@ -2,6 +2,7 @@
 #include "mean_curvature.h"
 
 #include <limits>
+#include <span>
 #include <string>
 
 #include "meshdiff/errors.h"
@@ -52,9 +53,19 @@ std::vector<std::uint8_t> mean_curvature_flags(const MeshNeighbourhood& nb)
     return flags_of(nb, 1);
 }
 
-std::vector<double> mean_curvature(const MeshNeighbourhood& nb, Normalization normalization,
-                                   const std::vector<Vec3>& normals, int threads,
-                                   std::vector<std::uint8_t>* flags_out)
+namespace {
+
+// Standard divides by 4·A/3, the paper by 4A.
+double scale_of(Normalization n)
+{
+    return n == Normalization::Standard ? 0.75 : 0.25;
+}
+
+// One pass over the vertices filling out[i] at scales[i]: each value is what a pass at that
+// scale alone gives, to the last bit (the scale enters as scale * |sum| / A in both).
+void mean_curvature_at(const MeshNeighbourhood& nb, const std::vector<Vec3>& normals, int threads,
+                       std::vector<std::uint8_t>* flags_out, std::span<const double> scales,
+                       std::span<std::vector<double>> out)
 {
     const TriangleMesh& mesh = nb.mesh();
     if (normals.size() != mesh.n_vertices()) {
@@ -64,15 +75,17 @@ std::vector<double> mean_curvature(const MeshNeighbourhood& nb, Normalization no
     }
     std::vector<std::uint8_t> flags = flags_of(nb, threads);
     const auto& area = nb.incident_area();
-    // Standard divides by 4·A/3, the paper by 4A.
-    const double scale = normalization == Normalization::Standard ? 0.75 : 0.25;
-    std::vector<double> h(mesh.n_vertices());
+    for (auto& h : out) {
+        h.assign(mesh.n_vertices(), 0.0);
+    }
     parallel_for(
-        h.size(), threads,
+        mesh.n_vertices(), threads,
         [&](std::size_t begin, std::size_t end) {
             for (std::size_t v = begin; v < end; ++v) {
                 if (flags[v] & undefined_bits) {
-                    h[v] = std::numeric_limits<double>::quiet_NaN();
+                    for (auto& h : out) {
+                        h[v] = std::numeric_limits<double>::quiet_NaN();
+                    }
                     continue;
                 }
                 // The faces of v in face order: each term is added as a face-by-face pass adds
@@ -96,15 +109,39 @@ std::vector<double> mean_curvature(const MeshNeighbourhood& nb, Normalization no
                     // share).
                     sum += cot_k * (*p[i] - *p[j]) + cot_j * (*p[i] - *p[k]);
                 }
-                const double magnitude = scale * norm(sum) / area[v];
-                h[v] = dot(sum, normals[v]) < 0 ? -magnitude : magnitude;
+                const bool negative = dot(sum, normals[v]) < 0;
+                for (std::size_t s = 0; s < scales.size(); ++s) {
+                    const double magnitude = scales[s] * norm(sum) / area[v];
+                    out[s][v] = negative ? -magnitude : magnitude;
+                }
             }
         },
         1024);
     if (flags_out) {
         *flags_out = std::move(flags);
     }
-    return h;
+}
+
+}  // namespace
+
+std::vector<double> mean_curvature(const MeshNeighbourhood& nb, Normalization normalization,
+                                   const std::vector<Vec3>& normals, int threads,
+                                   std::vector<std::uint8_t>* flags_out)
+{
+    const double scale[1] = {scale_of(normalization)};
+    std::vector<double> h[1];
+    mean_curvature_at(nb, normals, threads, flags_out, scale, h);
+    return std::move(h[0]);
+}
+
+std::pair<std::vector<double>, std::vector<double>> mean_curvature_both(
+    const MeshNeighbourhood& nb, const std::vector<Vec3>& normals, int threads,
+    std::vector<std::uint8_t>* flags)
+{
+    const double scales[2] = {scale_of(Normalization::Standard), scale_of(Normalization::Paper)};
+    std::vector<double> h[2];
+    mean_curvature_at(nb, normals, threads, flags, scales, h);
+    return {std::move(h[0]), std::move(h[1])};
 }
 
 std::vector<double> mean_curvature(const TriangleMesh& mesh, Normalization normalization,

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "meshdiff/mesh.h"
@@ -54,6 +55,12 @@ std::vector<double> mean_curvature(const MeshNeighbourhood& neighbourhood,
                                    Normalization normalization,
                                    const std::vector<Vec3>& vertex_normals, int threads = 1,
                                    std::vector<std::uint8_t>* flags = nullptr);
+
+//! Both normalizations from one pass (normalization=both): {standard, paper}, each bit for bit
+//! what mean_curvature() gives for it. \throw as mean_curvature.
+std::pair<std::vector<double>, std::vector<double>> mean_curvature_both(
+    const MeshNeighbourhood& neighbourhood, const std::vector<Vec3>& vertex_normals,
+    int threads = 1, std::vector<std::uint8_t>* flags = nullptr);
 
 //! \brief As above for a mesh, building its neighbourhood; O(V + F log d).
 //! \param flags when not null, receives the classification of every vertex.

@@ -62,13 +62,25 @@ public:
         // The neighbourhoods the three curvature metrics share (built by the first of them) and
         // the comparison's cached vertex normals: the same ones every metric of the run uses.
         const auto base_nb = curvature::shared_neighbourhood(cmp, cmp.base());
+        // With both, the paper's scale comes from the same pass (not divided by 3), so those
+        // fields are bit for bit those of a normalization=paper run; otherwise it stays empty.
+        auto curvature_of = [&](const curvature::MeshNeighbourhood& nb,
+                                const std::vector<Vec3>& normals,
+                                std::vector<std::uint8_t>& flags) {
+            if (both) {
+                return curvature::mean_curvature_both(nb, normals, cmp.threads(), &flags);
+            }
+            return std::pair{
+                curvature::mean_curvature(nb, normalization, normals, cmp.threads(), &flags),
+                std::vector<double>{}};
+        };
         std::vector<std::uint8_t> base_flags, other_flags;
-        const auto base = curvature::mean_curvature(
-            *base_nb, normalization, cmp.base_vertex_normals(), cmp.threads(), &base_flags);
+        const auto [base, base_paper] =
+            curvature_of(*base_nb, cmp.base_vertex_normals(), base_flags);
         progress.check(0.2, "mean curvature of BASE");
         const auto other_nb = curvature::shared_neighbourhood(cmp, cmp.other());
-        const auto other = curvature::mean_curvature(
-            *other_nb, normalization, cmp.other_vertex_normals(), cmp.threads(), &other_flags);
+        const auto [other, other_paper] =
+            curvature_of(*other_nb, cmp.other_vertex_normals(), other_flags);
         progress.check(0.4, "mean curvature of OTHER");
         MetricResult r;
         curvature::append_paired_fields(r, cmp, params, progress, naming, base, other);
@@ -80,15 +92,6 @@ public:
         curvature::append_paired_fields(r, cmp, params, progress, unsigned_naming, absolute(base),
                                         absolute(other), "_abs");
         if (both) {
-            // Computed again at the paper's scale rather than divided by 3, so that these
-            // fields are bit for bit those of a normalization=paper run.
-            const auto base_paper =
-                curvature::mean_curvature(*base_nb, curvature::Normalization::Paper,
-                                          cmp.base_vertex_normals(), cmp.threads());
-            const auto other_paper =
-                curvature::mean_curvature(*other_nb, curvature::Normalization::Paper,
-                                          cmp.other_vertex_normals(), cmp.threads());
-            progress.check(0.8, "mean curvature at the paper's scale");
             curvature::append_paired_fields(r, cmp, params, progress, paper_naming(), base_paper,
                                             other_paper, "_paper");
         }

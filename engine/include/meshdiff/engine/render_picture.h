@@ -32,6 +32,11 @@ struct RenderSettings
 //!        counts that differ), ParamError, Error (unknown mapping), GraphicsError.
 render::Image render_picture(Registry& registry, const RenderSettings& settings);
 
+//! The per-vertex field `name` of `mesh`.
+//! \throw InvalidInputError "SOURCE: no vertex field 'x' (has: a, b)".
+const NamedField& find_vertex_field(const TriangleMesh& mesh, std::string_view name,
+                                    std::string_view source);
+
 //! \brief The picture of a mesh in memory (settings.mesh, field and from are not read), coloured
 //! by `field` when it is not null (one value per vertex; its name labels the colour bar).
 //! \throw InvalidInputError (a field of another length), ParamError, Error, GraphicsError.
