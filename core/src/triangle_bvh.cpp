@@ -757,7 +757,10 @@ void TriangleBvh::closest_all(std::span<const Vec3> points, std::span<ClosestPoi
                         points[i], HUGE_VAL, [](std::uint32_t) { return true; }, hint);
                     hint = out[i].face;
                 }
-                ++done;
+                // Reported from the workers, chunk by chunk: a caller that stops at the first
+                // report must be able to save most of the work (plugin_check's contract).
+                progress.report(static_cast<double>(++done) / static_cast<double>(chunks),
+                                "closest points");
             }
         },
         1);
