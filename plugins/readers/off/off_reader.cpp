@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "off_reader.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "meshdiff/errors.h"
@@ -8,7 +9,7 @@
 
 namespace meshdiff::off {
 
-TriangleMesh read_off(const ReadInput& input)
+TriangleMesh read_off(const ReadInput& input, Progress& progress)
 {
     TextScanner in(input.bytes, input.source);
     if (in.at_end('#')) {
@@ -48,7 +49,11 @@ TriangleMesh read_off(const ReadInput& input)
     // A vertex line needs at least "0 0 0\n" (6 bytes); a face at least "3 0 0 0\n" (8).
     mesh.positions.reserve(safe_reserve(static_cast<std::uint64_t>(nv), 6, in.remaining()));
     const int per_vertex = 3 + (normals ? 3 : 0);
+    const double n_bytes = static_cast<double>(std::max<std::size_t>(input.bytes.size(), 1));
     for (std::int64_t v = 0; v < nv; ++v) {
+        if ((v & 0xFFFF) == 0xFFFF) {
+            progress.check(static_cast<double>(in.offset()) / n_bytes, "reading OFF");
+        }
         if (in.at_end('#')) {
             in.fail("file ends after " + std::to_string(v) + " of " + std::to_string(nv) +
                     " vertices");
@@ -86,6 +91,9 @@ TriangleMesh read_off(const ReadInput& input)
     std::size_t polygons = 0;
     bool any_polygon = false;
     for (std::int64_t f = 0; f < nf; ++f) {
+        if ((f & 0xFFFF) == 0xFFFF) {
+            progress.check(static_cast<double>(in.offset()) / n_bytes, "reading OFF");
+        }
         if (in.at_end('#')) {
             in.fail("file ends after " + std::to_string(f) + " of " + std::to_string(nf) +
                     " faces");

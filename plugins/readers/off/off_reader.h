@@ -5,6 +5,7 @@
 #include <string>
 
 #include "meshdiff/mesh.h"
+#include "meshdiff/progress.h"
 #include "meshdiff/reader.h"
 
 namespace meshdiff::off {
@@ -14,8 +15,10 @@ namespace meshdiff::off {
 //! and normals accepted: `COFF` colours kept), F polygon lines `n i0 ... i(n-1) [colour]`,
 //! `#` comments, any line ends (LF, CRLF, CR).
 //! \throw IOError "SOURCE:LINE: ..." on syntax errors and truncation; InvalidInputError on
-//!        indices out of range, non-finite coordinates and faces with fewer than 3 corners.
-TriangleMesh read_off(const ReadInput& input);
+//!        indices out of range, non-finite coordinates and faces with fewer than 3 corners;
+//!        Cancelled when `progress` asks to stop (it hears the share of bytes read every 64k
+//!        lines).
+TriangleMesh read_off(const ReadInput& input, Progress& progress = Progress::none());
 
 //! \brief Writes OFF (ascii, `%.17g`): colours as `COFF` when present.
 std::string write_off(const TriangleMesh& mesh);

@@ -12,7 +12,7 @@ class OffReader final : public Reader
 public:
     TriangleMesh read(const ReadInput& input, const ParamSet&, Progress& progress) const override
     {
-        TriangleMesh mesh = off::read_off(input);
+        TriangleMesh mesh = off::read_off(input, progress);
         progress.check(1.0, "reading OFF");  // the contract kit's "progress reaches 100 %"
         return mesh;
     }
