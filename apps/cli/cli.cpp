@@ -178,8 +178,10 @@ po::options_description common_options()
         "threads", po::value<int>()->default_value(0),
         "threads (0 = all cores; at most 64 per core and 1024)")(
         "max-input-bytes", po::value<std::string>(),
-        "largest input a reader may read or inflate, e.g. 2G (default: half the available "
-        "memory)")("quiet,q", po::bool_switch(), "no progress or warnings");
+        "largest input a reader may read or inflate, e.g. 2G (default: half of --max-memory)")(
+        "max-memory", po::value<std::string>(),
+        "most memory the run may use, e.g. 8G (default: the memory available now); a run "
+        "estimated above it stops before loading its inputs, with the estimate")("quiet,q", po::bool_switch(), "no progress or warnings");
     return d;
 }
 
@@ -294,6 +296,9 @@ std::optional<Invocation> parse(const Command& c, const std::vector<std::string>
     if (const auto limit = string_option(in, "max-input-bytes")) {
         set_max_input_bytes(parse_byte_count(*limit, "--max-input-bytes"));
     }
+    if (const auto limit = string_option(in, "max-memory")) {
+        set_max_memory(parse_byte_count(*limit, "--max-memory"));
+    }
     return in;
 }
 
@@ -322,17 +327,21 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
                                  : "unknown command '" + args[0] + "'");
         }
         name = "meshdiff " + c->name;
+        // --max-input-bytes and --max-memory are process-wide: back to the defaults when the
+        // command ends (tests and the GUI run several commands in one process).
+        struct InputLimitScope
+        {
+            ~InputLimitScope()
+            {
+                set_max_input_bytes(0);
+                set_max_memory(0);
+            }
+        } input_limit_scope;
         const auto parsed = parse(*c, {args.begin() + 1, args.end()}, out);
         if (!parsed) {
             return Success;
         }
         const Invocation& in = *parsed;
-        // --max-input-bytes is process-wide: back to the default when the command ends (tests
-        // and the GUI run several commands in one process).
-        struct InputLimitScope
-        {
-            ~InputLimitScope() { set_max_input_bytes(0); }
-        } input_limit_scope;
         // Readers' warnings (input read but not wholly used) go to `err` as one line each,
         // unless --quiet; the previous handler comes back when the command ends.
         struct WarningScope

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // `meshdiff simplify IN OUT --method ID (--faces N | --ratio R | --max-error E)`.
+#include "meshdiff/engine/memory_estimate.h"
 #include "meshdiff/engine/simplify.h"
 #include "meshdiff/errors.h"
 #include "meshdiff/mesh_io.h"
@@ -49,6 +50,9 @@ int run_simplify_command(Registry& reg, const Invocation& in, std::ostream& out)
     check_output_paths({{"IN", in.args[0]}}, outputs);
     reg.writer_for(in.args[1]);
     Progress progress = make_progress(in);
+    // Before the minutes of loading: a run that cannot fit stops here, with the estimate.
+    engine::check_memory(
+        engine::estimate_simplify(reg, peek_mesh_counts(reg, in.args[0], in.overrides), *method));
     const TriangleMesh input = load_mesh(reg, in.args[0], in.overrides, progress, in.threads);
     const engine::SimplifyRun run =
         engine::run_simplify(reg, input, in.args[0], *method, target, in.overrides, progress);

@@ -65,6 +65,9 @@ void validate_info(const ComponentInfo& info)
             fail("id must be dotted lower case");
         }
     }
+    if (!(info.bytes_per_face >= 0 && info.bytes_per_face < 1e6)) {
+        fail("bytes_per_face must be in [0, 1e6)");
+    }
     if (info.display_name.empty()) {
         fail("empty display name");
     }

@@ -10,6 +10,10 @@
 namespace meshdiff {
 
 Reader::~Reader() = default;
+std::optional<MeshCounts> Reader::counts(const ReadInput&, std::uint64_t, const ParamSet&) const
+{
+    return std::nullopt;
+}
 Writer::~Writer() = default;
 Metric::~Metric() = default;
 MetricContributions Metric::contributions(const ParamSet&) const

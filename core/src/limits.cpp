@@ -15,6 +15,7 @@ namespace meshdiff {
 namespace {
 
 std::atomic<std::uint64_t> input_limit{0};  // 0: the default from the available memory
+std::atomic<std::uint64_t> memory_limit{0};  // 0: the available memory
 
 }  // namespace
 
@@ -51,14 +52,32 @@ std::uint64_t available_memory()
     return 0;
 }
 
+std::uint64_t max_memory()
+{
+    if (const std::uint64_t set = memory_limit.load()) {
+        return set;
+    }
+    const std::uint64_t avail = available_memory();
+    return avail == 0 ? std::uint64_t{64} << 30 : avail;
+}
+
+void set_max_memory(std::uint64_t bytes)
+{
+    memory_limit.store(bytes);
+}
+
+bool max_memory_is_set()
+{
+    return memory_limit.load() != 0;
+}
+
 std::uint64_t max_input_bytes()
 {
     if (const std::uint64_t set = input_limit.load()) {
         return set;
     }
-    const std::uint64_t avail = available_memory();
     constexpr std::uint64_t floor = std::uint64_t{256} << 20;
-    return avail == 0 ? std::uint64_t{16} << 30 : std::max(floor, avail / 2);
+    return std::max(floor, max_memory() / 2);
 }
 
 void set_max_input_bytes(std::uint64_t bytes)
@@ -79,14 +98,20 @@ std::string format_bytes(double bytes)
     return text;
 }
 
+std::string memory_limit_text()
+{
+    if (max_memory_is_set()) {
+        return "the limit of " + format_bytes(double(max_memory())) + " (--max-memory)";
+    }
+    return available_memory() ? "the " + format_bytes(double(max_memory())) + " available"
+                              : "the " + format_bytes(double(max_memory())) + " allowed";
+}
+
 void check_memory_estimate(double bytes, std::string_view what)
 {
-    const std::uint64_t avail = available_memory();
-    const double limit = avail ? double(avail) : double(std::uint64_t{64} << 30);
-    if (bytes > limit) {
+    if (bytes > double(max_memory())) {
         throw InvalidInputError(std::string(what) + ": needs about " + format_bytes(bytes) +
-                                " of memory, but only " + format_bytes(limit) +
-                                (avail ? " are available" : " are allowed"));
+                                " of memory, above " + memory_limit_text());
     }
 }
 

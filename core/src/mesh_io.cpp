@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "meshdiff/mesh_io.h"
 
+#include <algorithm>
 #include <cerrno>
+#include <cmath>
+#include <optional>
 #include <cstdio>
 #include <cstring>
 #include <memory>
@@ -310,35 +313,133 @@ bool is_uri(std::string_view s)
     return true;
 }
 
+namespace {
+
+//! The reader's parameters for `source`: `overrides`, then the query of a URI ("gen:torus?minor=0.2").
+ParamSet reader_params(const ComponentInfo& info, const std::string& source,
+                       const ParamOverrides& overrides, bool uri)
+{
+    ParamSet params = Registry::params_for(info, overrides);
+    const auto q = source.find('?');
+    if (!uri || q == std::string::npos) {
+        return params;
+    }
+    std::string_view rest = std::string_view(source).substr(q + 1);
+    while (!rest.empty()) {
+        const auto amp = rest.find('&');
+        const auto kv = rest.substr(0, amp);
+        const auto eq = kv.find('=');
+        if (eq == std::string_view::npos || eq == 0) {
+            throw ParamError(source + ": expected key=value in the query, found '" +
+                             std::string(kv) + "'");
+        }
+        try {
+            params.set_text(kv.substr(0, eq), percent_decode(kv.substr(eq + 1)));
+        } catch (const ParamError& e) {
+            throw ParamError(source + ": " + e.what());
+        }
+        rest = amp == std::string_view::npos ? std::string_view{} : rest.substr(amp + 1);
+    }
+    return params;
+}
+
+//! Up to `limit` bytes from the start of a regular file (inflated for `.gz`) and the file's
+//! whole size (for `.gz` the inflated size its trailer gives, mod 2^32, but at least the
+//! compressed size). Nothing when the file cannot be opened: load_mesh reports that.
+std::optional<std::pair<std::string, std::uint64_t>> file_head(const fs::path& path,
+                                                               std::size_t limit)
+{
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+    if (fd < 0) {
+        return std::nullopt;
+    }
+    struct Closer
+    {
+        int fd;
+        ~Closer() { ::close(fd); }
+    } closer{fd};
+    struct stat st
+    {
+    };
+    if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+        return std::nullopt;
+    }
+    const bool gz = ends_with_gz(path);
+    std::string raw(std::min<std::uint64_t>(st.st_size, gz ? limit / 4 + 4096 : limit), '\0');
+    const ssize_t n = ::pread(fd, raw.data(), raw.size(), 0);
+    if (n < 0) {
+        return std::nullopt;
+    }
+    raw.resize(static_cast<std::size_t>(n));
+    std::uint64_t total = static_cast<std::uint64_t>(st.st_size);
+    if (!gz) {
+        return std::pair{std::move(raw), total};
+    }
+    unsigned char trailer[4];
+    if (st.st_size >= 18 && ::pread(fd, trailer, 4, st.st_size - 4) == 4) {
+        const std::uint64_t isize = trailer[0] | (trailer[1] << 8) | (trailer[2] << 16) |
+                                    (std::uint64_t{trailer[3]} << 24);
+        total = std::max(total, isize);
+    }
+    // As much of the start as the first bytes inflate to; a corrupt stream gives what it gave.
+    std::string head(limit, '\0');
+    z_stream zs{};
+    if (inflateInit2(&zs, 15 + 32) != Z_OK) {
+        return std::nullopt;
+    }
+    zs.next_in = reinterpret_cast<Bytef*>(raw.data());
+    zs.avail_in = static_cast<uInt>(raw.size());
+    zs.next_out = reinterpret_cast<Bytef*>(head.data());
+    zs.avail_out = static_cast<uInt>(head.size());
+    (void)inflate(&zs, Z_SYNC_FLUSH);
+    head.resize(head.size() - zs.avail_out);
+    inflateEnd(&zs);
+    return std::pair{std::move(head), total};
+}
+
+}  // namespace
+
+MeshCounts peek_mesh_counts(Registry& registry, std::string_view path_or_uri,
+                            const ParamOverrides& overrides)
+{
+    const std::string source(path_or_uri);
+    const ComponentInfo& info = registry.reader_for(source);
+    const bool uri = is_uri(source) && !info.schemes.empty();
+    const ParamSet params = reader_params(info, source, overrides, uri);
+    std::string head;
+    std::uint64_t total = 0;
+    if (!uri) {
+        auto h = file_head(fs::path(source), std::size_t{64} << 10);
+        if (!h) {
+            return {};
+        }
+        head = std::move(h->first);
+        total = h->second;
+    }
+    std::optional<MeshCounts> counts;
+    try {
+        counts = registry.reader(info).counts(ReadInput{source, head, 1}, total, params);
+    } catch (...) {
+        // counts() must not throw; one that does gives no count, and read() says what is wrong.
+    }
+    if (counts && std::isfinite(counts->faces) && counts->faces >= 0 &&
+        std::isfinite(counts->vertices) && counts->vertices >= 0) {
+        return *counts;
+    }
+    // 20 bytes per triangle: about the densest a mesh file gets (binary PLY has 19: 13 for an
+    // index triple, 6 for half a vertex), so the count is rather too high than too low.
+    const double faces = static_cast<double>(total) / 20;
+    return {.vertices = faces / 2, .faces = faces, .exact = false};
+}
+
 TriangleMesh load_mesh(Registry& registry, std::string_view path_or_uri,
                        const ParamOverrides& overrides, Progress& progress, int threads)
 {
     const std::string source(path_or_uri);
     const ComponentInfo& info = registry.reader_for(source);
-    ParamSet params = Registry::params_for(info, overrides);
     std::string bytes;
     const bool uri = is_uri(source) && !info.schemes.empty();
-    if (uri) {
-        const auto q = source.find('?');
-        if (q != std::string::npos) {
-            std::string_view rest = std::string_view(source).substr(q + 1);
-            while (!rest.empty()) {
-                const auto amp = rest.find('&');
-                const auto kv = rest.substr(0, amp);
-                const auto eq = kv.find('=');
-                if (eq == std::string_view::npos || eq == 0) {
-                    throw ParamError(source + ": expected key=value in the query, found '" +
-                                     std::string(kv) + "'");
-                }
-                try {
-                    params.set_text(kv.substr(0, eq), percent_decode(kv.substr(eq + 1)));
-                } catch (const ParamError& e) {
-                    throw ParamError(source + ": " + e.what());
-                }
-                rest = amp == std::string_view::npos ? std::string_view{} : rest.substr(amp + 1);
-            }
-        }
-    }
+    const ParamSet params = reader_params(info, source, overrides, uri);
     std::unique_ptr<MappedFile> mapped;
     std::string_view view;
     if (!uri) {

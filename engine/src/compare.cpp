@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "meshdiff/engine/compare.h"
+#include "meshdiff/engine/memory_estimate.h"
 
 #include <algorithm>
 #include <chrono>
@@ -208,7 +209,21 @@ CompareOutput run_compare(Registry& reg, const CompareSettings& s, Progress& pro
 {
     checked_threads(s.threads);  // before the minutes of loading, not inside the first loop
     const auto t0 = std::chrono::steady_clock::now();
+    // The memory estimate first, from the counts the files' headers give: a run that cannot fit
+    // stops before minutes of loading, with the estimate, instead of being killed later.
+    const std::vector<std::string> ids =
+        s.metrics.empty() ? default_metrics(reg, s.overrides) : s.metrics;
+    MeshCounts base_counts = peek_mesh_counts(reg, s.base, s.overrides);
+    const MeshCounts other_counts = peek_mesh_counts(reg, s.other, s.overrides);
+    check_memory(estimate_compare(reg, base_counts, other_counts, ids, s.both_directions,
+                                  s.keep_fields));
     TriangleMesh base = load_mesh(reg, s.base, s.overrides, progress, s.threads);
+    if (!base_counts.exact) {
+        // Counted from the file size: again with BASE's own count, before OTHER is loaded.
+        base_counts = {double(base.n_vertices()), double(base.n_faces()), true};
+        check_memory(estimate_compare(reg, base_counts, other_counts, ids, s.both_directions,
+                                      s.keep_fields));
+    }
     const TriangleMesh other = load_mesh(reg, s.other, s.overrides, progress, s.threads);
     return compare_meshes(reg, std::make_shared<const TriangleMesh>(std::move(base)), other, s,
                           progress, seconds_since(t0));

@@ -35,6 +35,13 @@ struct MESHDIFF_CORE_API ComponentInfo
     std::vector<std::string> extensions;
     //! Readers only: URI schemes served instead of files ("gen" for "gen:torus?...").
     std::vector<std::string> schemes;
+    //! \brief Metrics and simplifiers: working memory in bytes per triangle of the input (BASE
+    //! for a metric, for each direction it runs in; IN for a simplifier), beyond what the engine
+    //! holds for every run (the meshes, their indices and the comparison pairs). Read by the
+    //! memory estimate (engine/memory_estimate.h) that refuses a run which cannot fit and sizes
+    //! a study task's Slurm --mem. 0: not declared (the estimate then assumes 64). Measured peak
+    //! over the engine's share, with 10% to spare, on 2M-triangle inputs.
+    double bytes_per_face = 0;
 
     //! The part after the dot: "ply" for "reader.ply".
     std::string_view short_name() const;

@@ -36,17 +36,28 @@ MESHDIFF_CORE_API int checked_threads(int threads, std::string_view option = "--
 //! Bytes of memory the system says are available now (MemAvailable), or 0 when unknown.
 MESHDIFF_CORE_API std::uint64_t available_memory();
 
+//! \brief Memory a run may use, in bytes: set_max_memory's value (`--max-memory`), else the
+//! memory available now (MemAvailable; 64 GiB when unknown). The memory estimate
+//! (engine/memory_estimate.h) refuses a run that needs more before it loads its inputs.
+MESHDIFF_CORE_API std::uint64_t max_memory();
+//! Sets max_memory() for this process; 0 restores the default.
+MESHDIFF_CORE_API void set_max_memory(std::uint64_t bytes);
+//! True when set_max_memory gave a value (the messages then name --max-memory).
+MESHDIFF_CORE_API bool max_memory_is_set();
+
 //! \brief Largest decompressed (or read) input, in bytes: set_max_input_bytes's value, or by
-//! default half the available memory (at least 256 MiB), since a reader's mesh takes about as
-//! much memory again as its bytes.
+//! default half of max_memory() (at least 256 MiB), since a reader's mesh takes about as much
+//! memory again as its bytes: the readers' share of the run's memory.
 MESHDIFF_CORE_API std::uint64_t max_input_bytes();
 //! Sets max_input_bytes() for this process (`--max-input-bytes`); 0 restores the default.
 MESHDIFF_CORE_API void set_max_input_bytes(std::uint64_t bytes);
 
-//! \brief Refuses a generator or allocation estimated at `bytes` when that is above the memory
-//! available (or, when that is unknown, above 64 GiB). \throw InvalidInputError
-//! "WHAT: needs about 9.4 GB of memory, but only 3.1 GB are available".
+//! \brief Refuses a generator or allocation estimated at `bytes` when that is above
+//! max_memory(). \throw InvalidInputError "WHAT: needs about 9.4 GB of memory, above the 3.1 GB
+//! available" (or "above the limit of 2 GB (--max-memory)").
 MESHDIFF_CORE_API void check_memory_estimate(double bytes, std::string_view what);
+//! "the 3.1 GB available" or "the limit of 2 GB (--max-memory)": max_memory() for messages.
+MESHDIFF_CORE_API std::string memory_limit_text();
 
 //! "1.5 GB", "12 MB", "640 B": a byte count for messages.
 MESHDIFF_CORE_API std::string format_bytes(double bytes);

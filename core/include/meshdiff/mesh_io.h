@@ -45,6 +45,14 @@ MESHDIFF_CORE_API TriangleMesh load_mesh(Registry& registry, std::string_view pa
                                          const ParamOverrides& overrides = {},
                                          Progress& progress = Progress::none(), int threads = 1);
 
+//! \brief The size of the mesh at `path_or_uri`, before reading it: what its reader's counts()
+//! tells from the first 64 KiB (exact from a PLY, OFF or binary STL header or a generator's
+//! parameters), else 20 bytes per triangle of the file. Reads no more than 64 KiB; a file that
+//! cannot be opened gives zero counts (load_mesh then reports it).
+//! \throw IOError when no reader serves the name; ParamError for a bad URI query.
+MESHDIFF_CORE_API MeshCounts peek_mesh_counts(Registry& registry, std::string_view path_or_uri,
+                                              const ParamOverrides& overrides = {});
+
 //! Saves a mesh with the writer for the extension of `path`, atomically. \throw IOError.
 MESHDIFF_CORE_API void save_mesh(Registry& registry, const TriangleMesh& mesh,
                                  const std::filesystem::path& path,

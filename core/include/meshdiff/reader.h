@@ -2,6 +2,8 @@
 // The Reader and Writer interfaces (one reader plugin per format; its writer comes with it).
 #pragma once
 
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -22,6 +24,14 @@ struct ReadInput
     int threads = 1;
 };
 
+//! \brief A mesh's size known before reading it (Reader::counts), for the memory estimate.
+struct MeshCounts
+{
+    double vertices = 0;
+    double faces = 0;
+    bool exact = false;  //!< from a header or a generator's parameters; false: from the byte count
+};
+
 //! \brief Parses one file format into a TriangleMesh.
 //!
 //! Contract for every reader (tested for each one by the bad-input corpus and fuzzers):
@@ -39,6 +49,13 @@ public:
     //! \throw IOError, InvalidInputError, ParamError, Cancelled
     virtual TriangleMesh read(const ReadInput& input, const ParamSet& params,
                               Progress& progress) const = 0;
+    //! \brief The mesh's size from the start of its file, before it is read: `head.bytes` holds
+    //! at most the first 64 KiB (inflated for `.gz`; empty for a URI, named by `head.source`) of
+    //! `total_bytes` (for `.gz` the compressed size times 4). Nothing when the format does not
+    //! tell; the estimate then assumes 20 bytes per triangle. Must not throw: a header it cannot
+    //! read gives nothing, and read() reports the error.
+    virtual std::optional<MeshCounts> counts(const ReadInput& head, std::uint64_t total_bytes,
+                                             const ParamSet& params) const;
 };
 
 //! \brief Serialises a TriangleMesh into the bytes of one file format.

@@ -12,8 +12,9 @@
 //! 3: ReadInput::threads. 4: Metric::contributions. 5: comparison pairs passed as
 //! std::span<const ClosestPoint> (no allocator in the ABI); MeshAdjacency. 6: the SDK:
 //! Simplifier::target_support, Registrar::add<T>, Registry folders with their sources,
-//! MetricContributions::run_by_default.
-#define MESHDIFF_API_VERSION 6u
+//! MetricContributions::run_by_default. 7: the memory estimate: Reader::counts (MeshCounts),
+//! ComponentInfo::bytes_per_face; Writer::write_to (streamed output).
+#define MESHDIFF_API_VERSION 7u
 
 namespace meshdiff {
 //! \return the tool version, "X.Y.Z", written into every report.

@@ -53,7 +53,8 @@ void register_components(Registrar& r)
          .description = "Surface area, signed volume by the divergence theorem (exact for closed "
                         "meshes) and the paper's volume estimate (§3.3, eq. 6, about the mean of "
                         "the vertices) of both meshes, with the change in percent (Table 2).",
-         .version = "1.0"},
+         .version = "1.0",
+         .bytes_per_face = 4},
         [] { return std::unique_ptr<Metric>(new AreaVolumeMetric); });
 }
 

@@ -105,7 +105,8 @@ void register_components(Registrar& r)
                         "eq. 1), the comparison pair (p, q), and the signed distance (sign of "
                         "(p - q) . n'(q)). Counts pairs whose normals face opposite ways.",
          .version = "1.0",
-         .params = params()},
+         .params = params(),
+         .bytes_per_face = 10},
         [] { return std::unique_ptr<Metric>(new DistanceMetric); });
 }
 

@@ -72,7 +72,8 @@ void register_components(Registrar& r)
                         "§3.4) and differenced. Vertices without such an edge, degenerate and "
                         "unreferenced vertices are NaN and counted under flagged.*.",
          .version = "1.0",
-         .params = params()},
+         .params = params(),
+         .bytes_per_face = 30},
         [] { return std::unique_ptr<Metric>(new EdgeCurvatureMetric); });
 }
 

@@ -50,7 +50,8 @@ void register_components(Registrar& r)
                         "comparison pairs (paper §3.4) and differenced. Degenerate and "
                         "unreferenced vertices are NaN and counted under flagged.*.",
          .version = "1.0",
-         .params = pair_param_specs()},
+         .params = pair_param_specs(),
+         .bytes_per_face = 30},
         [] { return std::unique_ptr<Metric>(new GaussianCurvatureMetric); });
 }
 

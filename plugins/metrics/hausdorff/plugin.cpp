@@ -95,7 +95,8 @@ void register_components(Registrar& r)
                      .default_value = 1e-4,
                      .min = 1e-9,
                      .max = 1.0,
-                     .unit = Unit::RelativeToDiagonal}}},
+                     .unit = Unit::RelativeToDiagonal}},
+         .bytes_per_face = 52},
         [] { return std::unique_ptr<Metric>(new HausdorffMetric); });
 }
 

@@ -136,7 +136,8 @@ void register_components(Registrar& r)
                       "*_abs, the absolute ones. Degenerate and unreferenced vertices are NaN and "
                       "counted under flagged.*.",
                   .version = "1.0",
-                  .params = params()},
+                  .params = params(),
+         .bytes_per_face = 56},
                  [] { return std::unique_ptr<Metric>(new MeanCurvatureMetric); });
 }
 

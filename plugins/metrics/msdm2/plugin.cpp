@@ -245,7 +245,8 @@ void register_components(Registrar& r)
              "scalars base_to_other, other_to_base and symmetric (their mean). Unreferenced "
              "vertices are NaN.",
          .version = "1.0",
-         .params = params()},
+         .params = params(),
+         .bytes_per_face = 110},
         [] { return std::unique_ptr<Metric>(new Msdm2Metric); });
 }
 

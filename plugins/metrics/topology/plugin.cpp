@@ -90,7 +90,8 @@ void register_components(Registrar& r)
          .description = "Counts of both meshes: vertices, faces, edges, connected components, "
                         "boundary loops, Euler characteristic, genus of the closed components, "
                         "non-manifold edges and vertices, degenerate faces, unreferenced vertices.",
-         .version = "1.0"},
+         .version = "1.0",
+         .bytes_per_face = 10},
         [] { return std::unique_ptr<Metric>(new TopologyMetric); });
 }
 

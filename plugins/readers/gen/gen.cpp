@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "gen.h"
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -74,6 +75,42 @@ void check_size(double vertices, double faces, double builder_factor)
 }
 
 }  // namespace
+
+std::optional<MeshCounts> counts(std::string_view uri, const ParamSet& p)
+{
+    std::string_view name = uri.substr(uri.find(':') + 1);
+    name = name.substr(0, name.find('?'));
+    auto n = [&](const char* k) { return static_cast<double>(p.get<std::int64_t>(k)); };
+    auto exact = [](double v, double f) { return MeshCounts{.vertices = v, .faces = f, .exact = true}; };
+    try {
+        if (name == "sphere") {
+            const double slices = n("slices"), stacks = n("stacks");
+            return exact(slices * (stacks - 1) + 2, 2 * slices * (stacks - 1));
+        }
+        if (name == "icosphere") {
+            const double f = 20 * std::pow(4.0, n("subdivisions"));
+            return exact(f / 2 + 2, f);
+        }
+        if (name == "torus") {
+            const double segments = n("n_major") * n("n_minor");
+            return exact(segments, 2 * segments);
+        }
+        if (name == "cube") {
+            const double cells = n("n");
+            return exact(6 * cells * cells + 2, 12 * cells * cells);
+        }
+        if (name == "plane") {
+            const double cells = n("n");
+            return exact((cells + 1) * (cells + 1), 2 * cells * cells);
+        }
+        if (name == "isosurface") {
+            const double r = n("resolution");
+            return MeshCounts{.vertices = 3.2 * r * r, .faces = 6.4 * r * r, .exact = false};
+        }
+    } catch (const std::exception&) {
+    }
+    return std::nullopt;
+}
 
 TriangleMesh generate(std::string_view uri, const ParamSet& p)
 {

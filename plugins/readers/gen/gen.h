@@ -2,11 +2,13 @@
 // The `gen:` URI reader: built-in analytic shapes (DESIGN §2) for the demo and the tests.
 #pragma once
 
+#include <optional>
 #include <string_view>
 #include <vector>
 
 #include "meshdiff/mesh.h"
 #include "meshdiff/params.h"
+#include "meshdiff/reader.h"
 
 namespace meshdiff::gen {
 
@@ -17,5 +19,9 @@ std::vector<ParamSpec> generator_params();
 //! applied the query to `params`). NAME is sphere (UV), icosphere, torus, cube, plane or
 //! isosurface. \throw InvalidInputError "gen:foo: unknown shape (known: ...)".
 TriangleMesh generate(std::string_view uri, const ParamSet& params);
+
+//! \brief The vertex and face counts generate() will give for `uri` (exact, except the
+//! isosurface's, which is bounded from above); nothing for an unknown shape. Never throws.
+std::optional<MeshCounts> counts(std::string_view uri, const ParamSet& params);
 
 }  // namespace meshdiff::gen

@@ -14,6 +14,11 @@ public:
     {
         return gen::generate(input.source, params);
     }
+    std::optional<MeshCounts> counts(const ReadInput& head, std::uint64_t,
+                                     const ParamSet& params) const override
+    {
+        return gen::counts(head.source, params);
+    }
 };
 
 void register_components(Registrar& r)

@@ -426,6 +426,30 @@ private:
 
 }  // namespace
 
+std::optional<MeshCounts> count_obj(std::string_view head, std::uint64_t total_bytes)
+{
+    double v_lines = 0, v_bytes = 0, f_lines = 0, f_bytes = 0;
+    std::size_t at = 0;
+    // Only whole lines: the last one of the head may be cut.
+    for (std::size_t end; (end = head.find('\n', at)) != std::string_view::npos; at = end + 1) {
+        const std::string_view line = head.substr(at, end + 1 - at);
+        if (line.starts_with("v ")) {
+            ++v_lines;
+            v_bytes += double(line.size());
+        } else if (line.starts_with("f ")) {
+            ++f_lines;
+            f_bytes += double(line.size());
+        }
+    }
+    if (v_lines == 0) {
+        return std::nullopt;
+    }
+    const double lv = v_bytes / v_lines;
+    const double lf = f_lines > 0 ? f_bytes / f_lines : 0.8 * lv;
+    const double faces = double(total_bytes) / (lf + lv / 2);
+    return MeshCounts{.vertices = faces / 2, .faces = faces, .exact = false};
+}
+
 TriangleMesh read_obj(const ReadInput& input, Progress& progress)
 {
     TriangleMesh mesh = Parser(input, progress).run();

@@ -41,6 +41,11 @@ namespace meshdiff::obj {
 //! \return a mesh that passes check_mesh().
 TriangleMesh read_obj(const ReadInput& input, Progress& progress = Progress::none());
 
+//! \brief An estimate of the counts from the mean length of the `v` and `f` lines in `head`
+//! (a face line taken as 0.8 of a vertex line when the head has none) over `total_bytes`, with
+//! half as many vertices as triangles; nothing when the head has no `v` line. Never throws.
+std::optional<MeshCounts> count_obj(std::string_view head, std::uint64_t total_bytes);
+
 //! \brief Writes OBJ text: one `v x y z` line per vertex with 17 significant digits (so doubles
 //! round-trip exactly), followed by ` r g b` (9 digits, alpha dropped) when the mesh has vertex
 //! colours; `vn` lines and `f a//a b//b c//c` when it has normals, else `f a b c` (1-based).

@@ -14,6 +14,11 @@ public:
     {
         return obj::read_obj(input, progress);
     }
+    std::optional<MeshCounts> counts(const ReadInput& head, std::uint64_t total_bytes,
+                                     const ParamSet&) const override
+    {
+        return obj::count_obj(head.bytes, total_bytes);
+    }
 };
 
 class ObjWriter final : public Writer

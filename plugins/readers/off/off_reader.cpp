@@ -9,6 +9,28 @@
 
 namespace meshdiff::off {
 
+std::optional<MeshCounts> count_off(std::string_view head)
+{
+    try {
+        TextScanner in(head, "head");
+        if (in.at_end('#')) {
+            return std::nullopt;
+        }
+        const std::string_view word = in.token('#');
+        if (word.size() < 3 || word.substr(word.size() - 3) != "OFF") {
+            in = TextScanner(head, "head");  // headerless: the counts come first
+        }
+        const std::int64_t nv = in.integer("the vertex count", '#');
+        const std::int64_t nf = in.integer("the face count", '#');
+        if (nv < 0 || nf < 0) {
+            return std::nullopt;
+        }
+        return MeshCounts{.vertices = double(nv), .faces = double(nf), .exact = true};
+    } catch (const std::exception&) {
+        return std::nullopt;
+    }
+}
+
 TriangleMesh read_off(const ReadInput& input, Progress& progress)
 {
     TextScanner in(input.bytes, input.source);

@@ -2,6 +2,7 @@
 // OFF (Object File Format, Geomview) reader and writer.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "meshdiff/mesh.h"
@@ -19,6 +20,10 @@ namespace meshdiff::off {
 //!        Cancelled when `progress` asks to stop (it hears the share of bytes read every 64k
 //!        lines).
 TriangleMesh read_off(const ReadInput& input, Progress& progress = Progress::none());
+
+//! \brief The vertex and face counts of an OFF header at the start of `head` (a polygon counts
+//! as one triangle); nothing when there is no readable header. Never throws.
+std::optional<MeshCounts> count_off(std::string_view head);
 
 //! \brief Writes OFF (ascii, `%.17g`): colours as `COFF` when present.
 std::string write_off(const TriangleMesh& mesh);

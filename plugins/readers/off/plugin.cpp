@@ -16,6 +16,11 @@ public:
         progress.check(1.0, "reading OFF");  // the contract kit's "progress reaches 100 %"
         return mesh;
     }
+    std::optional<MeshCounts> counts(const ReadInput& head, std::uint64_t,
+                                     const ParamSet&) const override
+    {
+        return off::count_off(head.bytes);
+    }
 };
 
 class OffWriter final : public Writer

@@ -14,6 +14,11 @@ public:
     {
         return ply::read_ply(input, progress);
     }
+    std::optional<MeshCounts> counts(const ReadInput& head, std::uint64_t,
+                                     const ParamSet&) const override
+    {
+        return ply::count_ply(head.bytes);
+    }
 };
 
 class PlyWriter final : public Writer

@@ -311,6 +311,27 @@ TriangleMesh read_body(Source& in, const Header& h, const std::string& source, P
 
 }  // namespace
 
+std::optional<MeshCounts> count_ply(std::string_view head)
+{
+    try {
+        TextScanner in(head, "head");
+        const Header h = parse_header(in);
+        MeshCounts c{.exact = true};
+        bool faces = false;
+        for (const Element& e : h.elements) {
+            if (e.name == "vertex") {
+                c.vertices = static_cast<double>(e.count);
+            } else if (e.name == "face") {
+                c.faces = static_cast<double>(e.count);
+                faces = true;
+            }
+        }
+        return faces ? std::optional(c) : std::nullopt;
+    } catch (const std::exception&) {
+        return std::nullopt;
+    }
+}
+
 TriangleMesh read_ply(const ReadInput& input, Progress& progress)
 {
     TextScanner in(input.bytes, input.source);

@@ -43,6 +43,11 @@ namespace meshdiff::ply {
 //!        coordinate, a face with fewer than 3 corners and a file without triangles.
 TriangleMesh read_ply(const ReadInput& input, Progress& progress = Progress::none());
 
+//! \brief The counts of the `vertex` and `face` elements of a header at the start of `head`
+//! (a polygon counts as one triangle; `tristrips` give nothing). Nothing when the header is
+//! incomplete or malformed. Never throws.
+std::optional<MeshCounts> count_ply(std::string_view head);
+
 //! \brief Serialises a mesh as PLY 1.0, binary little endian or ascii.
 //!
 //! Vertex `x y z` as `double` (exact), normals as `float`, colours as `uchar red green blue

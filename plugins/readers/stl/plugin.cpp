@@ -15,6 +15,11 @@ public:
     {
         return stl::read_stl(input, params.get<bool>("weld"), progress);
     }
+    std::optional<MeshCounts> counts(const ReadInput& head, std::uint64_t total_bytes,
+                                     const ParamSet& params) const override
+    {
+        return stl::count_stl(head.bytes, total_bytes, params.get<bool>("weld"));
+    }
 };
 
 void register_components(Registrar& r)

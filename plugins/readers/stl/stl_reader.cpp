@@ -352,6 +352,32 @@ TriangleMesh read_ascii(const ReadInput& input, bool weld, Progress& progress, s
 
 }  // namespace
 
+std::optional<MeshCounts> count_stl(std::string_view head, std::uint64_t total_bytes, bool weld)
+{
+    double faces = 0;
+    bool exact = false;
+    if (head.size() >= 84) {
+        const auto* b = reinterpret_cast<const unsigned char*>(head.data() + 80);
+        const std::uint64_t n = b[0] | (b[1] << 8) | (b[2] << 16) | (std::uint64_t{b[3]} << 24);
+        exact = total_bytes == 84 + 50 * n;
+        faces = exact ? double(n) : 0;
+    }
+    if (!exact) {
+        // Ascii: the bytes per facet of the head's whole facets, else 250 (an exporter's
+        // "facet normal", "outer loop", three "vertex" lines at %e precision, two ends).
+        double facets = 0;
+        std::size_t last_end = 0;
+        for (std::size_t at = head.find("endfacet"); at != std::string_view::npos;
+             at = head.find("endfacet", at + 8)) {
+            ++facets;
+            last_end = at + 8;
+        }
+        const double per_facet = facets >= 2 ? double(last_end) / facets : 250;
+        faces = double(total_bytes) / per_facet;
+    }
+    return MeshCounts{.vertices = weld ? faces / 2 : 3 * faces, .faces = faces, .exact = exact};
+}
+
 TriangleMesh read_stl(const ReadInput& input, bool weld, Progress& progress)
 {
     const std::string_view bytes = input.bytes;

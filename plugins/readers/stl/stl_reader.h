@@ -37,6 +37,11 @@ namespace meshdiff::stl {
 //!        "SOURCE: triangle N: ...", both 0-based), a facet with fewer than 3 vertices, and a
 //!        file without triangles (an empty file, a binary count of 0, solids without facets).
 //! \return a mesh that passes check_mesh(); normals and colours are left empty.
+//! \brief Binary STL: the triangle count of the header, exact when the file size is 84 + 50 per
+//! triangle. Ascii: about 250 bytes per facet. Vertices: half the triangles when welded, three
+//! per triangle otherwise. Never throws.
+std::optional<MeshCounts> count_stl(std::string_view head, std::uint64_t total_bytes, bool weld);
+
 TriangleMesh read_stl(const ReadInput& input, bool weld, Progress& progress = Progress::none());
 
 }  // namespace meshdiff::stl

@@ -60,7 +60,8 @@ void register_components(Registrar& r)
                      .type = ParamType::Int,
                      .default_value = std::int64_t{7},
                      .min = 0.0,
-                     .max = 10.0}}},
+                     .max = 10.0}},
+         .bytes_per_face = 211},
         [] { return std::unique_ptr<Simplifier>(new DracoSimplifier); });
 }
 

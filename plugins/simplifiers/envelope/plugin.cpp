@@ -92,7 +92,8 @@ void register_components(Registrar& r)
              "Output vertices are input vertices. The reported error is the guaranteed bound "
              "on both one-sided Hausdorff distances.",
          .version = "1.0",
-         .params = params()},
+         .params = params(),
+         .bytes_per_face = 316},
         [] { return std::unique_ptr<Simplifier>(new EnvelopeSimplifier); });
 }
 

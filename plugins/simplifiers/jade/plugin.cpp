@@ -54,7 +54,8 @@ void register_components(Registrar& r)
                      .min = 1.0,
                      .max = 89.0,
                      .unit = Unit::Degrees,
-                     .advanced = true}}},
+                     .advanced = true}},
+         .bytes_per_face = 197},
         [] { return std::unique_ptr<Simplifier>(new JadeSimplifier); });
 }
 

@@ -62,7 +62,8 @@ void register_components(Registrar& r)
                      .help = "simplify mode: vertices on boundary edges never move "
                              "(meshopt_SimplifyLockBorder).",
                      .type = ParamType::Bool,
-                     .default_value = false}}},
+                     .default_value = false}},
+         .bytes_per_face = 137},
         [] { return std::unique_ptr<Simplifier>(new MeshoptSimplifier); });
 }
 

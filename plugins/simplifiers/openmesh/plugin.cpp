@@ -101,7 +101,8 @@ void register_components(Registrar& r)
              "the planes of the input faces it stands for, sqrt(Q / W), in mesh units; a "
              "max-error target bounds that value.",
          .version = "1.0",
-         .params = params()},
+         .params = params(),
+         .bytes_per_face = 176},
         [] { return std::unique_ptr<Simplifier>(new OpenMeshSimplifier); });
 }
 

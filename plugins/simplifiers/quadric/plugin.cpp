@@ -125,7 +125,8 @@ void register_components(Registrar& r)
              "(an estimate, not a Hausdorff bound). vertex_origin is the surviving input vertex "
              "of each collapse chain.",
          .version = "1.1",
-         .params = params()},
+         .params = params(),
+         .bytes_per_face = 155},
         [] { return std::unique_ptr<Simplifier>(new QuadricSimplifier); });
 }
 

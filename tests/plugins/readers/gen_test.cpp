@@ -71,7 +71,7 @@ TEST(Generator, ShapesBeyondTheMemoryAreRefusedBeforeBuilding)
     } catch (const InvalidInputError& e) {
         const std::string what = e.what();
         EXPECT_NE(what.find("gen:torus?n_major=100000&n_minor=100000: 2e+10 triangles: needs "
-                            "about 552 GB of memory, but only "),
+                            "about 552 GB of memory, above the "),
                   std::string::npos)
             << what;
     }

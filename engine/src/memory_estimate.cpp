@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: MIT
+#include "meshdiff/engine/memory_estimate.h"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "meshdiff/errors.h"
+#include "meshdiff/limits.h"
+
+namespace meshdiff::engine {
+
+namespace {
+
+double declared(const ComponentInfo& info)
+{
+    return info.bytes_per_face > 0 ? info.bytes_per_face : undeclared_bytes_per_face;
+}
+
+}  // namespace
+
+std::string format_count(double count)
+{
+    char text[32];
+    if (count >= 1e9) {
+        std::snprintf(text, sizeof text, "%.3gG", count / 1e9);
+    } else if (count >= 1e6) {
+        std::snprintf(text, sizeof text, "%.3gM", count / 1e6);
+    } else if (count >= 1e4) {
+        std::snprintf(text, sizeof text, "%.3gk", count / 1e3);
+    } else {
+        std::snprintf(text, sizeof text, "%.0f", count);
+    }
+    return text;
+}
+
+MemoryEstimate estimate_compare(Registry& registry, const MeshCounts& base, const MeshCounts& other,
+                                const std::vector<std::string>& metric_ids, bool both_directions,
+                                bool keep_fields)
+{
+    double working = 0;
+    for (const std::string& id : metric_ids) {
+        working = std::max(working, declared(registry.find(ComponentKind::Metric, id)));
+    }
+    const double fb = base.faces, fo = other.faces;
+    double bytes = process_bytes + base_bytes_per_face * (fb + fo) + other_bytes_per_face * fo;
+    if (both_directions) {
+        bytes += other_bytes_per_face * fb;
+    }
+    bytes += working * (both_directions ? std::max(fb, fo) : fb);
+    if (keep_fields) {
+        bytes += kept_field_bytes_per_face * fb;
+    }
+    return {.bytes = bytes,
+            .what = "compare of " + format_count(fb) + " against " + format_count(fo) +
+                    " triangles" + (both_directions ? ", both directions" : ""),
+            .exact = base.exact && other.exact};
+}
+
+MemoryEstimate estimate_simplify(Registry& registry, const MeshCounts& input,
+                                 std::string_view method_id)
+{
+    const ComponentInfo& info = registry.find(ComponentKind::Simplifier, method_id);
+    return {.bytes = process_bytes + (mesh_bytes_per_face + declared(info)) * input.faces,
+            .what = std::string(info.short_name()) + " simplification of " +
+                    format_count(input.faces) + " triangles",
+            .exact = input.exact};
+}
+
+void check_memory(const MemoryEstimate& e)
+{
+    if (e.bytes <= double(max_memory())) {
+        return;
+    }
+    throw InvalidInputError(
+        e.what + (e.exact ? "" : " (counted from the file sizes)") + ": needs about " +
+        format_bytes(e.bytes) + " of memory, above " + memory_limit_text() +
+        (max_memory_is_set() ? "" : " (--max-memory sets the limit where swap or a larger "
+                                    "node allows more)"));
+}
+
+}  // namespace meshdiff::engine
