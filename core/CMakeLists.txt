@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 add_library(meshdiff_core SHARED
   src/errors.cpp src/interfaces.cpp src/mesh.cpp src/params.cpp src/component.cpp
-  src/registry.cpp src/plugin_preflight.cpp src/text_scanner.cpp src/mesh_io.cpp src/shapes.cpp src/stats.cpp
+  src/registry.cpp src/plugin_preflight.cpp src/text_scanner.cpp src/mesh_io.cpp src/byte_sink.cpp src/shapes.cpp src/stats.cpp
   src/parallel.cpp src/geometry.cpp src/closest_point.cpp src/triangle_bvh.cpp
   src/point_kd_tree.cpp src/mesh_adjacency.cpp src/pseudo_normal.cpp src/limits.cpp src/output_files.cpp
   src/warnings.cpp src/projection_bound.cpp src/correspondence.cpp src/comparison.cpp)

@@ -119,25 +119,28 @@ int run_compare_command(Registry& reg, const Invocation& in, std::ostream& out)
     }
     prefault_for_inputs({s.base, s.other}, s.threads);
     Progress progress = make_progress(in);
-    const engine::CompareOutput r = engine::run_compare(reg, s, progress);
+    engine::CompareOutput r = engine::run_compare(reg, s, progress);
     OutputBatch batch;  // every output appears at the end together, or none does
     if (report) {
         write_file_atomic(*report, engine::to_json(r.report).dump(2) + "\n");
     }
     if (csv) {
-        write_file_atomic(*csv, engine::fields_csv(*r.base, r.vertex_fields));
+        write_file_atomic(*csv, [&](ByteSink& sink) {
+            engine::write_fields_csv(sink, *r.base, r.vertex_fields);
+        });
     }
+    const std::size_t pictures = images ? engine::write_images(reg, r, is).size() : 0;
     if (fields) {
+        // Last, since it takes the fields over instead of copying them once more.
         TriangleMesh m = *r.base;
-        for (const auto& f : r.vertex_fields) {
-            m.set_vertex_field(f.name, f.values);
+        for (auto& f : r.vertex_fields) {
+            m.set_vertex_field(f.name, std::move(f.values));
         }
-        for (const auto& f : r.face_fields) {
-            m.set_face_field(f.name, f.values);
+        for (auto& f : r.face_fields) {
+            m.set_face_field(f.name, std::move(f.values));
         }
         save_mesh(reg, m, *fields, in.overrides);
     }
-    const std::size_t pictures = images ? engine::write_images(reg, r, is).size() : 0;
     batch.commit();
     if (!in.quiet && !to_stdout) {
         out << "base:  " << s.base << " (" << r.report.base.vertices << " vertices, "

@@ -208,7 +208,9 @@ void App::export_file(const std::string& what, const std::string& path)
         if (what == "report") {
             write_file_atomic(path, engine::to_json(r.report).dump(2) + "\n");
         } else if (what == "csv") {
-            write_file_atomic(path, engine::fields_csv(*r.base, r.vertex_fields));
+            write_file_atomic(path, [&](ByteSink& sink) {
+                engine::write_fields_csv(sink, *r.base, r.vertex_fields);
+            });
         } else {
             TriangleMesh m = *r.base;
             for (const auto& f : r.vertex_fields) {

@@ -15,6 +15,10 @@ std::optional<MeshCounts> Reader::counts(const ReadInput&, std::uint64_t, const 
     return std::nullopt;
 }
 Writer::~Writer() = default;
+void Writer::write_to(const TriangleMesh& mesh, const ParamSet& params, ByteSink& out) const
+{
+    out.append(write(mesh, params));
+}
 Metric::~Metric() = default;
 MetricContributions Metric::contributions(const ParamSet&) const
 {

@@ -15,6 +15,7 @@
 #include <unistd.h>
 #include <zlib.h>
 
+#include "meshdiff/byte_sink.h"
 #include "meshdiff/errors.h"
 #include "meshdiff/limits.h"
 #include "meshdiff/text_scanner.h"
@@ -280,23 +281,11 @@ std::string gunzip(std::string_view data, std::string_view source)
 
 std::string gzip(std::string_view data)
 {
-    z_stream zs{};
-    if (deflateInit2(&zs, Z_DEFAULT_COMPRESSION, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY) !=
-        Z_OK) {
-        throw IOError("cannot initialise zlib");
-    }
-    std::string out(deflateBound(&zs, static_cast<uLong>(data.size())), '\0');
-    zs.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(data.data()));
-    zs.avail_in = static_cast<uInt>(data.size());
-    zs.next_out = reinterpret_cast<Bytef*>(out.data());
-    zs.avail_out = static_cast<uInt>(out.size());
-    const int rc = deflate(&zs, Z_FINISH);
-    out.resize(zs.total_out);
-    deflateEnd(&zs);
-    if (rc != Z_STREAM_END) {
-        throw IOError("gzip compression failed");
-    }
-    return out;
+    StringSink out;
+    GzipSink gz(out);
+    gz.append(data);
+    gz.finish();
+    return std::move(out.text);
 }
 
 bool is_uri(std::string_view s)
@@ -473,9 +462,10 @@ void save_mesh(Registry& registry, const TriangleMesh& mesh, const fs::path& pat
     const ComponentInfo& info = registry.writer_for(path.string());
     const ParamSet params = Registry::params_for(info, overrides);
     check_mesh(mesh, path.string(), false);
-    const std::string bytes =
-        Registry::invoke(info, [&] { return registry.writer(info).write(mesh, params); });
-    write_file_atomic(path, bytes);
+    // Streamed: the writer's pieces go to the temporary file as they come.
+    write_file_atomic(path, [&](ByteSink& out) {
+        Registry::invoke(info, [&] { registry.writer(info).write_to(mesh, params, out); });
+    });
 }
 
 }  // namespace meshdiff

@@ -15,6 +15,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "meshdiff/byte_sink.h"
 #include "meshdiff/errors.h"
 #include "meshdiff/mesh_io.h"
 
@@ -197,8 +198,39 @@ void discard(std::vector<Pending>& items)
     items.clear();
 }
 
-//! A temporary file beside `target` with `bytes`, tracked for the signal handler.
-Pending write_temporary(const fs::path& target, const std::string& shown, std::string_view bytes)
+//! Buffers appends into writes of 1 MiB to a file descriptor.
+class FdSink final : public ByteSink
+{
+public:
+    FdSink(int fd, const std::string& shown) : fd_(fd), shown_(shown) { buffer_.reserve(size); }
+    void append(std::string_view bytes) override
+    {
+        if (buffer_.size() + bytes.size() > size) {
+            flush();
+            if (bytes.size() >= size) {
+                write_all(fd_, bytes, shown_);
+                return;
+            }
+        }
+        buffer_.append(bytes);
+    }
+    void flush()
+    {
+        write_all(fd_, buffer_, shown_);
+        buffer_.clear();
+    }
+
+private:
+    static constexpr std::size_t size = std::size_t{1} << 20;
+    int fd_;
+    const std::string& shown_;
+    std::string buffer_;
+};
+
+//! A temporary file beside `target` with the bytes `produce` makes (gzipped when `gz`), tracked
+//! for the signal handler.
+Pending write_temporary(const fs::path& target, const std::string& shown,
+                        const std::function<void(ByteSink&)>& produce, bool gz)
 {
     std::string pattern = target.string() + ".tmpXXXXXX";
     const int fd = ::mkstemp(pattern.data());
@@ -216,7 +248,15 @@ Pending write_temporary(const fs::path& target, const std::string& shown, std::s
         if (::fchmod(fd, mode) != 0) {
             throw IOError(shown + ": cannot set the mode: " + errno_text(errno));
         }
-        write_all(fd, bytes, shown);
+        FdSink file(fd, shown);
+        if (gz) {
+            GzipSink zipped(file);
+            produce(zipped);
+            zipped.finish();
+        } else {
+            produce(file);
+        }
+        file.flush();
     } catch (...) {
         ::close(fd);
         std::vector<Pending> one{p};
@@ -295,6 +335,11 @@ std::string escape_control(std::string_view text)
 
 void write_file_atomic(const fs::path& path, std::string_view bytes)
 {
+    write_file_atomic(path, [bytes](ByteSink& out) { out.append(bytes); });
+}
+
+void write_file_atomic(const fs::path& path, const std::function<void(ByteSink&)>& produce)
+{
     const std::string shown = path.string();
     if (shown.empty()) {
         throw IOError("an output has an empty file name");
@@ -304,32 +349,40 @@ void write_file_atomic(const fs::path& path, std::string_view bytes)
         c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     }
     const bool gz = shown != "-" && ext == ".gz";
-    const std::string compressed = gz ? gzip(bytes) : std::string();
-    const std::string_view payload = gz ? std::string_view(compressed) : bytes;
     const fs::path target = shown == "-" ? path : resolve_links(path);
     const auto st = shown == "-" ? std::nullopt : stat_of(target);
     const bool in_place = shown == "-" || (st && S_ISCHR(st->mode));
     if (st && !in_place && !S_ISREG(st->mode)) {
         throw IOError(shown + ": is " + kind_of(st->mode) + ", not a regular file; not replaced");
     }
+    if (in_place) {
+        // Standard output and devices get the bytes whole, at the end (or at the batch's
+        // commit): what a failed run wrote there could not be taken back.
+        StringSink bytes;
+        if (gz) {
+            GzipSink zipped(bytes);
+            produce(zipped);
+            zipped.finish();
+        } else {
+            produce(bytes);
+        }
+        std::unique_lock lock(batch_mutex);
+        if (batch_active) {
+            batch.push_back({shown, {}, target, std::move(bytes.text), -1});
+            return;
+        }
+        lock.unlock();
+        write_in_place(target, shown, bytes.text);
+        return;
+    }
+    // The write itself runs unlocked: figures are written in parallel.
+    Pending p = write_temporary(target, shown, produce, gz);
     std::unique_lock lock(batch_mutex);
     if (batch_active) {
-        if (in_place) {
-            batch.push_back({shown, {}, target, std::string(payload), -1});
-        } else {
-            lock.unlock();  // the write itself runs unlocked: figures are written in parallel
-            Pending p = write_temporary(target, shown, payload);
-            lock.lock();
-            batch.push_back(std::move(p));
-        }
+        batch.push_back(std::move(p));
         return;
     }
     lock.unlock();
-    if (in_place) {
-        write_in_place(target, shown, payload);
-        return;
-    }
-    Pending p = write_temporary(target, shown, payload);
     rename_into_place(p);
 }
 

@@ -353,14 +353,17 @@ std::vector<std::string> stats_exclude_names(std::uint8_t bits)
     return out;
 }
 
-std::string fields_csv(const TriangleMesh& base, const std::vector<ScalarField>& fields)
+void write_fields_csv(ByteSink& out, const TriangleMesh& base,
+                      const std::vector<ScalarField>& fields)
 {
     std::string csv = "vertex,x,y,z";
     for (const auto& f : fields) {
         csv += "," + f.name;
     }
     csv += "\n";
-    csv.reserve(base.n_vertices() * (4 + fields.size()) * 24);
+    // In pieces of about 1 MiB: the file is never whole in memory.
+    constexpr std::size_t piece = std::size_t{1} << 20;
+    csv.reserve(piece + 4096);
     char buf[64];
     auto put = [&](double v) {
         const int n = std::snprintf(buf, sizeof buf, ",%.17g", v);
@@ -375,8 +378,19 @@ std::string fields_csv(const TriangleMesh& base, const std::vector<ScalarField>&
             put(f.values[v]);
         }
         csv += "\n";
+        if (csv.size() >= piece) {
+            out.append(csv);
+            csv.clear();
+        }
     }
-    return csv;
+    out.append(csv);
+}
+
+std::string fields_csv(const TriangleMesh& base, const std::vector<ScalarField>& fields)
+{
+    StringSink out;
+    write_fields_csv(out, base, fields);
+    return std::move(out.text);
 }
 
 }  // namespace meshdiff::engine

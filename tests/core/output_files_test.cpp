@@ -175,3 +175,64 @@ TEST(EscapeControl, NewlinesCannotForgeLines)
     EXPECT_EQ(escape_control("a\nb\rc\x1b[1m"), "a\\nb\\rc\\x1b[1m");
     EXPECT_EQ(escape_control("plain / name.off"), "plain / name.off");
 }
+
+namespace meshdiff {
+namespace {
+
+//! Bytes that compress poorly and are not periodic: a simple LCG's high bytes.
+std::string noise(std::size_t n)
+{
+    std::string s(n, '\0');
+    std::uint64_t x = 88172645463325252ull;
+    for (auto& c : s) {
+        x = x * 6364136223846793005ull + 1442695040888963407ull;
+        c = static_cast<char>(x >> 56);
+    }
+    return s;
+}
+
+TEST(WriteFileAtomicStreamed, PiecesGiveTheSameFileAndGzipRoundTrips)
+{
+    const auto dir = test::temp_dir();
+    const std::string data = noise(3'000'000) + std::string(2'000'000, 'a');
+    auto produce = [&](ByteSink& out) {
+        // Pieces of every size, below and above the file sink's 1 MiB buffer.
+        std::size_t at = 0;
+        for (std::size_t n = 1; at < data.size(); n = n * 3 + 7) {
+            const std::size_t take = std::min(n, data.size() - at);
+            out.append(std::string_view(data).substr(at, take));
+            at += take;
+        }
+    };
+    write_file_atomic(dir / "plain.bin", produce);
+    EXPECT_EQ(test::read_bytes(dir / "plain.bin"), data);
+    write_file_atomic(dir / "packed.bin.gz", produce);
+    EXPECT_LT(fs::file_size(dir / "packed.bin.gz"), data.size());
+    EXPECT_EQ(read_file(dir / "packed.bin.gz"), data);
+    // The one-string gzip is the same stream.
+    EXPECT_EQ(gunzip(gzip(data), "x"), data);
+    EXPECT_EQ(gunzip(gzip(""), "x"), "");
+}
+
+TEST(WriteFileAtomicStreamed, AProducerThatThrowsLeavesTheOldFileAndNoTemporary)
+{
+    const auto dir = test::temp_dir();
+    write_file_atomic(dir / "out.txt", std::string_view("old"));
+    for (const char* name : {"out.txt", "new.txt", "new.txt.gz"}) {
+        EXPECT_THROW(write_file_atomic(dir / name,
+                                       [](ByteSink& out) {
+                                           out.append(std::string(3 << 20, 'x'));
+                                           throw IOError("disk on fire");
+                                       }),
+                     IOError);
+    }
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir)) {
+        names.push_back(e.path().filename().string());
+    }
+    EXPECT_EQ(names, std::vector<std::string>{"out.txt"});
+    EXPECT_EQ(test::read_bytes(dir / "out.txt"), "old");
+}
+
+}  // namespace
+}  // namespace meshdiff

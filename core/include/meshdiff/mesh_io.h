@@ -3,9 +3,11 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <string_view>
 
+#include "meshdiff/byte_sink.h"
 #include "meshdiff/export.h"
 #include "meshdiff/mesh.h"
 #include "meshdiff/progress.h"
@@ -32,6 +34,12 @@ MESHDIFF_CORE_API std::string gzip(std::string_view data);
 //! socket, block device or folder is refused. While an OutputBatch (output_files.h) exists the
 //! renames wait for its commit(). \throw IOError with the errno text.
 MESHDIFF_CORE_API void write_file_atomic(const std::filesystem::path& path, std::string_view bytes);
+//! \brief The same for bytes made piece by piece: `produce` writes them into the sink, which
+//! streams them to the temporary file (through gzip for `.gz`), so they are never whole in
+//! memory. Standard output and devices get them at the end, as above. When `produce` throws,
+//! nothing is written and its exception propagates.
+MESHDIFF_CORE_API void write_file_atomic(const std::filesystem::path& path,
+                                         const std::function<void(ByteSink&)>& produce);
 
 //! True for "scheme:..." URIs such as "gen:torus" (a one-letter scheme is a drive, not a URI).
 MESHDIFF_CORE_API bool is_uri(std::string_view path_or_uri);

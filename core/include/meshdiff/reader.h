@@ -7,6 +7,7 @@
 #include <string>
 #include <string_view>
 
+#include "meshdiff/byte_sink.h"
 #include "meshdiff/export.h"
 #include "meshdiff/mesh.h"
 #include "meshdiff/params.h"
@@ -66,6 +67,10 @@ public:
     virtual ~Writer();
     //! \pre check_mesh(mesh) passes. \throw InvalidInputError when the format cannot hold the mesh.
     virtual std::string write(const TriangleMesh& mesh, const ParamSet& params) const = 0;
+    //! \brief The same bytes as write(), passed to `out` in pieces, so that a large mesh's file
+    //! is never whole in memory (save_mesh writes through this). The default appends write().
+    //! \throw as write(); IOError from `out`.
+    virtual void write_to(const TriangleMesh& mesh, const ParamSet& params, ByteSink& out) const;
 };
 
 }  // namespace meshdiff

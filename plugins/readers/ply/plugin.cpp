@@ -28,6 +28,10 @@ public:
     {
         return ply::write_ply(mesh, params.get<std::string>("format") == "binary");
     }
+    void write_to(const TriangleMesh& mesh, const ParamSet& params, ByteSink& out) const override
+    {
+        ply::write_ply(mesh, params.get<std::string>("format") == "binary", out);
+    }
 };
 
 void register_components(Registrar& r)

@@ -61,5 +61,7 @@ std::optional<MeshCounts> count_ply(std::string_view head);
 //! \pre check_mesh(mesh) passes.
 //! \throw InvalidInputError when the mesh has more vertices than a PLY `int` index can address.
 std::string write_ply(const TriangleMesh& mesh, bool binary);
+//! The same bytes, passed to `out` in pieces of about 1 MiB (the file is never whole in memory).
+void write_ply(const TriangleMesh& mesh, bool binary, ByteSink& out);
 
 }  // namespace meshdiff::ply

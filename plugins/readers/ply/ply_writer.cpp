@@ -74,7 +74,7 @@ void append_number(std::string& out, T v)
 
 }  // namespace
 
-std::string write_ply(const TriangleMesh& mesh, bool binary)
+void write_ply(const TriangleMesh& mesh, bool binary, ByteSink& sink)
 {
     const std::size_t nv = mesh.n_vertices();
     const std::size_t nf = mesh.n_faces();
@@ -109,50 +109,71 @@ std::string write_ply(const TriangleMesh& mesh, bool binary)
         out += "property float " + property_name(f.name, used, false) + "\n";
     }
     out += "end_header\n";
+    sink.append(out);
+    out.clear();
+    // The body in pieces of about 1 MiB: the file is never whole in memory.
+    constexpr std::size_t piece = std::size_t{1} << 20;
 
     if (binary) {
         const std::size_t vertex_bytes =
             24 + (normals ? 12 : 0) + (colors ? 4 : 0) + 4 * mesh.vertex_fields.size();
         const std::size_t face_bytes = 13 + 4 * mesh.face_fields.size();
-        const std::size_t header = out.size();
-        out.resize(header + nv * vertex_bytes + nf * face_bytes);
-        char* p = out.data() + header;
-        for (std::size_t v = 0; v < nv; ++v) {
-            const Vec3& x = mesh.positions[v];
-            put(p, x.x);
-            put(p, x.y);
-            put(p, x.z);
-            if (normals) {
-                const Vec3& n = mesh.normals[v];
-                put(p, static_cast<float>(n.x));
-                put(p, static_cast<float>(n.y));
-                put(p, static_cast<float>(n.z));
+        const std::size_t per_piece = std::max<std::size_t>(1, piece / vertex_bytes);
+        for (std::size_t begin = 0; begin < nv; begin += per_piece) {
+            const std::size_t end = std::min(nv, begin + per_piece);
+            out.resize((end - begin) * vertex_bytes);
+            char* p = out.data();
+            for (std::size_t v = begin; v < end; ++v) {
+                const Vec3& x = mesh.positions[v];
+                put(p, x.x);
+                put(p, x.y);
+                put(p, x.z);
+                if (normals) {
+                    const Vec3& n = mesh.normals[v];
+                    put(p, static_cast<float>(n.x));
+                    put(p, static_cast<float>(n.y));
+                    put(p, static_cast<float>(n.z));
+                }
+                if (colors) {
+                    const Rgba& c = mesh.colors[v];
+                    put(p, to_byte(c.r));
+                    put(p, to_byte(c.g));
+                    put(p, to_byte(c.b));
+                    put(p, to_byte(c.a));
+                }
+                for (const NamedField& f : mesh.vertex_fields) {
+                    put(p, static_cast<float>(f.values[v]));
+                }
             }
-            if (colors) {
-                const Rgba& c = mesh.colors[v];
-                put(p, to_byte(c.r));
-                put(p, to_byte(c.g));
-                put(p, to_byte(c.b));
-                put(p, to_byte(c.a));
-            }
-            for (const NamedField& f : mesh.vertex_fields) {
-                put(p, static_cast<float>(f.values[v]));
-            }
+            sink.append(out);
         }
-        for (std::size_t i = 0; i < nf; ++i) {
-            const Face& f = mesh.faces[i];
-            put(p, std::uint8_t{3});
-            put(p, static_cast<std::int32_t>(f[0]));
-            put(p, static_cast<std::int32_t>(f[1]));
-            put(p, static_cast<std::int32_t>(f[2]));
-            for (const NamedField& field : mesh.face_fields) {
-                put(p, static_cast<float>(field.values[i]));
+        const std::size_t faces_per_piece = std::max<std::size_t>(1, piece / face_bytes);
+        for (std::size_t begin = 0; begin < nf; begin += faces_per_piece) {
+            const std::size_t end = std::min(nf, begin + faces_per_piece);
+            out.resize((end - begin) * face_bytes);
+            char* p = out.data();
+            for (std::size_t i = begin; i < end; ++i) {
+                const Face& f = mesh.faces[i];
+                put(p, std::uint8_t{3});
+                put(p, static_cast<std::int32_t>(f[0]));
+                put(p, static_cast<std::int32_t>(f[1]));
+                put(p, static_cast<std::int32_t>(f[2]));
+                for (const NamedField& field : mesh.face_fields) {
+                    put(p, static_cast<float>(field.values[i]));
+                }
             }
+            sink.append(out);
         }
-        return out;
+        return;
     }
 
-    out.reserve(out.size() + nv * (64 + 12 * mesh.vertex_fields.size()) + nf * 24);
+    out.reserve(piece + 4096);
+    auto flush_if_full = [&] {
+        if (out.size() >= piece) {
+            sink.append(out);
+            out.clear();
+        }
+    };
     for (std::size_t v = 0; v < nv; ++v) {
         const Vec3& x = mesh.positions[v];
         append_number(out, x.x);
@@ -179,6 +200,7 @@ std::string write_ply(const TriangleMesh& mesh, bool binary)
             append_number(out, static_cast<float>(f.values[v]));
         }
         out += '\n';
+        flush_if_full();
     }
     for (std::size_t i = 0; i < nf; ++i) {
         const Face& f = mesh.faces[i];
@@ -192,8 +214,16 @@ std::string write_ply(const TriangleMesh& mesh, bool binary)
             append_number(out, static_cast<float>(field.values[i]));
         }
         out += '\n';
+        flush_if_full();
     }
-    return out;
+    sink.append(out);
+}
+
+std::string write_ply(const TriangleMesh& mesh, bool binary)
+{
+    StringSink out;
+    write_ply(mesh, binary, out);
+    return std::move(out.text);
 }
 
 }  // namespace meshdiff::ply

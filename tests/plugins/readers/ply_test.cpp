@@ -819,3 +819,65 @@ TEST(PlyHeader, UnknownWordLinesAreSkippedWithOneWarningQuotingThem)
                                 "0\n"),
               "t.ply:5: not a PLY header line: '0 0 0' (is end_header missing?)");
 }
+
+namespace {
+
+//! A sink that records the size of each piece it is given.
+class PieceSink final : public meshdiff::ByteSink
+{
+public:
+    void append(std::string_view bytes) override
+    {
+        text.append(bytes);
+        pieces.push_back(bytes.size());
+    }
+    std::string text;
+    std::vector<std::size_t> pieces;
+};
+
+TEST(PlyWriter, StreamsALargeMeshInPiecesThatReadBackExactly)
+{
+    // 80,000 vertices of 32 bytes (positions and two fields) and 160,000 faces of 13: about
+    // 4.6 MB of binary body, so several 1 MiB pieces; the ascii one more.
+    meshdiff::TriangleMesh in;
+    const int n = 400, m = 200;
+    for (int i = 0; i < n; ++i) {
+        for (int j = 0; j < m; ++j) {
+            in.positions.push_back({i * 0.1, j * 0.3, std::sin(i * 0.7 + j)});
+        }
+    }
+    for (int i = 0; i < n; ++i) {
+        for (int j = 0; j < m; ++j) {
+            const auto a = static_cast<std::uint32_t>(i * m + j);
+            const auto b = static_cast<std::uint32_t>(((i + 1) % n) * m + j);
+            const auto c = static_cast<std::uint32_t>(i * m + (j + 1) % m);
+            const auto d = static_cast<std::uint32_t>(((i + 1) % n) * m + (j + 1) % m);
+            in.faces.push_back({a, b, d});
+            in.faces.push_back({a, d, c});
+        }
+    }
+    std::vector<double> f(in.n_vertices());
+    for (std::size_t v = 0; v < f.size(); ++v) {
+        f[v] = 0.5 * static_cast<double>(v);  // exact in float up to 2^24
+    }
+    in.set_vertex_field("distance", f);
+    for (const bool binary : {true, false}) {
+        PieceSink sink;
+        ply::write_ply(in, binary, sink);
+        EXPECT_GT(sink.pieces.size(), 4u) << binary;
+        EXPECT_LE(*std::max_element(sink.pieces.begin(), sink.pieces.end()),
+                  (std::size_t{1} << 20) + 4096);
+        EXPECT_EQ(sink.text, ply::write_ply(in, binary));
+        const TriangleMesh out = read(sink.text);
+        EXPECT_EQ(out.positions, in.positions);
+        EXPECT_EQ(out.faces, in.faces);
+        ASSERT_EQ(out.vertex_fields.size(), 1u);
+        EXPECT_EQ(out.vertex_fields[0].values, f);
+        if (binary) {
+            const std::size_t header = sink.text.find("end_header\n") + 11;
+            EXPECT_EQ(sink.text.size(), header + in.n_vertices() * 28 + in.n_faces() * 13);
+        }
+    }
+}
+
+}  // namespace

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "meshdiff/byte_sink.h"
 #include "meshdiff/metric.h"
 #include "meshdiff/registry.h"
 #include "meshdiff/engine/report.h"
@@ -98,5 +99,8 @@ std::vector<std::string> stats_exclude_names(std::uint8_t bits);
 
 //! The CSV of DESIGN §4: `vertex,x,y,z,` then one column per field, 17 significant digits.
 std::string fields_csv(const TriangleMesh& base, const std::vector<ScalarField>& fields);
+//! The same text, passed to `out` in pieces of about 1 MiB (write_file_atomic streams it).
+void write_fields_csv(ByteSink& out, const TriangleMesh& base,
+                      const std::vector<ScalarField>& fields);
 
 }  // namespace meshdiff::engine
