@@ -97,31 +97,168 @@ json read_json_file(const fs::path& p)
     return json::parse(read_file(p));
 }
 
-struct Combination
-{
-    const StudyDataset* dataset;
-    const StudyMethod* method = nullptr;  // null for precomputed
-    const StudyLevel* level = nullptr;    // null for precomputed
-    const StudyPrecomputed* precomputed = nullptr;
-};
-
 }  // namespace
 
+std::vector<StudyTask> plan_study(const StudySpec& spec)
+{
+    std::vector<StudyTask> tasks;
+    for (const auto& d : spec.datasets) {
+        for (const auto& l : spec.levels) {
+            for (const auto& m : spec.methods) {
+                tasks.push_back({tasks.size(), &d, &m, &l, nullptr});
+            }
+        }
+        for (const auto& p : spec.precomputed) {
+            if (p.dataset == d.name) {
+                tasks.push_back({tasks.size(), &d, nullptr, nullptr, &p});
+            }
+        }
+    }
+    return tasks;
+}
+
+std::string StudyTask::label() const
+{
+    return dataset->name + " / " + (precomputed ? precomputed->method : method->label) + " / " +
+           (precomputed ? precomputed->level : level->label);
+}
+
+std::string mesh_content_hash(const TriangleMesh& mesh)
+{
+    Hasher h;
+    hash_mesh(h, mesh);
+    return h.hex();
+}
+
+StudyRow run_study_task(Registry& reg, const StudySpec& spec, const StudyTask& c,
+                        const std::shared_ptr<const TriangleMesh>& reference_mesh,
+                        const std::string& reference_hash, const fs::path& out_dir, int threads,
+                        bool cached_only, Progress& task)
+{
+    const TriangleMesh& reference = *reference_mesh;
+    const ParamOverrides& metric_overrides = spec.metric_params;
+    auto missing = [&](const char* what) {
+        throw Error("study: task " + std::to_string(c.id) + " (" + c.label() + ") has no " +
+                    what + " in " + (out_dir / "cache").string() +
+                    " (see meshdiff study SPEC --out DIR --status)");
+    };
+    StudyRow row;
+    row.dataset = c.dataset->name;
+    TriangleMesh simplified;
+    std::string simplified_hash;
+    if (c.precomputed) {
+        row.method = c.precomputed->method;
+        row.method_id = "precomputed";
+        row.level = c.precomputed->level;
+        simplified = load_mesh(reg, c.precomputed->source);
+        row.mesh_path = c.precomputed->source;
+        simplified_hash = mesh_content_hash(simplified);
+    } else {
+        row.method = c.method->label;
+        row.method_id = c.method->id;
+        row.level = c.level->label;
+        Hasher h;
+        h.text(reference_hash);
+        h.text(c.method->id);
+        h.text(overrides_text(c.method->params));
+        h.text(component_text(reg, ComponentKind::Simplifier, c.method->id, c.method->params));
+        h.text(std::to_string(static_cast<int>(c.level->target.kind)) + ":" +
+               fmt_num(c.level->target.value, "%.17g") +
+               (c.level->target.percent_of_diagonal ? "%" : ""));
+        h.text(std::string(version()));
+        simplified_hash = h.hex();
+        const fs::path mesh_path = out_dir / "cache" / (simplified_hash + ".ply");
+        const fs::path summary_path = out_dir / "cache" / (simplified_hash + ".json");
+        json summary;
+        if (fs::exists(mesh_path) && fs::exists(summary_path)) {
+            simplified = load_mesh(reg, mesh_path.string());
+            summary = read_json_file(summary_path);
+            row.simplify_cached = true;
+        } else {
+            if (cached_only) {
+                missing("simplified mesh");
+            }
+            SimplifyRun run = run_simplify(reg, reference, c.dataset->source, c.method->id,
+                                           c.level->target, c.method->params, task);
+            simplified = std::move(run.result.mesh);
+            summary = run.summary;
+            // Each cache file is written whole under a temporary name, then renamed: two
+            // studies (or Slurm tasks) sharing the cache write the same bytes to the same name.
+            save_mesh(reg, simplified, mesh_path);
+            write_file_atomic(summary_path, summary.dump(2) + "\n");
+        }
+        row.mesh_path = mesh_path;
+        row.target = summary["target"];
+        row.time_s = summary["time_s"].get<double>();
+        row.reported_error = summary["reported_error"].get<double>();
+        row.compressed_bytes = summary["compressed_bytes"].get<std::uint64_t>();
+        row.warnings = summary["warnings"].get<std::vector<std::string>>();
+    }
+    row.faces = simplified.n_faces();
+    row.vertices = simplified.n_vertices();
+
+    const bool ref_base = spec.base == "reference";
+    row.reference_is_base = ref_base;
+    Hasher h;
+    h.text(reference_hash);
+    h.text(simplified_hash);
+    h.text(spec.base);
+    for (const auto& m : spec.metrics) h.text(m);
+    h.text(overrides_text(metric_overrides));
+    if (spec.metrics.empty()) {
+        for (const std::string& id : default_metrics(reg, metric_overrides)) {
+            h.text(component_text(reg, ComponentKind::Metric, id, metric_overrides));
+        }
+    }
+    for (const auto& m : spec.metrics) {
+        h.text(component_text(reg, ComponentKind::Metric, m, metric_overrides));
+    }
+    h.text(std::to_string(spec.seed));
+    char max[32];
+    std::snprintf(max, sizeof max, "%.17g", spec.overflow_threshold);
+    h.text(max);
+    h.text(std::to_string(spec.stats_exclude));
+    h.text(std::string(version()));
+    const fs::path report_path = out_dir / "cache" / (h.hex() + ".report.json");
+    const fs::path fields_path = out_dir / "cache" / (h.hex() + ".fields.ply");
+    row.fields_path = fields_path;
+    row.report_path = report_path;
+    if (fs::exists(report_path) && fs::exists(fields_path)) {
+        row.report = report_from_json(read_json_file(report_path));
+        declare_contributions(reg, row.report, metric_overrides);
+        row.compare_cached = true;
+        return row;
+    }
+    if (cached_only) {
+        missing("comparison");
+    }
+    CompareSettings cs;
+    cs.base = ref_base ? c.dataset->source : row.mesh_path.string();
+    cs.other = ref_base ? row.mesh_path.string() : c.dataset->source;
+    cs.metrics = spec.metrics;
+    cs.overrides = metric_overrides;
+    cs.seed = spec.seed;
+    cs.overflow_threshold = spec.overflow_threshold;
+    cs.stats_exclude = spec.stats_exclude;
+    cs.threads = threads;
+    CompareOutput out =
+        ref_base ? compare_meshes(reg, reference_mesh, simplified, cs, task)
+                 : compare_meshes(reg, std::make_shared<const TriangleMesh>(std::move(simplified)),
+                                  reference, cs, task);
+    row.report = std::move(out.report);
+    TriangleMesh fields = *out.base;
+    for (auto& f : out.vertex_fields) fields.set_vertex_field(f.name, std::move(f.values));
+    save_mesh(reg, fields, fields_path);
+    write_file_atomic(report_path, to_json(row.report).dump(2) + "\n");
+    return row;
+}
+
 StudyOutput run_study(Registry& reg, const StudySpec& spec, const fs::path& out_dir, int threads,
-                      bool quiet, std::ostream& log, Progress& progress)
+                      bool quiet, std::ostream& log, Progress& progress, bool cached_only)
 {
     checked_threads(threads);
     fs::create_directories(out_dir / "cache");
-    std::vector<Combination> combos;
-    for (const auto& d : spec.datasets) {
-        for (const auto& l : spec.levels) {
-            for (const auto& m : spec.methods) combos.push_back({&d, &m, &l, nullptr});
-        }
-        for (const auto& p : spec.precomputed) {
-            if (p.dataset == d.name)
-                combos.push_back({&d, nullptr, nullptr, &p});
-        }
-    }
+    const std::vector<StudyTask> combos = plan_study(spec);
 
     // Load each reference once; the combinations share them read-only.
     std::vector<std::shared_ptr<const TriangleMesh>> references(spec.datasets.size());
@@ -129,13 +266,8 @@ StudyOutput run_study(Registry& reg, const StudySpec& spec, const fs::path& out_
     for (std::size_t i = 0; i < spec.datasets.size(); ++i) {
         references[i] = std::make_shared<const TriangleMesh>(
             load_mesh(reg, spec.datasets[i].source, {}, progress));
-        Hasher h;
-        hash_mesh(h, *references[i]);
-        reference_hash[i] = h.hex();
+        reference_hash[i] = mesh_content_hash(*references[i]);
     }
-    auto dataset_index = [&](const StudyDataset* d) {
-        return static_cast<std::size_t>(d - spec.datasets.data());
-    };
     // Components are created before the parallel loop (creation is once-only anyway).
     for (const auto& m : spec.methods) reg.simplifier(reg.find(ComponentKind::Simplifier, m.id));
 
@@ -157,121 +289,19 @@ StudyOutput run_study(Registry& reg, const StudySpec& spec, const fs::path& out_
         log.flush();
     };
 
-    ParamOverrides metric_overrides = spec.metric_params;
     // More threads than cores would only make TBB print that it ignores them.
     tbb::task_arena arena(threads > 0 ? std::min(threads, hardware_threads())
                                       : tbb::task_arena::automatic);
     arena.execute([&] {
         tbb::parallel_for(std::size_t{0}, combos.size(), [&](std::size_t i) {
-            const Combination& c = combos[i];
-            const std::size_t di = dataset_index(c.dataset);
-            const TriangleMesh& reference = *references[di];
-            StudyRow& row = rows[i];
+            const StudyTask& c = combos[i];
+            const std::size_t di = static_cast<std::size_t>(c.dataset - spec.datasets.data());
             // The combinations run at once: each reports nothing of its own, but stops when
             // the study is cancelled (Ctrl-C in Python, the GUI's cancel).
             Progress task([&progress](double, std::string_view) { return !progress.cancelled(); });
-            row.dataset = c.dataset->name;
-            TriangleMesh simplified;
-            std::string simplified_hash;
-            if (c.precomputed) {
-                row.method = c.precomputed->method;
-                row.method_id = "precomputed";
-                row.level = c.precomputed->level;
-                simplified = load_mesh(reg, c.precomputed->source);
-                row.mesh_path = c.precomputed->source;
-                Hasher h;
-                hash_mesh(h, simplified);
-                simplified_hash = h.hex();
-            } else {
-                row.method = c.method->label;
-                row.method_id = c.method->id;
-                row.level = c.level->label;
-                Hasher h;
-                h.text(reference_hash[di]);
-                h.text(c.method->id);
-                h.text(overrides_text(c.method->params));
-                h.text(
-                    component_text(reg, ComponentKind::Simplifier, c.method->id, c.method->params));
-                h.text(std::to_string(static_cast<int>(c.level->target.kind)) + ":" +
-                       fmt_num(c.level->target.value, "%.17g") +
-                       (c.level->target.percent_of_diagonal ? "%" : ""));
-                h.text(std::string(version()));
-                simplified_hash = h.hex();
-                const fs::path mesh_path = out_dir / "cache" / (simplified_hash + ".ply");
-                const fs::path summary_path = out_dir / "cache" / (simplified_hash + ".json");
-                json summary;
-                if (fs::exists(mesh_path) && fs::exists(summary_path)) {
-                    simplified = load_mesh(reg, mesh_path.string());
-                    summary = read_json_file(summary_path);
-                    row.simplify_cached = true;
-                } else {
-                    SimplifyRun run = run_simplify(reg, reference, c.dataset->source, c.method->id,
-                                                   c.level->target, c.method->params, task);
-                    simplified = std::move(run.result.mesh);
-                    summary = run.summary;
-                    save_mesh(reg, simplified, mesh_path);
-                    write_file_atomic(summary_path, summary.dump(2) + "\n");
-                }
-                row.mesh_path = mesh_path;
-                row.target = summary["target"];
-                row.time_s = summary["time_s"].get<double>();
-                row.reported_error = summary["reported_error"].get<double>();
-                row.compressed_bytes = summary["compressed_bytes"].get<std::uint64_t>();
-                row.warnings = summary["warnings"].get<std::vector<std::string>>();
-            }
-            row.faces = simplified.n_faces();
-            row.vertices = simplified.n_vertices();
-
-            const bool ref_base = spec.base == "reference";
-            row.reference_is_base = ref_base;
-            Hasher h;
-            h.text(reference_hash[di]);
-            h.text(simplified_hash);
-            h.text(spec.base);
-            for (const auto& m : spec.metrics) h.text(m);
-            h.text(overrides_text(metric_overrides));
-            if (spec.metrics.empty()) {
-                for (const std::string& id : default_metrics(reg, metric_overrides)) {
-                    h.text(component_text(reg, ComponentKind::Metric, id, metric_overrides));
-                }
-            }
-            for (const auto& m : spec.metrics) {
-                h.text(component_text(reg, ComponentKind::Metric, m, metric_overrides));
-            }
-            h.text(std::to_string(spec.seed));
-            char max[32];
-            std::snprintf(max, sizeof max, "%.17g", spec.overflow_threshold);
-            h.text(max);
-            h.text(std::to_string(spec.stats_exclude));
-            h.text(std::string(version()));
-            const fs::path report_path = out_dir / "cache" / (h.hex() + ".report.json");
-            const fs::path fields_path = out_dir / "cache" / (h.hex() + ".fields.ply");
-            row.fields_path = fields_path;
-            if (fs::exists(report_path) && fs::exists(fields_path)) {
-                row.report = report_from_json(read_json_file(report_path));
-                declare_contributions(reg, row.report, metric_overrides);
-                row.compare_cached = true;
-            } else {
-                CompareSettings cs;
-                cs.base = ref_base ? c.dataset->source : row.mesh_path.string();
-                cs.other = ref_base ? row.mesh_path.string() : c.dataset->source;
-                cs.metrics = spec.metrics;
-                cs.overrides = metric_overrides;
-                cs.seed = spec.seed;
-                cs.overflow_threshold = spec.overflow_threshold;
-                cs.stats_exclude = spec.stats_exclude;
-                cs.threads = 1;  // the combinations are the parallel loop
-                CompareOutput out =
-                    ref_base ? compare_meshes(reg, references[di], simplified, cs, task)
-                             : compare_meshes(
-                                   reg, std::make_shared<const TriangleMesh>(std::move(simplified)),
-                                   reference, cs, task);
-                row.report = std::move(out.report);
-                TriangleMesh fields = *out.base;
-                for (const auto& f : out.vertex_fields) fields.set_vertex_field(f.name, f.values);
-                save_mesh(reg, fields, fields_path);
-                write_file_atomic(report_path, to_json(row.report).dump(2) + "\n");
-            }
+            // One thread each: the combinations are the parallel loop.
+            rows[i] = run_study_task(reg, spec, c, references[di], reference_hash[di], out_dir, 1,
+                                     cached_only, task);
             report_progress();
         });
     });

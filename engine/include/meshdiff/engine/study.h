@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -103,7 +104,40 @@ struct StudyRow
     Report report;                      //!< the compare report (DESIGN §4)
     std::filesystem::path mesh_path;    //!< the simplified mesh in the cache
     std::filesystem::path fields_path;  //!< BASE with every per-vertex field (PLY) in the cache
+    std::filesystem::path report_path;  //!< the compare report (JSON) in the cache
 };
+
+//! \brief One task of a study: one dataset x method x level (its simplification and its
+//! comparison), or one precomputed mesh (its comparison). Points into the StudySpec it was
+//! planned from, which must outlive it.
+struct StudyTask
+{
+    std::size_t id = 0;  //!< index in plan_study's list: the row order of results.csv
+    const StudyDataset* dataset = nullptr;
+    const StudyMethod* method = nullptr;  //!< null for a precomputed mesh
+    const StudyLevel* level = nullptr;    //!< null for a precomputed mesh
+    const StudyPrecomputed* precomputed = nullptr;
+    //! "isosurface / quadric / 15% of the faces"
+    std::string label() const;
+};
+
+//! Every task of `spec`, dataset-major, then level, then method (spec order), then the
+//! dataset's precomputed meshes: the rows of results.csv, numbered from 0.
+std::vector<StudyTask> plan_study(const StudySpec& spec);
+
+//! The content hash of a mesh's positions and faces (FNV-1a, hex) that keys the cache.
+std::string mesh_content_hash(const TriangleMesh& mesh);
+
+//! \brief Runs one task into the cache `out_dir/cache`, or reads it from there: the simplified
+//! mesh and summary, then the comparison's report and fields, each file written whole under a
+//! temporary name and renamed (tasks sharing a cache never see a part of a file).
+//! `reference` is the task's dataset as loaded, `reference_hash` its mesh_content_hash.
+//! \param cached_only read only: \throw Error naming the task when its results are missing.
+//! \throw what simplifiers, metrics and IO throw, tagged.
+StudyRow run_study_task(Registry& registry, const StudySpec& spec, const StudyTask& task,
+                        const std::shared_ptr<const TriangleMesh>& reference,
+                        const std::string& reference_hash, const std::filesystem::path& out_dir,
+                        int threads, bool cached_only, Progress& progress = Progress::none());
 
 //! The rows of one dataset and level: one table, one set of figures on one colour range.
 struct StudyGroup
@@ -125,9 +159,11 @@ struct StudyOutput
 //! comparisons under `out_dir/cache` by content hash and parameters, then writes results.csv,
 //! tables.md, the figures and index.html. Progress lines ("study: 3/12 done, ~40 s left") go
 //! to `log` unless `quiet`. \throw what simplifiers, metrics and IO throw, tagged.
+//! `cached_only` (the gather of a Slurm run): every result must be in the cache already.
 StudyOutput run_study(Registry& registry, const StudySpec& spec,
                       const std::filesystem::path& out_dir, int threads, bool quiet,
-                      std::ostream& log, Progress& progress = Progress::none());
+                      std::ostream& log, Progress& progress = Progress::none(),
+                      bool cached_only = false);
 
 //! results.csv: one row per StudyRow; columns dataset, method, method_id, level, faces, ...,
 //! then every numeric leaf of report.metrics (histograms left out), 17 significant digits.
