@@ -2,10 +2,13 @@
 // `meshdiff study SPEC.json --out DIR` and `meshdiff demo`: methods x levels x metrics.
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "meshdiff/engine/study.h"
+#include "meshdiff/engine/study_slurm.h"
 #include "meshdiff/engine/summary.h"
 #include "meshdiff/errors.h"
+#include "meshdiff/limits.h"
 #include "meshdiff/mesh_io.h"
 #include "command.h"
 
@@ -21,11 +24,80 @@ int run_study_command(Registry& reg, const Invocation& in, std::ostream& out)
     if (!out_dir) {
         throw UsageError("study needs --out DIR");
     }
+    const std::string executor = string_option(in, "executor").value_or("local");
+    if (executor != "local" && executor != "slurm") {
+        throw UsageError("--executor " + executor + ": expected local or slurm");
+    }
+    const bool status = in.vm["status"].as<bool>();
+    const bool gather = in.vm["gather"].as<bool>();
+    const bool dry_run = in.vm["dry-run"].as<bool>();
+    const auto task = in.vm.count("task") ? std::optional(in.vm["task"].as<long long>())
+                                          : std::nullopt;
+    if (int(status) + int(gather) + int(task.has_value()) > 1) {
+        throw UsageError("--status, --gather and --task go one at a time");
+    }
+    if (task && *task < 0) {
+        throw UsageError("--task " + std::to_string(*task) + ": expected a task number");
+    }
+    if ((dry_run || in.vm.count("slurm-args") || in.vm.count("max-parallel")) &&
+        executor != "slurm") {
+        throw UsageError("--dry-run, --slurm-args and --max-parallel need --executor slurm");
+    }
     check_output_paths({{"SPEC", in.args[0]}}, {{"--out", *out_dir, true}});
     const fs::path spec_path = in.args[0];
     const engine::StudySpec spec = engine::parse_study_spec(read_file(spec_path), spec_path, reg);
-    const engine::StudyOutput r =
-        engine::run_study(reg, spec, *out_dir, in.threads, in.quiet, std::cerr);
+    if (status) {
+        out << "study " << spec.name << " in " << *out_dir << "\n"
+            << engine::format_study_status(engine::study_status(spec, *out_dir));
+        return 0;
+    }
+    if (task) {
+        const engine::StudyRow row = engine::run_study_slurm_task(
+            reg, spec, *out_dir, static_cast<std::size_t>(*task), in.threads);
+        out << "task " << *task << " (" << row.dataset << " / " << row.method << " / "
+            << row.level << "): " << row.faces << " faces"
+            << (row.simplify_cached && row.compare_cached ? ", from the cache" : "") << "\n";
+        return 0;
+    }
+    if (executor == "slurm" && !gather) {
+        engine::SlurmOptions o;
+        o.slurm_args = string_option(in, "slurm-args").value_or("");
+        o.max_parallel = in.vm.count("max-parallel") ? in.vm["max-parallel"].as<int>() : 0;
+        if (o.max_parallel < 0) {
+            throw UsageError("--max-parallel " + std::to_string(o.max_parallel) +
+                             ": expected a positive count");
+        }
+        o.dry_run = dry_run;
+        o.threads = in.threads;
+        const engine::SlurmSubmission sub =
+            engine::submit_study_slurm(reg, spec, spec_path, *out_dir, o, std::cerr);
+        if (dry_run) {
+            if (!sub.array_script.empty()) {
+                out << "# sbatch --parsable " << o.slurm_args << " array.sh\n"
+                    << sub.array_script << "\n";
+            }
+            out << "# sbatch --parsable " << o.slurm_args
+                << (sub.array_script.empty() ? "" : " --dependency=afterany:ARRAY_JOB")
+                << " gather.sh\n"
+                << sub.gather_script;
+            return 0;
+        }
+        out << "study " << spec.name << ": " << sub.submitted.size() << " of "
+            << engine::plan_study(spec).size() << " tasks submitted";
+        if (!sub.array_job.empty()) {
+            out << " as job array " << sub.array_job << " (tasks";
+            for (const std::size_t id : sub.submitted) {
+                out << " " << id;
+            }
+            out << "; --mem " << format_bytes(double(sub.array_memory)) << ")";
+        }
+        out << ", gather job " << sub.gather_job << "\n"
+            << "  meshdiff study " << spec_path.string() << " --out " << *out_dir
+            << " --status\n";
+        return 0;
+    }
+    const engine::StudyOutput r = engine::run_study(reg, spec, *out_dir, in.threads, in.quiet,
+                                                    std::cerr, Progress::none(), gather);
     std::size_t cached = 0;
     for (const auto& row : r.rows) {
         cached += row.simplify_cached && row.compare_cached ? 1 : 0;
@@ -107,12 +179,29 @@ Command study_command()
             .summary =
                 "simplifiers x levels x metrics: results.csv, tables.md, figures and "
                 "index.html (cached: a rerun redoes only what changed)",
-            .examples = "  meshdiff study examples/paper-foot.json --out foot-study\n",
+            .examples = "  meshdiff study examples/paper-foot.json --out foot-study\n"
+                        "  meshdiff study sweep.json --out /shared/sweep --executor slurm "
+                        "--slurm-args \"--partition=long\" --max-parallel 20\n"
+                        "  meshdiff study sweep.json --out /shared/sweep --status\n",
             .n_args = 1,
             .args_text = "one SPEC.json",
             .add_options =
                 [](po::options_description& d) {
-                    d.add_options()("out", po::value<std::string>(), "output folder");
+                    d.add_options()("out", po::value<std::string>(), "output folder")(
+                        "executor", po::value<std::string>(),
+                        "local (default: this process) or slurm (one job array of tasks and a "
+                        "gather job, on the cache in DIR)")(
+                        "slurm-args", po::value<std::string>(),
+                        "passed to sbatch, e.g. \"--partition=long --time=2:00:00\"")(
+                        "max-parallel", po::value<int>(),
+                        "at most N tasks at once (the array's %N)")(
+                        "dry-run", po::bool_switch(), "print the sbatch scripts, submit nothing")(
+                        "status", po::bool_switch(),
+                        "show done, pending, running and failed tasks of a Slurm run")(
+                        "task", po::value<long long>(),
+                        "run task ID of the plan (what each array element runs)")(
+                        "gather", po::bool_switch(),
+                        "write the outputs from the cache only (what the gather job runs)");
                 },
             .kinds = {},
             .run = run_study_command};
