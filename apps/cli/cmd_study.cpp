@@ -31,8 +31,10 @@ int run_study_command(Registry& reg, const Invocation& in, std::ostream& out)
     const bool status = in.vm["status"].as<bool>();
     const bool gather = in.vm["gather"].as<bool>();
     const bool dry_run = in.vm["dry-run"].as<bool>();
-    const auto task = in.vm.count("task") ? std::optional(in.vm["task"].as<long long>())
-                                          : std::nullopt;
+    std::optional<long long> task;
+    if (in.vm.count("task")) {
+        task = in.vm["task"].as<long long>();
+    }
     if (int(status) + int(gather) + int(task.has_value()) > 1) {
         throw UsageError("--status, --gather and --task go one at a time");
     }
@@ -54,8 +56,8 @@ int run_study_command(Registry& reg, const Invocation& in, std::ostream& out)
     if (task) {
         const engine::StudyRow row = engine::run_study_slurm_task(
             reg, spec, *out_dir, static_cast<std::size_t>(*task), in.threads);
-        out << "task " << *task << " (" << row.dataset << " / " << row.method << " / "
-            << row.level << "): " << row.faces << " faces"
+        out << "task " << *task << " (" << row.dataset << " / " << row.method << " / " << row.level
+            << "): " << row.faces << " faces"
             << (row.simplify_cached && row.compare_cached ? ", from the cache" : "") << "\n";
         return 0;
     }
@@ -70,7 +72,7 @@ int run_study_command(Registry& reg, const Invocation& in, std::ostream& out)
         o.dry_run = dry_run;
         o.threads = in.threads;
         const engine::SlurmSubmission sub =
-            engine::submit_study_slurm(reg, spec, spec_path, *out_dir, o, std::cerr);
+            engine::submit_study_slurm(reg, spec, spec_path, *out_dir, o);
         if (dry_run) {
             if (!sub.array_script.empty()) {
                 out << "# sbatch --parsable " << o.slurm_args << " array.sh\n"
@@ -92,8 +94,7 @@ int run_study_command(Registry& reg, const Invocation& in, std::ostream& out)
             out << "; --mem " << format_bytes(double(sub.array_memory)) << ")";
         }
         out << ", gather job " << sub.gather_job << "\n"
-            << "  meshdiff study " << spec_path.string() << " --out " << *out_dir
-            << " --status\n";
+            << "  meshdiff study " << spec_path.string() << " --out " << *out_dir << " --status\n";
         return 0;
     }
     const engine::StudyOutput r = engine::run_study(reg, spec, *out_dir, in.threads, in.quiet,
@@ -179,10 +180,11 @@ Command study_command()
             .summary =
                 "simplifiers x levels x metrics: results.csv, tables.md, figures and "
                 "index.html (cached: a rerun redoes only what changed)",
-            .examples = "  meshdiff study examples/paper-foot.json --out foot-study\n"
-                        "  meshdiff study sweep.json --out /shared/sweep --executor slurm "
-                        "--slurm-args \"--partition=long\" --max-parallel 20\n"
-                        "  meshdiff study sweep.json --out /shared/sweep --status\n",
+            .examples =
+                "  meshdiff study examples/paper-foot.json --out foot-study\n"
+                "  meshdiff study sweep.json --out /shared/sweep --executor slurm "
+                "--slurm-args \"--partition=long\" --max-parallel 20\n"
+                "  meshdiff study sweep.json --out /shared/sweep --status\n",
             .n_args = 1,
             .args_text = "one SPEC.json",
             .add_options =

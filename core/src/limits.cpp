@@ -14,7 +14,7 @@ namespace meshdiff {
 
 namespace {
 
-std::atomic<std::uint64_t> input_limit{0};  // 0: the default from the available memory
+std::atomic<std::uint64_t> input_limit{0};   // 0: the default from the available memory
 std::atomic<std::uint64_t> memory_limit{0};  // 0: the available memory
 
 }  // namespace

@@ -304,7 +304,8 @@ bool is_uri(std::string_view s)
 
 namespace {
 
-//! The reader's parameters for `source`: `overrides`, then the query of a URI ("gen:torus?minor=0.2").
+//! The reader's parameters for `source`: `overrides`, then the query of a URI
+//! ("gen:torus?minor=0.2").
 ParamSet reader_params(const ComponentInfo& info, const std::string& source,
                        const ParamOverrides& overrides, bool uri)
 {
@@ -366,8 +367,8 @@ std::optional<std::pair<std::string, std::uint64_t>> file_head(const fs::path& p
     }
     unsigned char trailer[4];
     if (st.st_size >= 18 && ::pread(fd, trailer, 4, st.st_size - 4) == 4) {
-        const std::uint64_t isize = trailer[0] | (trailer[1] << 8) | (trailer[2] << 16) |
-                                    (std::uint64_t{trailer[3]} << 24);
+        const std::uint64_t isize =
+            trailer[0] | (trailer[1] << 8) | (trailer[2] << 16) | (std::uint64_t{trailer[3]} << 24);
         total = std::max(total, isize);
     }
     // As much of the start as the first bytes inflate to; a corrupt stream gives what it gave.

@@ -74,8 +74,9 @@ void check_memory(const MemoryEstimate& e)
     throw InvalidInputError(
         e.what + (e.exact ? "" : " (counted from the file sizes)") + ": needs about " +
         format_bytes(e.bytes) + " of memory, above " + memory_limit_text() +
-        (max_memory_is_set() ? "" : " (--max-memory sets the limit where swap or a larger "
-                                    "node allows more)"));
+        (max_memory_is_set() ? ""
+                             : " (--max-memory sets the limit where swap or a larger "
+                               "node allows more)"));
 }
 
 }  // namespace meshdiff::engine

@@ -138,8 +138,8 @@ StudyRow run_study_task(Registry& reg, const StudySpec& spec, const StudyTask& c
     const TriangleMesh& reference = *reference_mesh;
     const ParamOverrides& metric_overrides = spec.metric_params;
     auto missing = [&](const char* what) {
-        throw Error("study: task " + std::to_string(c.id) + " (" + c.label() + ") has no " +
-                    what + " in " + (out_dir / "cache").string() +
+        throw Error("study: task " + std::to_string(c.id) + " (" + c.label() + ") has no " + what +
+                    " in " + (out_dir / "cache").string() +
                     " (see meshdiff study SPEC --out DIR --status)");
     };
     StudyRow row;
@@ -300,8 +300,24 @@ StudyOutput run_study(Registry& reg, const StudySpec& spec, const fs::path& out_
             // the study is cancelled (Ctrl-C in Python, the GUI's cancel).
             Progress task([&progress](double, std::string_view) { return !progress.cancelled(); });
             // One thread each: the combinations are the parallel loop.
-            rows[i] = run_study_task(reg, spec, c, references[di], reference_hash[di], out_dir, 1,
-                                     cached_only, task);
+            if (!cached_only) {
+                rows[i] = run_study_task(reg, spec, c, references[di], reference_hash[di], out_dir,
+                                         1, false, task);
+            } else {
+                // The gather: whatever stops it names the task, so --status can be read next.
+                try {
+                    rows[i] = run_study_task(reg, spec, c, references[di], reference_hash[di],
+                                             out_dir, 1, true, task);
+                } catch (const Cancelled&) {
+                    throw;
+                } catch (const std::exception& e) {
+                    const std::string what = e.what();
+                    throw Error(what.rfind("study: task ", 0) == 0
+                                    ? what
+                                    : "study: task " + std::to_string(c.id) + " (" + c.label() +
+                                          "): " + what);
+                }
+            }
             report_progress();
         });
     });

@@ -18,6 +18,7 @@
 #include "meshdiff/limits.h"
 #include "meshdiff/mesh_io.h"
 #include "meshdiff/output_files.h"
+#include "meshdiff/warnings.h"
 #include "meshdiff/engine/compare.h"
 
 extern char** environ;
@@ -410,14 +411,14 @@ std::string format_study_status(const std::vector<TaskStatus>& status)
 }
 
 SlurmSubmission submit_study_slurm(Registry& reg, const StudySpec& spec, const fs::path& spec_path,
-                                   const fs::path& out_dir, const SlurmOptions& options,
-                                   std::ostream& log)
+                                   const fs::path& out_dir, const SlurmOptions& options)
 {
     const fs::path dir = fs::absolute(out_dir).lexically_normal();
     const fs::path spec_abs = fs::absolute(spec_path).lexically_normal();
     if (dir.string().rfind("/tmp/", 0) == 0 || dir == "/tmp") {
-        log << "meshdiff: warning: " << dir.string()
-            << " is under /tmp, which compute nodes usually do not share with this machine\n";
+        warn(dir.string() +
+             " is under /tmp, which compute nodes usually do not share with "
+             "this machine");
     }
     if (!options.dry_run && !on_path("sbatch")) {
         throw Error(

@@ -84,7 +84,8 @@ TEST(PeekMeshCounts, HeadersGiveExactCountsAndGzipTheSame)
             float rec[12] = {};
             for (int k = 0; k < 3; ++k) {
                 const Vec3& p = torus.positions[f[k]];
-                rec[3 + 3 * k] = float(p.x), rec[4 + 3 * k] = float(p.y), rec[5 + 3 * k] = float(p.z);
+                rec[3 + 3 * k] = float(p.x), rec[4 + 3 * k] = float(p.y),
+                            rec[5 + 3 * k] = float(p.z);
             }
             out.write(reinterpret_cast<const char*>(rec), sizeof rec);
             out.write("\0\0", 2);
@@ -145,7 +146,8 @@ TEST(MemoryEstimate, CompareGrowsWithEachSideAndTheMetrics)
     const MeshCounts big{5e6, 1e7, true}, small{5e4, 1e5, true};
     Registry& reg = plugins();
     const auto light = engine::estimate_compare(reg, big, small, {"distance"}, false, false);
-    const auto heavy = engine::estimate_compare(reg, big, small, {"distance", "msdm2"}, false, false);
+    const auto heavy =
+        engine::estimate_compare(reg, big, small, {"distance", "msdm2"}, false, false);
     const auto both = engine::estimate_compare(reg, big, small, {"distance"}, true, false);
     const auto kept = engine::estimate_compare(reg, big, small, {"distance"}, false, true);
     // Each term as documented: the engine's share, the largest metric, the kept fields.
@@ -182,9 +184,11 @@ TEST(MemoryEstimate, CheckRefusesAboveTheLimitWithTheEstimate)
 {
     set_max_memory(std::uint64_t{1} << 30);
     const engine::MemoryEstimate e{.bytes = 2e9, .what = "compare of 10M against 100k triangles"};
-    const std::string msg = test::error_message<InvalidInputError>([&] { engine::check_memory(e); });
-    EXPECT_EQ(msg, "compare of 10M against 100k triangles: needs about 2 GB of memory, above the "
-                   "limit of 1.074 GB (--max-memory)");
+    const std::string msg =
+        test::error_message<InvalidInputError>([&] { engine::check_memory(e); });
+    EXPECT_EQ(msg,
+              "compare of 10M against 100k triangles: needs about 2 GB of memory, above the "
+              "limit of 1.074 GB (--max-memory)");
     EXPECT_NO_THROW(engine::check_memory({.bytes = 1e9, .what = "x"}));
     // The readers' share follows the run's limit.
     EXPECT_EQ(max_input_bytes(), std::uint64_t{1} << 29);
@@ -209,17 +213,15 @@ TEST(MemoryEstimateCli, CompareStopsBeforeLoadingAnything)
 TEST(MemoryEstimateCli, SimplifyStopsBeforeLoadingAndWritesNothing)
 {
     const fs::path out = test::temp_dir() / "s.ply";
-    const auto r = test::run_cli({"simplify", "gen:torus?n_major=2000&n_minor=2000",
-                                  out.string(), "--method", "quadric", "--ratio", "0.1",
-                                  "--max-memory", "100M"});
+    const auto r = test::run_cli({"simplify", "gen:torus?n_major=2000&n_minor=2000", out.string(),
+                                  "--method", "quadric", "--ratio", "0.1", "--max-memory", "100M"});
     EXPECT_EQ(r.status, 1);
-    EXPECT_NE(r.err.find("quadric simplification of 8M triangles: needs about"),
-              std::string::npos)
+    EXPECT_NE(r.err.find("quadric simplification of 8M triangles: needs about"), std::string::npos)
         << r.err;
     EXPECT_FALSE(fs::exists(out));
-    const auto fits = test::run_cli({"simplify", "gen:torus?n_major=20&n_minor=20", out.string(),
-                                     "--method", "quadric", "--ratio", "0.5", "--max-memory",
-                                     "100M", "-q"});
+    const auto fits =
+        test::run_cli({"simplify", "gen:torus?n_major=20&n_minor=20", out.string(), "--method",
+                       "quadric", "--ratio", "0.5", "--max-memory", "100M", "-q"});
     EXPECT_EQ(fits.status, 0) << fits.err;
 }
 

@@ -81,7 +81,9 @@ std::optional<MeshCounts> counts(std::string_view uri, const ParamSet& p)
     std::string_view name = uri.substr(uri.find(':') + 1);
     name = name.substr(0, name.find('?'));
     auto n = [&](const char* k) { return static_cast<double>(p.get<std::int64_t>(k)); };
-    auto exact = [](double v, double f) { return MeshCounts{.vertices = v, .faces = f, .exact = true}; };
+    auto exact = [](double v, double f) {
+        return MeshCounts{.vertices = v, .faces = f, .exact = true};
+    };
     try {
         if (name == "sphere") {
             const double slices = n("slices"), stacks = n("stacks");

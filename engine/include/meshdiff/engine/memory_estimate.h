@@ -18,8 +18,8 @@ namespace meshdiff::engine {
 struct MemoryEstimate
 {
     double bytes = 0;
-    std::string what;    //!< "compare of 50.5M against 505k triangles, both directions"
-    bool exact = true;   //!< every count came from a header or a generator's parameters
+    std::string what;   //!< "compare of 50.5M against 505k triangles, both directions"
+    bool exact = true;  //!< every count came from a header or a generator's parameters
 };
 
 //! \brief The engine's own memory per triangle, measured (peak RSS, 2 cores, Release, tori of

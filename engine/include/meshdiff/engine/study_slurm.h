@@ -25,14 +25,13 @@ namespace meshdiff::engine {
 //! its fields kept for the cache) with the level's mesh held, from `dataset` (the dataset's
 //! counts, peek_mesh_counts) and the level's target (an error bound is taken at the dataset's
 //! size). \throw Error for an unknown component.
-MemoryEstimate estimate_study_task(Registry& registry, const StudySpec& spec,
-                                   const StudyTask& task, const MeshCounts& dataset);
+MemoryEstimate estimate_study_task(Registry& registry, const StudySpec& spec, const StudyTask& task,
+                                   const MeshCounts& dataset);
 
 //! A task's --mem and --max-memory: its estimate with a quarter and 64 MB to spare, in whole MiB.
 std::uint64_t task_memory_limit(const MemoryEstimate& estimate);
 
-enum class TaskState
-{
+enum class TaskState {
     Done,     //!< marker says done and every cache file it names exists
     Failed,   //!< marker says failed, or its job ended without one (cancelled, killed)
     Running,  //!< squeue says running
@@ -76,14 +75,14 @@ struct SlurmSubmission
 //! \brief Plans the study into DIR/slurm/manifest.json (kept when the spec is unchanged), then
 //! submits the tasks that are neither done nor queued nor running as one array
 //! (`sbatch --parsable --array=IDS%N`) and the gather job after it
-//! (`--dependency=afterany:ARRAY`); when every task is done, only the gather job. A warning
-//! line goes to `log` when DIR is under /tmp (compute nodes rarely see it).
+//! (`--dependency=afterany:ARRAY`); when every task is done, only the gather job. Warns
+//! (warnings.h) when DIR is under /tmp (compute nodes rarely see it).
 //! \throw Error one line: sbatch missing, a refused submission (its message; the array is
 //!        cancelled when the gather job is refused, so nothing is left half-submitted).
 SlurmSubmission submit_study_slurm(Registry& registry, const StudySpec& spec,
                                    const std::filesystem::path& spec_path,
                                    const std::filesystem::path& out_dir,
-                                   const SlurmOptions& options, std::ostream& log);
+                                   const SlurmOptions& options);
 
 //! \brief Every task's state from the manifest, the markers and, where they exist, squeue and
 //! sacct. \throw Error when DIR has no manifest (nothing was submitted).
