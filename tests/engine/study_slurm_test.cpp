@@ -192,6 +192,37 @@ TEST(StudySlurmCli, ATaskRunAloneWritesItsCacheAndMarker)
         << g.err;
 }
 
+TEST(StudySharedCache, TwoStudiesWritingOneCacheAtOnceNeverCorruptIt)
+{
+    const fs::path dir = test::temp_dir();
+    const fs::path spec = write_spec(dir, trial_spec);
+    const std::string run = quoted(test::cli_path()) + " study " + quoted(spec) + " --out " +
+                            quoted(dir / "out") + " -q --plugin-dir " + quoted(test::plugin_dir());
+    // Two processes on the same DIR at once: each computes every task and writes the same
+    // cache names; whichever rename comes last, every file is whole.
+    const Shell both = sh("(" + run + " > " + quoted(dir / "a.log") + " 2>&1 & " + run + " > " +
+                          quoted(dir / "b.log") + " 2>&1 & wait %1 && wait %2)");
+    ASSERT_EQ(both.status, 0) << test::read_bytes(dir / "a.log") << test::read_bytes(dir / "b.log");
+    Registry reg;
+    reg.load_directory(test::plugin_dir());
+    std::size_t meshes = 0;
+    for (const auto& e : fs::directory_iterator(dir / "out" / "cache")) {
+        const std::string name = e.path().filename().string();
+        EXPECT_EQ(name.find(".tmp"), std::string::npos) << "a temporary file left: " << name;
+        if (e.path().extension() == ".ply") {
+            EXPECT_NO_THROW(load_mesh(reg, e.path().string())) << name;
+            ++meshes;
+        } else {
+            EXPECT_NO_THROW((void)nlohmann::json::parse(test::read_bytes(e.path()))) << name;
+        }
+    }
+    EXPECT_EQ(meshes, 12u) << "6 simplified meshes and 6 field meshes";
+    // And a third run finds every task in the cache.
+    const Shell again = sh(run.substr(0, run.find(" -q")) + " --plugin-dir " +
+                           quoted(test::plugin_dir()));
+    EXPECT_NE(again.out.find("6 combinations (6 from the cache)"), std::string::npos) << again.out;
+}
+
 // ---- a real cluster ------------------------------------------------------------------------
 
 //! A one-node cluster for the test's lifetime, stopped by pid at the end.
