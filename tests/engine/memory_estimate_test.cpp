@@ -52,7 +52,8 @@ TEST(PeekMeshCounts, GeneratorsGiveTheirExactCounts)
 {
     for (const char* uri :
          {"gen:sphere", "gen:sphere?slices=7&stacks=5", "gen:icosphere?subdivisions=4", "gen:torus",
-          "gen:torus?n_major=9&n_minor=5", "gen:cube?n=7", "gen:plane?n=13"}) {
+          "gen:torus?n_major=9&n_minor=5", "gen:cube?n=7", "gen:plane?n=13",
+          "gen:bumpy?frequency=9"}) {
         expect_counts_match(uri, true);
     }
 }

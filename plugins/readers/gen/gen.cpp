@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <string>
 
+#include "bumpy.h"
 #include "isosurface.h"
 #include "meshdiff/errors.h"
 #include "meshdiff/limits.h"
@@ -55,7 +56,23 @@ std::vector<ParamSpec> generator_params()
         count("resolution", "Grid resolution",
               "Isosurface: cells along each axis of the sampling grid over [-1.5, 1.5]^3; "
               "the default 80 gives 40,760 triangles in 3 closed components, one of genus 1.",
-              80, 2, 1024),
+              80, 2, 4096),
+        count("frequency", "Frequency",
+              "Bumpy sphere: each icosahedron face cut into frequency² triangles "
+              "(20·f² in all: 64 gives 81,920, 2237 about 100M).",
+              64, 1, 3000),
+        ParamSpec{.key = "amplitude",
+                  .label = "Bump amplitude",
+                  .help = "Bumpy sphere: the largest bump as a fraction of the radius, over "
+                          "the octaves (0: the plain geodesic sphere).",
+                  .type = ParamType::Double,
+                  .default_value = 0.05,
+                  .min = 0.0,
+                  .max = 0.49},
+        count("octaves", "Octaves", "Bumpy sphere: octaves of noise, each half the amplitude "
+              "and twice the frequency of the one before.", 3, 0, 12),
+        count("seed", "Seed", "Bumpy sphere: the seed of the noise's directions and phases.",
+              1, 0, 2147483647),
     };
 }
 
@@ -109,6 +126,10 @@ std::optional<MeshCounts> counts(std::string_view uri, const ParamSet& p)
             const double r = n("resolution");
             return MeshCounts{.vertices = 3.2 * r * r, .faces = 6.4 * r * r, .exact = false};
         }
+        if (name == "bumpy") {
+            const double f = n("frequency");
+            return exact(10 * f * f + 2, 20 * f * f);
+        }
     } catch (const std::exception&) {
     }
     return std::nullopt;
@@ -145,6 +166,12 @@ TriangleMesh generate(std::string_view uri, const ParamSet& p)
             check_size((cells + 1) * (cells + 1), 2 * cells * cells, 1.6);
             return shapes::plane_grid(i("n"), i("n"), d("size"));
         }
+        if (name == "bumpy") {
+            const double f = n("frequency");
+            check_size(10 * f * f + 2, 20 * f * f, 1.1);
+            return bumpy_sphere(d("radius"), i("frequency"), d("amplitude"), i("octaves"),
+                                static_cast<std::uint64_t>(p.get<std::int64_t>("seed")));
+        }
         if (name == "isosurface") {
             // Two sample planes, and a surface of about 6.4·r² triangles (40,760 at r = 80),
             // with a factor 4 for shapes of more area.
@@ -156,7 +183,7 @@ TriangleMesh generate(std::string_view uri, const ParamSet& p)
         throw InvalidInputError(std::string(uri) + ": " + e.what());
     }
     throw InvalidInputError(std::string(uri) + ": unknown shape '" + std::string(name) +
-                            "' (known: sphere, icosphere, torus, cube, plane, isosurface)");
+                            "' (known: sphere, icosphere, torus, cube, plane, isosurface, bumpy)");
 }
 
 }  // namespace meshdiff::gen

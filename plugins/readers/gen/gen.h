@@ -16,7 +16,7 @@ namespace meshdiff::gen {
 std::vector<ParamSpec> generator_params();
 
 //! \brief Builds the shape named in `uri` ("gen:NAME" or "gen:NAME?k=v&..."; core has already
-//! applied the query to `params`). NAME is sphere (UV), icosphere, torus, cube, plane or
+//! applied the query to `params`). NAME is sphere (UV), icosphere, torus, cube, plane, bumpy or
 //! isosurface. \throw InvalidInputError "gen:foo: unknown shape (known: ...)".
 TriangleMesh generate(std::string_view uri, const ParamSet& params);
 

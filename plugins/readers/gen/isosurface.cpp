@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "isosurface.h"
 
+#include <algorithm>
 #include <cmath>
 #include <unordered_map>
 #include <vector>
@@ -36,8 +37,8 @@ double demo_field(const Vec3& p)
 TriangleMesh marching_tetrahedra(const ScalarFunction& f, double iso, double lo, double hi,
                                  int resolution)
 {
-    if (resolution < 2 || resolution > 1024 || !(lo < hi)) {
-        throw InvalidInputError("isosurface: resolution must be in [2, 1024] and lo < hi");
+    if (resolution < 2 || resolution > 4096 || !(lo < hi)) {
+        throw InvalidInputError("isosurface: resolution must be in [2, 4096] and lo < hi");
     }
     const int n = resolution;
     const int m = n + 1;  // samples per axis
@@ -76,16 +77,25 @@ TriangleMesh marching_tetrahedra(const ScalarFunction& f, double iso, double lo,
     sample_plane(0);
 
     TriangleMesh mesh;
-    std::unordered_map<std::uint64_t, std::uint32_t> edge_vertex;
+    // The vertex made on each cut edge, for the cubes that share the edge. An edge's upper end
+    // b lies on plane k or k+1 of layer k, and layer k+1 reads planes k+1 and k+2 only: so the
+    // edges are kept in two maps by the parity of b's plane, and the map of plane k-1 is cleared
+    // as layer k starts. Memory stays O(resolution²), like the samples, not O(output).
+    std::unordered_map<std::uint64_t, std::uint32_t> edge_vertex[2];
+    // The key: a and which of the 7 Freudenthal steps leads to b (b - a is one of them), so it
+    // fits 64 bits at any resolution (a·m³ + b overflowed past m = 2642).
+    const std::int64_t mm = static_cast<std::int64_t>(m) * m;
+    const std::int64_t steps[7] = {1, m, m + 1, mm, mm + 1, mm + m, mm + m + 1};
     auto vertex_on = [&](std::int64_t a, std::int64_t b) {
         if (a > b) {
             std::swap(a, b);
         }
-        const std::uint64_t key =
-            static_cast<std::uint64_t>(a) * (static_cast<std::uint64_t>(m) * m * m) +
-            static_cast<std::uint64_t>(b);
+        const std::int64_t d = b - a;
+        const auto code = static_cast<std::uint64_t>(std::find(steps, steps + 7, d) - steps);
+        const std::uint64_t key = static_cast<std::uint64_t>(a) * 8 + code;
+        auto& edges = edge_vertex[static_cast<std::size_t>(b / mm) & 1];
         auto [it, fresh] =
-            edge_vertex.try_emplace(key, static_cast<std::uint32_t>(mesh.positions.size()));
+            edges.try_emplace(key, static_cast<std::uint32_t>(mesh.positions.size()));
         if (fresh) {
             const double va = value_at(a), vb = value_at(b);
             const double t = va / (va - vb);
@@ -109,8 +119,24 @@ TriangleMesh marching_tetrahedra(const ScalarFunction& f, double iso, double lo,
                                     {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
     for (int k = 0; k < n; ++k) {
         sample_plane(k + 1);  // overwrites plane k-1, which layer k no longer reads
+        edge_vertex[(k + 1) & 1].clear();  // edges ending on plane k-1
         for (int j = 0; j < n; ++j) {
             for (int i = 0; i < n; ++i) {
+                // A cube whose eight corners lie on one side holds no surface: skipped before
+                // its six tetrahedra (most cubes of a fine grid).
+                {
+                    const std::int64_t g0 = grid_index(i, j, k);
+                    const bool s0 = value_at(g0) > 0;
+                    bool mixed = false;
+                    for (const std::int64_t d : {std::int64_t{1}, std::int64_t{m},
+                                                 std::int64_t{m} + 1, mm, mm + 1, mm + m,
+                                                 mm + m + 1}) {
+                        mixed = mixed || (value_at(g0 + d) > 0) != s0;
+                    }
+                    if (!mixed) {
+                        continue;
+                    }
+                }
                 for (const auto& p : perms) {
                     int c[3] = {i, j, k};
                     std::int64_t t[4];

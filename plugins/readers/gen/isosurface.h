@@ -24,7 +24,7 @@ double demo_field(const Vec3& p);
 //! oriented 2-manifold wherever the surface stays inside the box: the property the genus and
 //! volume tests need. Vertices lie on grid edges (linear interpolation) and are shared between
 //! neighbouring cells. Normals point from inside (f > iso) to outside.
-//! \pre resolution in [2, 1024], lo < hi. \throw InvalidInputError otherwise.
+//! \pre resolution in [2, 4096], lo < hi. \throw InvalidInputError otherwise.
 TriangleMesh marching_tetrahedra(const ScalarFunction& f, double iso, double lo, double hi,
                                  int resolution);
 

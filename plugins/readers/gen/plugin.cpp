@@ -27,7 +27,8 @@ void register_components(Registrar& r)
         {.id = "reader.gen",
          .display_name = "Analytic shape generator",
          .description = "gen:NAME?key=value&... URIs: sphere (UV), icosphere, torus, cube, plane, "
-                        "and isosurface (marching tetrahedra of a built-in field of blobs with a "
+                        "bumpy (a geodesic sphere of any size with noise bumps, for large "
+                        "inputs), and isosurface (marching tetrahedra of a built-in field of blobs with a "
                         "saddle neck and a ring, standing in for the paper's wind-tunnel "
                         "isosurface). Shapes have known area, volume and curvature.",
          .version = "1.0",

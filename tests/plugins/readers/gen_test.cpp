@@ -5,6 +5,7 @@
 
 #include "mesh_checks.h"
 
+#include "bumpy.h"
 #include "isosurface.h"
 #include "meshdiff/errors.h"
 #include "meshdiff/shapes.h"
@@ -82,4 +83,65 @@ TEST(Generator, ShapesBeyondTheMemoryAreRefusedBeforeBuilding)
     // the slab rewrite gives the same mesh as before (the documented 40,760 triangles).
     ParamSet q(gen::generator_params());
     EXPECT_EQ(gen::generate("gen:isosurface", q).n_faces(), 40760u);
+}
+
+TEST(BumpySphere, AnyFrequencyGivesAClosedGeodesicSphere)
+{
+    for (const int f : {1, 2, 3, 7, 40}) {
+        SCOPED_TRACE(f);
+        const TriangleMesh m = gen::bumpy_sphere(2.0, f, 0.0, 3, 1);
+        EXPECT_EQ(m.n_faces(), 20u * f * f);
+        EXPECT_EQ(m.n_vertices(), 10u * f * f + 2);
+        EXPECT_TRUE(closed_and_oriented(m));
+        EXPECT_EQ(test::closed_euler_characteristic(m), 2);
+        EXPECT_GT(test::enclosed_volume(m), 0) << "outward";
+        for (const Vec3& p : m.positions) {
+            EXPECT_NEAR(norm(p), 2.0, 1e-14);  // amplitude 0: on the sphere
+        }
+    }
+    // Inscribed in the sphere, it converges to its area and volume from below, as h².
+    const TriangleMesh fine = gen::bumpy_sphere(1.0, 64, 0.0, 0, 1);
+    EXPECT_LT(test::total_area(fine), shapes::sphere_area(1.0));
+    EXPECT_NEAR(test::total_area(fine) / shapes::sphere_area(1.0), 1.0, 1e-3);
+    EXPECT_NEAR(test::enclosed_volume(fine) / shapes::sphere_volume(1.0), 1.0, 1e-3);
+}
+
+TEST(BumpySphere, BumpsStayWithinTheAmplitudeAndFollowTheSeed)
+{
+    const double a = 0.1;
+    const TriangleMesh m = gen::bumpy_sphere(1.0, 30, a, 4, 7);
+    double lo = 1e9, hi = 0;
+    for (const Vec3& p : m.positions) {
+        lo = std::min(lo, norm(p));
+        hi = std::max(hi, norm(p));
+    }
+    // The octaves' amplitudes sum to below 2; a surface of one radius has no bumps.
+    EXPECT_GE(lo, 1 - 2 * a);
+    EXPECT_LE(hi, 1 + 2 * a);
+    EXPECT_GT(hi - lo, 0.05);
+    EXPECT_TRUE(closed_and_oriented(m));
+    EXPECT_EQ(gen::bumpy_sphere(1.0, 30, a, 4, 7).positions, m.positions);
+    EXPECT_NE(gen::bumpy_sphere(1.0, 30, a, 4, 8).positions, m.positions);
+    // Through the URI, with the counts known before it is built.
+    ParamSet p(gen::generator_params());
+    p.set("frequency", std::int64_t{12});
+    const auto counts = gen::counts("gen:bumpy?frequency=12", p);
+    const TriangleMesh u = gen::generate("gen:bumpy?frequency=12", p);
+    ASSERT_TRUE(counts);
+    EXPECT_EQ(counts->faces, double(u.n_faces()));
+    EXPECT_EQ(counts->vertices, double(u.n_vertices()));
+    EXPECT_THROW(gen::bumpy_sphere(1.0, 10, 0.6, 3, 1), InvalidInputError);
+}
+
+TEST(Generator, LargeShapesAreAllowedUpTo100MTriangles)
+{
+    // The ranges (not the shapes: building them is bench/large's job).
+    ParamSet p(gen::generator_params());
+    EXPECT_NO_THROW(p.set("resolution", std::int64_t{4096}));
+    EXPECT_NO_THROW(p.set("frequency", std::int64_t{2237}));
+    const auto c = gen::counts("gen:bumpy", p);
+    ASSERT_TRUE(c);
+    EXPECT_GT(c->faces, 1e8);
+    EXPECT_THROW(gen::marching_tetrahedra([](const Vec3&) { return 1.0; }, 0, -1, 1, 4097),
+                 InvalidInputError);
 }
