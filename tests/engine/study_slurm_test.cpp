@@ -192,6 +192,73 @@ TEST(StudySlurmCli, ATaskRunAloneWritesItsCacheAndMarker)
         << g.err;
 }
 
+//! A fake Slurm on PATH: sbatch answers job ids from a list (or fails where the list says
+//! "fail"), scancel records its arguments.
+fs::path fake_slurm(const fs::path& dir, const std::string& answers)
+{
+    const fs::path bin = dir / "bin";
+    fs::create_directories(bin);
+    std::ofstream(dir / "answers") << answers;
+    std::ofstream(bin / "sbatch") << "#!/bin/sh\n"
+                                     "a=$(head -n1 '"
+                                  << (dir / "answers").string()
+                                  << "')\n"
+                                     "sed -i 1d '"
+                                  << (dir / "answers").string()
+                                  << "'\n"
+                                     "if [ \"$a\" = fail ]; then\n"
+                                     "  echo 'sbatch: error: Batch job submission failed: Invalid "
+                                     "account or account/partition combination specified' >&2\n"
+                                     "  exit 1\n"
+                                     "fi\n"
+                                     "echo \"$a\"\n";
+    std::ofstream(bin / "scancel")
+        << "#!/bin/sh\necho \"$@\" >> '" << (dir / "cancelled").string() << "'\n";
+    fs::permissions(bin / "sbatch", fs::perms::owner_all);
+    fs::permissions(bin / "scancel", fs::perms::owner_all);
+    return bin;
+}
+
+TEST(StudySlurmCli, ARefusedGatherJobCancelsTheArraySoNothingIsHalfSubmitted)
+{
+    const fs::path dir = test::temp_dir();
+    const fs::path spec = write_spec(dir, trial_spec);
+    const fs::path bin = fake_slurm(dir, "77\nfail\n");
+    const std::string saved = std::getenv("PATH") ? std::getenv("PATH") : "";
+    ::setenv("PATH", (bin.string() + ":" + saved).c_str(), 1);
+    const auto r = test::run_cli(
+        {"study", spec.string(), "--out", (dir / "out").string(), "--executor", "slurm", "-q"});
+    ::setenv("PATH", saved.c_str(), 1);
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("meshdiff: error: study --executor slurm: sbatch refused gather.sh: "
+                         "sbatch: error: Batch job submission failed: Invalid account"),
+              std::string::npos)
+        << r.err;
+    EXPECT_EQ(test::read_bytes(dir / "cancelled"), "77\n");
+    const auto manifest =
+        nlohmann::json::parse(test::read_bytes(dir / "out" / "slurm" / "manifest.json"));
+    EXPECT_TRUE(manifest["submissions"].empty()) << "no submission recorded";
+    EXPECT_EQ(manifest["tasks"].size(), 6u);
+}
+
+TEST(StudySlurmCli, ARefusedArrayIsOneLineAndCancelsNothing)
+{
+    const fs::path dir = test::temp_dir();
+    const fs::path spec = write_spec(dir, trial_spec);
+    const fs::path bin = fake_slurm(dir, "fail\n");
+    const std::string saved = std::getenv("PATH") ? std::getenv("PATH") : "";
+    ::setenv("PATH", (bin.string() + ":" + saved).c_str(), 1);
+    const auto r = test::run_cli(
+        {"study", spec.string(), "--out", (dir / "out").string(), "--executor", "slurm", "-q"});
+    ::setenv("PATH", saved.c_str(), 1);
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("sbatch refused array.sh: sbatch: error: Batch job submission failed"),
+              std::string::npos)
+        << r.err;
+    EXPECT_FALSE(fs::exists(dir / "cancelled"));
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
 TEST(StudySharedCache, TwoStudiesWritingOneCacheAtOnceNeverCorruptIt)
 {
     const fs::path dir = test::temp_dir();
@@ -218,8 +285,8 @@ TEST(StudySharedCache, TwoStudiesWritingOneCacheAtOnceNeverCorruptIt)
     }
     EXPECT_EQ(meshes, 12u) << "6 simplified meshes and 6 field meshes";
     // And a third run finds every task in the cache.
-    const Shell again = sh(run.substr(0, run.find(" -q")) + " --plugin-dir " +
-                           quoted(test::plugin_dir()));
+    const Shell again =
+        sh(run.substr(0, run.find(" -q")) + " --plugin-dir " + quoted(test::plugin_dir()));
     EXPECT_NE(again.out.find("6 combinations (6 from the cache)"), std::string::npos) << again.out;
 }
 

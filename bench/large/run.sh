@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# Large scans on this machine: the full default compare of a 50M-triangle mesh against a 500k
+# one (both directions) next to the same command on the 1M / 10k pair of the same shapes, the
+# quadric (passes) and meshoptimizer 50M -> 500k next to their 1M -> 10k runs, envelope and jade
+# 1M -> 100k and 10M -> 1M, and `meshdiff info` of the 50M binary PLY next to the 1M one.
+#   bench/large/run.sh [BUILD_DIR] [CACHE_DIR] [SCALE]
+# The inputs are gen:bumpy spheres (frequency 1581: 49.99M triangles; 224: 1.0M; 158: 499k;
+# 22: 9.7k; 707: 10.0M), written once to binary PLY in CACHE_DIR (default build/large-inputs)
+# through the Python module. SCALE (default 1) divides the large sizes by SCALE² for a trial
+# run. Whole processes, wall time and peak RSS by /usr/bin/time; warm (each input read once
+# before). Needs ~25 GB free disk at scale 1 and ~12 GB of memory.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/../.." && pwd)
+build=$(realpath "${1:-$root/build}")
+cache=$(realpath -m "${2:-$build/large-inputs}")
+scale=${3:-1}
+exe="$build/bin/meshdiff"
+mkdir -p "$cache"
+export PYTHONPATH="$build/python${PYTHONPATH:+:$PYTHONPATH}"
+f_big=$((1581 / scale)); f_big_other=$((158 / scale)); f_10m=$((707 / scale))
+make() {  # make NAME FREQUENCY
+  local out="$cache/$1.ply"
+  [ -s "$out" ] || /usr/bin/python3 -c "import meshdiff; meshdiff.save(meshdiff.load('gen:bumpy?frequency=$2&seed=$3'), '$out')"
+  echo "$out"
+}
+big=$(make big $f_big 1); big_other=$(make big_other $f_big_other 2)
+one=$(make one 224 1); one_other=$(make one_other 22 2)
+ten=$(make ten $f_10m 1)
+faces() { "$exe" info "$1" --json | /usr/bin/python3 -c "import json,sys; print(json.load(sys.stdin)['faces'])"; }
+run() {  # run LABEL INPUT_FACES CMD... -> "LABEL seconds peak_MB bytes_per_triangle"
+  local label=$1 tri=$2; shift 2
+  for a in "$@"; do [ -f "$a" ] && cat "$a" > /dev/null; done  # warm: inputs in the page cache
+  local t; t=$( { /usr/bin/time -f "%e %M" "$@" >/dev/null 2>/dev/null; } 2>&1 | tail -1)
+  local s=${t% *} kb=${t#* }
+  printf '%-44s %8.2f s %8.0f MB %6.0f B/tri\n' "$label" "$s" "$((kb / 1024))" "$(echo "$kb * 1024 / $tri" | bc -l)"
+  echo "$label $s $kb" >> "$cache/results.txt"
+}
+: > "$cache/results.txt"
+nb=$(faces "$big"); nbo=$(faces "$big_other"); n1=$(faces "$one"); n1o=$(faces "$one_other"); n10=$(faces "$ten")
+echo "inputs: $nb / $nbo, $n1 / $n1o, $n10 triangles; $(nproc) cores"
+run "compare 1M/10k, both directions" $((n1 + n1o)) "$exe" compare "$one" "$one_other" --both -q
+run "compare 50M/500k, both directions" $((nb + nbo)) "$exe" compare "$big" "$big_other" --both -q
+run "quadric 1M -> 10k" "$n1" "$exe" simplify "$one" "$cache/out.ply" --method quadric --faces 10000 -q
+run "quadric 50M -> 500k" "$nb" "$exe" simplify "$big" "$cache/out.ply" --method quadric --faces $((nb / 100)) -q
+run "meshoptimizer 1M -> 10k" "$n1" "$exe" simplify "$one" "$cache/out.ply" --method meshoptimizer --faces 10000 -q
+run "meshoptimizer 50M -> 500k" "$nb" "$exe" simplify "$big" "$cache/out.ply" --method meshoptimizer --faces $((nb / 100)) -q
+run "envelope 1M -> 100k" "$n1" "$exe" simplify "$one" "$cache/out.ply" --method envelope --faces 100000 -q
+run "jade 1M -> 100k" "$n1" "$exe" simplify "$one" "$cache/out.ply" --method jade --faces 100000 -q
+run "envelope 10M -> 1M" "$n10" "$exe" simplify "$ten" "$cache/out.ply" --method envelope --faces $((n10 / 10)) -q
+run "jade 10M -> 1M" "$n10" "$exe" simplify "$ten" "$cache/out.ply" --method jade --faces $((n10 / 10)) -q
+run "info 1M PLY" "$n1" "$exe" info "$one"
+run "info 50M PLY" "$nb" "$exe" info "$big"
+rm -f "$cache/out.ply"
+/usr/bin/python3 - "$cache/results.txt" <<'PY'
+import sys
+r = {l.rsplit(' ', 2)[0]: (float(l.split()[-2]), int(l.split()[-1])) for l in open(sys.argv[1])}
+def ratio(a, b): return r[a][0] / r[b][0]
+print("ratios (time):")
+print("  compare 50M/500k : 1M/10k       %.1fx (target <= 55x)" % ratio("compare 50M/500k, both directions", "compare 1M/10k, both directions"))
+print("  quadric 50M : 1M                %.1fx (target <= 60x)" % ratio("quadric 50M -> 500k", "quadric 1M -> 10k"))
+print("  meshoptimizer 50M : 1M          %.1fx" % ratio("meshoptimizer 50M -> 500k", "meshoptimizer 1M -> 10k"))
+print("  info 50M : 1M                   %.1fx (target <= 50x)" % ratio("info 50M PLY", "info 1M PLY"))
+PY
