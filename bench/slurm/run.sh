@@ -12,7 +12,7 @@ build=$(realpath "${1:-$root/build}")
 res=${2:-80}
 exe="$build/bin/meshdiff"
 work=$(mktemp -d /tmp/mdbench.XXXXXX)
-trap '"$root/tests/slurm/cluster.sh" stop "$work/c" >/dev/null 2>&1 || true; rm -rf "$work"' EXIT
+trap '"$root/tests/slurm/cluster.sh" stop "$work/c" >/dev/null 2>&1 || true; sleep 1; rm -rf "$work"' EXIT
 export SLURM_CONF=$("$root/tests/slurm/cluster.sh" start "$work/c")
 cat > "$work/spec.json" <<SPEC
 {"name": "slurm bench", "seed": 1,
@@ -22,6 +22,9 @@ cat > "$work/spec.json" <<SPEC
  "images": {"size": [320, 260]}}
 SPEC
 now() { date +%s.%N; }
+# A warm controller, as on a real cluster: one job through it before the timed runs.
+warm=$(sbatch --parsable --mem=10M --output=/dev/null --wrap true)
+while squeue -h -j "$warm" -o %i 2>/dev/null | grep -q .; do sleep 0.1; done
 t0=$(now); "$exe" study "$work/spec.json" --out "$work/local" -q >/dev/null; t1=$(now)
 local_s=$(echo "$t1 - $t0" | bc)
 t0=$(now)

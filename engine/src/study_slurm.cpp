@@ -471,9 +471,14 @@ SlurmSubmission submit_study_slurm(Registry& reg, const StudySpec& spec, const f
     }
     const std::string exe = options.executable.empty() ? fs::read_symlink("/proc/self/exe").string()
                                                        : options.executable.string();
+    // By default each task uses the CPUs Slurm gave it (1 unless --cpus-per-task): without a
+    // CPU binding (task/none) a task would otherwise start a thread per core of the node, and
+    // the tasks sharing a node would oversubscribe it.
+    const std::string threads = options.threads > 0 ? std::to_string(options.threads)
+                                                    : std::string("\"${SLURM_CPUS_PER_TASK:-1}\"");
     auto command = [&](const std::string& tail) {
         return "exec " + shell_quote(exe) + " study " + shell_quote(spec_abs.string()) + " --out " +
-               shell_quote(dir.string()) + " --threads " + std::to_string(options.threads) + tail +
+               shell_quote(dir.string()) + " --threads " + threads + tail +
                "\n";
     };
     if (!sub.submitted.empty()) {

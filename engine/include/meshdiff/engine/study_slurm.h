@@ -60,7 +60,7 @@ struct SlurmOptions
     bool dry_run = false;  //!< print the scripts, submit nothing
     //! meshdiff as the nodes run it (the running binary's absolute path by default).
     std::filesystem::path executable;
-    int threads = 0;  //!< each task's --threads (0: all the cores Slurm gives it)
+    int threads = 0;  //!< each task's --threads (0: $SLURM_CPUS_PER_TASK, else 1)
 };
 
 //! What a submission did.
