@@ -26,35 +26,22 @@ void comparison_pairs(const TriangleMesh& base, const TriangleBvh& other_index,
         other_face_normals.size() != other_index.mesh().n_faces()) {
         throw InvalidInputError("comparison pairs: normals do not match the meshes");
     }
-    // Chunks of 4096 vertices, reported from the workers as each ends (as closest_all does):
-    // a caller that stops at the first report saves most of the work, at any thread count.
-    const std::size_t chunk = 4096;
-    const std::size_t chunks = (base.n_vertices() + chunk - 1) / chunk;
-    std::atomic<std::size_t> done{0};
-    parallel_for(
-        chunks, threads,
-        [&](std::size_t cb, std::size_t ce) {
-            for (std::size_t c = cb; c < ce; ++c) {
-                if (progress.cancelled()) {
-                    return;
-                }
-                const std::size_t end = std::min(base.n_vertices(), (c + 1) * chunk);
-                for (std::size_t v = c * chunk; v < end; ++v) {
-                    const Vec3& n = base_normals[v];
-                    out[v] = other_index.closest_if(base.positions[v], [&](std::uint32_t f) {
-                        return dot(n, other_face_normals[f]) >= 0;
+    // Chunks of 4096 vertices, reported from the workers as each ends (as closest_all does).
+    parallel_chunks(base.n_vertices(), 4096, threads, progress, "comparison pairs",
+                    [&](std::size_t begin, std::size_t end) {
+                        for (std::size_t v = begin; v < end; ++v) {
+                            const Vec3& n = base_normals[v];
+                            out[v] =
+                                other_index.closest_if(base.positions[v], [&](std::uint32_t f) {
+                                    return dot(n, other_face_normals[f]) >= 0;
+                                });
+                            // Every face faces away (or the vertex has no normal): the plain
+                            // closest point.
+                            if (out[v].face == no_face) {
+                                out[v] = other_index.closest(base.positions[v]);
+                            }
+                        }
                     });
-                    // Every face faces away (or the vertex has no normal): the plain closest
-                    // point.
-                    if (out[v].face == no_face) {
-                        out[v] = other_index.closest(base.positions[v]);
-                    }
-                }
-                progress.report(static_cast<double>(++done) / static_cast<double>(chunks),
-                                "comparison pairs");
-            }
-        },
-        1);
     progress.check(1.0, "comparison pairs");
 }
 

@@ -227,6 +227,18 @@ private:
     std::string buffer_;
 };
 
+//! `produce`'s bytes into `out`, through gzip when `gz`.
+void produce_into(ByteSink& out, const std::function<void(ByteSink&)>& produce, bool gz)
+{
+    if (!gz) {
+        produce(out);
+        return;
+    }
+    GzipSink zipped(out);
+    produce(zipped);
+    zipped.finish();
+}
+
 //! A temporary file beside `target` with the bytes `produce` makes (gzipped when `gz`), tracked
 //! for the signal handler.
 Pending write_temporary(const fs::path& target, const std::string& shown,
@@ -249,13 +261,7 @@ Pending write_temporary(const fs::path& target, const std::string& shown,
             throw IOError(shown + ": cannot set the mode: " + errno_text(errno));
         }
         FdSink file(fd, shown);
-        if (gz) {
-            GzipSink zipped(file);
-            produce(zipped);
-            zipped.finish();
-        } else {
-            produce(file);
-        }
+        produce_into(file, produce, gz);
         file.flush();
     } catch (...) {
         ::close(fd);
@@ -359,13 +365,7 @@ void write_file_atomic(const fs::path& path, const std::function<void(ByteSink&)
         // Standard output and devices get the bytes whole, at the end (or at the batch's
         // commit): what a failed run wrote there could not be taken back.
         StringSink bytes;
-        if (gz) {
-            GzipSink zipped(bytes);
-            produce(zipped);
-            zipped.finish();
-        } else {
-            produce(bytes);
-        }
+        produce_into(bytes, produce, gz);
         std::unique_lock lock(batch_mutex);
         if (batch_active) {
             batch.push_back({shown, {}, target, std::move(bytes.text), -1});

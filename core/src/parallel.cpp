@@ -2,6 +2,7 @@
 #include "meshdiff/parallel.h"
 
 #include <algorithm>
+#include <atomic>
 
 #include <tbb/blocked_range.h>
 #include <tbb/info.h>
@@ -38,6 +39,26 @@ void parallel_for(std::size_t n, int threads,
             tbb::blocked_range<std::size_t>(0, n, grain),
             [&](const tbb::blocked_range<std::size_t>& r) { body(r.begin(), r.end()); });
     });
+}
+
+void parallel_chunks(std::size_t n, std::size_t chunk, int threads, Progress& progress,
+                     std::string_view stage,
+                     const std::function<void(std::size_t, std::size_t)>& body)
+{
+    const std::size_t chunks = (n + chunk - 1) / chunk;
+    std::atomic<std::size_t> done{0};
+    parallel_for(
+        chunks, threads,
+        [&](std::size_t cb, std::size_t ce) {
+            for (std::size_t c = cb; c < ce; ++c) {
+                if (progress.cancelled()) {
+                    return;
+                }
+                body(c * chunk, std::min(n, (c + 1) * chunk));
+                progress.report(static_cast<double>(++done) / static_cast<double>(chunks), stage);
+            }
+        },
+        1);
 }
 
 }  // namespace meshdiff

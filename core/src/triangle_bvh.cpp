@@ -737,36 +737,20 @@ void TriangleBvh::closest_all(std::span<const Vec3> points, std::span<ClosestPoi
                                 std::to_string(points.size()) + " queries");
     }
     // Chunks of 4096 queries: coarse enough to keep progress and cancellation cheap.
-    const std::size_t chunk = 4096;
-    const std::size_t chunks = (points.size() + chunk - 1) / chunk;
-    std::atomic<std::size_t> done{0};
-    parallel_for(
-        chunks, threads,
-        [&](std::size_t cb, std::size_t ce) {
-            for (std::size_t c = cb; c < ce; ++c) {
-                if (progress.cancelled()) {
-                    return;
-                }
-                const std::size_t end = std::min(points.size(), (c + 1) * chunk);
-                // Each query starts from the face of the query before it: neighbouring vertices
-                // are neighbours in space, so that face's distance is a tight bound from the
-                // start. The answer does not depend on it (ties go to the lowest face index).
-                std::uint32_t hint = no_face;
-                for (std::size_t i = c * chunk; i < end; ++i) {
-                    out[i] = query(
-                        points[i], HUGE_VAL, [](std::uint32_t) { return true; }, hint);
-                    hint = out[i].face;
-                }
-                // Reported from the workers, chunk by chunk: a caller that stops at the first
-                // report must be able to save most of the work (plugin_check's contract).
-                progress.report(static_cast<double>(++done) / static_cast<double>(chunks),
-                                "closest points");
-            }
-        },
-        1);
-    progress.check(
-        static_cast<double>(done) / static_cast<double>(std::max<std::size_t>(chunks, 1)),
-        "closest points");
+    parallel_chunks(points.size(), 4096, threads, progress, "closest points",
+                    [&](std::size_t begin, std::size_t end) {
+                        // Each query starts from the face of the query before it: neighbouring
+                        // vertices are neighbours in space, so that face's distance is a tight
+                        // bound from the start. The answer does not depend on it (ties go to
+                        // the lowest face index).
+                        std::uint32_t hint = no_face;
+                        for (std::size_t i = begin; i < end; ++i) {
+                            out[i] = query(
+                                points[i], HUGE_VAL, [](std::uint32_t) { return true; }, hint);
+                            hint = out[i].face;
+                        }
+                    });
+    progress.check(1.0, "closest points");
 }
 
 }  // namespace meshdiff

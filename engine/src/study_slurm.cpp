@@ -172,14 +172,15 @@ void write_json(const fs::path& p, const json& j)
 
 // ---- Slurm's view ---------------------------------------------------------------------------
 
-//! squeue's state of every array element it knows ("1234_5" -> "RUNNING").
-std::map<std::string, std::string> queued_jobs()
+//! The "JOB|STATE" lines of a squeue or sacct run as a map; empty when the program is missing
+//! or fails (no controller, no accounting).
+std::map<std::string, std::string> job_states(const std::vector<std::string>& argv)
 {
     std::map<std::string, std::string> out;
-    if (!on_path("squeue")) {
+    if (!on_path(argv[0])) {
         return out;
     }
-    const ProcessResult r = run_process({"squeue", "-h", "-r", "-o", "%i|%T"});
+    const ProcessResult r = run_process(argv);
     if (r.status != 0) {
         return out;
     }
@@ -193,31 +194,24 @@ std::map<std::string, std::string> queued_jobs()
     return out;
 }
 
+//! squeue's state of every array element it knows ("1234_5" -> "RUNNING").
+std::map<std::string, std::string> queued_jobs()
+{
+    return job_states({"squeue", "-h", "-r", "-o", "%i|%T"});
+}
+
 //! sacct's final state of the elements of `jobs` ("1234_5" -> "CANCELLED by 0"), where
 //! accounting is kept; empty otherwise.
 std::map<std::string, std::string> accounted_jobs(const std::vector<std::string>& jobs)
 {
-    std::map<std::string, std::string> out;
-    if (jobs.empty() || !on_path("sacct")) {
-        return out;
+    if (jobs.empty()) {
+        return {};
     }
     std::string list;
     for (const auto& j : jobs) {
         list += (list.empty() ? "" : ",") + j;
     }
-    const ProcessResult r =
-        run_process({"sacct", "-n", "-P", "-X", "-o", "JobID,State", "-j", list});
-    if (r.status != 0) {
-        return out;
-    }
-    std::stringstream lines(r.output);
-    for (std::string line; std::getline(lines, line);) {
-        const auto bar = line.find('|');
-        if (bar != std::string::npos) {
-            out[line.substr(0, bar)] = line.substr(bar + 1);
-        }
-    }
-    return out;
+    return job_states({"sacct", "-n", "-P", "-X", "-o", "JobID,State", "-j", list});
 }
 
 }  // namespace
@@ -478,8 +472,7 @@ SlurmSubmission submit_study_slurm(Registry& reg, const StudySpec& spec, const f
                                                     : std::string("\"${SLURM_CPUS_PER_TASK:-1}\"");
     auto command = [&](const std::string& tail) {
         return "exec " + shell_quote(exe) + " study " + shell_quote(spec_abs.string()) + " --out " +
-               shell_quote(dir.string()) + " --threads " + threads + tail +
-               "\n";
+               shell_quote(dir.string()) + " --threads " + threads + tail + "\n";
     };
     if (!sub.submitted.empty()) {
         std::string ids;
