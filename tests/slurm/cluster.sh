@@ -43,6 +43,8 @@ SelectTypeParameters=CR_Core_Memory
 SlurmdParameters=config_overrides
 ReturnToService=2
 SchedulerType=sched/backfill
+# batch_sched_delay=0: new batch jobs start at once (the default lets them wait up to 3 s).
+SchedulerParameters=batch_sched_delay=0,sched_min_interval=0
 SlurmctldPort=6917
 SlurmdPort=6918
 StateSaveLocation=$dir/state
