@@ -338,16 +338,17 @@ protected:
                   quoted(test::plugin_dir()));
     }
     //! Waits until squeue no longer lists `job` (at most 120 s).
-    static void wait_for(const std::string& job)
+    [[nodiscard]] static bool wait_for(const std::string& job)
     {
         for (int i = 0; i < 240; ++i) {
             const Shell q = sh("squeue -h -j " + job + " -o %i");
             if (q.status != 0 || q.out.find_first_not_of(" \n") == std::string::npos) {
-                return;
+                return true;
             }
             std::this_thread::sleep_for(std::chrono::milliseconds(500));
         }
         ADD_FAILURE() << "job " << job << " still queued after 120 s";
+        return false;
     }
     //! The job ids and task list of a submission's summary line.
     struct Submitted
@@ -461,7 +462,7 @@ void run_reruns(SlurmClusterAccess& c)
     SlurmClusterAccess::Submitted s = c.parse(r.out);
     EXPECT_EQ(s.tasks, (std::vector<int>{0, 1, 2, 3, 4, 5})) << r.out;
     ASSERT_FALSE(s.gather.empty()) << r.out;
-    c.wait_for(s.gather);
+    ASSERT_TRUE(c.wait_for(s.gather));
     const Shell local = c.cli("study " + quoted(spec) + " --out " + quoted(dir / "local") + " -q");
     ASSERT_EQ(local.status, 0) << local.out;
     ASSERT_TRUE(fs::exists(out / "results.csv")) << test::read_bytes(out / "slurm/logs/gather.log");
@@ -485,7 +486,7 @@ void run_reruns(SlurmClusterAccess& c)
     ASSERT_EQ(r.status, 0) << r.out;
     s = c.parse(r.out);
     EXPECT_EQ(s.tasks, (std::vector<int>{1, 4})) << r.out;
-    c.wait_for(s.gather);
+    ASSERT_TRUE(c.wait_for(s.gather));
 
     // 3. One task submitted held and cancelled before it ran: the next run submits just it.
     {
@@ -500,13 +501,13 @@ void run_reruns(SlurmClusterAccess& c)
     r = c.cli(study + " --status");
     EXPECT_NE(r.out.find("1 pending"), std::string::npos) << r.out;
     (void)sh("scancel " + s.array + " " + s.gather);
-    c.wait_for(s.array);
-    c.wait_for(s.gather);
+    ASSERT_TRUE(c.wait_for(s.array));
+    ASSERT_TRUE(c.wait_for(s.gather));
     r = c.cli(study + " --executor slurm");
     ASSERT_EQ(r.status, 0) << r.out;
     s = c.parse(r.out);
     EXPECT_EQ(s.tasks, (std::vector<int>{2})) << r.out;
-    c.wait_for(s.gather);
+    ASSERT_TRUE(c.wait_for(s.gather));
     r = c.cli(study + " --status");
     EXPECT_NE(r.out.find("6 tasks: 6 done"), std::string::npos) << r.out;
 }
@@ -533,7 +534,7 @@ void run_failure(SlurmClusterAccess& c)
     ASSERT_EQ(r.status, 0) << r.out;
     const SlurmClusterAccess::Submitted s = c.parse(r.out);
     EXPECT_EQ(s.tasks, (std::vector<int>{0, 1})) << r.out;
-    c.wait_for(s.gather);
+    ASSERT_TRUE(c.wait_for(s.gather));
     r = c.cli(study + " --status");
     EXPECT_NE(r.out.find("  0  done  iso / quadric / ratio 0.5"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("  1  failed  iso / cut / x"), std::string::npos) << r.out;

@@ -12,6 +12,8 @@ start)
   for p in munged slurmctld slurmd sbatch; do
     command -v "$p" >/dev/null || [ -x "/usr/sbin/$p" ] || { echo "cluster.sh: $p not installed" >&2; exit 3; }
   done
+  # Daemons of an earlier test cluster that was never stopped (a killed test) hold the ports.
+  pkill -f 'slurm(ctld|d) .*-f /tmp/md(slurm|bench)' 2>/dev/null && sleep 1 || true
   mkdir -p "$dir/state" "$dir/spool" "$dir/log" "$dir/munge"
   # munge: a key owned by the munge user, mode 0400; the daemon's socket and pid in DIR.
   if [ ! -s /etc/munge/munge.key ]; then
