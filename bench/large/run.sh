@@ -30,7 +30,8 @@ faces() { "$exe" info "$1" --json | /usr/bin/python3 -c "import json,sys; print(
 run() {  # run LABEL INPUT_FACES CMD... -> "LABEL seconds peak_MB bytes_per_triangle"
   local label=$1 tri=$2; shift 2
   for a in "$@"; do [ -f "$a" ] && cat "$a" > /dev/null; done  # warm: inputs in the page cache
-  local t; t=$( { /usr/bin/time -f "%e %M" "$@" >/dev/null 2>/dev/null; } 2>&1 | tail -1)
+  /usr/bin/time -f "%e %M" -o "$cache/time.txt" "$@" >/dev/null 2>&1 || true
+  local t; t=$(tail -1 "$cache/time.txt")
   local s=${t% *} kb=${t#* }
   printf '%-44s %8.2f s %8.0f MB %6.0f B/tri\n' "$label" "$s" "$((kb / 1024))" "$(echo "$kb * 1024 / $tri" | bc -l)"
   echo "$label $s $kb" >> "$cache/results.txt"
@@ -50,7 +51,7 @@ run "envelope 10M -> 1M" "$n10" "$exe" simplify "$ten" "$cache/out.ply" --method
 run "jade 10M -> 1M" "$n10" "$exe" simplify "$ten" "$cache/out.ply" --method jade --faces $((n10 / 10)) -q
 run "info 1M PLY" "$n1" "$exe" info "$one"
 run "info 50M PLY" "$nb" "$exe" info "$big"
-rm -f "$cache/out.ply"
+rm -f "$cache/out.ply" "$cache/time.txt"
 /usr/bin/python3 - "$cache/results.txt" <<'PY'
 import sys
 r = {l.rsplit(' ', 2)[0]: (float(l.split()[-2]), int(l.split()[-1])) for l in open(sys.argv[1])}
