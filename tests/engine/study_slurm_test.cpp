@@ -219,16 +219,23 @@ fs::path fake_slurm(const fs::path& dir, const std::string& answers)
     return bin;
 }
 
+//! The trial study submitted to DIR/out with the fake Slurm first on PATH.
+test::CliRun submit_with_fake_slurm(const fs::path& dir, const std::string& answers)
+{
+    const fs::path spec = write_spec(dir, trial_spec);
+    const fs::path bin = fake_slurm(dir, answers);
+    const std::string saved = std::getenv("PATH") ? std::getenv("PATH") : "";
+    ::setenv("PATH", (bin.string() + ":" + saved).c_str(), 1);
+    auto r = test::run_cli(
+        {"study", spec.string(), "--out", (dir / "out").string(), "--executor", "slurm", "-q"});
+    ::setenv("PATH", saved.c_str(), 1);
+    return r;
+}
+
 TEST(StudySlurmCli, ARefusedGatherJobCancelsTheArraySoNothingIsHalfSubmitted)
 {
     const fs::path dir = test::temp_dir();
-    const fs::path spec = write_spec(dir, trial_spec);
-    const fs::path bin = fake_slurm(dir, "77\nfail\n");
-    const std::string saved = std::getenv("PATH") ? std::getenv("PATH") : "";
-    ::setenv("PATH", (bin.string() + ":" + saved).c_str(), 1);
-    const auto r = test::run_cli(
-        {"study", spec.string(), "--out", (dir / "out").string(), "--executor", "slurm", "-q"});
-    ::setenv("PATH", saved.c_str(), 1);
+    const auto r = submit_with_fake_slurm(dir, "77\nfail\n");
     EXPECT_EQ(r.status, 1);
     EXPECT_NE(r.err.find("meshdiff: error: study --executor slurm: sbatch refused gather.sh: "
                          "sbatch: error: Batch job submission failed: Invalid account"),
@@ -244,13 +251,7 @@ TEST(StudySlurmCli, ARefusedGatherJobCancelsTheArraySoNothingIsHalfSubmitted)
 TEST(StudySlurmCli, ARefusedArrayIsOneLineAndCancelsNothing)
 {
     const fs::path dir = test::temp_dir();
-    const fs::path spec = write_spec(dir, trial_spec);
-    const fs::path bin = fake_slurm(dir, "fail\n");
-    const std::string saved = std::getenv("PATH") ? std::getenv("PATH") : "";
-    ::setenv("PATH", (bin.string() + ":" + saved).c_str(), 1);
-    const auto r = test::run_cli(
-        {"study", spec.string(), "--out", (dir / "out").string(), "--executor", "slurm", "-q"});
-    ::setenv("PATH", saved.c_str(), 1);
+    const auto r = submit_with_fake_slurm(dir, "fail\n");
     EXPECT_EQ(r.status, 1);
     EXPECT_NE(r.err.find("sbatch refused array.sh: sbatch: error: Batch job submission failed"),
               std::string::npos)
