@@ -7,8 +7,8 @@
 # The inputs are gen:bumpy spheres (frequency 1581: 49.99M triangles; 224: 1.0M; 158: 499k;
 # 22: 9.7k; 707: 10.0M), written once to binary PLY in CACHE_DIR (default build/large-inputs)
 # through the Python module. SCALE (default 1) divides the large sizes by SCALE² for a trial
-# run. Whole processes, wall time and peak RSS by /usr/bin/time; warm (each input read once
-# before). Needs ~25 GB free disk at scale 1 and ~12 GB of memory.
+# run. Whole processes, wall time and peak RSS by /usr/bin/time; warm (each command run once
+# untimed right before its timed run). Needs ~25 GB free disk at scale 1 and ~12 GB of memory.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 build=$(realpath "${1:-$root/build}")
@@ -29,7 +29,10 @@ ten=$(make ten $f_10m 1)
 faces() { "$exe" info "$1" --json | /usr/bin/python3 -c "import json,sys; print(json.load(sys.stdin)['faces'])"; }
 run() {  # run LABEL INPUT_FACES CMD... -> "LABEL seconds peak_MB bytes_per_triangle"
   local label=$1 tri=$2; shift 2
-  for a in "$@"; do [ -f "$a" ] && cat "$a" > /dev/null; done  # warm: inputs in the page cache
+  # Warm, as bench/run.sh: the same command once untimed right before. The VM hands memory the
+  # guest freed back to the host, and a process touching it again pays ~1-2 ms per MB in host
+  # page faults (seconds for a 50M run; it made `info` of the 50M file take 2.9-6.4 s cold).
+  "$@" >/dev/null 2>&1 || true
   /usr/bin/time -f "%e %M" -o "$cache/time.txt" "$@" >/dev/null 2>&1 || true
   local t; t=$(tail -1 "$cache/time.txt")
   local s=${t% *} kb=${t#* }
