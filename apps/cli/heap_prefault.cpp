@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <string_view>
 
+#include "meshdiff/limits.h"
 #include "meshdiff/parallel.h"
 #include "cli.h"
 
@@ -49,7 +50,10 @@ void prefault_for_inputs(const std::vector<std::string>& paths, int threads)
         const std::uintmax_t size = std::filesystem::file_size(path, ec);
         bytes += ec ? 0 : size;
     }
-    prefault_heap(static_cast<std::size_t>(std::min<std::uintmax_t>(2 * bytes, 1ull << 32)),
+    // It runs before the memory estimate refuses a run that cannot fit: at most half the run's
+    // limit, so a refused run never touches more than that.
+    prefault_heap(static_cast<std::size_t>(
+                      std::min<std::uintmax_t>({2 * bytes, 1ull << 32, max_memory() / 2})),
                   threads);
 }
 

@@ -25,7 +25,7 @@ void prefault_heap(std::size_t bytes, int threads);
 //! settings (cli.h's malloc_tunables) are in force; nothing otherwise. The meshes, pairs and
 //! fields of a run take about 2-3 times the input files' bytes (the 28 MB 1M/100k PLY pair: 71
 //! MB of heap at the peak of a distance run, measured with heaptrack), most of it filled on one
-//! thread.
+//! thread. At most half of max_memory() (limits.h): it runs before the memory estimate.
 void prefault_for_inputs(const std::vector<std::string>& paths, int threads);
 
 }  // namespace meshdiff::cli

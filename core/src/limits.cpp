@@ -111,7 +111,9 @@ void check_memory_estimate(double bytes, std::string_view what)
 {
     if (bytes > double(max_memory())) {
         throw InvalidInputError(std::string(what) + ": needs about " + format_bytes(bytes) +
-                                " of memory, above " + memory_limit_text());
+                                " of memory, above " + memory_limit_text() +
+                                (max_memory_is_set() ? "" : " (--max-memory sets the limit where "
+                                                            "swap or a larger node allows more)"));
     }
 }
 

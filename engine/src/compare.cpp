@@ -215,8 +215,8 @@ CompareOutput run_compare(Registry& reg, const CompareSettings& s, Progress& pro
         s.metrics.empty() ? default_metrics(reg, s.overrides) : s.metrics;
     MeshCounts base_counts = peek_mesh_counts(reg, s.base, s.overrides);
     const MeshCounts other_counts = peek_mesh_counts(reg, s.other, s.overrides);
-    check_memory(estimate_compare(reg, base_counts, other_counts, ids, s.both_directions,
-                                  s.keep_fields));
+    check_memory(
+        estimate_compare(reg, base_counts, other_counts, ids, s.both_directions, s.keep_fields));
     TriangleMesh base = load_mesh(reg, s.base, s.overrides, progress, s.threads);
     if (!base_counts.exact) {
         // Counted from the file size: again with BASE's own count, before OTHER is loaded.
@@ -225,8 +225,11 @@ CompareOutput run_compare(Registry& reg, const CompareSettings& s, Progress& pro
                                       s.keep_fields));
     }
     const TriangleMesh other = load_mesh(reg, s.other, s.overrides, progress, s.threads);
-    return compare_meshes(reg, std::make_shared<const TriangleMesh>(std::move(base)), other, s,
-                          progress, seconds_since(t0));
+    // The metrics resolved once, for the estimate and the run.
+    CompareSettings resolved = s;
+    resolved.metrics = ids;
+    return compare_meshes(reg, std::make_shared<const TriangleMesh>(std::move(base)), other,
+                          resolved, progress, seconds_since(t0));
 }
 
 CompareOutput compare_meshes(Registry& reg, std::shared_ptr<const TriangleMesh> base,

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "meshdiff/errors.h"
 #include "meshdiff/limits.h"
 
 namespace meshdiff::engine {
@@ -68,15 +67,7 @@ MemoryEstimate estimate_simplify(Registry& registry, const MeshCounts& input,
 
 void check_memory(const MemoryEstimate& e)
 {
-    if (e.bytes <= double(max_memory())) {
-        return;
-    }
-    throw InvalidInputError(
-        e.what + (e.exact ? "" : " (counted from the file sizes)") + ": needs about " +
-        format_bytes(e.bytes) + " of memory, above " + memory_limit_text() +
-        (max_memory_is_set() ? ""
-                             : " (--max-memory sets the limit where swap or a larger "
-                               "node allows more)"));
+    check_memory_estimate(e.bytes, e.what + (e.exact ? "" : " (counted from the file sizes)"));
 }
 
 }  // namespace meshdiff::engine

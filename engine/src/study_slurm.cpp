@@ -20,6 +20,7 @@
 #include "meshdiff/output_files.h"
 #include "meshdiff/warnings.h"
 #include "meshdiff/engine/compare.h"
+#include "content_hash.h"
 
 extern char** environ;
 
@@ -98,7 +99,8 @@ bool on_path(const std::string& program)
     return false;
 }
 
-std::string first_line(std::string text)
+//! The last line of a program's output, escaped: sbatch's job id or its error.
+std::string last_line(std::string text)
 {
     while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) {
         text.pop_back();
@@ -138,17 +140,12 @@ fs::path task_log(const fs::path& out_dir, std::size_t id)
 //! What identifies the plan: the datasets, methods, levels and precomputed meshes in order.
 std::string plan_key(const StudySpec& spec)
 {
-    std::string s = spec.name;
+    Hasher h;
+    h.text(spec.name);
     for (const StudyTask& t : plan_study(spec)) {
-        s += "\n" + t.label() + "|" + t.dataset->source;
+        h.text(t.label() + "|" + t.dataset->source);
     }
-    std::uint64_t h = 1469598103934665603ull;
-    for (const unsigned char c : s) {
-        h = (h ^ c) * 1099511628211ull;
-    }
-    char hex[17];
-    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
-    return hex;
+    return h.hex();
 }
 
 std::optional<json> read_json(const fs::path& p)
@@ -305,21 +302,20 @@ std::string_view task_state_name(TaskState s)
     return "?";
 }
 
-std::vector<TaskStatus> study_status(const StudySpec& spec, const fs::path& out_dir)
+namespace {
+
+//! Every task's state under `manifest` (as on disk, or about to be written).
+std::vector<TaskStatus> task_states(const json& manifest, const StudySpec& spec,
+                                    const fs::path& out_dir)
 {
-    const auto manifest = read_json(manifest_path(out_dir));
-    if (!manifest) {
-        throw Error(out_dir.string() + ": no Slurm plan here (" + manifest_path(out_dir).string() +
-                    "); submit it with --executor slurm");
-    }
     const std::string key = plan_key(spec);
-    const bool same_plan = manifest->value("plan", "") == key;
+    const bool same_plan = manifest.value("plan", "") == key;
     const std::vector<StudyTask> tasks = plan_study(spec);
     std::vector<TaskStatus> out(tasks.size());
     // The latest submission of each task.
     std::vector<std::string> jobs;
     std::map<std::size_t, std::string> job_of;
-    for (const json& s : manifest->value("submissions", json::array())) {
+    for (const json& s : manifest.value("submissions", json::array())) {
         const std::string array = s.value("array_job", "");
         if (array.empty()) {
             continue;
@@ -331,7 +327,7 @@ std::vector<TaskStatus> study_status(const StudySpec& spec, const fs::path& out_
     }
     const auto queued = queued_jobs();
     const auto accounted = accounted_jobs(jobs);
-    const json& planned = (*manifest)["tasks"];
+    const json& planned = manifest["tasks"];
     for (const StudyTask& t : tasks) {
         TaskStatus& st = out[t.id];
         st.id = t.id;
@@ -375,6 +371,18 @@ std::vector<TaskStatus> study_status(const StudySpec& spec, const fs::path& out_
         }
     }
     return out;
+}
+
+}  // namespace
+
+std::vector<TaskStatus> study_status(const StudySpec& spec, const fs::path& out_dir)
+{
+    const auto manifest = read_json(manifest_path(out_dir));
+    if (!manifest) {
+        throw Error(out_dir.string() + ": no Slurm plan here (" + manifest_path(out_dir).string() +
+                    "); submit it with --executor slurm");
+    }
+    return task_states(*manifest, spec, out_dir);
 }
 
 std::string format_study_status(const std::vector<TaskStatus>& status)
@@ -450,13 +458,7 @@ SlurmSubmission submit_study_slurm(Registry& reg, const StudySpec& spec, const f
         fs::create_directories(slurm_dir(dir) / "logs");
         fs::create_directories(slurm_dir(dir) / "tasks");
     }
-    std::vector<TaskStatus> status;
-    if (options.dry_run && !fs::exists(manifest_path(dir))) {
-        for (const StudyTask& t : tasks) status.push_back({.id = t.id, .label = t.label()});
-    } else {
-        status = study_status(spec, dir);
-    }
-    for (const TaskStatus& s : status) {
+    for (const TaskStatus& s : task_states(manifest, spec, dir)) {
         if (s.state == TaskState::Missing || s.state == TaskState::Failed) {
             sub.submitted.push_back(s.id);
             sub.array_memory = std::max(
@@ -530,9 +532,9 @@ SlurmSubmission submit_study_slurm(Registry& reg, const StudySpec& spec, const f
         }
         if (r.status != 0) {
             throw Error("study --executor slurm: sbatch refused " + script.filename().string() +
-                        ": " + first_line(r.output));
+                        ": " + last_line(r.output));
         }
-        std::string id = first_line(r.output);
+        std::string id = last_line(r.output);
         id = id.substr(0, id.find(';'));  // "JOBID;CLUSTER" on federated clusters
         if (id.empty() || id.find_first_not_of("0123456789") != std::string::npos) {
             throw Error("study --executor slurm: sbatch gave no job id: " + id);
@@ -582,12 +584,16 @@ StudyRow run_study_slurm_task(Registry& reg, const StudySpec& spec, const fs::pa
             id < (*manifest)["tasks"].size()) {
             set_max_memory((*manifest)["tasks"][id].value("memory_bytes", std::uint64_t{0}));
         }
-        const auto di = static_cast<std::size_t>(t.dataset - spec.datasets.data());
-        check_memory(estimate_study_task(reg, spec, t, peek_mesh_counts(reg, t.dataset->source)));
+        const MeshCounts counts = peek_mesh_counts(reg, t.dataset->source);
+        check_memory(estimate_study_task(reg, spec, t, counts));
         const auto reference =
-            std::make_shared<const TriangleMesh>(load_mesh(reg, spec.datasets[di].source));
-        check_memory(estimate_study_task(
-            reg, spec, t, {double(reference->n_vertices()), double(reference->n_faces()), true}));
+            std::make_shared<const TriangleMesh>(load_mesh(reg, t.dataset->source));
+        if (!counts.exact) {
+            // Counted from the file size: again with the dataset's own count, before the work.
+            check_memory(estimate_study_task(
+                reg, spec, t,
+                {double(reference->n_vertices()), double(reference->n_faces()), true}));
+        }
         fs::create_directories(out_dir / "cache");
         StudyRow row = run_study_task(reg, spec, t, reference, mesh_content_hash(*reference),
                                       out_dir, threads, false);

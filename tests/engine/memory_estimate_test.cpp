@@ -134,8 +134,8 @@ TEST(PeekMeshCounts, MissingOrHostileFilesGiveNoCountAndNoError)
     const fs::path dir = test::temp_dir();
     std::ofstream(dir / "bad.ply") << "ply\nformat ascii 1.0\nelement face -5\n";
     std::ofstream(dir / "bad.off") << "OFF\n-3 nan 0\n";
-    std::ofstream(dir / "bad.gz") << "not gzip at all";
-    for (const char* name : {"bad.ply", "bad.off"}) {
+    std::ofstream(dir / "bad.off.gz") << "not gzip at all";
+    for (const char* name : {"bad.ply", "bad.off", "bad.off.gz"}) {
         const MeshCounts c = peek_mesh_counts(plugins(), (dir / name).string());
         EXPECT_FALSE(c.exact) << name;
         EXPECT_TRUE(std::isfinite(c.faces) && c.faces >= 0) << name;

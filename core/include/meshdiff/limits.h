@@ -54,7 +54,7 @@ MESHDIFF_CORE_API void set_max_input_bytes(std::uint64_t bytes);
 
 //! \brief Refuses a generator or allocation estimated at `bytes` when that is above
 //! max_memory(). \throw InvalidInputError "WHAT: needs about 9.4 GB of memory, above the 3.1 GB
-//! available" (or "above the limit of 2 GB (--max-memory)").
+//! available (--max-memory sets the limit ...)" or "... above the limit of 2 GB (--max-memory)".
 MESHDIFF_CORE_API void check_memory_estimate(double bytes, std::string_view what);
 //! "the 3.1 GB available" or "the limit of 2 GB (--max-memory)": max_memory() for messages.
 MESHDIFF_CORE_API std::string memory_limit_text();

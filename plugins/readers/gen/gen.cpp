@@ -69,10 +69,12 @@ std::vector<ParamSpec> generator_params()
                   .default_value = 0.05,
                   .min = 0.0,
                   .max = 0.49},
-        count("octaves", "Octaves", "Bumpy sphere: octaves of noise, each half the amplitude "
-              "and twice the frequency of the one before.", 3, 0, 12),
-        count("seed", "Seed", "Bumpy sphere: the seed of the noise's directions and phases.",
-              1, 0, 2147483647),
+        count("octaves", "Octaves",
+              "Bumpy sphere: octaves of noise, each half the amplitude "
+              "and twice the frequency of the one before.",
+              3, 0, 12),
+        count("seed", "Seed", "Bumpy sphere: the seed of the noise's directions and phases.", 1, 0,
+              2147483647),
     };
 }
 
@@ -142,33 +144,35 @@ TriangleMesh generate(std::string_view uri, const ParamSet& p)
     auto i = [&](const char* k) { return static_cast<int>(p.get<std::int64_t>(k)); };
     auto d = [&](const char* k) { return p.get<double>(k); };
     auto n = [&](const char* k) { return static_cast<double>(p.get<std::int64_t>(k)); };
+    // The shape's counts (the ones the memory estimate reads) times its builder's peak.
+    auto check_counts = [&](double builder_factor) {
+        const MeshCounts c = *counts(uri, p);
+        check_size(c.vertices, c.faces, builder_factor);
+    };
     try {
         if (name == "sphere") {
-            const double slices = n("slices"), stacks = n("stacks");
-            check_size(slices * (stacks - 1) + 2, 2 * slices * (stacks - 1), 1.15);
+            check_counts(1.15);
             return shapes::uv_sphere(d("radius"), i("slices"), i("stacks"));
         }
         if (name == "icosphere") {
             return shapes::icosphere(d("radius"), i("subdivisions"));
         }
         if (name == "torus") {
-            const double segments = n("n_major") * n("n_minor");
-            check_size(segments, 2 * segments, 1.15);
+            check_counts(1.15);
             return shapes::torus(d("major"), d("minor"), i("n_major"), i("n_minor"));
         }
         if (name == "cube") {
+            // The builder's peak is before welding: six grids of (n+1)² vertices each.
             const double cells = n("n");
             check_size(6 * (cells + 1) * (cells + 1), 12 * cells * cells, 4.25);
             return shapes::cube(d("size"), i("n"));
         }
         if (name == "plane") {
-            const double cells = n("n");
-            check_size((cells + 1) * (cells + 1), 2 * cells * cells, 1.6);
+            check_counts(1.6);
             return shapes::plane_grid(i("n"), i("n"), d("size"));
         }
         if (name == "bumpy") {
-            const double f = n("frequency");
-            check_size(10 * f * f + 2, 20 * f * f, 1.1);
+            check_counts(1.1);
             return bumpy_sphere(d("radius"), i("frequency"), d("amplitude"), i("octaves"),
                                 static_cast<std::uint64_t>(p.get<std::int64_t>("seed")));
         }

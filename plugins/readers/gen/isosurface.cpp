@@ -118,7 +118,7 @@ TriangleMesh marching_tetrahedra(const ScalarFunction& f, double iso, double lo,
     static const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2},
                                     {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
     for (int k = 0; k < n; ++k) {
-        sample_plane(k + 1);  // overwrites plane k-1, which layer k no longer reads
+        sample_plane(k + 1);               // overwrites plane k-1, which layer k no longer reads
         edge_vertex[(k + 1) & 1].clear();  // edges ending on plane k-1
         for (int j = 0; j < n; ++j) {
             for (int i = 0; i < n; ++i) {
@@ -128,9 +128,7 @@ TriangleMesh marching_tetrahedra(const ScalarFunction& f, double iso, double lo,
                     const std::int64_t g0 = grid_index(i, j, k);
                     const bool s0 = value_at(g0) > 0;
                     bool mixed = false;
-                    for (const std::int64_t d : {std::int64_t{1}, std::int64_t{m},
-                                                 std::int64_t{m} + 1, mm, mm + 1, mm + m,
-                                                 mm + m + 1}) {
+                    for (const std::int64_t d : steps) {  // the other seven corners
                         mixed = mixed || (value_at(g0 + d) > 0) != s0;
                     }
                     if (!mixed) {
