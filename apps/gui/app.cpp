@@ -78,6 +78,7 @@ App::App(const AppOptions& o, GLFWwindow* window) : window_(window), options_(o)
 void App::set_error(const std::string& message)
 {
     error_ = message;
+    failed_ = failed_ || !options_.screenshot.empty();
     std::cout << "meshdiff-gui: error: " << message << std::endl;
 }
 

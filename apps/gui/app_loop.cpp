@@ -4,15 +4,24 @@
 
 namespace meshdiff::gui {
 
+void App::write_views(const std::string& dir)
+{
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);  // as `compare --images` does
+    if (ec) {
+        throw IOError(dir + ": cannot make the folder: " + ec.message());
+    }
+    const char* stems[] = {"view_base", "view_other", "view_difference"};
+    for (const auto& v : views_) {
+        const auto path = std::filesystem::path(dir) / (std::string(stems[int(v.kind)]) + ".png");
+        v.target->read().write_png(path);
+    }
+}
+
 void App::save_views(const std::string& dir)
 {
     try {
-        const char* stems[] = {"view_base", "view_other", "view_difference"};
-        for (const auto& v : views_) {
-            const auto path =
-                std::filesystem::path(dir) / (std::string(stems[int(v.kind)]) + ".png");
-            v.target->read().write_png(path);
-        }
+        write_views(dir);
         set_status("wrote the view PNGs to " + dir);
     } catch (const std::exception& e) {
         set_error(e.what());
@@ -131,25 +140,10 @@ void App::frame()
     const bool idle = !worker_.busy() && !remap_;
     if (idle && !results_.empty() && !exported_) {
         exported_ = true;
-        if (!options_.report.empty()) {
-            export_file("report", options_.report);
-        }
-        if (!options_.csv.empty()) {
-            export_file("csv", options_.csv);
-        }
-        if (!options_.fields.empty()) {
-            export_file("ply", options_.fields);
-        }
-        if (!options_.save_views.empty()) {
-            save_views(options_.save_views);
-        }
-        if (!options_.save_session.empty()) {
-            try {
-                save_session(options_.save_session, current_session());
-                set_status("wrote " + options_.save_session);
-            } catch (const std::exception& e) {
-                set_error(e.what());
-            }
+        if (!options_.report.empty() || !options_.csv.empty() || !options_.fields.empty() ||
+            !options_.save_views.empty() || !options_.save_session.empty()) {
+            export_all(options_.report, options_.csv, options_.fields, options_.save_views,
+                       options_.save_session);
         }
     }
     if (idle && !results_.empty() && options_.inspect_x >= 0) {
@@ -238,6 +232,9 @@ int run_app(const AppOptions& options)
                     glfwPollEvents();
                 }
                 app->frame();
+            }
+            if (app->failed()) {
+                rc = 1;
             }
         }
     }

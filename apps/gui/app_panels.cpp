@@ -197,31 +197,68 @@ void App::draw_color_bar()
     }
 }
 
+void App::write_export(const std::string& what, const std::string& path)
+{
+    if (results_.empty()) {
+        throw InvalidInputError("nothing to export yet: compute a comparison first");
+    }
+    const auto& r = results_[current_].holder->out;
+    // The same calls as `meshdiff compare --report/--csv/--fields`, byte for byte.
+    if (what == "report") {
+        write_file_atomic(path, engine::to_json(r.report).dump(2) + "\n");
+    } else if (what == "csv") {
+        write_file_atomic(path, [&](ByteSink& sink) {
+            engine::write_fields_csv(sink, *r.base, r.vertex_fields);
+        });
+    } else {
+        TriangleMesh m = *r.base;
+        for (const auto& f : r.vertex_fields) {
+            m.set_vertex_field(f.name, f.values);
+        }
+        for (const auto& f : r.face_fields) {
+            m.set_face_field(f.name, f.values);
+        }
+        save_mesh(reg_, m, path, all_overrides());
+    }
+}
+
 void App::export_file(const std::string& what, const std::string& path)
 {
     try {
-        if (results_.empty()) {
-            throw InvalidInputError("nothing to export yet: compute a comparison first");
-        }
-        const auto& r = results_[current_].holder->out;
-        // The same calls as `meshdiff compare --report/--csv/--fields`, byte for byte.
-        if (what == "report") {
-            write_file_atomic(path, engine::to_json(r.report).dump(2) + "\n");
-        } else if (what == "csv") {
-            write_file_atomic(path, [&](ByteSink& sink) {
-                engine::write_fields_csv(sink, *r.base, r.vertex_fields);
-            });
-        } else {
-            TriangleMesh m = *r.base;
-            for (const auto& f : r.vertex_fields) {
-                m.set_vertex_field(f.name, f.values);
-            }
-            for (const auto& f : r.face_fields) {
-                m.set_face_field(f.name, f.values);
-            }
-            save_mesh(reg_, m, path, all_overrides());
-        }
+        write_export(what, path);
         set_status("wrote " + path);
+    } catch (const std::exception& e) {
+        set_error(e.what());
+    }
+}
+
+void App::export_all(const std::string& report, const std::string& csv, const std::string& ply,
+                     const std::string& views, const std::string& session)
+{
+    try {
+        std::vector<std::string> written;
+        OutputBatch batch;
+        for (const auto& [what, path] :
+             {std::pair{"report", &report}, std::pair{"csv", &csv}, std::pair{"ply", &ply}}) {
+            if (!path->empty()) {
+                write_export(what, *path);
+                written.push_back(*path);
+            }
+        }
+        if (!views.empty()) {
+            write_views(views);
+            written.push_back("the view PNGs in " + views);
+        }
+        if (!session.empty()) {
+            save_session(session, current_session());
+            written.push_back(session);
+        }
+        batch.commit();
+        std::string line = "wrote";
+        for (std::size_t i = 0; i < written.size(); ++i) {
+            line += (i ? ", " : " ") + written[i];
+        }
+        set_status(line);
     } catch (const std::exception& e) {
         set_error(e.what());
     }
@@ -481,6 +518,14 @@ void App::draw_panel()
         ImGui::SameLine();
         if (ImGui::Button("Save view PNGs")) {
             save_views(shot_dir_);
+        }
+        if (ImGui::Button("Export all")) {
+            export_all(report_path_, csv_path_, ply_path_, shot_dir_, "");
+        }
+        if (ImGui::IsItemHovered()) {
+            ImGui::SetTooltip(
+                "the report, CSV, fields PLY and view PNGs above, together: all "
+                "are written, or none is");
         }
     }
     ImGui::Separator();

@@ -29,6 +29,7 @@
 #include "meshdiff/engine/compare_images.h"
 #include "meshdiff/errors.h"
 #include "meshdiff/mesh_io.h"
+#include "meshdiff/output_files.h"
 #include "meshdiff/render/headless_context.h"
 #include "meshdiff/render/image.h"
 #include "meshdiff/render/renderer.h"
@@ -118,6 +119,8 @@ public:
     App(const AppOptions& o, GLFWwindow* window);
     void frame();
     bool done() const { return done_; }
+    //! A scripted run (`--screenshot`) that showed an error: run_app returns 1.
+    bool failed() const { return failed_; }
     //! Nothing animates and no script waits: the loop may sleep until an event.
     bool waiting() const
     {
@@ -152,10 +155,18 @@ private:
     void draw_color_bar();
     void draw_inspect();
     void save_views(const std::string& dir);
+    //! The three view PNGs into `dir` (made if missing). \throw IOError
+    void write_views(const std::string& dir);
     void handle_view_input(ViewSlot& v);
     void pick(const ViewSlot& v, double px, double py);
     Aabb scene_box() const;
+    //! One export ("report", "csv", "ply"), as `meshdiff compare` writes it. \throw Error
+    void write_export(const std::string& what, const std::string& path);
     void export_file(const std::string& what, const std::string& path);
+    //! The report, CSV and fields PLY (those with a name), the view PNGs (`views` non-empty) and
+    //! the session (`session` non-empty) in one OutputBatch: all appear, or none does.
+    void export_all(const std::string& report, const std::string& csv, const std::string& ply,
+                    const std::string& views, const std::string& session);
 
     GLFWwindow* window_;
     AppOptions options_;
@@ -210,6 +221,7 @@ private:
     bool prev_plain_ = false, drew_views_ = false;
     bool exported_ = false;
     bool done_ = false;
+    bool failed_ = false;
     std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
     std::chrono::steady_clock::time_point last_frame_ = start_;
 };

@@ -10,6 +10,10 @@
 #include <vector>
 
 #include "app.h"
+#include "meshdiff/errors.h"
+#include "meshdiff/output_files.h"
+#include "meshdiff/render/renderer.h"
+#include "session.h"
 
 namespace {
 
@@ -169,6 +173,38 @@ int main(int argc, char** argv)
     }
     if (!o.screenshot.empty() && o.frames == 0) {
         o.frames = 3;
+    }
+    // Bad options and outputs stop here, before a window opens or anything is computed.
+    try {
+        if (!o.layout.empty()) {
+            (void)meshdiff::gui::parse_layout(o.layout);
+        }
+        if (!o.shading.empty()) {
+            (void)meshdiff::render::parse_shading(o.shading);
+        }
+        std::vector<meshdiff::InputSource> inputs;
+        for (const auto& [role, path] : {std::pair{"BASE", &o.base}, std::pair{"OTHER", &o.other},
+                                         std::pair{"--session", &o.session}}) {
+            if (!path->empty()) {
+                inputs.push_back({role, *path});
+            }
+        }
+        std::vector<meshdiff::OutputTarget> outputs;
+        for (const auto& [option, path] :
+             {std::pair{"--report", &o.report}, std::pair{"--csv", &o.csv},
+              std::pair{"--fields", &o.fields}, std::pair{"--save-session", &o.save_session},
+              std::pair{"--screenshot", &o.screenshot}}) {
+            if (!path->empty()) {
+                outputs.push_back({option, *path});
+            }
+        }
+        if (!o.save_views.empty()) {
+            outputs.push_back({"--save-views", o.save_views, true});
+        }
+        meshdiff::check_outputs(inputs, outputs);
+    } catch (const meshdiff::Error& e) {
+        std::cerr << "meshdiff-gui: error: " << meshdiff::escape_control(e.what()) << "\n";
+        return 2;
     }
     return meshdiff::gui::run_app(o);
 }

@@ -174,7 +174,9 @@ void write_in_place(const fs::path& target, const std::string& shown, std::strin
 
 // ---- the active batch -------------------------------------------------------------------------
 
-struct Pending
+}  // namespace
+
+struct PendingOutput
 {
     std::string shown;  // the name the user gave
     fs::path temp;      // empty: written in place at commit (device, stdout)
@@ -183,9 +185,12 @@ struct Pending
     int slot = -1;
 };
 
-std::mutex batch_mutex;
-bool batch_active = false;
-std::vector<Pending> batch;
+namespace {
+
+using Pending = PendingOutput;
+
+// The batch this thread writes into (its own, or one it joined): null writes at once.
+thread_local OutputBatch* current_batch = nullptr;
 
 void discard(std::vector<Pending>& items)
 {
@@ -366,64 +371,96 @@ void write_file_atomic(const fs::path& path, const std::function<void(ByteSink&)
         // commit): what a failed run wrote there could not be taken back.
         StringSink bytes;
         produce_into(bytes, produce, gz);
-        std::unique_lock lock(batch_mutex);
-        if (batch_active) {
-            batch.push_back({shown, {}, target, std::move(bytes.text), -1});
+        if (current_batch) {
+            current_batch->add({shown, {}, target, std::move(bytes.text), -1});
             return;
         }
-        lock.unlock();
         write_in_place(target, shown, bytes.text);
         return;
     }
-    // The write itself runs unlocked: figures are written in parallel.
+    // The write itself runs outside the batch's lock: threads that joined it write at once.
     Pending p = write_temporary(target, shown, produce, gz);
-    std::unique_lock lock(batch_mutex);
-    if (batch_active) {
-        batch.push_back(std::move(p));
+    if (current_batch) {
+        try {
+            current_batch->add(std::move(p));
+        } catch (...) {
+            std::vector<Pending> one{p};
+            discard(one);
+            throw;
+        }
         return;
     }
-    lock.unlock();
     rename_into_place(p);
 }
 
-OutputBatch::OutputBatch()
+struct OutputBatch::Items
 {
-    std::lock_guard lock(batch_mutex);
-    if (batch_active) {
-        throw Error("internal: one OutputBatch at a time");
-    }
-    batch_active = true;
+    std::mutex mutex;
+    std::vector<Pending> pending;
+};
+
+OutputBatch::OutputBatch() : items_(std::make_unique<Items>()), outer_(current_batch)
+{
+    current_batch = this;
 }
 
 OutputBatch::~OutputBatch()
 {
-    std::lock_guard lock(batch_mutex);
-    discard(batch);
-    batch_active = false;
+    std::lock_guard lock(items_->mutex);
+    discard(items_->pending);
+    current_batch = outer_;
+}
+
+void OutputBatch::add(PendingOutput&& p)
+{
+    std::lock_guard lock(items_->mutex);
+    items_->pending.push_back(std::move(p));
 }
 
 void OutputBatch::commit()
 {
-    std::lock_guard lock(batch_mutex);
-    // Renames first: they are what can fail on a sane system (a folder that went away); the
-    // devices and standard output get their bytes once every file is in place.
-    for (auto& p : batch) {
-        if (!p.temp.empty()) {
+    std::lock_guard lock(items_->mutex);
+    std::vector<Pending> items = std::move(items_->pending);
+    items_->pending.clear();
+    // Standard output and devices first: they are what fails in practice (/dev/full, a closed
+    // pipe), and what they were given cannot be taken back; when one fails, no file has been
+    // renamed yet and the temporary files go. Then the renames, which fail only when a folder
+    // went away under the run.
+    for (auto& p : items) {
+        if (p.temp.empty() && !p.bytes.empty()) {
             try {
-                rename_into_place(p);
+                write_in_place(p.target, p.shown, p.bytes);
             } catch (...) {
-                discard(batch);
+                discard(items);
                 throw;
             }
         }
     }
-    std::vector<Pending> items = std::move(batch);
-    batch.clear();
     for (auto& p : items) {
-        if (p.temp.empty() && !p.bytes.empty()) {
-            write_in_place(p.target, p.shown, p.bytes);
+        if (!p.temp.empty()) {
+            try {
+                rename_into_place(p);
+            } catch (...) {
+                discard(items);
+                throw;
+            }
         }
     }
+}
+
+OutputBatch::Join::Join(OutputBatch* batch) : outer_(current_batch)
+{
+    current_batch = batch;
+}
+
+OutputBatch::Join::~Join()
+{
+    current_batch = outer_;
+}
+
+OutputBatch* OutputBatch::current()
+{
+    return current_batch;
 }
 
 void remove_temporary_outputs_on_signals()

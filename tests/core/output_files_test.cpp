@@ -9,6 +9,7 @@
 
 #include <csignal>
 #include <filesystem>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -111,6 +112,66 @@ TEST(OutputBatch, OutputsAppearTogetherAtCommitOrNotAtAll)
     EXPECT_EQ(test::read_bytes(dir / "r.json"), "json");
     EXPECT_FALSE(fs::exists(dir / "r.ply"));
     EXPECT_EQ(entries(dir), 2u);
+}
+
+TEST(OutputBatch, BelongsToItsThreadAndWorkersJoinIt)
+{
+    const fs::path dir = test::temp_dir();
+    {
+        OutputBatch run;
+        write_file_atomic(dir / "run.json", "run");
+        EXPECT_EQ(OutputBatch::current(), &run);
+        std::thread([&] {
+            // Another thread (the GUI's worker) writes at once, or into a batch of its own.
+            EXPECT_EQ(OutputBatch::current(), nullptr);
+            write_file_atomic(dir / "now.txt", "now");
+            {
+                OutputBatch other;
+                write_file_atomic(dir / "dropped.txt", "never committed");
+            }
+            // A worker of the run joins the run's batch.
+            OutputBatch::Join join(&run);
+            write_file_atomic(dir / "figure.png", "png");
+        }).join();
+        EXPECT_EQ(test::read_bytes(dir / "now.txt"), "now");
+        EXPECT_FALSE(fs::exists(dir / "dropped.txt"));
+        EXPECT_FALSE(fs::exists(dir / "figure.png"));
+        {
+            OutputBatch inner;  // its own set, committed on its own
+            write_file_atomic(dir / "inner.txt", "inner");
+            inner.commit();
+        }
+        EXPECT_EQ(test::read_bytes(dir / "inner.txt"), "inner");
+        EXPECT_EQ(OutputBatch::current(), &run);  // the outer batch is current again
+        EXPECT_FALSE(fs::exists(dir / "run.json"));
+        run.commit();
+    }
+    EXPECT_EQ(OutputBatch::current(), nullptr);
+    EXPECT_EQ(test::read_bytes(dir / "run.json"), "run");
+    EXPECT_EQ(test::read_bytes(dir / "figure.png"), "png");
+    EXPECT_EQ(entries(dir), 4u);  // no temporary left
+}
+
+TEST(OutputBatch, AFailingDeviceFailsBeforeAnyFileIsReplaced)
+{
+    if (!fs::exists("/dev/full")) {
+        GTEST_SKIP() << "no /dev/full on this machine";
+    }
+    const fs::path dir = test::temp_dir();
+    write_file_atomic(dir / "r.json", "old");
+    std::string what;
+    {
+        OutputBatch batch;
+        write_file_atomic(dir / "r.json", "new");
+        write_file_atomic(dir / "r.csv", "new");
+        write_file_atomic("/dev/full", "report");
+        what = message_of([&] { batch.commit(); });
+    }
+    EXPECT_NE(what.find("/dev/full"), std::string::npos) << what;
+    EXPECT_NE(what.find("No space left"), std::string::npos) << what;
+    EXPECT_EQ(test::read_bytes(dir / "r.json"), "old");
+    EXPECT_FALSE(fs::exists(dir / "r.csv"));
+    EXPECT_EQ(entries(dir), 1u);
 }
 
 TEST(OutputBatch, SigtermRemovesTheTemporaryFiles)

@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "meshdiff/mesh_io.h"
 #include "meshdiff/render/image.h"
 #include "test_support.h"
 
@@ -130,7 +131,8 @@ TEST(GuiSmoke, AMissingFileIsShownNotFatal)
     const std::string missing = (dir / "no_such_mesh.off").string();
     const GuiRun r =
         run_gui("'" + missing + "' 'gen:sphere' --screenshot '" + shot.string() + "' --frames 3");
-    ASSERT_EQ(r.rc, 0) << r.out;
+    // Shown in the window, and a scripted run that showed an error fails.
+    ASSERT_EQ(r.rc, 1) << r.out;
     EXPECT_NE(r.out.find("meshdiff-gui: error: compare: "), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("no_such_mesh.off"), std::string::npos) << r.out;
     ASSERT_TRUE(fs::exists(shot)) << r.out;
@@ -184,6 +186,71 @@ TEST(GuiSmoke, ExportsAreTheClis)
     EXPECT_EQ(test::read_bytes(dir / "g.csv"), test::read_bytes(dir / "c.csv"));
     EXPECT_EQ(test::read_bytes(dir / "g.ply"), test::read_bytes(dir / "c.ply"));
     EXPECT_EQ(report_without_timings(dir / "g.json"), report_without_timings(dir / "c.json"));
+}
+
+TEST(GuiScript, BadOptionsAndOutputsStopBeforeAWindowOpens)
+{
+    // No display needed: these are refused before GLFW starts.
+    const fs::path dir = test::temp_dir();
+    auto gui = [&](const std::string& args) {
+        const std::string cmd = "'" + std::string(MESHDIFF_TEST_GUI) + "' " + args + " 2>&1";
+        GuiRun r;
+        FILE* pipe = popen(cmd.c_str(), "r");
+        char buf[4096];
+        while (pipe && std::fgets(buf, sizeof buf, pipe)) {
+            r.out += buf;
+        }
+        const int status = pipe ? pclose(pipe) : -1;
+        r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+        return r;
+    };
+    GuiRun r = gui("gen:sphere gen:torus --layout sidebyside");
+    EXPECT_EQ(r.rc, 2) << r.out;
+    EXPECT_NE(r.out.find("layout 'sidebyside'"), std::string::npos) << r.out;
+    r = gui("gen:sphere gen:torus --shading glossy");
+    EXPECT_EQ(r.rc, 2) << r.out;
+    const std::string base = (dir / "c.off").string();
+    write_file_atomic(base, "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+    r = gui("'" + base + "' gen:sphere --report '" + base + "'");
+    EXPECT_EQ(r.rc, 2) << r.out;
+    EXPECT_NE(r.out.find("--report"), std::string::npos) << r.out;
+    EXPECT_EQ(test::read_bytes(base), "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+    const std::string same = (dir / "r.json").string();
+    r = gui("gen:sphere gen:torus --report '" + same + "' --csv '" + same + "'");
+    EXPECT_EQ(r.rc, 2) << r.out;
+    r = gui("gen:sphere gen:torus --report '" + (dir / "no" / "r.json").string() + "'");
+    EXPECT_EQ(r.rc, 2) << r.out;
+    EXPECT_FALSE(fs::exists(dir / "r.json"));
+}
+
+TEST(GuiScript, ExportsAppearTogetherOrNotAtAll)
+{
+    if (!have_xvfb()) {
+        GTEST_SKIP() << "xvfb-run is missing (scripts/setup installs it)";
+    }
+    if (!fs::exists("/dev/full")) {
+        GTEST_SKIP() << "no /dev/full on this machine";
+    }
+    const fs::path dir = test::temp_dir();
+    const std::string meshes = "'gen:sphere?slices=16&stacks=8' 'gen:icosphere?subdivisions=1' ";
+    // The CSV goes to a device that fails at the commit: neither the report nor the views appear.
+    GuiRun r = run_gui(meshes + "--report '" + (dir / "r.json").string() +
+                       "' --csv /dev/full --save-views '" + (dir / "views").string() +
+                       "' --screenshot '" + (dir / "s.png").string() + "' --frames 2");
+    EXPECT_EQ(r.rc, 1) << r.out;
+    EXPECT_NE(r.out.find("/dev/full"), std::string::npos) << r.out;
+    EXPECT_FALSE(fs::exists(dir / "r.json"));
+    EXPECT_FALSE(fs::exists(dir / "views" / "view_base.png"));
+    // The same run to files: all appear, and --save-views makes its folder.
+    r = run_gui(meshes + "--report '" + (dir / "r.json").string() + "' --csv '" +
+                (dir / "r.csv").string() + "' --save-views '" + (dir / "views2").string() +
+                "' --screenshot '" + (dir / "s.png").string() + "' --frames 2");
+    ASSERT_EQ(r.rc, 0) << r.out;
+    EXPECT_TRUE(fs::exists(dir / "r.json"));
+    EXPECT_TRUE(fs::exists(dir / "r.csv"));
+    for (const char* v : {"view_base.png", "view_other.png", "view_difference.png"}) {
+        EXPECT_TRUE(fs::exists(dir / "views2" / v)) << v;
+    }
 }
 
 TEST(GuiSmoke, SimplifyThenInspectAVertex)

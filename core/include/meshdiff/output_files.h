@@ -5,6 +5,7 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -36,9 +37,16 @@ struct InputSource
 MESHDIFF_CORE_API void check_outputs(const std::vector<InputSource>& inputs,
                                      const std::vector<OutputTarget>& outputs);
 
-//! \brief While one exists, write_file_atomic only writes temporary files and keeps the renames;
-//! commit() does them all, so a run's outputs appear together or, when it fails first, not at all
-//! (the destructor removes the temporary files). One at a time per process.
+struct PendingOutput;
+
+//! \brief While one is alive on a thread, write_file_atomic on that thread only writes temporary
+//! files and keeps the renames; commit() does them all, so a run's outputs appear together or,
+//! when it fails first, not at all (the destructor removes the temporary files).
+//!
+//! A batch belongs to the thread that made it: other threads (the GUI's worker, a Python thread)
+//! write at once or into batches of their own. A batch made inside another is its own set, and
+//! the outer one is current again when it ends. Worker threads that write a run's outputs in
+//! parallel join its batch with OutputBatch::Join.
 class MESHDIFF_CORE_API OutputBatch
 {
 public:
@@ -46,9 +54,35 @@ public:
     ~OutputBatch();
     OutputBatch(const OutputBatch&) = delete;
     OutputBatch& operator=(const OutputBatch&) = delete;
-    //! Renames every temporary file over its output and writes deferred devices and stdout.
-    //! \throw IOError with the errno text; the outputs not yet renamed are removed.
+    //! Writes the deferred devices and standard output, then renames every temporary file over
+    //! its output. \throw IOError with the errno text; the outputs not yet renamed are removed
+    //! (a device that fails fails before any file is renamed).
     void commit();
+
+    //! \brief Makes `batch` (may be null: write at once) the current thread's batch while it
+    //! lives. `batch` must outlive it.
+    class MESHDIFF_CORE_API Join
+    {
+    public:
+        explicit Join(OutputBatch* batch);
+        ~Join();
+        Join(const Join&) = delete;
+        Join& operator=(const Join&) = delete;
+
+    private:
+        OutputBatch* outer_;
+    };
+
+    //! The calling thread's batch, or null: for a parallel loop to hand to its Join.
+    static OutputBatch* current();
+
+    //! Internal (write_file_atomic): keeps one written temporary file or deferred output.
+    void add(PendingOutput&& p);
+
+private:
+    struct Items;
+    std::unique_ptr<Items> items_;
+    OutputBatch* outer_;
 };
 
 //! \brief Installs SIGINT and SIGTERM handlers that remove every temporary output file, then end
