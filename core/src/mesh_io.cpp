@@ -7,6 +7,7 @@
 #include <optional>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <memory>
 
 #include <fcntl.h>
@@ -129,7 +130,132 @@ std::string limit_text()
 
 }  // namespace
 
-std::string read_file(const fs::path& path)
+namespace {
+
+constexpr std::size_t head_bytes = std::size_t{1} << 16;  // what Reader::check_head is shown
+
+//! The gzip trailer's ISIZE (the inflated size mod 2^32) of a gzip stream ending in `tail`.
+std::optional<std::uint32_t> gzip_isize(std::string_view start, std::string_view tail)
+{
+    if (start.size() < 2 || tail.size() < 4 || static_cast<unsigned char>(start[0]) != 0x1f ||
+        static_cast<unsigned char>(start[1]) != 0x8b) {
+        return std::nullopt;
+    }
+    const auto* t = reinterpret_cast<const unsigned char*>(tail.data() + tail.size() - 4);
+    return t[0] | (t[1] << 8) | (t[2] << 16) | (std::uint32_t{t[3]} << 24);
+}
+
+//! \brief Inflates gzip (or zlib) data arriving in pieces (`next_piece` gives an empty view at
+//! the end), so a compressed file is never whole in memory. Once the first 64 KiB are out and
+//! more follows, `on_head` sees them (the reader's check_head) before anything else is inflated
+//! or allocated. `compressed` is the input's size, `isize` its trailer's size hint.
+std::string inflate_pieces(std::string_view source, std::uint64_t compressed,
+                           std::optional<std::uint32_t> isize,
+                           const std::function<std::string_view()>& next_piece,
+                           const std::function<void(std::string_view, std::uint64_t)>& on_head)
+{
+    z_stream zs{};
+    // 15 + 32: auto-detect gzip or zlib headers.
+    if (inflateInit2(&zs, 15 + 32) != Z_OK) {
+        throw IOError(std::string(source) + ": cannot initialise zlib");
+    }
+    struct End
+    {
+        z_stream* zs;
+        ~End() { inflateEnd(zs); }
+    } end{&zs};
+    // Deflate's best ratio is about 1032:1, so a stream claiming more is corrupt or hostile; and
+    // whatever the ratio, no input inflates past max_input_bytes() (a 2 MB file of zeros reached
+    // 2 GiB under the ratio cap alone).
+    const std::uint64_t ratio_cap = compressed * 1032 + head_bytes;
+    const std::size_t cap = std::min<std::uint64_t>(ratio_cap, max_input_bytes());
+    // A gzip member ends with its size mod 2^32 (ISIZE): grow to that size (+1, so the call that
+    // reads the trailer still has room) once the head has passed, so a single-member file under
+    // 4 GiB is inflated without the doubling copies (a 2 GiB stream peaked at 4.6 GB with them).
+    // Only a hint: a wrong or multi-member value just means growing as before.
+    std::size_t full = std::max<std::uint64_t>(compressed * 4, head_bytes);
+    if (isize) {
+        // The true size is ISIZE + k·2^32 (and a concatenated file's last member is part of
+        // the whole), so an ISIZE above the limit means the whole is: refused before inflating.
+        if (*isize > max_input_bytes()) {
+            throw IOError(std::string(source) + ": gzip data inflates to " +
+                          std::to_string(*isize) + " bytes or more, above the limit of " +
+                          limit_text());
+        }
+        full = std::max<std::size_t>(full, std::size_t{*isize} + 1);
+    }
+    bool head_seen = !on_head;
+    std::string out;
+    auto grow = [&](std::size_t size, std::size_t produced) {
+        try {
+            out.resize(std::min(cap, size));
+        } catch (const std::bad_alloc&) {
+            throw IOError(std::string(source) + ": out of memory inflating gzip data at byte " +
+                          std::to_string(produced));
+        }
+    };
+    // Until the head has passed, only the head: a bomb is refused before its size is allocated.
+    grow(head_seen ? full : head_bytes, 0);
+    std::uint64_t consumed = 0;
+    std::size_t produced = 0;
+    bool input_done = false;
+    auto refill = [&] {
+        if (zs.avail_in == 0 && !input_done) {
+            const std::string_view piece = next_piece();
+            input_done = piece.empty();
+            zs.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(piece.data()));
+            zs.avail_in = static_cast<uInt>(piece.size());
+        }
+    };
+    while (true) {
+        refill();
+        if (produced == out.size()) {
+            if (out.size() >= cap) {
+                throw IOError(std::string(source) +
+                              (cap == ratio_cap
+                                   ? ": gzip data inflates beyond 1032:1; corrupt"
+                                   : ": gzip data inflates beyond byte " + std::to_string(cap) +
+                                         ", the limit of " + limit_text()));
+            }
+            grow(head_seen ? std::max(full, out.size() * 2) : head_bytes, produced);
+        }
+        const std::size_t room = out.size() - produced;
+        const auto out_chunk = static_cast<uInt>(std::min<std::size_t>(room, 1u << 30));
+        const uInt in_before = zs.avail_in;
+        zs.next_out = reinterpret_cast<Bytef*>(out.data() + produced);
+        zs.avail_out = out_chunk;
+        const int rc = inflate(&zs, Z_NO_FLUSH);
+        consumed += in_before - zs.avail_in;
+        produced += out_chunk - zs.avail_out;
+        if (rc == Z_STREAM_END) {
+            // Concatenated gzip members are valid gzip: continue with the next one.
+            refill();
+            if (zs.avail_in > 0 && inflateReset(&zs) == Z_OK) {
+                continue;
+            }
+            break;
+        }
+        if (rc != Z_OK && rc != Z_BUF_ERROR) {
+            const std::string why = zs.msg ? zs.msg : "corrupt data";
+            throw IOError(std::string(source) + ": corrupt gzip data at byte " +
+                          std::to_string(consumed) + " (" + why + ")");
+        }
+        if (rc == Z_BUF_ERROR && zs.avail_in == 0 && input_done && zs.avail_out != 0) {
+            throw IOError(std::string(source) + ": truncated gzip data: ends at byte " +
+                          std::to_string(consumed));
+        }
+        if (!head_seen && produced == head_bytes) {
+            head_seen = true;
+            on_head(std::string_view(out.data(), produced), isize ? *isize : compressed * 4);
+        }
+    }
+    out.resize(produced);
+    return out;
+}
+
+//! read_file, with `on_head` for a `.gz` file's first 64 KiB (see inflate_pieces).
+std::string read_file_checked(const fs::path& path,
+                              const std::function<void(std::string_view, std::uint64_t)>& on_head)
 {
     const std::string name = path.string();
     // O_NONBLOCK: a FIFO with no writer would otherwise block here forever. Only regular files
@@ -159,124 +285,69 @@ std::string read_file(const fs::path& path)
         throw IOError(name + ": " + std::to_string(st.st_size) + " bytes, above the limit of " +
                       limit_text());
     }
+    // Up to `n` bytes at the current offset (fewer only at the end: the file shrank).
+    auto read_some = [&](char* into, std::size_t n) {
+        std::size_t got = 0;
+        while (got < n) {
+            const ssize_t r = ::read(fd, into + got, n - got);
+            if (r < 0 && errno == EINTR) {
+                continue;
+            }
+            if (r < 0) {
+                throw IOError(name + ": read error: " + std::strerror(errno));
+            }
+            if (r == 0) {
+                break;
+            }
+            got += static_cast<std::size_t>(r);
+        }
+        return got;
+    };
+    if (ends_with_gz(path)) {
+        // Streamed from the file into zlib in 1 MiB pieces: the compressed bytes are never
+        // whole in memory, and the head is checked before the rest is read.
+        char start[2] = {0, 0}, tail[4] = {0, 0, 0, 0};
+        std::optional<std::uint32_t> isize;
+        if (st.st_size >= 18 && ::pread(fd, start, 2, 0) == 2 &&
+            ::pread(fd, tail, 4, st.st_size - 4) == 4) {
+            isize = gzip_isize(std::string_view(start, 2), std::string_view(tail, 4));
+        }
+        std::string piece(std::min<std::uint64_t>(st.st_size, std::uint64_t{1} << 20) + 1, '\0');
+        return inflate_pieces(
+            name, static_cast<std::uint64_t>(st.st_size), isize,
+            [&] { return std::string_view(piece.data(), read_some(piece.data(), piece.size())); },
+            on_head);
+    }
     std::string data;
     try {
         data.resize(static_cast<std::size_t>(st.st_size));
     } catch (const std::bad_alloc&) {
         throw IOError(name + ": out of memory reading " + std::to_string(st.st_size) + " bytes");
     }
-    std::size_t got = 0;
-    while (got < data.size()) {
-        const ssize_t n = ::read(fd, data.data() + got, data.size() - got);
-        if (n < 0 && errno == EINTR) {
-            continue;
-        }
-        if (n < 0) {
-            throw IOError(name + ": read error: " + std::strerror(errno));
-        }
-        if (n == 0) {
-            break;  // the file shrank while being read: parse what is there
-        }
-        got += static_cast<std::size_t>(n);
-    }
-    data.resize(got);
-    // Two returns, not `gz ? gunzip(data) : data`: the conditional would copy the whole file.
-    if (ends_with_gz(path)) {
-        return gunzip(data, name);
-    }
+    // The file may have shrunk while being read: parse what is there.
+    data.resize(read_some(data.data(), data.size()));
     return data;
+}
+
+}  // namespace
+
+std::string read_file(const fs::path& path)
+{
+    return read_file_checked(path, {});
 }
 
 std::string gunzip(std::string_view data, std::string_view source)
 {
-    z_stream zs{};
-    // 15 + 32: auto-detect gzip or zlib headers.
-    if (inflateInit2(&zs, 15 + 32) != Z_OK) {
-        throw IOError(std::string(source) + ": cannot initialise zlib");
-    }
-    // Deflate's best ratio is about 1032:1, so a stream claiming more is corrupt or hostile; and
-    // whatever the ratio, no input inflates past max_input_bytes() (a 2 MB file of zeros reached
-    // 2 GiB under the ratio cap alone).
-    const std::size_t ratio_cap = data.size() * 1032 + (1u << 16);
-    const std::size_t cap = std::min<std::uint64_t>(ratio_cap, max_input_bytes());
-    // A gzip member ends with its size mod 2^32 (ISIZE): start at that size (+1, so the call that
-    // reads the trailer still has room), so a single-member file under 4 GiB is inflated without
-    // the doubling copies (a 2 GiB stream peaked at 4.6 GB with them). Only a hint: a wrong or
-    // multi-member value just means growing as before.
-    std::size_t start = std::max<std::size_t>(data.size() * 4, 1u << 16);
-    if (data.size() >= 18 && static_cast<unsigned char>(data[0]) == 0x1f &&
-        static_cast<unsigned char>(data[1]) == 0x8b) {
-        const auto* t = reinterpret_cast<const unsigned char*>(data.data() + data.size() - 4);
-        const std::uint32_t isize = t[0] | (t[1] << 8) | (t[2] << 16) | (std::uint32_t{t[3]} << 24);
-        // The true size is ISIZE + k·2^32 (and a concatenated file's last member is part of
-        // the whole), so an ISIZE above the limit means the whole is: refused before inflating.
-        if (isize > max_input_bytes()) {
-            inflateEnd(&zs);
-            throw IOError(std::string(source) + ": gzip data inflates to " + std::to_string(isize) +
-                          " bytes or more, above the limit of " + limit_text());
-        }
-        start = std::max<std::size_t>(start, std::size_t{isize} + 1);
-    }
-    std::string out;
-    try {
-        out.resize(std::min<std::size_t>(cap, start));
-    } catch (const std::bad_alloc&) {
-        inflateEnd(&zs);
-        throw IOError(std::string(source) + ": out of memory inflating gzip data");
-    }
-    zs.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(data.data()));
-    std::size_t in_left = data.size();
-    std::size_t produced = 0;
-    int rc = Z_OK;
-    while (true) {
-        if (produced == out.size()) {
-            if (out.size() >= cap) {
-                inflateEnd(&zs);
-                throw IOError(std::string(source) +
-                              (cap == ratio_cap
-                                   ? ": gzip data inflates beyond 1032:1; corrupt"
-                                   : ": gzip data inflates beyond byte " + std::to_string(cap) +
-                                         ", the limit of " + limit_text()));
-            }
-            try {
-                out.resize(std::min(cap, out.size() * 2));
-            } catch (const std::bad_alloc&) {
-                inflateEnd(&zs);
-                throw IOError(std::string(source) + ": out of memory inflating gzip data at byte " +
-                              std::to_string(produced));
-            }
-        }
-        const auto in_chunk = static_cast<uInt>(std::min<std::size_t>(in_left, 1u << 30));
-        const auto out_chunk =
-            static_cast<uInt>(std::min<std::size_t>(out.size() - produced, 1u << 30));
-        zs.avail_in = in_chunk;
-        zs.next_out = reinterpret_cast<Bytef*>(out.data() + produced);
-        zs.avail_out = out_chunk;
-        rc = inflate(&zs, Z_NO_FLUSH);
-        in_left -= in_chunk - zs.avail_in;
-        produced += out_chunk - zs.avail_out;
-        if (rc == Z_STREAM_END) {
-            // Concatenated gzip members are valid gzip: continue with the next one.
-            if (in_left > 0 && inflateReset(&zs) == Z_OK) {
-                continue;
-            }
-            break;
-        }
-        if (rc != Z_OK && rc != Z_BUF_ERROR) {
-            const std::string why = zs.msg ? zs.msg : "corrupt data";
-            inflateEnd(&zs);
-            throw IOError(std::string(source) + ": corrupt gzip data at byte " +
-                          std::to_string(data.size() - in_left) + " (" + why + ")");
-        }
-        if (rc == Z_BUF_ERROR && in_left == 0 && zs.avail_out != 0) {
-            inflateEnd(&zs);
-            throw IOError(std::string(source) + ": truncated gzip data: ends at byte " +
-                          std::to_string(data.size()));
-        }
-    }
-    inflateEnd(&zs);
-    out.resize(produced);
-    return out;
+    std::size_t at = 0;
+    return inflate_pieces(source, data.size(),
+                          data.size() >= 18 ? gzip_isize(data, data) : std::nullopt,
+                          [&] {
+                              // Pieces of at most 1 GiB: zlib counts its input in 32 bits.
+                              const std::string_view piece = data.substr(at, std::size_t{1} << 30);
+                              at += piece.size();
+                              return piece;
+                          },
+                          {});
 }
 
 std::string gzip(std::string_view data)
@@ -440,7 +511,14 @@ TriangleMesh load_mesh(Registry& registry, std::string_view path_or_uri,
         if (mapped && mapped->mapped()) {
             view = mapped->view();
         } else {
-            bytes = read_file(path);  // compressed, empty or not mappable: read it whole
+            // Compressed, empty or not mappable: read whole; a `.gz` file's reader sees its head
+            // first, so a bomb or a file of another format stops there.
+            bytes = read_file_checked(path, [&](std::string_view head, std::uint64_t total) {
+                Registry::invoke(info, [&] {
+                    registry.reader(info).check_head(ReadInput{source, head, threads}, total,
+                                                     params);
+                });
+            });
             view = bytes;
         }
     }

@@ -5,11 +5,13 @@
 
 #include <cmath>
 #include <filesystem>
+#include <functional>
 
 #include <gtest/gtest.h>
 
 #include "meshdiff/errors.h"
 #include "meshdiff/limits.h"
+#include "meshdiff/reader.h"
 #include "meshdiff/shapes.h"
 #include "test_support.h"
 
@@ -213,4 +215,130 @@ TEST(ReadFile, FilesAboveTheInputLimitAreRefused)
         << message(dir / "lying.off.gz");
     set_max_input_bytes(0);
     EXPECT_EQ(read_file(dir / "bomb.off.gz").size(), std::size_t{1} << 20);
+}
+
+namespace {
+
+//! `text` gzipped with its stream cut off halfway through what follows the first `keep` bytes.
+std::string gz_cut_after(const std::string& text, std::size_t keep)
+{
+    const std::string z = gzip(text);
+    const std::string z_head = gzip(text.substr(0, keep));
+    return z.substr(0, std::max(z_head.size(), z.size() / 2));
+}
+
+std::string message_of(const std::function<void()>& f)
+{
+    try {
+        f();
+    } catch (const std::exception& e) {
+        return e.what();
+    }
+    return "";
+}
+
+}  // namespace
+
+TEST(LoadMesh, AGzipFileStopsAtTheFirstBadTokenOfItsHead)
+{
+    Registry reg;
+    reg.load_directory(test::plugin_dir());
+    const fs::path dir = test::temp_dir();
+    // A bomb: 16 MiB of zeros named .off.gz. The reader sees the first 64 KiB and refuses them;
+    // nothing further is inflated. The stream is cut after its head, so reading on would have
+    // failed with "truncated gzip data" instead of the reader's line.
+    const std::string zeros(std::size_t{16} << 20, '\0');
+    const fs::path bomb = dir / "bomb.off.gz";
+    write_file_atomic(bomb.string() + ".tmp", gz_cut_after(zeros, 1 << 17));
+    fs::rename(bomb.string() + ".tmp", bomb);
+    std::string what = message_of([&] { load_mesh(reg, bomb.string()); });
+    EXPECT_NE(what.find(bomb.string() + ":1: expected the vertex count"), std::string::npos)
+        << what;
+    // The same behind a valid first line: the zeros are 4 KiB of control bytes in a row.
+    const fs::path bomb2 = dir / "bomb2.off.gz";
+    write_file_atomic(bomb2.string() + ".tmp", gz_cut_after("OFF\n" + zeros, 1 << 17));
+    fs::rename(bomb2.string() + ".tmp", bomb2);
+    what = message_of([&] { load_mesh(reg, bomb2.string()); });
+    EXPECT_NE(what.find(bomb2.string() + ":2: expected the vertex count"), std::string::npos)
+        << what;
+
+    // A bad token on line 4 of a long file: the same error as the whole file gives, found in the
+    // head (the rest of the stream is cut, and never read).
+    std::string text = "OFF\n3000 1 0\n0 0 0\nzero 1 0\n";
+    for (int i = 0; i < 3000; ++i) {
+        text += "1 2 3 # padding the file beyond the head's 64 KiB\n";
+    }
+    text += "3 0 1 2\n";
+    write_file_atomic(dir / "plain.off", text);
+    const std::string whole = message_of([&] { load_mesh(reg, (dir / "plain.off").string()); });
+    ASSERT_NE(whole.find("plain.off:4: "), std::string::npos) << whole;
+    const fs::path cut = dir / "cut.off.gz";
+    write_file_atomic(cut.string() + ".tmp", gz_cut_after(text, 1 << 17));
+    fs::rename(cut.string() + ".tmp", cut);
+    what = message_of([&] { load_mesh(reg, cut.string()); });
+    std::string expected = whole;
+    expected.replace(whole.find((dir / "plain.off").string()), (dir / "plain.off").string().size(),
+                     cut.string());
+    EXPECT_EQ(what, expected);
+
+    // A binary STL "bomb" whose header says 0 triangles.
+    const fs::path stl = dir / "zeros.stl.gz";
+    write_file_atomic(stl.string() + ".tmp", gz_cut_after(zeros, 1 << 17));
+    fs::rename(stl.string() + ".tmp", stl);
+    what = message_of([&] { load_mesh(reg, stl.string()); });
+    EXPECT_NE(what.find("byte 80: no triangles"), std::string::npos) << what;
+}
+
+//! Every cut of `file` within its first 64 KiB (every `step` bytes, and at 64 KiB: what core
+//! shows the reader) passes its reader's check_head, and the whole file gzipped loads the same
+//! as plain.
+void expect_heads_of_a_valid_file_pass(Registry& reg, const fs::path& file, std::size_t step)
+{
+    SCOPED_TRACE(file.string());
+    const std::string bytes = test::read_bytes(file);
+    const ComponentInfo& info = reg.reader_for(file.string());
+    const Reader& reader = reg.reader(info);
+    const ParamSet params = Registry::params_for(info, {});
+    std::vector<std::size_t> cuts{std::size_t{1} << 16};
+    for (std::size_t at = step; at < std::min<std::size_t>(bytes.size(), 1 << 16); at += step) {
+        cuts.push_back(at);
+    }
+    for (const std::size_t at : cuts) {
+        const ReadInput in{file.string(), std::string_view(bytes).substr(0, at)};
+        EXPECT_NO_THROW(reader.check_head(in, bytes.size(), params)) << "cut at byte " << at;
+    }
+    const fs::path gz = test::temp_dir() / (file.filename().string() + ".gz");
+    write_file_atomic(gz, bytes);
+    const TriangleMesh plain = load_mesh(reg, file.string());
+    const TriangleMesh zipped = load_mesh(reg, gz.string());
+    EXPECT_EQ(zipped.positions, plain.positions);
+    EXPECT_EQ(zipped.faces, plain.faces);
+}
+
+TEST(LoadMesh, GzipHeadChecksNeverRefuseAValidFile)
+{
+    Registry reg;
+    reg.load_directory(test::plugin_dir());
+    const fs::path dir = test::temp_dir();
+    const TriangleMesh sphere = load_mesh(reg, "gen:sphere?slices=120&stacks=60");
+    ParamOverrides ascii;
+    ascii["writer.ply.format"] = "ascii";
+    save_mesh(reg, sphere, dir / "s.off");
+    save_mesh(reg, sphere, dir / "s.obj");
+    save_mesh(reg, sphere, dir / "s.ply");
+    save_mesh(reg, sphere, dir / "a.ply", ascii);
+    for (const char* name : {"s.off", "s.obj", "s.ply", "a.ply"}) {
+        expect_heads_of_a_valid_file_pass(reg, dir / name, 1021);
+    }
+    const fs::path data = test::shared_data_dir();
+    if (data.empty()) {
+        GTEST_SKIP()
+            << "the shared meshes are absent (MESHDIFF_DATA): checked generated files only";
+    }
+    for (const char* name : {"Spider_binary.stl", "Wuson.wrl", "bird.iv", "armadillo.obj",
+                             "bun_zipper.ply", "cow.off", "footbones.ply"}) {
+        if (fs::exists(data / name)) {
+            expect_heads_of_a_valid_file_pass(reg, data / name, 1021);
+        }
+    }
 }

@@ -57,7 +57,25 @@ public:
     //! read gives nothing, and read() reports the error.
     virtual std::optional<MeshCounts> counts(const ReadInput& head, std::uint64_t total_bytes,
                                              const ParamSet& params) const;
+    //! \brief Checks the start of a `.gz` file before core inflates the rest, so a file of
+    //! another format, or a decompression bomb, stops at its first bad token instead of after
+    //! gigabytes. `head.bytes` holds the first 64 KiB, cut anywhere; `total_bytes` is the
+    //! inflated size the gzip trailer gives (mod 2^32). Throws the error read() gives for a bad
+    //! token inside the head; must never throw for the start of a valid file. The default checks
+    //! nothing; text formats can call check_head_by_parsing.
+    //! \throw IOError, InvalidInputError, Cancelled
+    virtual void check_head(const ReadInput& head, std::uint64_t total_bytes,
+                            const ParamSet& params) const;
 };
+
+//! \brief check_head for a reader whose errors follow the contract above ("SOURCE:LINE: what").
+//! It parses the head up to its last line end with `reader.read`, and rethrows an error
+//! positioned before the last line parsed: errors at the cut are what any cut file gives (the
+//! file ends after N of M vertices), and errors without a line (binary elements) tell nothing.
+//! One more case is decided: 4 KiB of control bytes in a row (NUL, ...), which no text holds and
+//! which a bomb of zeros is; then the whole head is parsed and a positioned error rethrown.
+MESHDIFF_CORE_API void check_head_by_parsing(const Reader& reader, const ReadInput& head,
+                                             const ParamSet& params);
 
 //! \brief Serialises a TriangleMesh into the bytes of one file format.
 //! Core writes the bytes atomically (temporary file, then rename) and gzips for `.gz`.

@@ -13,8 +13,9 @@
 //! std::span<const ClosestPoint> (no allocator in the ABI); MeshAdjacency. 6: the SDK:
 //! Simplifier::target_support, Registrar::add<T>, Registry folders with their sources,
 //! MetricContributions::run_by_default. 7: the memory estimate: Reader::counts (MeshCounts),
-//! ComponentInfo::bytes_per_face; Writer::write_to (streamed output).
-#define MESHDIFF_API_VERSION 7u
+//! ComponentInfo::bytes_per_face; Writer::write_to (streamed output). 8: Reader::check_head
+//! (a `.gz` file's head checked before the rest is inflated).
+#define MESHDIFF_API_VERSION 8u
 
 namespace meshdiff {
 //! \return the tool version, "X.Y.Z", written into every report.

@@ -10,6 +10,11 @@ using namespace meshdiff;
 class PlyReader final : public Reader
 {
 public:
+    //! Text: the head's own parse (a `.gz` bomb or a file of another format stops there).
+    void check_head(const ReadInput& head, std::uint64_t, const ParamSet& params) const override
+    {
+        check_head_by_parsing(*this, head, params);
+    }
     TriangleMesh read(const ReadInput& input, const ParamSet&, Progress& progress) const override
     {
         return ply::read_ply(input, progress);

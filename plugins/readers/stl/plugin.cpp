@@ -10,6 +10,11 @@ using namespace meshdiff;
 class StlReader final : public Reader
 {
 public:
+    void check_head(const ReadInput& head, std::uint64_t total_bytes,
+                    const ParamSet& params) const override
+    {
+        stl::check_stl_head(*this, head, total_bytes, params);
+    }
     TriangleMesh read(const ReadInput& input, const ParamSet& params,
                       Progress& progress) const override
     {

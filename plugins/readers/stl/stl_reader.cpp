@@ -404,4 +404,25 @@ TriangleMesh read_stl(const ReadInput& input, bool weld, Progress& progress)
     return read_binary(input, weld, progress);
 }
 
+void check_stl_head(const Reader& reader, const ReadInput& head, std::uint64_t total_bytes,
+                    const ParamSet& params)
+{
+    const std::string_view bytes = head.bytes;
+    if (bytes.size() < header_bytes) {
+        return;
+    }
+    const std::uint32_t count = load_u32(bytes.data() + 80);
+    // The trailer's size is mod 2^32: compare the binary size the same way.
+    if (((header_bytes + triangle_bytes * std::uint64_t{count}) & 0xFFFFFFFFu) ==
+        (total_bytes & 0xFFFFFFFFu)) {
+        return;
+    }
+    if (starts_with_solid(bytes)) {
+        check_head_by_parsing(reader, head, params);
+    } else if (count == 0) {
+        throw InvalidInputError(head.source +
+                                ": byte 80: no triangles (the binary STL header says 0)");
+    }
+}
+
 }  // namespace meshdiff::stl

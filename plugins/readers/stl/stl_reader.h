@@ -44,4 +44,10 @@ std::optional<MeshCounts> count_stl(std::string_view head, std::uint64_t total_b
 
 TriangleMesh read_stl(const ReadInput& input, bool weld, Progress& progress = Progress::none());
 
+//! \brief Reader::check_head for STL: a binary file by its size (`total_bytes`) passes; one
+//! starting with `solid` is checked by parsing (check_head_by_parsing); any other whose header
+//! says 0 triangles gives read_stl's error. \throw IOError, InvalidInputError
+void check_stl_head(const Reader& reader, const ReadInput& head, std::uint64_t total_bytes,
+                    const ParamSet& params);
+
 }  // namespace meshdiff::stl
