@@ -4,7 +4,7 @@ add_library(meshdiff_core SHARED
   src/registry.cpp src/plugin_preflight.cpp src/text_scanner.cpp src/mesh_io.cpp src/byte_sink.cpp src/shapes.cpp src/stats.cpp
   src/parallel.cpp src/geometry.cpp src/closest_point.cpp src/triangle_bvh.cpp
   src/point_kd_tree.cpp src/mesh_adjacency.cpp src/pseudo_normal.cpp src/limits.cpp src/output_files.cpp
-  src/warnings.cpp src/projection_bound.cpp src/correspondence.cpp src/comparison.cpp)
+  src/warnings.cpp src/log.cpp src/projection_bound.cpp src/correspondence.cpp src/comparison.cpp)
 # The build kind of the ABI stamp is a generated, installed header (meshdiff/build_kind.h), so an
 # out-of-tree plugin stamps it without a compile definition.
 configure_file(build_kind.h.in ${MESHDIFF_GENERATED_INCLUDE}/meshdiff/build_kind.h @ONLY)

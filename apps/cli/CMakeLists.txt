@@ -26,7 +26,7 @@ add_library(meshdiff_cli_lib STATIC cli.cpp heap_prefault.cpp cmd_plugins.cpp cm
   cmd_compare.cpp cmd_simplify.cpp cmd_study.cpp cmd_render.cpp cmd_check_plugin.cpp
   cmd_new_plugin.cpp ${CMAKE_CURRENT_BINARY_DIR}/plugin_templates.cpp)
 target_include_directories(meshdiff_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(meshdiff_cli_lib PUBLIC meshdiff_engine Boost::program_options)
+target_link_libraries(meshdiff_cli_lib PUBLIC meshdiff_engine Boost::program_options meshdiff_app_log)
 
 add_executable(meshdiff main.cpp)
 target_link_libraries(meshdiff PRIVATE meshdiff_cli_lib)

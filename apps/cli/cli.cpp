@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cerrno>
 #include <cstdlib>
 #include <cstdio>
@@ -13,7 +14,9 @@
 #include <functional>
 #include <sstream>
 
+#include "app_log.h"
 #include "meshdiff/errors.h"
+#include "meshdiff/log.h"
 #include "meshdiff/limits.h"
 #include "meshdiff/warnings.h"
 #include "meshdiff/engine/render_picture.h"
@@ -158,6 +161,18 @@ void check_output_paths(const std::vector<InputSource>& inputs,
 
 namespace {
 
+double since(std::chrono::steady_clock::time_point t)
+{
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+std::string seconds_text(double s)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g s", s);
+    return text;
+}
+
 const std::vector<Command>& commands()
 {
     static const std::vector<Command> all = {
@@ -181,7 +196,13 @@ po::options_description common_options()
         "largest input a reader may read or inflate, e.g. 2G (default: half of --max-memory)")(
         "max-memory", po::value<std::string>(),
         "most memory the run may use, e.g. 8G (default: the memory available now); a run "
-        "estimated above it stops before loading its inputs, with the estimate")("quiet,q", po::bool_switch(), "no progress or warnings");
+        "estimated above it stops before loading its inputs, with the estimate")(
+        "quiet,q", po::bool_switch(), "no progress, warnings or log lines; errors only")(
+        "verbose,v", po::bool_switch(), "log at debug level: plugin loading, timings")(
+        "log-level", po::value<std::string>(),
+        "trace, debug, info, warn (default) or error; MESHDIFF_LOG=LEVEL does the same")(
+        "log-file", po::value<std::string>(),
+        "append the log to FILE, timestamped, at the level but at least info");
     return d;
 }
 
@@ -307,6 +328,8 @@ std::optional<Invocation> parse(const Command& c, const std::vector<std::string>
 int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err)
 {
     std::string name = "meshdiff";
+    // Outside the try: the final error line goes to the log file too.
+    std::optional<app::AppLog> app_log;
     try {
         if (args.empty()) {
             throw UsageError("no command given");
@@ -342,17 +365,28 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
             return Success;
         }
         const Invocation& in = *parsed;
-        // Readers' warnings (input read but not wholly used) go to `err` as one line each,
-        // unless --quiet; the previous handler comes back when the command ends.
-        struct WarningScope
-        {
-            std::function<void(const std::string&)> previous;
-            ~WarningScope() { set_warning_handler(std::move(previous)); }
-        } warning_scope{set_warning_handler([&err, quiet = in.quiet](const std::string& line) {
-            if (!quiet) {
-                err << "meshdiff: warning: " << line << "\n";
+        // Warnings (input read but not wholly used) and the log go to `err` through spdlog, one
+        // line each, and to --log-file; the previous handlers come back when the command ends.
+        app::AppLogOptions lo;
+        lo.level = string_option(in, "log-level").value_or("");
+        lo.verbose = in.vm["verbose"].as<bool>();
+        lo.quiet = in.quiet;
+        lo.file = string_option(in, "log-file").value_or("");
+        if (!lo.file.empty()) {
+            // Appended to, never replaced; still never an input of the command.
+            std::vector<InputSource> inputs;
+            for (const auto& a : in.args) {
+                inputs.push_back({"an argument", a});
             }
-        })};
+            check_output_paths(inputs, {{"--log-file", lo.file}});
+        }
+        try {
+            app_log.emplace(lo, err);
+        } catch (const ParamError& e) {
+            throw UsageError(e.what());
+        }
+        log_message(LogLevel::Info, name + " " + std::string(version()));
+        const auto started = std::chrono::steady_clock::now();
         Registry reg;
         std::vector<fs::path> extra(in.plugin_dirs.begin(), in.plugin_dirs.end());
         const std::vector<ComponentKind> kinds = kinds_for(*c, in);
@@ -362,18 +396,24 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
                 throw UsageError("--plugin-dir " + d + ": no such folder");
             }
         }
-        if (!in.quiet || c->name == "plugins") {
-            for (const auto& e : reg.load_errors()) {
-                err << "meshdiff: warning: plugin " << escape_control(e.path) << ": "
-                    << escape_control(e.reason) << "\n";
+        for (const auto& e : reg.load_errors()) {
+            const std::string line = "plugin " + e.path + ": " + e.reason;
+            if (in.quiet && c->name == "plugins") {
+                err << "meshdiff: warning: " << escape_control(line) << "\n";
+            } else {
+                log_message(LogLevel::Warn, line);
             }
         }
+        log_message(LogLevel::Debug, std::to_string(reg.components().size()) +
+                                         " components loaded in " + seconds_text(since(started)));
         try {
             reg.check_overrides(in.overrides);
         } catch (const ParamError& e) {
             throw ParamError(std::string("--set ") + e.what());
         }
-        return c->run(reg, in, out);
+        const int rc = c->run(reg, in, out);
+        log_message(LogLevel::Info, name + " took " + seconds_text(since(started)));
+        return rc;
     } catch (const UsageError& e) {
         err << "meshdiff: " << escape_control(e.what()) << " (see " << name << " --help)\n";
         return Usage;
@@ -387,6 +427,9 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     } catch (const std::exception& e) {
         // Escaped: a newline in a file name or plugin id must not forge a second line.
         err << "meshdiff: error: " << escape_control(e.what()) << "\n";
+        if (app_log) {
+            app_log->to_file(LogLevel::Error, escape_control(e.what()));
+        }
         return Failure;
     }
 }

@@ -12,6 +12,7 @@
 #include "meshdiff/mesh_io.h"
 #include "meshdiff/render/renderer.h"
 #include "command.h"
+#include "meshdiff/log.h"
 #include "heap_prefault.h"
 
 namespace meshdiff::cli {
@@ -120,6 +121,13 @@ int run_compare_command(Registry& reg, const Invocation& in, std::ostream& out)
     prefault_for_inputs({s.base, s.other}, s.threads);
     Progress progress = make_progress(in);
     engine::CompareOutput r = engine::run_compare(reg, s, progress);
+    if (log_enabled(LogLevel::Info)) {
+        for (const auto& [stage, seconds] : r.report.timings) {
+            char line[160];
+            std::snprintf(line, sizeof line, "compare: %s %.3f s", stage.c_str(), seconds);
+            log_message(LogLevel::Info, line);
+        }
+    }
     OutputBatch batch;  // every output appears at the end together, or none does
     if (report) {
         write_file_atomic(*report, engine::to_json(r.report).dump(2) + "\n");

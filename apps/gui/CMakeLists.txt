@@ -4,7 +4,7 @@
 # GLFW and the window live only in the executable.
 add_library(meshdiff_gui_lib STATIC widget_model.cpp view_camera.cpp session.cpp numbers_model.cpp)
 target_include_directories(meshdiff_gui_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(meshdiff_gui_lib PUBLIC meshdiff_engine nlohmann_json::nlohmann_json)
+target_link_libraries(meshdiff_gui_lib PUBLIC meshdiff_engine nlohmann_json::nlohmann_json meshdiff_app_log)
 
 find_package(glfw3 REQUIRED)
 set(OpenGL_GL_PREFERENCE GLVND)

@@ -4,12 +4,13 @@
 
 namespace meshdiff::gui {
 
-App::App(const AppOptions& o, GLFWwindow* window) : window_(window), options_(o)
+App::App(const AppOptions& o, GLFWwindow* window, const app::AppLog* log)
+    : window_(window), options_(o), log_(log)
 {
     std::vector<std::filesystem::path> extra(o.plugin_dirs.begin(), o.plugin_dirs.end());
     reg_.load_default_folders(extra);
     for (const auto& e : reg_.load_errors()) {
-        std::cout << "meshdiff-gui: warning: plugin " << e.path << ": " << e.reason << std::endl;
+        log_message(LogLevel::Warn, "plugin " + e.path + ": " + e.reason);
     }
     for (auto kind : {ComponentKind::Metric, ComponentKind::Mapping, ComponentKind::Simplifier}) {
         for (const ComponentInfo* c : reg_.components(kind)) {
@@ -35,7 +36,7 @@ App::App(const AppOptions& o, GLFWwindow* window) : window_(window), options_(o)
             s.metrics = engine::interactive_default_metrics(reg_, o.overrides);
         } catch (const Error& e) {
             // A bad `--set` for a metric: the first comparison reports it in the status line.
-            std::cout << "meshdiff-gui: warning: " << e.what() << std::endl;
+            log_message(LogLevel::Warn, e.what());
         }
     }
     s.overrides = o.overrides;
@@ -79,13 +80,18 @@ void App::set_error(const std::string& message)
 {
     error_ = message;
     failed_ = failed_ || !options_.screenshot.empty();
-    std::cout << "meshdiff-gui: error: " << message << std::endl;
+    if (log_) {
+        log_message(LogLevel::Error, message);  // the stream shows it, and the Log panel
+    } else {
+        std::cout << "meshdiff-gui: error: " << message << std::endl;
+    }
 }
 
 void App::set_status(const std::string& message)
 {
     status_ = message;
     std::cout << "meshdiff-gui: " << message << std::endl;
+    log_message(LogLevel::Info, message);
 }
 
 void App::apply_session(const Session& s)

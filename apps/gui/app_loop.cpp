@@ -210,9 +210,25 @@ int run_app(const AppOptions& options)
     ImGui_ImplOpenGL3_Init("#version 330 core");
     int rc = 0;
     {
+        // The Log panel's lines, and errors on stderr as "meshdiff-gui: error: ...".
+        std::optional<app::AppLog> log;
+        try {
+            app::AppLogOptions lo;
+            lo.level = options.log_level;
+            lo.verbose = options.verbose;
+            lo.file = options.log_file;
+            lo.keep_lines = 500;
+            lo.name = "meshdiff-gui";
+            log.emplace(lo, std::cerr);
+        } catch (const std::exception& e) {
+            std::cerr << "meshdiff-gui: error: " << e.what() << "\n";
+            rc = 1;
+        }
         std::unique_ptr<App> app;
         try {
-            app = std::make_unique<App>(options, window);
+            if (log) {
+                app = std::make_unique<App>(options, window, &*log);
+            }
         } catch (const std::exception& e) {
             std::cerr << "meshdiff-gui: error: " << e.what() << "\n";
             rc = 1;

@@ -264,6 +264,32 @@ void App::export_all(const std::string& report, const std::string& csv, const st
     }
 }
 
+void App::draw_log()
+{
+    if (!log_ || !ImGui::CollapsingHeader("Log")) {
+        return;
+    }
+    const std::vector<std::string> lines = log_->recent();
+    ImGui::BeginChild("##log", ImVec2(0, 160), true, ImGuiWindowFlags_HorizontalScrollbar);
+    for (const auto& line : lines) {
+        const bool error = line.rfind("error:", 0) == 0;
+        const bool warning = line.rfind("warning:", 0) == 0;
+        if (error || warning) {
+            ImGui::PushStyleColor(ImGuiCol_Text,
+                                  error ? ImVec4(0.8f, 0.1f, 0.1f, 1) : ImVec4(0.65f, 0.4f, 0, 1));
+        }
+        ImGui::TextUnformatted(line.c_str());
+        if (error || warning) {
+            ImGui::PopStyleColor();
+        }
+    }
+    // Follow the newest line unless the user scrolled up.
+    if (ImGui::GetScrollY() >= ImGui::GetScrollMaxY()) {
+        ImGui::SetScrollHereY(1.0f);
+    }
+    ImGui::EndChild();
+}
+
 void App::draw_inspect()
 {
     if (!pick_ || results_.empty()) {
@@ -477,6 +503,7 @@ void App::draw_panel()
         ImGui::SameLine();
         ImGui::Text("az %.0f el %.0f zoom %.2f", orbit_.azimuth, orbit_.elevation, orbit_.zoom);
     }
+    draw_log();
     if (ImGui::CollapsingHeader("Files")) {
         ImGui::InputText("##session", &session_path_);
         ImGui::SameLine();

@@ -34,6 +34,8 @@
 #include "meshdiff/render/image.h"
 #include "meshdiff/render/renderer.h"
 #include "meshdiff/spatial.h"
+#include "app_log.h"
+#include "meshdiff/log.h"
 #include "numbers_model.h"
 #include "session.h"
 #include "meshdiff/engine/simplify.h"
@@ -116,7 +118,7 @@ struct PickInfo
 class App
 {
 public:
-    App(const AppOptions& o, GLFWwindow* window);
+    App(const AppOptions& o, GLFWwindow* window, const app::AppLog* log = nullptr);
     void frame();
     bool done() const { return done_; }
     //! A scripted run (`--screenshot`) that showed an error: run_app returns 1.
@@ -154,6 +156,7 @@ private:
     bool draw_editor(ParamEditor& editor);
     void draw_color_bar();
     void draw_inspect();
+    void draw_log();
     void save_views(const std::string& dir);
     //! The three view PNGs into `dir` (made if missing). \throw IOError
     void write_views(const std::string& dir);
@@ -170,6 +173,7 @@ private:
 
     GLFWwindow* window_;
     AppOptions options_;
+    const app::AppLog* log_;  //!< its last lines make the Log panel; null: no panel
     Registry reg_;
     std::map<std::string, ParamEditor> editors_;  //!< every metric, mapping and simplifier
     std::map<std::string, bool> metric_on_;

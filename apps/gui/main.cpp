@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "app.h"
+#include "app_log.h"
 #include "meshdiff/errors.h"
 #include "meshdiff/output_files.h"
 #include "meshdiff/render/renderer.h"
@@ -38,6 +39,9 @@ constexpr const char* usage = R"(usage: meshdiff-gui [BASE [OTHER]] [options]
   --cancel-after S       press Cancel S seconds into the first computation
   --screenshot OUT.png   write the window after --frames N idle frames and exit
   --frames N             frames to draw after the last computation ends
+  -v, --verbose          log at debug level (plugin loading, timings); the Log panel shows it
+  --log-level L          trace, debug, info, warn (default) or error; MESHDIFF_LOG=L too
+  --log-file FILE        append the log to FILE, timestamped, at the level but at least info
 )";
 
 std::vector<std::string> split(const std::string& s)
@@ -136,6 +140,12 @@ int main(int argc, char** argv)
             }
             o.inspect_x = x;
             o.inspect_y = y;
+        } else if (a == "--log-level") {
+            o.log_level = value();
+        } else if (a == "--log-file") {
+            o.log_file = value();
+        } else if (a == "-v" || a == "--verbose") {
+            o.verbose = true;
         } else if (a == "--plugin-dir") {
             o.plugin_dirs.push_back(value());
         } else if (a == "--screenshot") {
@@ -182,6 +192,10 @@ int main(int argc, char** argv)
         if (!o.shading.empty()) {
             (void)meshdiff::render::parse_shading(o.shading);
         }
+        meshdiff::app::AppLogOptions lo;
+        lo.level = o.log_level;
+        lo.verbose = o.verbose;
+        (void)meshdiff::app::requested_level(lo);
         std::vector<meshdiff::InputSource> inputs;
         for (const auto& [role, path] : {std::pair{"BASE", &o.base}, std::pair{"OTHER", &o.other},
                                          std::pair{"--session", &o.session}}) {
@@ -193,7 +207,7 @@ int main(int argc, char** argv)
         for (const auto& [option, path] :
              {std::pair{"--report", &o.report}, std::pair{"--csv", &o.csv},
               std::pair{"--fields", &o.fields}, std::pair{"--save-session", &o.save_session},
-              std::pair{"--screenshot", &o.screenshot}}) {
+              std::pair{"--screenshot", &o.screenshot}, std::pair{"--log-file", &o.log_file}}) {
             if (!path->empty()) {
                 outputs.push_back({option, *path});
             }

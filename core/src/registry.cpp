@@ -11,6 +11,7 @@
 
 #include <boost/dll/shared_library.hpp>
 
+#include "meshdiff/log.h"
 #include "plugin_preflight.h"
 
 namespace meshdiff {
@@ -143,6 +144,7 @@ void Registry::load_default_folders(const std::vector<fs::path>& extra,
                                     const std::vector<ComponentKind>& kinds)
 {
     for (const auto& f : plugin_folders(extra)) {
+        log_message(LogLevel::Debug, "plugin folder " + f.path.string() + " (" + f.source + ")");
         load_directory(f.path, kinds, f.source);
     }
 }
@@ -293,6 +295,7 @@ void Registry::add_builtin(RegisterFunction* fn, const std::string& origin)
 void Registry::add_entries(const std::vector<Registrar::Entry>& entries, const std::string& origin,
                            const std::string& source)
 {
+    std::string added;
     for (const auto& e : entries) {
         try {
             validate_info(e.info);
@@ -317,6 +320,12 @@ void Registry::add_entries(const std::vector<Registrar::Entry>& entries, const s
         slot->origin = origin;
         slot->source = source;
         slots_.push_back(std::move(slot));
+        added += (added.empty() ? "" : ", ") + e.info.id;
+    }
+    if (log_enabled(LogLevel::Debug)) {
+        log_message(LogLevel::Debug, "plugin " + origin + ": " +
+                                         (added.empty() ? std::string("nothing registered")
+                                                        : "registered " + added));
     }
 }
 

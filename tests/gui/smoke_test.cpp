@@ -209,6 +209,9 @@ TEST(GuiScript, BadOptionsAndOutputsStopBeforeAWindowOpens)
     EXPECT_NE(r.out.find("layout 'sidebyside'"), std::string::npos) << r.out;
     r = gui("gen:sphere gen:torus --shading glossy");
     EXPECT_EQ(r.rc, 2) << r.out;
+    r = gui("gen:sphere gen:torus --log-level loud");
+    EXPECT_EQ(r.rc, 2) << r.out;
+    EXPECT_NE(r.out.find("log level 'loud'"), std::string::npos) << r.out;
     const std::string base = (dir / "c.off").string();
     write_file_atomic(base, "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
     r = gui("'" + base + "' gen:sphere --report '" + base + "'");
