@@ -15,6 +15,8 @@ start)
   # Daemons of an earlier test cluster that was never stopped (a killed test) hold the ports.
   pkill -f 'slurm(ctld|d) .*-f /tmp/md(slurm|bench)' 2>/dev/null && sleep 1 || true
   mkdir -p "$dir/state" "$dir/spool" "$dir/log" "$dir/munge"
+  # munged runs as the munge user and must reach its log in DIR (mkdtemp made DIR 0700).
+  chmod 0755 "$dir"
   # munge: a key owned by the munge user, mode 0400; the daemon's socket and pid in DIR.
   if [ ! -s /etc/munge/munge.key ]; then
     mkdir -p /etc/munge
