@@ -22,7 +22,7 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/plugin_templates.cpp.tmp
 configure_file(${CMAKE_CURRENT_BINARY_DIR}/plugin_templates.cpp.tmp
   ${CMAKE_CURRENT_BINARY_DIR}/plugin_templates.cpp COPYONLY)
 
-add_library(meshdiff_cli_lib STATIC cli.cpp heap_prefault.cpp cmd_plugins.cpp cmd_info.cpp
+add_library(meshdiff_cli_lib STATIC cli.cpp progress_bar.cpp heap_prefault.cpp cmd_plugins.cpp cmd_info.cpp
   cmd_compare.cpp cmd_simplify.cpp cmd_study.cpp cmd_render.cpp cmd_check_plugin.cpp
   cmd_new_plugin.cpp ${CMAKE_CURRENT_BINARY_DIR}/plugin_templates.cpp)
 target_include_directories(meshdiff_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

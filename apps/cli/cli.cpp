@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <functional>
+#include <iostream>
 #include <sstream>
 
 #include "app_log.h"
@@ -22,6 +23,7 @@
 #include "meshdiff/engine/render_picture.h"
 #include "meshdiff/version.h"
 #include "command.h"
+#include "progress_bar.h"
 
 namespace meshdiff::cli {
 
@@ -40,17 +42,12 @@ Progress make_progress(const Invocation& in)
     if (in.quiet || !isatty(STDERR_FILENO)) {
         return Progress();
     }
-    return Progress([last = std::string()](double f, std::string_view stage) mutable {
-        const std::string line = std::string(stage) + " " + std::to_string(int(f * 100)) + "%";
-        if (line != last) {
-            std::fprintf(stderr, "\r\033[Kmeshdiff: %s", line.c_str());
-            if (f >= 1) {
-                std::fprintf(stderr, "\r\033[K");
-            }
-            last = line;
-        }
-        return true;
-    });
+    const auto start = std::chrono::steady_clock::now();
+    // std::cerr: the terminal itself (run()'s `err` may be a test's stream, and then stderr is
+    // not a terminal anyway).
+    return Progress(ProgressBar(std::cerr, [start] {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }));
 }
 
 std::optional<std::pair<double, double>> view_option(const Invocation& in)

@@ -137,7 +137,7 @@ int run_compare_command(Registry& reg, const Invocation& in, std::ostream& out)
             engine::write_fields_csv(sink, *r.base, r.vertex_fields);
         });
     }
-    const std::size_t pictures = images ? engine::write_images(reg, r, is).size() : 0;
+    const std::size_t pictures = images ? engine::write_images(reg, r, is, progress).size() : 0;
     if (fields) {
         // Last, since it takes the fields over instead of copying them once more.
         TriangleMesh m = *r.base;
@@ -150,6 +150,7 @@ int run_compare_command(Registry& reg, const Invocation& in, std::ostream& out)
         save_mesh(reg, m, *fields, in.overrides);
     }
     batch.commit();
+    progress.report(1.0, "");  // the bar's line is cleared before the summary
     if (!in.quiet && !to_stdout) {
         out << "base:  " << s.base << " (" << r.report.base.vertices << " vertices, "
             << r.report.base.faces << " faces)\n"

@@ -27,9 +27,12 @@ Command info_command()
                 },
             .run =
                 [](Registry& reg, const Invocation& in, std::ostream& out) {
+                    Progress progress = make_progress(in);
                     const TriangleMesh mesh =
-                        load_mesh(reg, in.args[0], in.overrides, Progress::none(), in.threads);
-                    const auto s = engine::mesh_summary(reg, mesh, in.args[0]);
+                        load_mesh(reg, in.args[0], in.overrides, progress, in.threads);
+                    const auto s = engine::mesh_summary(reg, mesh, in.args[0], true, nullptr,
+                                                        "base", progress);
+                    progress.report(1.0, "");
                     out << (in.vm["json"].as<bool>() ? engine::to_json(s).dump(2) + "\n"
                                                      : engine::format_summary(s));
                     return 0;

@@ -62,6 +62,7 @@ int run_simplify_command(Registry& reg, const Invocation& in, std::ostream& out)
         write_file_atomic(*report, run.summary.dump(2) + "\n");
     }
     batch.commit();
+    progress.report(1.0, "");  // the bar's line is cleared before the summary
     if (report == "-") {
         return 0;  // standard output holds the JSON alone
     }

@@ -147,6 +147,13 @@ std::span<const ClosestPoint> Comparison::pairs(NormalCheck check, Progress& pro
     Side& s = shared_->sides[flipped_ ? 1 : 0];
     return s.pairs[check == NormalCheck::Count ? 0 : 1].get([&] {
         std::vector<ClosestPoint, UninitializedAllocator<ClosestPoint>> out(base_->n_vertices());
+        // The index build reports nothing itself (seconds at 50M triangles): named here, so a
+        // progress display shows what runs.
+        const std::string stage =
+            "spatial index of " + std::to_string(other_->n_faces()) + " triangles";
+        progress.check(0.0, stage);
+        (void)other_index();
+        progress.check(1.0, stage);
         // Only Reject reads the normals: Count must not pay for them.
         if (check == NormalCheck::Count) {
             other_index().closest_all(base_->positions, out, threads_, progress);

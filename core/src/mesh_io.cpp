@@ -498,6 +498,11 @@ TriangleMesh load_mesh(Registry& registry, std::string_view path_or_uri,
 {
     const std::string source(path_or_uri);
     const ComponentInfo& info = registry.reader_for(source);
+    // The reader's stages nest inside this one (the inflating and the index checks report
+    // nothing of their own).
+    const std::string stage =
+        "loading " + (is_uri(source) ? source : fs::path(source).filename().string());
+    progress.check(0.0, stage);
     std::string bytes;
     const bool uri = is_uri(source) && !info.schemes.empty();
     const ParamSet params = reader_params(info, source, overrides, uri);
@@ -532,6 +537,7 @@ TriangleMesh load_mesh(Registry& registry, std::string_view path_or_uri,
         }
     });
     check_mesh(mesh, source);
+    progress.check(1.0, stage);
     return mesh;
 }
 

@@ -125,6 +125,10 @@ void run_metrics(Registry& reg, const Comparison& cmp, const std::vector<Planned
         const ComponentInfo& info = *plan[i].info;
         const auto t0 = std::chrono::steady_clock::now();
         MetricResult& r = results[i];
+        // The metric's own stages nest inside this one; a progress display shows it whenever
+        // none of them is running.
+        const std::string stage = (reverse ? "reverse: " : "") + info.display_name;
+        progress.check(0.0, stage);
         r = Registry::invoke(
             info, [&] { return reg.metric(info).compute(cmp, plan[i].params, progress); });
         seconds[i] = seconds_since(t0);
@@ -182,6 +186,7 @@ void run_metrics(Registry& reg, const Comparison& cmp, const std::vector<Planned
         }
         m.scalars = r.scalars;
         m.warnings = std::move(r.warnings);
+        progress.check(1.0, stage);  // with its statistics, which take a while at 50M
     }
     for (std::size_t i = 0; i < plan.size(); ++i) {
         report.timings.emplace_back((reverse ? "reverse." : "") + reports[i].key, seconds[i]);

@@ -195,8 +195,12 @@ void write_png(const fs::path& p, const Image& img, std::vector<fs::path>& writt
 
 }  // namespace
 
-std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const ImageSettings& s)
+std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const ImageSettings& s,
+                                   Progress& progress)
 {
+    // One step per field and one for the shared pictures (side by side, overlay, animation).
+    const double steps = static_cast<double>(r.vertex_fields.size() + 1);
+    progress.check(0.0, "figures");
     const Font& font = Font::default_font();
     if (s.panel_width < 16 || s.panel_height < 16) {
         throw ParamError("--size: a picture needs at least 16x16 pixels");
@@ -229,7 +233,9 @@ std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const 
         labelled(font, view({&other}, camera), faces_label("OTHER", other_name, r.other), px);
 
     const std::vector<double> weights = vertex_areas(*r.base);
+    double done = 0;
     for (const ScalarField& field : r.vertex_fields) {
+        progress.check(done++ / steps, "figures");
         const Stats stats =
             summarize(field.values, weights, r.report.settings.overflow_threshold, s.bins);
         const ComponentInfo& info = choose_mapping(reg, s.mapping, field.kind);
@@ -392,6 +398,7 @@ std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const 
             }
         }
     }
+    progress.check(1.0, "figures");
     return written;
 }
 

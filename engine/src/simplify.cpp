@@ -115,6 +115,9 @@ SimplifyRun run_simplify(Registry& registry, const TriangleMesh& input, std::str
     const Simplifier& simplifier = registry.simplifier(info);
     SimplifyRun run;
     const auto start = std::chrono::steady_clock::now();
+    // The simplifier's own stages nest inside this one.
+    const std::string stage = "simplifying with " + info.display_name;
+    progress.check(0.0, stage);
     run.result = Registry::invoke(info, [&] {
         check_target_supported(simplifier.target_support(params), t);
         SimplifyResult r = simplifier.simplify(input, t, params, progress);
@@ -127,6 +130,7 @@ SimplifyRun run_simplify(Registry& registry, const TriangleMesh& input, std::str
         return r;
     });
     run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    progress.check(1.0, stage);
 
     const SimplifyResult& r = run.result;
     json s;

@@ -89,7 +89,8 @@ std::string format_value(const std::optional<double>& v, const char* format)
 }
 
 MeshSummary mesh_summary(Registry& reg, const TriangleMesh& mesh, const std::string& path,
-                         bool full, const KnownScalars* known, const std::string& side)
+                         bool full, const KnownScalars* known, const std::string& side,
+                         Progress& progress)
 {
     MeshSummary s;
     s.path = path;
@@ -118,11 +119,13 @@ MeshSummary mesh_summary(Registry& reg, const TriangleMesh& mesh, const std::str
             scalars = side_scalars(known->at(info->id), side);
         } else {
             const Comparison cmp(mesh, mesh);
+            const std::string stage = "summary: " + info->display_name;
+            progress.check(0.0, stage);
             scalars = side_scalars(
-                Registry::invoke(*info,
-                                 [&] { return metric.compute(cmp, params, Progress::none()); })
+                Registry::invoke(*info, [&] { return metric.compute(cmp, params, progress); })
                     .scalars,
                 "base");
+            progress.check(1.0, stage);
         }
         for (const SummaryEntry& e : declared.mesh_summary) {
             for (const auto& [k, v] : scalars) {

@@ -38,8 +38,10 @@ struct ImageSettings
 //! that mapping is loaded.
 //! \return the files written, in that order.
 //! \throw IOError, InvalidInputError, ParamError, Error (no such mapping), GraphicsError.
+//! `progress` gets one report per field ("figures", i of n) and can cancel between fields.
 std::vector<std::filesystem::path> write_images(Registry& registry, const CompareOutput& result,
-                                                const ImageSettings& settings);
+                                                const ImageSettings& settings,
+                                                Progress& progress = Progress::none());
 
 //! The mapping for a field: `requested` when not empty, else rainbow or (signed) coolwarm.
 //! \throw Error naming the known mappings when there is no such one.

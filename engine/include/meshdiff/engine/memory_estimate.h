@@ -38,9 +38,8 @@ inline constexpr double mesh_bytes_per_face = 24;
 
 //! \brief A compare of BASE against OTHER with `metric_ids` (ids as the registry knows them):
 //! each mesh as BASE and, for both directions, as OTHER too; the largest metric working set on
-//! the larger BASE (metrics run one after another). Errs on the high side: measured peaks are 3-21 %
-//! below it (2M, 8M and 50M triangles).
-//! \throw Error for an unknown metric id.
+//! the larger BASE (metrics run one after another). Errs on the high side: measured peaks are 3-21
+//! % below it (2M, 8M and 50M triangles). \throw Error for an unknown metric id.
 MemoryEstimate estimate_compare(Registry& registry, const MeshCounts& base, const MeshCounts& other,
                                 const std::vector<std::string>& metric_ids, bool both_directions,
                                 bool keep_fields);

@@ -23,10 +23,11 @@ using KnownScalars = std::map<std::string, std::vector<std::pair<std::string, do
 //! has them and otherwise by running the metric on the mesh against itself. With `full`
 //! false only the core part is filled. `side` ("base" or "other") says which of the run's two
 //! meshes this is, and so which of a known metric's scalars ("base.X" / "X.base") belong to it.
+//! Each metric it runs is a stage of `progress` ("summary: Topology").
 //! \throw what the metrics throw, tagged with their id.
 MeshSummary mesh_summary(Registry& registry, const TriangleMesh& mesh, const std::string& path,
                          bool full = true, const KnownScalars* known = nullptr,
-                         const std::string& side = "base");
+                         const std::string& side = "base", Progress& progress = Progress::none());
 
 //! Human-readable form of a summary, one "key: value" per line.
 std::string format_summary(const MeshSummary& summary);
