@@ -417,6 +417,23 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     } catch (const Cancelled&) {
         err << "meshdiff: cancelled\n";
         return Failure;
+    } catch (const fs::filesystem_error& e) {
+        // "filesystem error: cannot create directories: No such file or directory [/proc/x]"
+        // as "/proc/x: cannot create directories: No such file or directory".
+        std::string what = e.what();
+        const std::string prefix = "filesystem error: ";
+        if (what.rfind(prefix, 0) == 0) {
+            what = what.substr(prefix.size());
+        }
+        if (const auto bracket = what.find(" ["); bracket != std::string::npos) {
+            what = what.substr(0, bracket);
+        }
+        const std::string path = e.path1().empty() ? "" : e.path1().string() + ": ";
+        err << "meshdiff: error: " << escape_control(path + what) << "\n";
+        if (app_log) {
+            app_log->to_file(LogLevel::Error, escape_control(path + what));
+        }
+        return Failure;
     } catch (const std::bad_alloc&) {
         // Loading names the file and stage itself; this is the rest of the run.
         err << "meshdiff: error: " << name << ": out of memory\n";

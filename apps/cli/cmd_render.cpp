@@ -4,6 +4,7 @@
 
 #include "meshdiff/engine/render_picture.h"
 #include "command.h"
+#include "meshdiff/render/image.h"
 
 namespace meshdiff::cli {
 
@@ -19,7 +20,8 @@ Command render_command()
             .args_text = "one MESH",
             .add_options =
                 [](po::options_description& d) {
-                    d.add_options()("output,o", po::value<std::string>(), "the PNG to write")(
+                    d.add_options()("output,o", po::value<std::string>(),
+                                    "the picture to write: .png, or .jpg/.jpeg (JPEG, quality 92)")(
                         "field", po::value<std::string>(), "the per-vertex field to show")(
                         "from", po::value<std::string>(),
                         "the file holding --field (a compare --fields PLY)");
@@ -56,6 +58,10 @@ Command render_command()
                         inputs.push_back({"--from", s.from});
                     }
                     check_output_paths(inputs, {{"-o", *output}});
+                    if (!render::Image::writable_extension(*output)) {
+                        throw UsageError("-o " + *output +
+                                         ": a picture is written as .png, .jpg or .jpeg");
+                    }
                     s.output = *output;
                     engine::run_render(reg, s);
                     if (!in.quiet) {

@@ -182,7 +182,7 @@ void run_render(Registry& reg, const RenderSettings& s)
     if (s.output.empty()) {
         throw ParamError("render needs -o OUT.png");
     }
-    render_picture(reg, s).write_png(s.output);
+    render_picture(reg, s).write(s.output);
 }
 
 }  // namespace meshdiff::engine

@@ -29,49 +29,113 @@ std::vector<std::pair<std::string, double>> side_scalars(
     return out;
 }
 
-std::string stats_line(const std::string& label, const Stats& s)
+//! The unit as the console shows it: lengths in mesh units, counts as counts.
+std::string unit_text(const std::string& unit, bool integer)
 {
-    // A Stats over no values has no numbers (DESIGN §3): "–", never 0.
-    auto number = [&](double v) { return format_value(s.count ? v : NAN, "%.6g"); };
-    std::string out = label + ": mean " + number(s.mean) + "  rms " + number(s.rms) + "  max " +
-                      number(s.max) + "  p95 " + number(s.p95) + "  (n " + std::to_string(s.count);
+    if (unit.empty()) {
+        return integer ? "count" : "no unit";
+    }
+    std::string u = unit;
+    for (std::size_t at = u.find("length"); at != std::string::npos; at = u.find("length", at)) {
+        u.replace(at, 6, "units");
+    }
+    return u;
+}
+
+//! "0.00411815 (1.63%)": a length also as a percentage of BASE's diagonal (Metro's and
+//! MeshLab's habit); other values alone.
+std::string value_text(double v, bool length, double diagonal)
+{
+    if (!std::isfinite(v)) {
+        return "–";
+    }
+    std::string out = v == std::rint(v) && std::fabs(v) < 1e15
+                          ? std::to_string(static_cast<long long>(v))
+                          : format_value(v, "%.6g");
+    if (length && diagonal > 0) {
+        out += " (" + format_value(100 * v / diagonal, "%.3g") + "%)";
+    }
+    return out;
+}
+
+//! One printed row: the label, its value text (a Stats line or one number) and its unit.
+struct Row
+{
+    std::string label, text, unit;
+};
+
+const char* const stat_names[] = {"mean", "rms", "max", "p95"};
+
+double stat_of(const Stats& s, int k)
+{
+    if (s.count == 0) {
+        return NAN;  // a Stats over no values has no numbers (DESIGN §3): "–", never 0
+    }
+    return k == 0 ? s.mean : k == 1 ? s.rms : k == 2 ? s.max : s.p95;
+}
+
+std::string counts_text(const Stats& s)
+{
+    std::string out = "n " + std::to_string(s.count);
     if (s.overflow > 0) {
         out += ", overflow " + std::to_string(s.overflow);
     }
     if (s.nonfinite > 0) {
         out += ", undefined " + std::to_string(s.nonfinite);
     }
-    return out + ")\n";
+    return out;
 }
 
-std::string scalar_text(double v)
+//! The declared lines of one metric (or, for a metric that declares none, every Stats and
+//! scalar it reported, without units). Stats rows come whole (`split` false) or one per
+//! statistic, for the two-direction table.
+std::vector<Row> metric_rows(const MetricReport& m, double diagonal, bool split)
 {
-    if (!std::isfinite(v)) {
-        return "n/a";
-    }
-    if (v == std::rint(v) && std::fabs(v) < 1e15) {
-        return std::to_string(static_cast<long long>(v));
-    }
-    return format_value(v, "%.6g");
-}
-
-void format_metric(const MetricReport& m, const std::string& prefix, std::string& out)
-{
-    const std::string head = prefix + m.key + ".";
-    if (m.declared.summary.empty()) {
-        for (const auto& [key, s] : m.stats) {
-            out += stats_line(head + key, s);
+    std::vector<MetricColumn> columns = m.declared.summary;
+    const bool declared = !columns.empty();
+    if (!declared) {
+        for (const auto& [key, st] : m.stats) {
+            columns.push_back({key, key, "?"});
         }
         for (const auto& [path, v] : m.scalars) {
-            out += head + path + ": " + scalar_text(v) + "\n";
+            columns.push_back({path, path, "?"});
         }
-        return;
     }
-    for (const MetricColumn& c : m.declared.summary) {
-        if (const Stats* stats = m.find_stats(c.path)) {
-            out += stats_line(head + c.path, *stats);
-        } else if (const auto v = m.value(c.path)) {
-            out += head + c.path + ": " + scalar_text(*v) + "\n";
+    std::vector<Row> rows;
+    const std::string head = m.key + ".";
+    for (const MetricColumn& c : columns) {
+        const bool length = c.unit == "length";
+        if (const Stats* st = m.find_stats(c.path)) {
+            const std::string unit = c.unit == "?" ? "unit not declared" : unit_text(c.unit, false);
+            if (split) {
+                for (int k = 0; k < 4; ++k) {
+                    rows.push_back({head + c.path + " " + stat_names[k],
+                                    value_text(stat_of(*st, k), length, diagonal), unit});
+                }
+                continue;
+            }
+            std::string text;
+            for (int k = 0; k < 4; ++k) {
+                text += std::string(k ? "  " : "") + stat_names[k] + " " +
+                        value_text(stat_of(*st, k), length, diagonal);
+            }
+            rows.push_back({head + c.path, text + "  (" + counts_text(*st) + ")", unit});
+        } else if (const auto v = m.value(c.path); v || m.reports(c.path)) {
+            const double x = v ? *v : NAN;
+            const bool integer = std::isfinite(x) && x == std::rint(x);
+            rows.push_back({head + c.path, value_text(x, length, diagonal),
+                            c.unit == "?" ? "unit not declared" : unit_text(c.unit, integer)});
+        }
+    }
+    return rows;
+}
+
+void append_warnings(const std::vector<MetricReport>& reports, const std::string& prefix,
+                     std::string& out)
+{
+    for (const MetricReport& m : reports) {
+        for (const std::string& w : m.warnings) {
+            out += "warning: " + prefix + m.key + ": " + w + "\n";
         }
     }
 }
@@ -181,13 +245,69 @@ std::string format_summary(const MeshSummary& s)
 
 std::string format_report(const Report& r)
 {
+    const double diagonal = r.base.box.diagonal();
     std::string out;
+    if (std::isfinite(diagonal) && diagonal > 0) {
+        out += "BASE's bounding-box diagonal: " + format_value(diagonal, "%.6g") +
+               " units (a length's % is of it)\n";
+    }
+    if (r.reverse.empty()) {
+        for (const MetricReport& m : r.metrics) {
+            for (const Row& row : metric_rows(m, diagonal, false)) {
+                out += row.label + ": " + row.text + "  [" + row.unit + "]\n";
+            }
+        }
+        append_warnings(r.metrics, "", out);
+        return out;
+    }
+    // Both directions: one row per number, BASE -> OTHER beside OTHER -> BASE (the metric run
+    // with OTHER as its base, under "reverse" in the report).
+    std::vector<Row> forward, backward;
     for (const MetricReport& m : r.metrics) {
-        format_metric(m, "", out);
+        for (Row& row : metric_rows(m, diagonal, true)) {
+            forward.push_back(std::move(row));
+        }
     }
     for (const MetricReport& m : r.reverse) {
-        format_metric(m, "reverse.", out);
+        for (Row& row : metric_rows(m, diagonal, true)) {
+            backward.push_back(std::move(row));
+        }
     }
+    struct Line
+    {
+        std::string label, a, b, unit;
+    };
+    std::vector<Line> lines;
+    for (const Row& f : forward) {
+        lines.push_back({f.label, f.text, "", f.unit});
+    }
+    for (const Row& b : backward) {
+        auto it = std::find_if(lines.begin(), lines.end(),
+                               [&](const Line& l) { return l.label == b.label; });
+        if (it == lines.end()) {
+            lines.push_back({b.label, "", b.text, b.unit});
+        } else {
+            it->b = b.text;
+        }
+    }
+    std::size_t w0 = 0, w1 = std::string("BASE -> OTHER").size(), w2 = w1;
+    for (const Line& l : lines) {
+        w0 = std::max(w0, l.label.size());
+        w1 = std::max(w1, l.a.size());
+        w2 = std::max(w2, l.b.size());
+    }
+    auto pad = [](const std::string& t, std::size_t w) {
+        return t + std::string(w > t.size() ? w - t.size() : 0, ' ');
+    };
+    std::string table = pad("", w0) + "  " + pad("BASE -> OTHER", w1) + "  " +
+                        pad("OTHER -> BASE", w2) + "  unit\n";
+    for (const Line& l : lines) {
+        table += pad(l.label, w0) + "  " + pad(l.a.empty() ? "–" : l.a, w1) + "  " +
+                 pad(l.b.empty() ? "–" : l.b, w2) + "  " + l.unit + "\n";
+    }
+    out += table;
+    append_warnings(r.metrics, "", out);
+    append_warnings(r.reverse, "reverse.", out);
     return out;
 }
 

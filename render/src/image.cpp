@@ -2,6 +2,7 @@
 #include "meshdiff/render/image.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 
 #include <stb/stb_image.h>
@@ -167,6 +168,59 @@ Image Image::decode(std::string_view bytes, std::string_view source)
 void Image::write_png(const std::filesystem::path& path) const
 {
     write_file_atomic(path, encode_png());
+}
+
+std::string Image::encode_jpeg(int quality) const
+{
+    if (empty()) {
+        throw IOError("cannot encode an empty image as JPEG");
+    }
+    // Composited over white: JPEG has no alpha, and stb would drop it as black.
+    std::vector<std::uint8_t> rgb(pixels_.size() * 3);
+    for (std::size_t i = 0; i < pixels_.size(); ++i) {
+        const Rgba8 p = pixels_[i];
+        const int a = p.a;
+        rgb[3 * i + 0] = static_cast<std::uint8_t>((p.r * a + 255 * (255 - a) + 127) / 255);
+        rgb[3 * i + 1] = static_cast<std::uint8_t>((p.g * a + 255 * (255 - a) + 127) / 255);
+        rgb[3 * i + 2] = static_cast<std::uint8_t>((p.b * a + 255 * (255 - a) + 127) / 255);
+    }
+    std::string out;
+    if (!stbi_write_jpg_to_func(append_bytes, &out, width_, height_, 3, rgb.data(),
+                                std::clamp(quality, 1, 100))) {
+        throw IOError("JPEG encoding failed");
+    }
+    return out;
+}
+
+namespace {
+
+std::string lower_extension(const std::filesystem::path& path)
+{
+    std::string ext = path.extension().string();
+    for (auto& c : ext) {
+        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    }
+    return ext;
+}
+
+}  // namespace
+
+bool Image::writable_extension(const std::filesystem::path& path)
+{
+    const std::string ext = lower_extension(path);
+    return ext == ".png" || ext == ".jpg" || ext == ".jpeg";
+}
+
+void Image::write(const std::filesystem::path& path) const
+{
+    const std::string ext = lower_extension(path);
+    if (ext == ".png") {
+        write_png(path);
+    } else if (ext == ".jpg" || ext == ".jpeg") {
+        write_file_atomic(path, encode_jpeg());
+    } else {
+        throw ParamError(path.string() + ": a picture is written as .png, .jpg or .jpeg");
+    }
 }
 
 }  // namespace meshdiff::render

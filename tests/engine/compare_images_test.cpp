@@ -245,6 +245,35 @@ TEST(RenderCommand, BadOptionsAreUsageErrors)
     EXPECT_EQ(test::run_cli({"render", "gen:cube"}).status, 2);  // no -o
 }
 
+TEST(RenderCommand, JpegIsJpegAndOtherExtensionsAreRefused)
+{
+    const fs::path dir = test::temp_dir();
+    const std::string png = (dir / "t.png").string(), jpg = (dir / "t.JPG").string();
+    ASSERT_EQ(test::run_cli({"render", "gen:torus", "-o", png, "--size", "160x120"}).status, 0);
+    const auto r = test::run_cli({"render", "gen:torus", "-o", jpg, "--size", "160x120"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::string bytes = test::read_bytes(jpg);
+    ASSERT_GE(bytes.size(), 3u);
+    EXPECT_EQ(static_cast<unsigned char>(bytes[0]), 0xFF);  // JPEG's SOI marker, not PNG's
+    EXPECT_EQ(static_cast<unsigned char>(bytes[1]), 0xD8);
+    // The same picture as the PNG, within JPEG's loss.
+    const render::Image a = render::Image::decode(test::read_bytes(png), png);
+    const render::Image b = render::Image::decode(bytes, jpg);
+    ASSERT_EQ(a.width(), b.width());
+    ASSERT_EQ(a.height(), b.height());
+    double diff = 0;
+    for (int y = 0; y < a.height(); ++y) {
+        for (int x = 0; x < a.width(); ++x) {
+            diff += std::abs(int(a.at(x, y).g) - int(b.at(x, y).g));
+        }
+    }
+    EXPECT_LT(diff / (a.width() * a.height()), 6.0);
+    const auto bmp = test::run_cli({"render", "gen:torus", "-o", (dir / "t.bmp").string()});
+    EXPECT_EQ(bmp.status, 2);
+    EXPECT_NE(bmp.err.find(".png, .jpg or .jpeg"), std::string::npos) << bmp.err;
+    EXPECT_FALSE(fs::exists(dir / "t.bmp"));
+}
+
 }  // namespace
 
 TEST(FileStem, NamesThatMeetWhenSanitisedStayApart)

@@ -58,6 +58,14 @@ public:
     static Image decode(std::string_view bytes, std::string_view source);
     //! Writes the PNG atomically (core write_file_atomic). \throw IOError.
     void write_png(const std::filesystem::path& path) const;
+    //! JPEG bytes at `quality` 1..100, on white where the image is transparent (JPEG has no
+    //! alpha). \throw IOError when encoding fails.
+    std::string encode_jpeg(int quality = 92) const;
+    //! PNG for `.png`, JPEG for `.jpg`/`.jpeg` (any case), written atomically.
+    //! \throw ParamError for any other extension, IOError.
+    void write(const std::filesystem::path& path) const;
+    //! Whether write() takes this file name's extension.
+    static bool writable_extension(const std::filesystem::path& path);
 
 private:
     std::size_t index(int x, int y) const
