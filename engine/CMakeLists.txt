@@ -4,7 +4,7 @@
 # Shared, so that the CLI, the GUI, the Python module and out-of-tree tests (meshdiff/testing.h)
 # link one installed library; the renderer's objects are inside it.
 add_library(meshdiff_engine SHARED
-  src/report.cpp src/summary.cpp src/compare.cpp src/memory_estimate.cpp src/simplify.cpp src/study.cpp src/study_slurm.cpp src/study_images.cpp
+  src/report.cpp src/summary.cpp src/figure_range.cpp src/compare.cpp src/memory_estimate.cpp src/simplify.cpp src/study.cpp src/study_slurm.cpp src/study_images.cpp
   src/study_spec.cpp src/study_tables.cpp src/plot.cpp src/plot_png.cpp src/render_picture.cpp src/compare_images.cpp
   src/plugin_check.cpp src/plugin_check_metric.cpp src/plugin_check_mapping.cpp
   src/plugin_check_simplifier.cpp src/plugin_check_reader.cpp)

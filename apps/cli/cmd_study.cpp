@@ -11,6 +11,7 @@
 #include "meshdiff/limits.h"
 #include "meshdiff/mesh_io.h"
 #include "command.h"
+#include "meshdiff/engine/figure_range.h"
 
 namespace meshdiff::cli {
 
@@ -47,7 +48,29 @@ int run_study_command(Registry& reg, const Invocation& in, std::ostream& out)
     }
     check_output_paths({{"SPEC", in.args[0]}}, {{"--out", *out_dir, true}});
     const fs::path spec_path = in.args[0];
-    const engine::StudySpec spec = engine::parse_study_spec(read_file(spec_path), spec_path, reg);
+    engine::StudySpec spec = engine::parse_study_spec(read_file(spec_path), spec_path, reg);
+    // A study's parameters live in its spec (they make its cache keys); on the command line
+    // only the figures' range may change, as `--set MAPPING.range=RULE`.
+    const ComponentInfo& images_mapping = reg.find(ComponentKind::Mapping, spec.images.mapping);
+    for (const auto& [key, value] : in.overrides) {
+        if (key == images_mapping.id + ".range" ||
+            key == std::string(images_mapping.short_name()) + ".range") {
+            try {
+                (void)engine::parse_range_rule(value);
+            } catch (const ParamError& e) {
+                throw UsageError(std::string("--set ") + key + ": " + e.what());
+            }
+            spec.images.range = value;
+            spec.images.ranges.clear();
+        } else {
+            throw UsageError(
+                "--set " + key +
+                ": a study takes its parameters from its spec "
+                "(\"methods\" and \"metrics\", with their \"params\"); on the command line only " +
+                std::string(images_mapping.short_name()) +
+                ".range=RULE, the figures' colour range");
+        }
+    }
     if (status) {
         out << "study " << spec.name << " in " << *out_dir << "\n"
             << engine::format_study_status(engine::study_status(spec, *out_dir));

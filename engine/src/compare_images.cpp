@@ -13,6 +13,7 @@
 #include "meshdiff/render/font.h"
 #include "meshdiff/render/headless_context.h"
 #include "meshdiff/spatial.h"
+#include "meshdiff/engine/figure_range.h"
 
 namespace meshdiff::engine {
 
@@ -181,6 +182,57 @@ std::string range_caption(const ScalarField& f, const Stats& s, const MapRange& 
     return out;
 }
 
+//! A bitmask field (FieldKind::Flags) by category: each vertex in the colour of its most
+//! telling flag, unflagged ones light grey, one legend line per flag with its count (Okabe-Ito
+//! colours, told apart with colour blindness too).
+MappingOutput flag_colors(const ScalarField& f)
+{
+    const Rgba palette[] = {{0.00f, 0.45f, 0.70f, 1}, {0.84f, 0.37f, 0.00f, 1},
+                            {0.80f, 0.47f, 0.65f, 1}, {0.10f, 0.10f, 0.10f, 1},
+                            {0.90f, 0.62f, 0.00f, 1}, {0.00f, 0.62f, 0.45f, 1},
+                            {0.94f, 0.89f, 0.26f, 1}, {0.34f, 0.71f, 0.91f, 1}};
+    const Rgba none{0.85f, 0.85f, 0.85f, 1};
+    const std::size_t n = std::min<std::size_t>(f.categories.size(), 8);
+    // Which flag colours a vertex with several: the rarest first, so a few non-manifold
+    // vertices on a long boundary still show.
+    std::vector<std::size_t> count(n, 0);
+    std::size_t unflagged = 0;
+    for (const double v : f.values) {
+        const auto bits = std::isfinite(v) && v >= 0 ? static_cast<std::uint64_t>(v) : 0;
+        unflagged += bits == 0 ? 1 : 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            count[i] += (bits >> i) & 1u;
+        }
+    }
+    std::vector<std::size_t> order;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (count[i] > 0 && !f.categories[i].empty()) {
+            order.push_back(i);
+        }
+    }
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return count[a] < count[b]; });
+    MappingOutput out;
+    out.colors.assign(f.values.size(), none);
+    for (std::size_t k = 0; k < f.values.size(); ++k) {
+        const double v = f.values[k];
+        const auto bits = std::isfinite(v) && v >= 0 ? static_cast<std::uint64_t>(v) : 0;
+        for (const std::size_t i : order) {
+            if ((bits >> i) & 1u) {
+                out.colors[k] = palette[i];
+                break;
+            }
+        }
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!f.categories[i].empty()) {
+            out.legend.push_back({palette[i], f.categories[i] + ": " + vertices(count[i])});
+        }
+    }
+    out.legend.push_back({none, "no flag: " + vertices(unflagged)});
+    return out;
+}
+
 void write_text(const fs::path& p, const std::string& bytes, std::vector<fs::path>& written)
 {
     write_file_atomic(p, bytes);
@@ -236,13 +288,68 @@ std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const 
     double done = 0;
     for (const ScalarField& field : r.vertex_fields) {
         progress.check(done++ / steps, "figures");
+        const std::string stem = file_stem(field.name);
+        if (field.kind == FieldKind::Flags) {
+            // Categories, not a scale: one colour per flag and a legend, no colour bar and no
+            // histogram of bit values.
+            const MappingOutput flags = flag_colors(field);
+            base.set_colors(flags.colors);
+            const Image field_view =
+                labelled(font, view({&base}, camera), field.name + " on BASE (by flag)", px);
+            base.set_colors({});
+            ColorBar legend;
+            legend.title = field.name;
+            legend.legend = flags.legend;
+            const Image legend_img = draw_color_bar(font, legend, field_view.height(), scale);
+            write_png(s.dir / (stem + "_triptych.png"),
+                      compose(font, {other_plain, base_plain, field_view, legend_img},
+                              field.name + (field.label.empty() ? "" : ": " + field.label) +
+                                  "  —  OTHER " + other_name + "  vs  BASE " + base_name,
+                              {"each vertex in the colour of its rarest flag; counts in the "
+                               "legend"},
+                              px),
+                      written);
+            write_png(s.dir / (stem + "_colorbar.png"), draw_color_bar(font, legend, 480, 1.0),
+                      written);
+            write_text(s.dir / (stem + "_colorbar.svg"), color_bar_svg(font, legend, 480), written);
+            continue;
+        }
         const Stats stats =
             summarize(field.values, weights, r.report.settings.overflow_threshold, s.bins);
         const ComponentInfo& info = choose_mapping(reg, s.mapping, field.kind);
+        // The colours' range: clip:99 unless the user gave the mapping a range of its own
+        // (`--set rainbow.range=data` is the paper's dynamic scaling), so that one sliver's
+        // curvature of 1e10 no longer paints the whole triptych in the bottom colour.
+        ParamOverrides overrides = s.overrides;
+        std::optional<FigureRange> fr;
+        const bool has_range = std::any_of(info.params.begin(), info.params.end(),
+                                           [](const ParamSpec& p) { return p.key == "range"; });
+        const bool user_range = overrides.count(info.id + ".range") > 0 ||
+                                overrides.count(std::string(info.short_name()) + ".range") > 0;
+        if (has_range && !user_range) {
+            fr = pooled_range({&field.values}, parse_range_rule("clip:99"),
+                              r.report.settings.overflow_threshold);
+            if (!fr->empty) {
+                overrides[info.id + ".range"] = fixed_range_text(fr->range);
+            } else {
+                fr.reset();
+            }
+        }
         const MappingOutput mapped = apply_mapping(
-            reg, info, s.overrides, {.mesh = *r.base, .field = field, .other = &r.other});
-        const ColorBar bar = field_color_bar(field, mapped, stats);
-        const std::string stem = file_stem(field.name);
+            reg, info, overrides, {.mesh = *r.base, .field = field, .other = &r.other});
+        ColorBar bar = field_color_bar(field, mapped, stats);
+        if (fr) {
+            bar.clipped_high = fr->above;
+            bar.clipped_low = fr->below;
+            if (fr->above > 0) {
+                bar.notes.push_back(vertices(fr->above) + " above " + format_number(fr->range.hi) +
+                                    " (top cap)");
+            }
+            if (fr->below > 0) {
+                bar.notes.push_back(vertices(fr->below) + " below " + format_number(fr->range.lo) +
+                                    " (bottom cap)");
+            }
+        }
 
         base.set_colors(mapped.colors);
         base.set_offset(mapped.mesh_offset);
@@ -261,6 +368,8 @@ std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const 
         const std::string title = field.name + (field.label.empty() ? "" : ": " + field.label) +
                                   "  —  OTHER " + other_name + "  vs  BASE " + base_name;
         std::vector<std::string> captions = {range_caption(field, stats, mapped.range)};
+        captions.push_back(fr ? "range: " + describe_range(*fr)
+                              : "range: as the mapping's own `range` parameter sets it");
         write_png(
             s.dir / (stem + "_triptych.png"),
             compose(font, {other_plain, base_plain, field_view, bar_img}, title, captions, px),

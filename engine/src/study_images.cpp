@@ -15,6 +15,7 @@
 #include "meshdiff/render/renderer.h"
 #include "meshdiff/stats.h"
 #include "meshdiff/engine/compare_images.h"
+#include "meshdiff/engine/figure_range.h"
 #include "meshdiff/engine/plot.h"
 
 namespace meshdiff::engine {
@@ -23,10 +24,17 @@ namespace fs = std::filesystem;
 
 namespace {
 
-//! The values a colour range may span: finite and not overflowed (DESIGN §3).
-bool in_range(double v, double max)
+//! " [unit]" for a figure of metric `metric_key`: the unit its summary line declares (the
+//! fields read back from the cache carry none), as compare's bars show it.
+std::string unit_suffix(const Report& report, const std::string& metric_key)
 {
-    return std::isfinite(v) && std::abs(v) <= max;
+    for (const MetricReport& m : report.metrics) {
+        if (m.key == metric_key && !m.declared.summary.empty() &&
+            !m.declared.summary.front().unit.empty()) {
+            return " [" + m.declared.summary.front().unit + "]";
+        }
+    }
+    return "";
 }
 
 }  // namespace
@@ -81,7 +89,7 @@ std::vector<StudyFigure> write_study_images(Registry& reg, const StudySpec& spec
         // The difference images of the paper, as the metrics declare them (distances and the
         // curvature differences: the curvature of the reference alone is the same for every
         // method), in report order, where every method's reference copy has the field.
-        std::vector<std::string> names;
+        std::vector<std::pair<std::string, std::string>> names;  // field, its metric's key
         for (const MetricReport& m : g.rows[0]->report.metrics) {
             for (const std::string& name : m.declared.figures) {
                 const bool everywhere =
@@ -89,42 +97,36 @@ std::vector<StudyFigure> write_study_images(Registry& reg, const StudySpec& spec
                         return std::any_of(f.vertex_fields.begin(), f.vertex_fields.end(),
                                            [&](const NamedField& x) { return x.name == name; });
                     });
-                if (everywhere && std::find(names.begin(), names.end(), name) == names.end()) {
-                    names.push_back(name);
+                const bool seen = std::any_of(names.begin(), names.end(),
+                                              [&](const auto& n) { return n.first == name; });
+                if (everywhere && !seen) {
+                    names.emplace_back(name, m.key);
                 }
             }
         }
-        for (const std::string& name : names) {
-            // One range for every method of the group: the pictures compare (USERS.md 5).
-            double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-            std::size_t overflow = 0;
+        for (const auto& [name, metric_key] : names) {
+            // One range for every method of the group: the pictures compare (USERS.md 5). The
+            // rule: the field's own, its metric's, else the study's (default clip:99, so that
+            // one sliver's curvature no longer paints every method blue).
+            const auto own = spec.images.ranges.find(name);
+            const auto metric_rule = spec.images.ranges.find(metric_key);
+            const RangeRule rule =
+                parse_range_rule(own != spec.images.ranges.end()           ? own->second
+                                 : metric_rule != spec.images.ranges.end() ? metric_rule->second
+                                                                           : spec.images.range);
             std::vector<const std::vector<double>*> values;
             for (const auto& m : fields) {
                 const auto it = std::find_if(m.vertex_fields.begin(), m.vertex_fields.end(),
                                              [&](const NamedField& x) { return x.name == name; });
                 values.push_back(&it->values);
-                for (double v : it->values) {
-                    if (in_range(v, spec.overflow_threshold)) {
-                        lo = std::min(lo, v);
-                        hi = std::max(hi, v);
-                    } else {
-                        ++overflow;
-                    }
-                }
             }
-            if (!(lo <= hi))
+            const FigureRange fr = pooled_range(values, rule, spec.overflow_threshold);
+            if (fr.empty)
                 continue;  // no finite value anywhere: nothing to colour
-            const bool is_signed = lo < 0;
-            if (is_signed) {
-                const double m = std::max(-lo, hi);
-                lo = -m;
-                hi = m;
-            }
-            if (hi == lo)
-                hi = lo + 1;
-            char range_text[96];
-            std::snprintf(range_text, sizeof range_text, "fixed:%.17g,%.17g", lo, hi);
-            ParamOverrides overrides = {{mapping_info.id + ".range", range_text}};
+            const bool is_signed = fr.is_signed;
+            const double lo = fr.range.lo, hi = fr.range.hi;
+            const std::size_t overflow = fr.left_out;
+            ParamOverrides overrides = {{mapping_info.id + ".range", fixed_range_text(fr.range)}};
             const ParamSet params = Registry::params_for(mapping_info, overrides);
 
             std::vector<render::Image> panels;
@@ -154,17 +156,32 @@ std::vector<StudyFigure> write_study_images(Registry& reg, const StudySpec& spec
                 figures.push_back({g.dataset, g.level, name, g.rows[i]->method, hist_path,
                                    "histogram of " + name + " for " + g.rows[i]->method});
             }
-            render::ColorBar bar{name, last.range, last.ramp, last.legend, {}};
+            render::ColorBar bar{name + unit_suffix(g.rows[0]->report, metric_key),
+                                 last.range,
+                                 last.ramp,
+                                 last.legend,
+                                 {}};
+            bar.clipped_high = fr.above;
+            bar.clipped_low = fr.below;
+            if (fr.above > 0) {
+                bar.notes.push_back(std::to_string(fr.above) + " above " +
+                                    render::format_number(hi) + " (top cap)");
+            }
+            if (fr.below > 0) {
+                bar.notes.push_back(std::to_string(fr.below) + " below " +
+                                    render::format_number(lo) + " (bottom cap)");
+            }
             if (overflow > 0) {
                 bar.notes.push_back(std::to_string(overflow) +
                                     " overflowed or undefined values left out of the range");
             }
             const render::Image bar_image = render::draw_color_bar(font, bar, h);
             panels.push_back(bar_image);
-            char caption[256];
-            std::snprintf(caption, sizeof caption,
-                          "%s on the reference, every method on one range [%s, %s]", name.c_str(),
+            char caption_head[256];
+            std::snprintf(caption_head, sizeof caption_head,
+                          "%s on the reference, every method on one range [%s, %s]: ", name.c_str(),
                           render::format_number(lo).c_str(), render::format_number(hi).c_str());
+            const std::string caption = caption_head + describe_range(fr);
             const std::string strip = "figures/" + stem + "_" + file_stem(name) + ".png";
             compose(font, panels, g.dataset + ", " + g.level + ": " + name, {caption}, label_px)
                 .write_png(out_dir / strip);

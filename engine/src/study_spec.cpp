@@ -9,6 +9,7 @@
 #include "meshdiff/errors.h"
 #include "meshdiff/mesh_io.h"
 #include "meshdiff/engine/compare.h"
+#include "meshdiff/engine/figure_range.h"
 #include "meshdiff/engine/study.h"
 
 namespace meshdiff::engine {
@@ -409,7 +410,28 @@ StudySpec parse_study_spec(const std::string& text, const fs::path& spec_path,
         if (im.is_boolean()) {
             spec.images.enabled = im.get<bool>();
         } else if (im.is_object()) {
-            r.only_keys(im, "$.images", {"enabled", "size", "view", "mapping"});
+            r.only_keys(im, "$.images", {"enabled", "size", "view", "mapping", "range"});
+            if (im.contains("range")) {
+                // One rule for every figure, or rules by field or metric name ("*": the rest).
+                auto rule = [&](const json& v, const std::string& path) {
+                    const std::string text = r.string_at(v, path);
+                    try {
+                        (void)parse_range_rule(text);
+                    } catch (const ParamError& e) {
+                        r.fail(path, e.what());
+                    }
+                    return text;
+                };
+                const json& rg = im["range"];
+                if (rg.is_object()) {
+                    for (const auto& [k, v] : rg.items()) {
+                        const std::string text = rule(v, "$.images.range." + k);
+                        (k == "*" ? spec.images.range : spec.images.ranges[k]) = text;
+                    }
+                } else {
+                    spec.images.range = rule(rg, "$.images.range");
+                }
+            }
             if (im.contains("enabled")) {
                 if (!im["enabled"].is_boolean())
                     r.fail("$.images.enabled", "expected a boolean");

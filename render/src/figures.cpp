@@ -84,6 +84,7 @@ struct BarLayout
     double width;
     double bar_top, bar_bottom;  // pixel rows of the ramp, top < bottom
     double legend_top;
+    double cap;  // height of a clipped end's triangle (0: none drawn)
     std::vector<Tick> ticks;
 };
 
@@ -110,6 +111,7 @@ BarLayout layout_bar(const Font& font, const ColorBar& bar, int height, double s
         w = std::max(w, 2 * L.pad + font.text_width(n, L.px));
     }
     L.width = std::ceil(w);
+    L.cap = L.bar_w;
     const double lines = double(bar.legend.size() + bar.notes.size());
     L.bar_top = L.pad + L.title_px * 1.2 + L.px;
     L.legend_top = height - L.pad - lines * L.line_h;
@@ -117,6 +119,11 @@ BarLayout layout_bar(const Font& font, const ColorBar& bar, int height, double s
     if (L.bar_bottom - L.bar_top < 40 * scale && !bar.ramp.empty()) {
         L.bar_bottom = L.bar_top + 40 * scale;
         L.legend_top = L.bar_bottom + L.px;
+    }
+    // The caps take their height from the ramp, so the ticks stay on the ramp's own rows.
+    if (!bar.ramp.empty()) {
+        L.bar_top += bar.clipped_high > 0 ? L.cap : 0;
+        L.bar_bottom -= bar.clipped_low > 0 ? L.cap : 0;
     }
     return L;
 }
@@ -148,6 +155,27 @@ Image draw_color_bar(const Font& font, const ColorBar& bar, int height, double s
             img.fill_rect(x0, y, bw, 1, to_rgba8(ramp_color(bar.ramp, bar.range, v)));
         }
         img.stroke_rect(x0, y0, bw, y1 - y0, frame);
+        // Clipped ends: a triangle in the end colour, pointing away from the ramp.
+        const int cap = static_cast<int>(L.cap);
+        auto triangle = [&](bool top, Rgba c) {
+            for (int k = 0; k < cap; ++k) {
+                const double half = 0.5 * bw * (double(k) + 0.5) / cap;
+                const int y = top ? y0 - cap + k : y1 + cap - 1 - k;
+                const int xa = static_cast<int>(std::lround(x0 + 0.5 * bw - half));
+                const int xb = static_cast<int>(std::lround(x0 + 0.5 * bw + half));
+                img.fill_rect(xa, y, std::max(1, xb - xa), 1, to_rgba8(c));
+            }
+            const double ty = top ? y0 - cap : y1 + cap;
+            const double by = top ? y0 : y1;
+            img.line(x0, by, x0 + 0.5 * bw, ty, frame, std::max(1.0, scale));
+            img.line(x0 + bw, by, x0 + 0.5 * bw, ty, frame, std::max(1.0, scale));
+        };
+        if (bar.clipped_high > 0) {
+            triangle(true, bar.ramp.back());
+        }
+        if (bar.clipped_low > 0) {
+            triangle(false, bar.ramp.front());
+        }
         for (const auto& t : L.ticks) {
             const double y = tick_y(L, bar.range, t.value);
             img.line(x0 + bw, y, x0 + bw + L.tick_len, y, ink, std::max(1.0, scale));
@@ -238,6 +266,19 @@ std::string color_bar_svg(const Font& font, const ColorBar& bar, int height)
                       "stroke=\"#5a5a5a\"/>\n",
                       L.pad, L.bar_top, L.bar_w, L.bar_bottom - L.bar_top);
         s += buf;
+        for (const bool top : {true, false}) {
+            if ((top ? bar.clipped_high : bar.clipped_low) == 0) {
+                continue;
+            }
+            const double by = top ? L.bar_top : L.bar_bottom;
+            const double ty = top ? by - L.cap : by + L.cap;
+            std::snprintf(
+                buf, sizeof buf,
+                "<polygon points=\"%g,%g %g,%g %g,%g\" fill=\"%s\" stroke=\"#5a5a5a\"/>\n", L.pad,
+                by, L.pad + L.bar_w, by, L.pad + 0.5 * L.bar_w, ty,
+                hex(top ? bar.ramp.back() : bar.ramp.front()).c_str());
+            s += buf;
+        }
         for (const auto& t : L.ticks) {
             const double y = tick_y(L, bar.range, t.value);
             std::snprintf(buf, sizeof buf,

@@ -106,6 +106,13 @@ TEST(CompareImages, WritesEveryFigureWithCountsOfTheReport)
     fields.erase(fields.begin(), fields.begin() + 4);
     ASSERT_GE(fields.size(), 4u);
     for (const auto& f : fields) {
+        if (f.size() > 6 && f.substr(f.size() - 6) == "_flags") {
+            // A flag field is drawn by category: triptych and legend, no histogram.
+            EXPECT_TRUE(fs::exists(dir / "img" / (f + "_triptych.png"))) << f;
+            EXPECT_TRUE(fs::exists(dir / "img" / (f + "_colorbar.svg"))) << f;
+            EXPECT_FALSE(fs::exists(dir / "img" / (f + "_histogram.png"))) << f;
+            continue;
+        }
         for (const char* suffix : per_field_files) {
             EXPECT_TRUE(fs::exists(dir / "img" / (f + suffix))) << f << suffix;
         }
@@ -193,6 +200,77 @@ TEST(CompareImages, OverflowIsLeftOutOfTheRangeAndCountedInTheLegend)
         total += c;
     }
     EXPECT_EQ(total, result.base->n_vertices() - 2);
+}
+
+TEST(CompareImages, OneOutlierNoLongerSetsTheRangeAndTheClippedEndIsMarked)
+{
+    MESHDIFF_REQUIRE_GL();
+    Registry reg;
+    reg.load_directory(test::plugin_dir());
+    engine::CompareOutput result;
+    result.base = std::make_shared<const TriangleMesh>(shapes::plane_grid(10, 10, 1.0));
+    result.other = shapes::plane_grid(4, 4, 1.0);
+    ScalarField f;
+    f.name = "gaussian_curvature_difference";
+    f.unit = "1/length^2";
+    for (std::size_t i = 0; i < result.base->n_vertices(); ++i) {
+        f.values.push_back(double(i % 10) / 10);  // 0 .. 0.9
+    }
+    f.values[17] = 1.5e9;  // one sliver (the demo's strip was uniformly blue)
+    result.vertex_fields.push_back(f);
+    engine::ImageSettings s;
+    s.dir = test::temp_dir();
+    s.panel_width = 160;
+    s.panel_height = 120;
+    engine::write_images(reg, result, s);
+    const std::string svg = test::read_bytes(s.dir / "gaussian_curvature_difference_colorbar.svg");
+    // clip:99 of the pooled values: up to 0.9, the sliver drawn in the top colour, a cap and a
+    // count on the bar.
+    EXPECT_NE(svg.find(">0.8</text>"), std::string::npos) << svg;
+    EXPECT_EQ(svg.find("1e+09"), std::string::npos) << svg;
+    EXPECT_NE(svg.find("<polygon"), std::string::npos) << svg;
+    EXPECT_NE(svg.find("1 vertex above 0.9 (top cap)"), std::string::npos) << svg;
+    // The paper's dynamic scaling is one setting away: the mapping's own range.
+    engine::ImageSettings d = s;
+    d.dir = test::temp_dir();
+    d.overrides["rainbow.range"] = "data";
+    engine::write_images(reg, result, d);
+    const std::string full = test::read_bytes(d.dir / "gaussian_curvature_difference_colorbar.svg");
+    EXPECT_NE(full.find("1.5e+09"), std::string::npos) << full;
+    EXPECT_EQ(full.find("<polygon"), std::string::npos);
+}
+
+TEST(CompareImages, FlagFieldsAreDrawnByCategoryWithALegend)
+{
+    MESHDIFF_REQUIRE_GL();
+    Registry reg;
+    reg.load_directory(test::plugin_dir());
+    engine::CompareOutput result;
+    result.base = std::make_shared<const TriangleMesh>(shapes::plane_grid(6, 6, 1.0));
+    result.other = shapes::plane_grid(3, 3, 1.0);
+    ScalarField f;
+    f.name = "mean_curvature_flags";
+    f.kind = FieldKind::Flags;
+    f.categories = {"boundary", "non-manifold", "degenerate", "unreferenced"};
+    f.values.assign(result.base->n_vertices(), 0.0);
+    f.values[0] = 1;      // boundary
+    f.values[1] = 1 + 2;  // boundary and non-manifold: drawn as the rarer, non-manifold
+    f.values[2] = 1;
+    result.vertex_fields.push_back(f);
+    engine::ImageSettings s;
+    s.dir = test::temp_dir();
+    s.panel_width = 160;
+    s.panel_height = 120;
+    engine::write_images(reg, result, s);
+    EXPECT_TRUE(fs::exists(s.dir / "mean_curvature_flags_triptych.png"));
+    EXPECT_FALSE(fs::exists(s.dir / "mean_curvature_flags_histogram.png"));  // no scale to bin
+    const std::string svg = test::read_bytes(s.dir / "mean_curvature_flags_colorbar.svg");
+    EXPECT_NE(svg.find("boundary: 3 vertices"), std::string::npos) << svg;
+    EXPECT_NE(svg.find("non-manifold: 1 vertex"), std::string::npos) << svg;
+    EXPECT_NE(svg.find("no flag: " + std::to_string(result.base->n_vertices() - 3) + " vertices"),
+              std::string::npos)
+        << svg;
+    EXPECT_EQ(svg.find("<rect x=\"10\" y=\"") == std::string::npos, false);  // legend boxes
 }
 
 TEST(RenderCommand, FieldFromTheFieldsPlyWithColourBar)

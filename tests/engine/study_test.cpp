@@ -12,6 +12,7 @@
 #include "cli.h"
 #include "meshdiff/errors.h"
 #include "meshdiff/mesh_io.h"
+#include "cli_run.h"
 #include "meshdiff/registry.h"
 #include "meshdiff/engine/plot.h"
 #include "test_support.h"
@@ -130,6 +131,46 @@ TEST(StudySpec, BadEntriesNameTheirJsonPath)
             .find("$.methods[1]: method label 'quadric' repeated"),
         std::string::npos);
     EXPECT_NE(spec_error(R"([1, 2])").find("$: a study spec is a JSON object"), std::string::npos);
+}
+
+TEST(StudySpec, FigureRangesAreOneRuleOrRulesByFieldAndMetric)
+{
+    const std::string head =
+        R"({"datasets": ["gen:cube"], "methods": ["quadric"], "levels": [{"faces": 10}], )";
+    auto parse = [&](const std::string& images) {
+        return engine::parse_study_spec(head + R"("images": )" + images + "}", "/tmp/s.json",
+                                        registry());
+    };
+    EXPECT_EQ(parse("{}").images.range, "clip:99");  // the default
+    EXPECT_EQ(parse(R"({"range": "data"})").images.range, "data");
+    const auto spec = parse(R"({"range": {"distance": "clip:95", "*": "percentile:1"}})");
+    EXPECT_EQ(spec.images.range, "percentile:1");
+    EXPECT_EQ(spec.images.ranges.at("distance"), "clip:95");
+    const std::string bad = spec_error(head + R"("images": {"range": "max"}})");
+    EXPECT_NE(bad.find("$.images.range: range 'max': unknown rule"), std::string::npos) << bad;
+    EXPECT_NE(spec_error(head + R"("images": {"range": {"distance": "clip:40"}}})")
+                  .find("$.images.range.distance"),
+              std::string::npos);
+}
+
+TEST(StudySpec, TheCommandLineSetsOnlyTheFiguresRange)
+{
+    const fs::path dir = test::temp_dir();
+    const fs::path spec = dir / "s.json";
+    write_file_atomic(spec, small_spec);
+    // --set of anything but the figures' range would change nothing (parameters make the cache
+    // keys, and live in the spec): refused instead of ignored.
+    auto r = test::run_cli({"study", spec.string(), "--out", (dir / "out").string(), "--set",
+                            "quadric.schedule=heap"});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("a study takes its parameters from its spec"), std::string::npos) << r.err;
+    r = test::run_cli({"study", spec.string(), "--out", (dir / "out").string(), "--set",
+                       "rainbow.range=fixed:2,1"});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("fixed:LO,HI needs"), std::string::npos) << r.err;
+    r = test::run_cli({"study", spec.string(), "--out", (dir / "out").string(), "--set",
+                       "rainbow.range=data", "--quiet"});
+    EXPECT_EQ(r.status, 0) << r.err;
 }
 
 TEST(StudySpec, ShippedExamplesParse)

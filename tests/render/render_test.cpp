@@ -135,6 +135,28 @@ TEST(Figures, RampColourInterpolatesAndClamps)
     EXPECT_FLOAT_EQ(q.g, 0.5f);
 }
 
+TEST(Figures, ClippedEndsGetATriangleCapInTheEndColour)
+{
+    const Font& font = Font::default_font();
+    ColorBar bar{"x", {0, 1}, {{0, 0, 1, 1}, {1, 0, 0, 1}}, {}, {}};
+    const Image plain = draw_color_bar(font, bar, 300);
+    bar.clipped_high = 3;
+    const Image capped = draw_color_bar(font, bar, 300);
+    // Layout at scale 1: pad 10, bar 22 wide, the ramp from row 42 (after the title); a cap
+    // takes its first 22 rows. Its middle column there is red (the top colour) and white
+    // beside it; without a cap that row is the ramp's own top colour across the bar.
+    const Rgba8 tip = capped.at(21, 56), beside = capped.at(11, 44);
+    EXPECT_GT(tip.r, 200);
+    EXPECT_LT(tip.b, 60);
+    EXPECT_GT(beside.g, 200);  // white: outside the triangle near its point
+    EXPECT_GT(plain.at(11, 44).r, 200);
+    EXPECT_LT(plain.at(11, 44).g, 60);
+    bar.clipped_high = 0;
+    bar.clipped_low = 2;
+    const Image low = draw_color_bar(font, bar, 300);
+    EXPECT_NE(low.at(21, 200).b, 0);  // still the ramp in the middle
+}
+
 TEST(Image, PngRoundTripKeepsEveryPixel)
 {
     Image img(7, 5, {10, 20, 30, 255});

@@ -9,7 +9,9 @@ namespace meshdiff {
 
 enum class Location { Vertex, Face };
 //! Drives the choice of colormap: signed fields are centred on zero.
-enum class FieldKind { Magnitude, Signed };
+//! Magnitude and Signed fields are continuous (Signed: centred maps); a Flags field holds a
+//! bitmask per vertex, bit i meaning ScalarField::categories[i], and is drawn by category.
+enum class FieldKind { Magnitude, Signed, Flags };
 //! Which input a field lives on.
 enum class Side { Base, Other };
 
@@ -23,6 +25,8 @@ struct ScalarField
     FieldKind kind = FieldKind::Magnitude;
     std::string unit;  //!< "length", "1/length^2", "" (dimensionless)
     std::vector<double> values;
+    //! FieldKind::Flags: what bit i of a value means ("boundary", "non-manifold", ...).
+    std::vector<std::string> categories;
 };
 
 }  // namespace meshdiff

@@ -81,7 +81,8 @@ void append_paired_fields(MetricResult& result, const Comparison& cmp, const Par
                              "other" + suffix});
     result.fields.push_back(
         {vertex_field(naming.metric + "_difference" + suffix,
-                      naming.title + " difference (BASE - OTHER)",
+                      naming.title + (signed_difference ? " difference (BASE - OTHER)"
+                                                        : " difference |BASE - OTHER|"),
                       signed_difference ? FieldKind::Signed : FieldKind::Magnitude, naming.unit,
                       std::move(paired.difference)),
          "difference" + suffix});
@@ -96,9 +97,16 @@ void append_flags(MetricResult& result, const FieldNaming& naming, const Curvatu
                         "8 unreferenced";
     label += with_no_two_face_edge ? ", 16 no two-face edge" : "";
     label += ", 32 next to a zero-area face)";
-    result.fields.push_back({vertex_field(naming.metric + "_flags", std::move(label),
-                                          FieldKind::Magnitude, "", std::move(bits)),
-                             ""});
+    ScalarField flags = vertex_field(naming.metric + "_flags", std::move(label), FieldKind::Flags,
+                                     "", std::move(bits));
+    // Bit i of a value is categories[i] (the figures draw one colour per flag).
+    flags.categories = {"boundary",
+                        "non-manifold",
+                        "degenerate",
+                        "unreferenced",
+                        with_no_two_face_edge ? "no two-face edge" : "",
+                        "next to a zero-area face"};
+    result.fields.push_back({std::move(flags), ""});
     add_counts(result, "flagged.", base, with_no_two_face_edge);
     add_counts(result, "flagged_other.", other, with_no_two_face_edge);
     add_warning(result, "BASE", naming, base);

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <memory>
 #include <ostream>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -57,6 +58,11 @@ struct StudyImages
     int width = 640, height = 520;
     double azimuth = 30, elevation = 20;  //!< degrees
     std::string mapping = "rainbow";      //!< colormap of the difference images
+    //! The range rule of every figure group (figure_range.h): `"range": "clip:99"` in the spec,
+    //! or `--set MAPPING.range=RULE`; `ranges` holds rules for single fields or metrics
+    //! (`"range": {"distance": "data", "gaussian_curvature": "clip:95"}`).
+    std::string range = "clip:99";
+    std::map<std::string, std::string> ranges;
 };
 
 //! \brief A parsed, validated study spec (SPEC.json).

@@ -39,6 +39,9 @@ struct ColorBar
     std::vector<Rgba> ramp;
     std::vector<LegendEntry> legend;
     std::vector<std::string> notes;
+    //! Values beyond the range, drawn in its end colours: a triangular cap marks each clipped
+    //! end (matplotlib's `extend`), and a note line counts them.
+    std::size_t clipped_low = 0, clipped_high = 0;
 };
 
 //! \brief A vertical colour bar `height` pixels tall (lo at the bottom), as wide as its labels.

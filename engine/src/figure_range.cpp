@@ -1,0 +1,239 @@
+// SPDX-License-Identifier: MIT
+#include "meshdiff/engine/figure_range.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "meshdiff/errors.h"
+
+namespace meshdiff::engine {
+
+namespace {
+
+bool number(std::string_view text, double& out)
+{
+    const auto r = std::from_chars(text.data(), text.data() + text.size(), out);
+    return r.ec == std::errc() && r.ptr == text.data() + text.size() && std::isfinite(out);
+}
+
+[[noreturn]] void bad(std::string_view text, const std::string& why)
+{
+    throw ParamError("range '" + std::string(text) + "': " + why +
+                     "; expected clip:P (the default clip:99), data, percentile:P or "
+                     "fixed:LO,HI");
+}
+
+//! numpy's default percentile (linear between the closest ranks) of `v`, which it reorders.
+double percentile(std::vector<double>& v, double p)
+{
+    const double at = p / 100.0 * double(v.size() - 1);
+    const auto k = static_cast<std::size_t>(std::floor(at));
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+    const double a = v[k];
+    if (k + 1 >= v.size()) {
+        return a;
+    }
+    const double b = *std::min_element(v.begin() + static_cast<std::ptrdiff_t>(k) + 1, v.end());
+    return a + (at - double(k)) * (b - a);
+}
+
+std::string ordinal(double p)
+{
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", p);
+    std::string s = buf;
+    const bool teen = p == std::rint(p) && static_cast<long>(p) % 100 / 10 == 1;
+    const long last = p == std::rint(p) ? static_cast<long>(p) % 10 : -1;
+    return s + (teen || last < 1 || last > 3 ? "th" : last == 1 ? "st" : last == 2 ? "nd" : "rd");
+}
+
+}  // namespace
+
+RangeRule parse_range_rule(std::string_view text)
+{
+    RangeRule r;
+    if (text == "data") {
+        r.kind = RangeRule::Kind::Data;
+        return r;
+    }
+    const auto colon = text.find(':');
+    const std::string_view head = text.substr(0, colon);
+    const std::string_view rest = colon == std::string_view::npos ? "" : text.substr(colon + 1);
+    if (head == "clip" || head == "percentile") {
+        double p = 0;
+        if (!number(rest, p)) {
+            bad(text, "P must be a number");
+        }
+        if (head == "clip" && !(p > 50 && p <= 100)) {
+            bad(text, "clip:P needs 50 < P <= 100");
+        }
+        if (head == "percentile" && !(p >= 0 && p < 50)) {
+            bad(text, "percentile:P needs 0 <= P < 50");
+        }
+        r.kind = head == "clip" ? RangeRule::Kind::Clip : RangeRule::Kind::Percentile;
+        r.p = p;
+        return r;
+    }
+    if (head == "fixed") {
+        const auto comma = rest.find(',');
+        if (comma == std::string_view::npos || !number(rest.substr(0, comma), r.lo) ||
+            !number(rest.substr(comma + 1), r.hi) || !(r.lo < r.hi)) {
+            bad(text, "fixed:LO,HI needs two finite numbers with LO < HI");
+        }
+        r.kind = RangeRule::Kind::Fixed;
+        return r;
+    }
+    bad(text, "unknown rule");
+}
+
+std::string format_range_rule(const RangeRule& r)
+{
+    char buf[96];
+    switch (r.kind) {
+        case RangeRule::Kind::Clip:
+            std::snprintf(buf, sizeof buf, "clip:%g", r.p);
+            return buf;
+        case RangeRule::Kind::Data:
+            return "data";
+        case RangeRule::Kind::Percentile:
+            std::snprintf(buf, sizeof buf, "percentile:%g", r.p);
+            return buf;
+        case RangeRule::Kind::Fixed:
+            std::snprintf(buf, sizeof buf, "fixed:%.17g,%.17g", r.lo, r.hi);
+            return buf;
+    }
+    return "data";
+}
+
+FigureRange pooled_range(const std::vector<const std::vector<double>*>& fields,
+                         const RangeRule& rule, double overflow_threshold)
+{
+    FigureRange out;
+    out.rule = rule;
+    std::vector<double> valid;
+    std::size_t n = 0;
+    for (const auto* f : fields) {
+        n += f->size();
+    }
+    valid.reserve(n);
+    for (const auto* f : fields) {
+        for (const double v : *f) {
+            if (std::isfinite(v) && std::fabs(v) <= overflow_threshold) {
+                valid.push_back(v);
+            } else {
+                ++out.left_out;
+            }
+        }
+    }
+    if (valid.empty()) {
+        return out;
+    }
+    out.empty = false;
+    const auto [mn, mx] = std::minmax_element(valid.begin(), valid.end());
+    double lo = *mn, hi = *mx;
+    out.is_signed = lo < 0;
+    switch (rule.kind) {
+        case RangeRule::Kind::Data:
+            if (out.is_signed) {
+                hi = std::max(-lo, hi);
+                lo = -hi;
+            }
+            break;
+        case RangeRule::Kind::Clip:
+            if (out.is_signed) {
+                for (double& v : valid) {
+                    v = std::fabs(v);
+                }
+                hi = percentile(valid, rule.p);
+                lo = -hi;
+            } else {
+                hi = percentile(valid, rule.p);
+            }
+            break;
+        case RangeRule::Kind::Percentile: {
+            std::vector<double> copy = valid;
+            lo = percentile(copy, rule.p);
+            hi = percentile(copy, 100 - rule.p);
+            break;
+        }
+        case RangeRule::Kind::Fixed:
+            lo = rule.lo;
+            hi = rule.hi;
+            break;
+    }
+    if (!(hi > lo)) {
+        // Most values equal (the percentile fell on the minimum): up to the next larger value,
+        // else (a constant field) one unit.
+        double next = std::numeric_limits<double>::infinity();
+        for (const auto* f : fields) {
+            for (const double v : *f) {
+                if (std::isfinite(v) && std::fabs(v) <= overflow_threshold && v > lo) {
+                    next = std::min(next, v);
+                }
+            }
+        }
+        hi = std::isfinite(next) && rule.kind != RangeRule::Kind::Fixed ? next : lo + 1;
+    }
+    out.range = {lo, hi};
+    for (const auto* f : fields) {
+        for (const double v : *f) {
+            if (std::isfinite(v) && std::fabs(v) <= overflow_threshold) {
+                out.below += v < lo ? 1 : 0;
+                out.above += v > hi ? 1 : 0;
+            }
+        }
+    }
+    return out;
+}
+
+std::string fixed_range_text(const MapRange& range)
+{
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "fixed:%.17g,%.17g", range.lo, range.hi);
+    return buf;
+}
+
+std::string describe_range(const FigureRange& r)
+{
+    std::string s;
+    switch (r.rule.kind) {
+        case RangeRule::Kind::Clip:
+            s = std::string(r.is_signed ? "symmetric, up to the " : "up to the ") +
+                ordinal(r.rule.p) + " percentile of the" +
+                (r.is_signed ? " magnitudes" : " values");
+            break;
+        case RangeRule::Kind::Data:
+            s = "the full range of the values (the paper's dynamic scaling)";
+            break;
+        case RangeRule::Kind::Percentile:
+            s = "from the " + ordinal(r.rule.p) + " to the " + ordinal(100 - r.rule.p) +
+                " percentile of the values";
+            break;
+        case RangeRule::Kind::Fixed:
+            s = "fixed by hand";
+            break;
+    }
+    std::vector<std::string> notes;
+    if (r.above > 0) {
+        notes.push_back(std::to_string(r.above) + " above it, in the top colour");
+    }
+    if (r.below > 0) {
+        notes.push_back(std::to_string(r.below) + " below it, in the bottom colour");
+    }
+    if (r.rule.kind != RangeRule::Kind::Data && (r.above > 0 || r.below > 0)) {
+        notes.push_back("range rule `data` for the full range");
+    }
+    if (!notes.empty()) {
+        s += " (";
+        for (std::size_t i = 0; i < notes.size(); ++i) {
+            s += (i ? "; " : "") + notes[i];
+        }
+        s += ")";
+    }
+    return s;
+}
+
+}  // namespace meshdiff::engine
