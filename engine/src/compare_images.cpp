@@ -385,7 +385,7 @@ std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const 
     }
 
     write_png(s.dir / "side_by_side.png",
-              compose(font, {base_plain, other_plain}, "BASE | OTHER, one camera",
+              compose(font, {other_plain, base_plain}, "OTHER | BASE, one camera (the paper's order)",
                       {"view azimuth " + format_number(s.azimuth) + "°, elevation " +
                        format_number(s.elevation) + "°"},
                       px),

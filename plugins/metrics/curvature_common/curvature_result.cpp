@@ -74,18 +74,18 @@ void append_paired_fields(MetricResult& result, const Comparison& cmp, const Par
     result.fields.push_back(
         {vertex_field(naming.metric + "_base" + suffix, naming.title + " of BASE", kind,
                       naming.unit, std::move(paired.base)),
-         "base" + suffix});
+         naming.key_prefix + "base" + suffix});
     result.fields.push_back({vertex_field(naming.metric + "_other" + suffix,
                                           naming.title + " of OTHER at the comparison point", kind,
                                           naming.unit, std::move(paired.other)),
-                             "other" + suffix});
+                             naming.key_prefix + "other" + suffix});
     result.fields.push_back(
         {vertex_field(naming.metric + "_difference" + suffix,
                       naming.title + (signed_difference ? " difference (BASE - OTHER)"
                                                         : " difference |BASE - OTHER|"),
                       signed_difference ? FieldKind::Signed : FieldKind::Magnitude, naming.unit,
                       std::move(paired.difference)),
-         "difference" + suffix});
+         naming.key_prefix + "difference" + suffix});
 }
 
 void append_flags(MetricResult& result, const FieldNaming& naming, const CurvatureFlags& base,

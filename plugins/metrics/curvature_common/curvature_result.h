@@ -23,13 +23,15 @@ struct FieldNaming
     std::string unit;    //!< "1/length^2", "1/length", "" (dimensionless)
     //! Whether the values can be negative (FieldKind Signed for base and other).
     bool signed_values = true;
+    //! Put before every report key: "magnitude_" gives magnitude_base, magnitude_difference.
+    std::string key_prefix;
 };
 
 //! \brief Compares `base` (per BASE vertex) with `other` (per OTHER vertex) through
 //! pair_values (the paper's transfer at the comparison pairs and difference, as the
 //! pair_param_specs() in `params` say) and appends three fields:
 //! `<metric>_base<suffix>`, `<metric>_other<suffix>`, `<metric>_difference<suffix>` with report
-//! keys `base<suffix>`, `other<suffix>`, `difference<suffix>`. NaN values stay NaN (the Stats
+//! keys `<key_prefix>base<suffix>`, `<key_prefix>other<suffix>`, `<key_prefix>difference<suffix>`. NaN values stay NaN (the Stats
 //! count them as nonfinite).
 //! \pre base.size() == cmp.base().n_vertices(), other.size() == cmp.other().n_vertices();
 //!      `params` holds the pair_param_specs() keys.

@@ -85,12 +85,15 @@ public:
         MetricResult r;
         curvature::append_paired_fields(r, cmp, params, progress, naming, base, other);
         // The unsigned view (the magnitude of eq. 4's mean curvature normal), compared the same
-        // way: |H| is transferred, not |transferred H|.
+        // way: |H| is transferred, not |transferred H|, so the difference is ||H| - |H'||, the
+        // difference of the magnitudes (not |H - H'|): named mean_curvature_magnitude_*.
         curvature::FieldNaming unsigned_naming = naming;
-        unsigned_naming.title = "Absolute mean curvature";
+        unsigned_naming.metric = "mean_curvature_magnitude";
+        unsigned_naming.title = "Mean curvature magnitude |H|";
         unsigned_naming.signed_values = false;
+        unsigned_naming.key_prefix = "magnitude_";
         curvature::append_paired_fields(r, cmp, params, progress, unsigned_naming, absolute(base),
-                                        absolute(other), "_abs");
+                                        absolute(other));
         if (both) {
             curvature::append_paired_fields(r, cmp, params, progress, paper_naming(), base_paper,
                                             other_paper, "_paper");

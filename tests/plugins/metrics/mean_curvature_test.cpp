@@ -269,9 +269,9 @@ TEST(MeanCurvaturePlugin, IcosphereAgainstItselfHasZeroDifference)
         {"base", "mean_curvature_base"},
         {"other", "mean_curvature_other"},
         {"difference", "mean_curvature_difference"},
-        {"base_abs", "mean_curvature_base_abs"},
-        {"other_abs", "mean_curvature_other_abs"},
-        {"difference_abs", "mean_curvature_difference_abs"},
+        {"magnitude_base", "mean_curvature_magnitude_base"},
+        {"magnitude_other", "mean_curvature_magnitude_other"},
+        {"magnitude_difference", "mean_curvature_magnitude_difference"},
         {"", "mean_curvature_flags"},
     };
     for (const auto& [key, name] : expected) {
@@ -282,11 +282,11 @@ TEST(MeanCurvaturePlugin, IcosphereAgainstItselfHasZeroDifference)
     }
     EXPECT_EQ(field_of(r, "base")->field.unit, "1/length");
     EXPECT_EQ(field_of(r, "base")->field.kind, FieldKind::Signed);
-    EXPECT_EQ(field_of(r, "base_abs")->field.kind, FieldKind::Magnitude);
+    EXPECT_EQ(field_of(r, "magnitude_base")->field.kind, FieldKind::Magnitude);
     for (std::size_t v = 0; v < m.n_vertices(); ++v) {
         EXPECT_EQ(field_of(r, "difference")->field.values[v], 0.0) << "vertex " << v;
-        EXPECT_EQ(field_of(r, "difference_abs")->field.values[v], 0.0) << "vertex " << v;
-        EXPECT_EQ(field_of(r, "base_abs")->field.values[v],
+        EXPECT_EQ(field_of(r, "magnitude_difference")->field.values[v], 0.0) << "vertex " << v;
+        EXPECT_EQ(field_of(r, "magnitude_base")->field.values[v],
                   std::abs(field_of(r, "base")->field.values[v]));
     }
 }
@@ -311,7 +311,7 @@ TEST(MeanCurvaturePlugin, SignedDifferenceAndPaperNormalization)
         const double h = field_of(r, "base")->field.values[v];
         EXPECT_DOUBLE_EQ(3 * h, standard[v]);
         EXPECT_NEAR(field_of(r, "difference")->field.values[v], 2 * h, 1e-12);
-        EXPECT_NEAR(field_of(r, "difference_abs")->field.values[v], 0, 1e-12);
+        EXPECT_NEAR(field_of(r, "magnitude_difference")->field.values[v], 0, 1e-12);
     }
     EXPECT_EQ(field_of(r, "difference")->field.kind, FieldKind::Signed);
 }

@@ -33,7 +33,7 @@ struct ImageSettings
 //! \brief Writes, into settings.dir, for every per-vertex field F of `result`:
 //! `F_triptych.png` (OTHER | BASE | F on BASE, labelled, with colour bar and legend),
 //! `F_colorbar.png`, `F_colorbar.svg`, `F_histogram.png`, `F_histogram.csv`; and once
-//! `side_by_side.png` (BASE | OTHER, one camera), `overlay.png` (mapping.overlay) and, for the
+//! `side_by_side.png` (OTHER | BASE, one camera: the paper's order, as the triptych), `overlay.png` (mapping.overlay) and, for the
 //! first field, `F_animation.png` (five frames of mapping.animation's ranked reveal), each when
 //! that mapping is loaded.
 //! \return the files written, in that order.
