@@ -267,9 +267,9 @@ std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const 
     GpuMesh base(*r.base);
     const GpuMesh other(r.other);
     const double aspect = double(s.panel_width) / s.panel_height;
-    // One camera for both meshes (the union of their boxes): the pictures line up.
-    const Camera camera =
-        fit_camera(box_union(base.bounds(), other.bounds()), s.azimuth, s.elevation, aspect);
+    // One camera for both meshes, fitted to their vertices: the pictures line up, and the
+    // meshes fill the panels.
+    const Camera camera = fit_camera({r.base.get(), &r.other}, s.azimuth, s.elevation, aspect);
     DrawStyle style;
     style.shading = s.shading;
     style.wire_width = static_cast<float>(std::max(1.0, scale));
@@ -384,12 +384,13 @@ std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const 
         write_text(s.dir / (stem + "_histogram.csv"), histogram_csv(stats.histogram), written);
     }
 
-    write_png(s.dir / "side_by_side.png",
-              compose(font, {other_plain, base_plain}, "OTHER | BASE, one camera (the paper's order)",
-                      {"view azimuth " + format_number(s.azimuth) + "°, elevation " +
-                       format_number(s.elevation) + "°"},
-                      px),
-              written);
+    write_png(
+        s.dir / "side_by_side.png",
+        compose(font, {other_plain, base_plain}, "OTHER | BASE, one camera (the paper's order)",
+                {"view azimuth " + format_number(s.azimuth) + "°, elevation " +
+                 format_number(s.elevation) + "°"},
+                px),
+        written);
 
     if (const ComponentInfo* info = reg.try_find(ComponentKind::Mapping, "overlay");
         info && !r.vertex_fields.empty()) {

@@ -63,11 +63,12 @@ std::vector<StudyFigure> write_study_images(Registry& reg, const StudySpec& spec
             fields[i] = load_mesh(reg, g.rows[i]->fields_path.string());
             meshes[i] = load_mesh(reg, g.rows[i]->mesh_path.string());
         }
-        // One camera for every picture of the group: fitted to the reference and all results.
-        Aabb box = bounding_box(fields[0]);
-        for (const auto& m : meshes) box = render::box_union(box, bounding_box(m));
+        // One camera for every picture of the group, fitted to the reference and all results
+        // (their vertices, so that the meshes fill the panels).
+        std::vector<const TriangleMesh*> all{&fields[0]};
+        for (const auto& m : meshes) all.push_back(&m);
         const render::Camera camera =
-            render::fit_camera(box, spec.images.azimuth, spec.images.elevation, aspect);
+            render::fit_camera(all, spec.images.azimuth, spec.images.elevation, aspect);
 
         // Each method's mesh, shaded with its wireframe, so the reader sees what it made.
         std::vector<render::Image> mesh_panels;

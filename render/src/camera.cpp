@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "meshdiff/errors.h"
+#include "meshdiff/geometry.h"
 
 namespace meshdiff::render {
 
@@ -15,7 +16,12 @@ Aabb box_union(const Aabb& a, const Aabb& b)
             {std::max(a.max.x, b.max.x), std::max(a.max.y, b.max.y), std::max(a.max.z, b.max.z)}};
 }
 
-Camera fit_camera(const Aabb& box, double azimuth_deg, double elevation_deg, double aspect)
+namespace {
+
+//! The camera at the given angles that sees every point of `points` (a box's corners, or a
+//! mesh's vertices) with a 5 % margin; `box` bounds them (near and far planes).
+Camera fit_points(const std::vector<Vec3>& points, const Aabb& box, double azimuth_deg,
+                  double elevation_deg, double aspect)
 {
     if (!(aspect > 0) || !std::isfinite(aspect) || !std::isfinite(azimuth_deg) ||
         !std::isfinite(elevation_deg)) {
@@ -41,18 +47,29 @@ Camera fit_camera(const Aabb& box, double azimuth_deg, double elevation_deg, dou
     }
     const Vec3 s = normalized(cross(f, up));
     const Vec3 u = cross(s, f);
-    // The closest eye distance at which all eight corners are inside both fields of view
-    // (corner c at depth d = (c - target)·f needs dist >= |x|/tan(half fov) - d), plus a 5 %
-    // margin: a tight fit for elongated meshes, where the bounding sphere would waste the frame.
+    // The target moves within the view plane to the middle of the points' projected extent,
+    // so the picture is centred on what is drawn, not on the box.
+    if (!points.empty()) {
+        double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+        for (const Vec3& p : points) {
+            const Vec3 c = p - cam.target;
+            x0 = std::min(x0, dot(c, s));
+            x1 = std::max(x1, dot(c, s));
+            y0 = std::min(y0, dot(c, u));
+            y1 = std::max(y1, dot(c, u));
+        }
+        cam.target = cam.target + 0.5 * (x0 + x1) * s + 0.5 * (y0 + y1) * u;
+    }
+    // The closest eye distance at which every point is inside both fields of view (a point at
+    // depth d = (p - target)·f needs dist >= |x|/tan(half fov) - d), plus a 5 % margin.
     const double tan_y = std::tan(fov_y / 2), tan_x = tan_y * aspect;
     double dist = 0;
-    for (int k = 0; k < 8; ++k) {
-        const Vec3 c = Vec3{k & 1 ? box.max.x : box.min.x, k & 2 ? box.max.y : box.min.y,
-                            k & 4 ? box.max.z : box.min.z} -
-                       cam.target;
+    for (const Vec3& p : points) {
+        const Vec3 c = p - cam.target;
         const double d = dot(c, f);
         dist = std::max({dist, std::abs(dot(c, s)) / tan_x - d, std::abs(dot(c, u)) / tan_y - d});
     }
+    // Never inside the bounding sphere (the near plane needs room).
     dist = std::max(1.05 * dist, 1.2 * radius);
     cam.eye = cam.target + dist * dir;
 
@@ -66,8 +83,10 @@ Camera fit_camera(const Aabb& box, double azimuth_deg, double elevation_deg, dou
     v[14] = float(dot(f, cam.eye));
     v[15] = 1;
 
-    const double near_z = std::max(dist - 1.2 * radius, 1e-3 * radius);
-    const double far_z = dist + 1.2 * radius;
+    // Depth planes from the box's bounding sphere about the (moved) target.
+    const double reach = norm(cam.target - 0.5 * (box.min + box.max)) + 1.2 * radius;
+    const double near_z = std::max(dist - reach, 1e-3 * radius);
+    const double far_z = dist + reach;
     const double t = 1 / std::tan(fov_y / 2);
     Mat4& p = cam.projection;
     p = {};
@@ -77,6 +96,47 @@ Camera fit_camera(const Aabb& box, double azimuth_deg, double elevation_deg, dou
     p[11] = -1;
     p[14] = float(2 * far_z * near_z / (near_z - far_z));
     return cam;
+}
+
+std::vector<Vec3> corners(const Aabb& box)
+{
+    std::vector<Vec3> c;
+    for (int k = 0; k < 8; ++k) {
+        c.push_back({k & 1 ? box.max.x : box.min.x, k & 2 ? box.max.y : box.min.y,
+                     k & 4 ? box.max.z : box.min.z});
+    }
+    return c;
+}
+
+}  // namespace
+
+Camera fit_camera(const Aabb& box, double azimuth_deg, double elevation_deg, double aspect)
+{
+    return fit_points(corners(box), box, azimuth_deg, elevation_deg, aspect);
+}
+
+Camera fit_camera(const std::vector<const TriangleMesh*>& meshes, double azimuth_deg,
+                  double elevation_deg, double aspect)
+{
+    // At most ~60k points in all: a stride through each mesh's vertices, plus its box corners
+    // so that a stride can never miss an extreme by much on a coarse mesh.
+    Aabb box{{INFINITY, INFINITY, INFINITY}, {-INFINITY, -INFINITY, -INFINITY}};
+    std::vector<Vec3> points;
+    for (const TriangleMesh* m : meshes) {
+        if (!m || m->positions.empty()) {
+            continue;
+        }
+        const Aabb b = bounding_box(*m);
+        box = box_union(box, b);
+        const std::size_t stride = std::max<std::size_t>(1, m->positions.size() / 30000);
+        for (std::size_t i = 0; i < m->positions.size(); i += stride) {
+            points.push_back(m->positions[i]);
+        }
+    }
+    if (points.empty()) {
+        return fit_camera(Aabb{{-1, -1, -1}, {1, 1, 1}}, azimuth_deg, elevation_deg, aspect);
+    }
+    return fit_points(points, box, azimuth_deg, elevation_deg, aspect);
 }
 
 Vec3 project_ndc(const Camera& camera, const Vec3& p)

@@ -70,6 +70,28 @@ TEST(Camera, FitKeepsEveryCornerOfTheBoxInView)
     }
 }
 
+TEST(Camera, FitToTheMeshesFillsThePictureAndKeepsEveryVertexInside)
+{
+    // A sphere seen obliquely: its box's corners stick out far beyond its silhouette, so the
+    // box fit leaves the sphere small; the vertex fit makes it fill the picture's height.
+    const TriangleMesh sphere = shapes::icosphere(1.0, 4);
+    for (double el : {0.0, 20.0, 45.0}) {
+        const Camera by_box = fit_camera(bounding_box(sphere), 30, el, 1.5);
+        const Camera by_mesh = fit_camera({&sphere}, 30, el, 1.5);
+        double box_y = 0, mesh_y = 0;
+        for (const Vec3& p : sphere.positions) {
+            const Vec3 n = project_ndc(by_mesh, p);
+            ASSERT_LT(std::abs(n.x), 1.0);
+            ASSERT_LT(std::abs(n.y), 1.0);
+            ASSERT_LT(std::abs(n.z), 1.0);
+            mesh_y = std::max(mesh_y, std::abs(n.y));
+            box_y = std::max(box_y, std::abs(project_ndc(by_box, p).y));
+        }
+        EXPECT_GT(mesh_y, 0.9) << el;          // within the 5 % margin of the frame
+        EXPECT_GT(mesh_y, 1.2 * box_y) << el;  // and clearly larger than the box fit
+    }
+}
+
 TEST(Camera, AzimuthAndElevationPlaceTheEye)
 {
     const Aabb box{{-1, -1, -1}, {1, 1, 1}};

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <vector>
 
 #include "meshdiff/mesh.h"
 
@@ -32,6 +33,12 @@ Aabb box_union(const Aabb& a, const Aabb& b);
 //! height), less a 5 % margin.
 //! \throw InvalidInputError when aspect is not positive or an angle is not finite.
 Camera fit_camera(const Aabb& box, double azimuth_deg, double elevation_deg, double aspect);
+
+//! \brief As above, but fitted to the meshes themselves (a stride of at most ~30k vertices of
+//! each): centred on their projected extent, so a figure's meshes fill its panels instead of
+//! their box's silhouette. One camera for all, so the pictures line up.
+Camera fit_camera(const std::vector<const TriangleMesh*>& meshes, double azimuth_deg,
+                  double elevation_deg, double aspect);
 
 //! \return clip-space coordinates divided by w (x, y, z in [−1, 1] when visible).
 Vec3 project_ndc(const Camera& camera, const Vec3& p);
