@@ -117,6 +117,18 @@ int run_compare_command(Registry& reg, const Invocation& in, std::ostream& out)
         is.bins = s.bins;
         is.base_name = s.base;
         is.other_name = s.other;
+        if (const auto fields = string_option(in, "image-fields")) {
+            boost::char_separator<char> comma(",");
+            for (const auto& f : boost::tokenizer<boost::char_separator<char>>(*fields, comma)) {
+                is.fields.push_back(f);
+            }
+            if (is.fields.empty()) {
+                throw UsageError("--image-fields expects field names or all");
+            }
+        }
+        is.animation = in.vm["animation"].as<bool>();
+    } else if (in.vm.count("image-fields") || in.vm["animation"].as<bool>()) {
+        throw UsageError("--image-fields and --animation need --images DIR");
     }
     prefault_for_inputs({s.base, s.other}, s.threads);
     Progress progress = make_progress(in);
@@ -201,7 +213,13 @@ Command compare_command()
                     "statistic (comma-separated; default: none, as the paper); the report counts "
                     "them")("images", po::value<std::string>(),
                             "write the figures (triptychs, colour bars, histograms, side by side, "
-                            "overlay) to DIR");
+                            "overlay) to DIR")(
+                    "image-fields", po::value<std::string>(),
+                    "fields to draw with --images, comma-separated, or all (default: the main "
+                    "field of each metric: distance, signed_distance, the curvature "
+                    "differences)")("animation", po::bool_switch(),
+                                    "with --images: also the ranked animation of the first "
+                                    "field (a strip and 24 numbered frames)");
                 add_picture_options(d, "WxH of each view of --images (560x480)");
             },
         .kinds =

@@ -6,7 +6,10 @@
 #include <cstdio>
 #include <optional>
 
+#include <tbb/task_group.h>
+
 #include "meshdiff/errors.h"
+#include "meshdiff/output_files.h"
 #include "meshdiff/geometry.h"
 #include "meshdiff/mesh_io.h"
 #include "meshdiff/render/camera.h"
@@ -239,10 +242,68 @@ void write_text(const fs::path& p, const std::string& bytes, std::vector<fs::pat
     written.push_back(p);
 }
 
-void write_png(const fs::path& p, const Image& img, std::vector<fs::path>& written)
+//! PNGs encoded and written on worker threads while the GL thread renders the next picture
+//! (encoding was a fifth of `--images`); every write joins the caller's OutputBatch.
+class PngQueue
 {
-    img.write_png(p);
-    written.push_back(p);
+public:
+    ~PngQueue()
+    {
+        try {
+            tasks_.wait();
+        } catch (...) {  // already reported by wait() on the normal path
+        }
+    }
+    void write(const fs::path& p, Image img, std::vector<fs::path>& written)
+    {
+        written.push_back(p);
+        tasks_.run([this, p, img = std::move(img)] {
+            const OutputBatch::Join join(batch_);
+            img.write_png(p);
+        });
+    }
+    void wait() { tasks_.wait(); }
+
+private:
+    OutputBatch* batch_ = OutputBatch::current();
+    tbb::task_group tasks_;
+};
+
+//! Which fields to draw: `wanted` by name, "all", or (empty) the metrics' declared figures.
+std::vector<const ScalarField*> fields_to_draw(const CompareOutput& r,
+                                               const std::vector<std::string>& wanted)
+{
+    std::vector<const ScalarField*> out;
+    bool all = std::find(wanted.begin(), wanted.end(), "all") != wanted.end();
+    std::vector<std::string> names = wanted;
+    if (wanted.empty()) {
+        for (const MetricReport& m : r.report.metrics) {
+            names.insert(names.end(), m.declared.figures.begin(), m.declared.figures.end());
+        }
+        // Metrics that declare no figures (a plugin of its own, a hand-made result): all.
+        all = names.empty();
+    }
+    for (const std::string& n : names) {
+        if (all || n == "all") {
+            continue;
+        }
+        const bool known = std::any_of(r.vertex_fields.begin(), r.vertex_fields.end(),
+                                       [&](const ScalarField& f) { return f.name == n; });
+        if (!known && !wanted.empty()) {
+            std::string have;
+            for (const ScalarField& f : r.vertex_fields) {
+                have += (have.empty() ? "" : ", ") + f.name;
+            }
+            throw ParamError("--image-fields: no per-vertex field '" + n + "' (has: " + have +
+                             ")");
+        }
+    }
+    for (const ScalarField& f : r.vertex_fields) {
+        if (all || std::find(names.begin(), names.end(), f.name) != names.end()) {
+            out.push_back(&f);
+        }
+    }
+    return out;
 }
 
 }  // namespace
@@ -250,8 +311,9 @@ void write_png(const fs::path& p, const Image& img, std::vector<fs::path>& writt
 std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const ImageSettings& s,
                                    Progress& progress)
 {
+    const std::vector<const ScalarField*> drawn = fields_to_draw(r, s.fields);
     // One step per field and one for the shared pictures (side by side, overlay, animation).
-    const double steps = static_cast<double>(r.vertex_fields.size() + 1);
+    const double steps = static_cast<double>(drawn.size() + 1);
     progress.check(0.0, "figures");
     const Font& font = Font::default_font();
     if (s.panel_width < 16 || s.panel_height < 16) {
@@ -286,7 +348,12 @@ std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const 
 
     const std::vector<double> weights = vertex_areas(*r.base);
     double done = 0;
-    for (const ScalarField& field : r.vertex_fields) {
+    PngQueue pngs;
+    auto write_png = [&pngs](const fs::path& p, Image img, std::vector<fs::path>& w) {
+        pngs.write(p, std::move(img), w);
+    };
+    for (const ScalarField* drawn_field : drawn) {
+        const ScalarField& field = *drawn_field;
         progress.check(done++ / steps, "figures");
         const std::string stem = file_stem(field.name);
         if (field.kind == FieldKind::Flags) {
@@ -428,8 +495,8 @@ std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const 
     // them in the first t of the order (mapping.animation, reveal mode) show their colour, the
     // rest stay neutral grey.
     if (const ComponentInfo* info = reg.try_find(ComponentKind::Mapping, "animation");
-        info && !r.vertex_fields.empty()) {
-        const ScalarField& field = r.vertex_fields.front();
+        info && s.animation && !drawn.empty()) {
+        const ScalarField& field = *drawn.front();
         const MappingOutput mapped =
             apply_mapping(reg, *info, s.overrides, {.mesh = *r.base, .field = field});
         if (mapped.reveal.size() == r.base->n_vertices() &&
@@ -508,6 +575,7 @@ std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const 
             }
         }
     }
+    pngs.wait();
     progress.check(1.0, "figures");
     return written;
 }

@@ -267,6 +267,7 @@ StudyOutput run_study(Registry& reg, const StudySpec& spec, const fs::path& out_
     // More threads than cores would only make TBB print that it ignores them.
     tbb::task_arena arena(threads > 0 ? std::min(threads, hardware_threads())
                                       : tbb::task_arena::automatic);
+    std::vector<std::optional<std::string>> gather_errors(combos.size());
     arena.execute([&] {
         tbb::parallel_for(std::size_t{0}, combos.size(), [&](std::size_t i) {
             const StudyTask& c = combos[i];
@@ -279,7 +280,8 @@ StudyOutput run_study(Registry& reg, const StudySpec& spec, const fs::path& out_
                 rows[i] = run_study_task(reg, spec, c, references[di], reference_hash[di], out_dir,
                                          1, false, task);
             } else {
-                // The gather: whatever stops it names the task, so --status can be read next.
+                // The gather: whatever stops it names the task, so --status can be read next;
+                // kept per task, so the error reported is the first task's at any thread count.
                 try {
                     rows[i] = run_study_task(reg, spec, c, references[di], reference_hash[di],
                                              out_dir, 1, true, task);
@@ -287,15 +289,20 @@ StudyOutput run_study(Registry& reg, const StudySpec& spec, const fs::path& out_
                     throw;
                 } catch (const std::exception& e) {
                     const std::string what = e.what();
-                    throw Error(what.rfind("study: task ", 0) == 0
-                                    ? what
-                                    : "study: task " + std::to_string(c.id) + " (" + c.label() +
-                                          "): " + what);
+                    gather_errors[i] = what.rfind("study: task ", 0) == 0
+                                           ? what
+                                           : "study: task " + std::to_string(c.id) + " (" +
+                                                 c.label() + "): " + what;
                 }
             }
             report_progress();
         });
     });
+    for (const auto& e : gather_errors) {
+        if (e) {
+            throw Error(*e);
+        }
+    }
 
     // The cache above is written as each combination finishes (a killed study resumes from it);
     // the outputs a reader opens (tables, plots, figures, the page) appear together at the end.

@@ -140,6 +140,11 @@ std::string Image::encode_png() const
         throw IOError("cannot encode an empty image as PNG");
     }
     std::string out;
+    // Fast deflate: level 8 (stb's default) took a fifth of `compare --images`; level 3
+    // writes files about a tenth larger in half the time.
+    // Set once (a static's initialisation is thread-safe): PNGs are encoded on several threads.
+    static const bool fast = (stbi_write_png_compression_level = 3, true);
+    (void)fast;
     if (!stbi_write_png_to_func(append_bytes, &out, width_, height_, 4, pixels_.data(),
                                 width_ * 4)) {
         throw IOError("PNG encoding failed");

@@ -92,7 +92,7 @@ TEST(CompareImages, WritesEveryFigureWithCountsOfTheReport)
         {"compare", "gen:icosphere?subdivisions=3", "gen:icosphere?subdivisions=1&radius=1.02",
          "--metrics", "distance,mean_curvature", "--report", (dir / "r.json").string(), "--csv",
          (dir / "r.csv").string(), "--images", (dir / "img").string(), "--size", "200x160",
-         "--bins", "16"});
+         "--bins", "16", "--image-fields", "all", "--animation"});
     ASSERT_EQ(r.status, 0) << r.err;
     const json report = json::parse(test::read_bytes(dir / "r.json"));
     // Every CSV column but vertex,x,y,z is a per-vertex field and gets its five files.
@@ -175,6 +175,7 @@ TEST(CompareImages, OverflowIsLeftOutOfTheRangeAndCountedInTheLegend)
     s.dir = test::temp_dir();
     s.panel_width = 160;
     s.panel_height = 120;
+    s.animation = true;
     const auto files = engine::write_images(reg, result, s);
     // The field's five, side by side, overlay, the animation strip, and 12 + 12 numbered frames
     // (reveal, then blend along the comparison pairs).
@@ -200,6 +201,42 @@ TEST(CompareImages, OverflowIsLeftOutOfTheRangeAndCountedInTheLegend)
         total += c;
     }
     EXPECT_EQ(total, result.base->n_vertices() - 2);
+}
+
+TEST(CompareImages, ByDefaultOnlyEachMetricsMainFieldsAndNoAnimation)
+{
+    MESHDIFF_REQUIRE_GL();
+    const fs::path dir = test::temp_dir();
+    const std::vector<std::string> run = {"compare",   "gen:icosphere?subdivisions=3",
+                                          "gen:icosphere?subdivisions=1&radius=1.02",
+                                          "--metrics", "distance,gaussian_curvature",
+                                          "--size",    "160x120"};
+    auto with = [&](std::vector<std::string> extra, const fs::path& out) {
+        std::vector<std::string> args = run;
+        args.push_back("--images");
+        args.push_back(out.string());
+        args.insert(args.end(), extra.begin(), extra.end());
+        return test::run_cli(args);
+    };
+    ASSERT_EQ(with({}, dir / "a").status, 0);
+    // The declared figures: distance, signed_distance, gaussian_curvature_difference.
+    for (const char* f : {"distance", "signed_distance", "gaussian_curvature_difference"}) {
+        EXPECT_TRUE(fs::exists(dir / "a" / (std::string(f) + "_triptych.png"))) << f;
+    }
+    EXPECT_FALSE(fs::exists(dir / "a" / "gaussian_curvature_base_triptych.png"));
+    EXPECT_FALSE(fs::exists(dir / "a" / "distance_animation.png"));
+    EXPECT_FALSE(fs::exists(dir / "a" / "animation"));
+    EXPECT_TRUE(fs::exists(dir / "a" / "side_by_side.png"));
+    // --image-fields picks others; a name the run lacks is an error naming what it has.
+    ASSERT_EQ(with({"--image-fields", "gaussian_curvature_base"}, dir / "b").status, 0);
+    EXPECT_TRUE(fs::exists(dir / "b" / "gaussian_curvature_base_triptych.png"));
+    EXPECT_FALSE(fs::exists(dir / "b" / "distance_triptych.png"));
+    const auto bad = with({"--image-fields", "nope"}, dir / "c");
+    EXPECT_EQ(bad.status, 1);
+    EXPECT_NE(bad.err.find("--image-fields: no per-vertex field 'nope' (has: distance"),
+              std::string::npos)
+        << bad.err;
+    EXPECT_EQ(test::run_cli({"compare", "gen:cube", "gen:cube", "--animation"}).status, 2);
 }
 
 TEST(CompareImages, OneOutlierNoLongerSetsTheRangeAndTheClippedEndIsMarked)

@@ -28,14 +28,23 @@ struct ImageSettings
     render::Shading shading = render::Shading::Smooth;
     int bins = 64;                      //!< histogram bins: the report's, so the counts agree
     std::string base_name, other_name;  //!< as given on the command line
+    //! The fields to draw (`--image-fields`): empty, the main fields the run's metrics declare
+    //! (MetricContributions::figures: distance, signed distance, the curvature differences);
+    //! "all" draws every per-vertex field. \throw ParamError for a name the run does not have.
+    std::vector<std::string> fields;
+    //! The ranked animation of the first field drawn (`--animation`): its strip and frames.
+    bool animation = false;
 };
 
-//! \brief Writes, into settings.dir, for every per-vertex field F of `result`:
+//! \brief Writes, into settings.dir, for every per-vertex field F of `result` that
+//! settings.fields selects:
 //! `F_triptych.png` (OTHER | BASE | F on BASE, labelled, with colour bar and legend),
 //! `F_colorbar.png`, `F_colorbar.svg`, `F_histogram.png`, `F_histogram.csv`; and once
-//! `side_by_side.png` (OTHER | BASE, one camera: the paper's order, as the triptych), `overlay.png` (mapping.overlay) and, for the
-//! first field, `F_animation.png` (five frames of mapping.animation's ranked reveal), each when
-//! that mapping is loaded.
+//! `side_by_side.png` (OTHER | BASE, one camera: the paper's order, as the triptych),
+//! `overlay.png` (mapping.overlay) and, with settings.animation, for the first field
+//! `F_animation.png` (five frames of mapping.animation's ranked reveal) and its numbered frames,
+//! each when that mapping is loaded. The PNGs are encoded on worker threads while the next
+//! picture renders, and join the caller's OutputBatch.
 //! \return the files written, in that order.
 //! \throw IOError, InvalidInputError, ParamError, Error (no such mapping), GraphicsError.
 //! `progress` gets one report per field ("figures", i of n) and can cancel between fields.
