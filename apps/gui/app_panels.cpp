@@ -4,6 +4,20 @@
 
 namespace meshdiff::gui {
 
+namespace {
+
+//! A tooltip wrapped at about 35 characters' width, so long help never runs off the window.
+void wrapped_tooltip(const std::string& text)
+{
+    ImGui::BeginTooltip();
+    ImGui::PushTextWrapPos(ImGui::GetFontSize() * 35.0f);
+    ImGui::TextUnformatted(text.c_str());
+    ImGui::PopTextWrapPos();
+    ImGui::EndTooltip();
+}
+
+}  // namespace
+
 bool App::draw_editor(ParamEditor& ed)
 {
     bool changed = false;
@@ -98,7 +112,7 @@ bool App::draw_editor(ParamEditor& ed)
                 set_error(e.what());
             }
             if (ImGui::IsItemHovered()) {
-                ImGui::SetTooltip("%s", w.tooltip.c_str());
+                wrapped_tooltip(w.tooltip);
             }
             ImGui::PopID();
         }
@@ -147,6 +161,9 @@ void App::draw_color_bar()
     }
     ImDrawList* dl = ImGui::GetWindowDrawList();
     const float w = ImGui::GetContentRegionAvail().x;
+    // The field and its unit on their own line, clear of the numbers below the bar.
+    ImGui::TextWrapped("%s%s", f->name.c_str(),
+                       f->unit.empty() ? "" : (" [" + f->unit + "]").c_str());
     // Colour bar: the mapping's ramp from range.lo (left) to range.hi (right).
     ImVec2 p = ImGui::GetCursorScreenPos();
     const float bar_h = 18;
@@ -157,14 +174,26 @@ void App::draw_color_bar()
                           to_imgui(mapped_.ramp[i]));
     }
     dl->AddRect(p, ImVec2(p.x + w, p.y + bar_h), IM_COL32(60, 60, 60, 255));
-    ImGui::Dummy(ImVec2(w, bar_h));
-    ImGui::Text("%.4g", mapped_.range.lo);
-    ImGui::SameLine(w * 0.5f - 20);
-    ImGui::Text("%s%s%s", f->name.c_str(), f->unit.empty() ? "" : " / ", f->unit.c_str());
-    char hi[32];
-    std::snprintf(hi, sizeof hi, "%.4g", mapped_.range.hi);
-    ImGui::SameLine(w - ImGui::CalcTextSize(hi).x);
-    ImGui::TextUnformatted(hi);
+    // Ticks at round values (the figures' rule), each label centred under its tick and kept
+    // inside the bar's width; a label that would overlap its left neighbour is skipped.
+    const double lo = mapped_.range.lo, hi_v = mapped_.range.hi;
+    const float text_h = ImGui::GetTextLineHeight();
+    float last_right = -1e9f;
+    for (const render::Tick& t : render::nice_ticks(lo, hi_v, std::max(2, int(w / 70)))) {
+        const float x = hi_v > lo ? p.x + w * float((t.value - lo) / (hi_v - lo)) : p.x;
+        dl->AddLine(ImVec2(x, p.y + bar_h), ImVec2(x, p.y + bar_h + 4), IM_COL32(30, 30, 30, 255));
+        const float tw = ImGui::CalcTextSize(t.label.c_str()).x;
+        const float left = std::clamp(x - 0.5f * tw, p.x, p.x + w - tw);
+        if (left > last_right + 6) {
+            dl->AddText(ImVec2(left, p.y + bar_h + 5), ImGui::GetColorU32(ImGuiCol_Text),
+                        t.label.c_str());
+            last_right = left + tw;
+        }
+    }
+    ImGui::Dummy(ImVec2(w, bar_h + 6 + text_h));
+    // The range as a two-handle slider (Polyscope's habit): dragging sets the mapping's range
+    // to fixed:LO,HI over the field's data span; "Data range" goes back to the default.
+    draw_range_slider(*f);
     // The report's histogram of the field (its data range), each bin in the colour of its
     // middle value on the mapped range.
     const std::vector<std::size_t>& counts = histogram_.counts;
@@ -194,6 +223,59 @@ void App::draw_color_bar()
                            ImGuiColorEditFlags_NoTooltip, ImVec2(12, 12));
         ImGui::SameLine();
         ImGui::TextWrapped("%s", e.label.c_str());
+    }
+}
+
+void App::draw_range_slider(const ScalarField& f)
+{
+    const ComponentInfo& info = active_mapping();
+    ParamEditor& ed = editors_.at(info.id);
+    const bool has_range = std::any_of(info.params.begin(), info.params.end(),
+                                       [](const ParamSpec& p) { return p.key == "range"; });
+    if (!has_range) {
+        return;
+    }
+    double data_lo = INFINITY, data_hi = -INFINITY;
+    for (const double v : f.values) {
+        if (std::isfinite(v) && std::abs(v) <= 3.4e10) {
+            data_lo = std::min(data_lo, v);
+            data_hi = std::max(data_hi, v);
+        }
+    }
+    if (!(data_hi > data_lo)) {
+        return;
+    }
+    float range[2] = {float(mapped_.range.lo), float(mapped_.range.hi)};
+    const float speed = float((data_hi - data_lo) / 300);
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.7f);
+    if (ImGui::DragFloatRange2("##range", &range[0], &range[1], speed, float(data_lo),
+                               float(data_hi), "%.4g", "%.4g", ImGuiSliderFlags_AlwaysClamp) &&
+        range[1] > range[0]) {
+        char text[96];
+        std::snprintf(text, sizeof text, "fixed:%.9g,%.9g", range[0], range[1]);
+        try {
+            ed.set_text("range", text);
+            full_range_ = false;
+            remap_ = true;
+        } catch (const std::exception& e) {
+            set_error(e.what());
+        }
+    }
+    if (ImGui::IsItemHovered()) {
+        wrapped_tooltip(
+            "drag either end to set the colour range (the mapping's range becomes "
+            "fixed:LO,HI); values beyond are drawn in the end colours");
+    }
+    ImGui::SameLine();
+    if (ImGui::SmallButton(full_range_ ? "99th pct" : "Data range")) {
+        // Toggles between the default clip:99 and the paper's full data range.
+        full_range_ = !full_range_;
+        ed.set_text("range", "data");
+        remap_ = true;
+    }
+    if (ImGui::IsItemHovered()) {
+        wrapped_tooltip(full_range_ ? "back to the default: up to the 99th percentile"
+                                    : "the paper's dynamic scaling: the whole data range");
     }
 }
 
@@ -297,7 +379,7 @@ void App::draw_inspect()
     }
     const auto& h = *results_[current_].holder;
     const PickInfo& p = *pick_;
-    ImGui::SetNextWindowPos(ImVec2(panel_width + 8, ImGui::GetIO().DisplaySize.y - 8), 0,
+    ImGui::SetNextWindowPos(ImVec2(panel_w_ + 8, ImGui::GetIO().DisplaySize.y - 8), 0,
                             ImVec2(0, 1));
     ImGui::SetNextWindowBgAlpha(0.9f);
     bool open = true;
@@ -324,11 +406,18 @@ void App::draw_panel()
 {
     const ImGuiIO& io = ImGui::GetIO();
     ImGui::SetNextWindowPos(ImVec2(0, 0));
-    ImGui::SetNextWindowSize(ImVec2(panel_width, io.DisplaySize.y));
-    ImGui::Begin("meshdiff", nullptr,
-                 ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+    // Resizable by its right edge (labels and help no longer cut off); the views take the rest.
+    ImGui::SetNextWindowSize(ImVec2(panel_w_, io.DisplaySize.y));
+    ImGui::SetNextWindowSizeConstraints(
+        ImVec2(320, io.DisplaySize.y),
+        ImVec2(std::max(320.0f, io.DisplaySize.x * 0.6f), io.DisplaySize.y));
+    ImGui::Begin("meshdiff", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse);
+    if (ImGui::GetWindowWidth() != panel_w_) {
+        panel_w_ = ImGui::GetWindowWidth();
+        drawn_key_.clear();  // the views' size changed: lay out and draw them again
+    }
     const bool busy = worker_.busy();
-    ImGui::PushItemWidth(panel_width * 0.52f);
+    ImGui::PushItemWidth(panel_w_ * 0.52f);
     if (!error_.empty()) {
         ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.9f, 0.05f, 0.05f, 1));
         ImGui::TextWrapped("Error: %s", error_.c_str());
@@ -418,7 +507,7 @@ void App::draw_panel()
                     remap_ = true;
                 }
                 if (ImGui::IsItemHovered()) {
-                    ImGui::SetTooltip("%s", f.label.c_str());
+                    wrapped_tooltip(f.label);
                 }
             }
             ImGui::EndCombo();
@@ -435,7 +524,7 @@ void App::draw_panel()
                     remap_ = true;
                 }
                 if (ImGui::IsItemHovered()) {
-                    ImGui::SetTooltip("%s", c->description.c_str());
+                    wrapped_tooltip(c->description);
                 }
             }
             ImGui::EndCombo();

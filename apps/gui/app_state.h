@@ -27,10 +27,12 @@
 
 #include "meshdiff/engine/compare.h"
 #include "meshdiff/engine/compare_images.h"
+#include "meshdiff/engine/figure_range.h"
 #include "meshdiff/errors.h"
 #include "meshdiff/mesh_io.h"
 #include "meshdiff/output_files.h"
 #include "meshdiff/render/headless_context.h"
+#include "meshdiff/render/figures.h"
 #include "meshdiff/render/image.h"
 #include "meshdiff/render/renderer.h"
 #include "meshdiff/spatial.h"
@@ -155,6 +157,7 @@ private:
     void draw_views();
     bool draw_editor(ParamEditor& editor);
     void draw_color_bar();
+    void draw_range_slider(const ScalarField& f);
     void draw_inspect();
     void draw_log();
     void save_views(const std::string& dir);
@@ -173,7 +176,9 @@ private:
 
     GLFWwindow* window_;
     AppOptions options_;
-    const app::AppLog* log_;  //!< its last lines make the Log panel; null: no panel
+    const app::AppLog* log_;       //!< its last lines make the Log panel; null: no panel
+    float panel_w_ = panel_width;  //!< the panel's width, as the user resized it
+    bool full_range_ = false;      //!< "Data range" pressed: the mapping's own range, not clip:99
     Registry reg_;
     std::map<std::string, ParamEditor> editors_;  //!< every metric, mapping and simplifier
     std::map<std::string, bool> metric_on_;

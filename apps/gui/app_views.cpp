@@ -6,7 +6,7 @@ namespace meshdiff::gui {
 
 void App::layout_views(float w, float h)
 {
-    const float x0 = panel_width, y0 = 0;
+    const float x0 = panel_w_, y0 = 0;
     const float title = ImGui::GetFrameHeight();
     std::vector<std::pair<ViewKind, ImVec4>> want;
     const float vw = w - x0, vh = h - y0;
