@@ -314,8 +314,9 @@ StudyOutput run_study(Registry& reg, const StudySpec& spec, const fs::path& out_
     out.files = {"results.csv", "tables.md"};
 
     // Plots: error against face count and against time, one line per method, per dataset.
-    std::vector<std::string> plots;
+    std::vector<StudyFigure> plots;
     fs::create_directories(out_dir / "plots");
+    StemNames stems;  // one set of file-name parts for the plots and the figures
     std::vector<std::string> datasets;
     for (const auto& d : spec.datasets) datasets.push_back(d.name);
     for (const auto& d : datasets) {
@@ -346,10 +347,10 @@ StudyOutput run_study(Registry& reg, const StudySpec& spec, const fs::path& out_
             p.log_x = true;
             p.log_y = true;
             const std::string stem =
-                "plots/" + file_stem(d) + (by_time ? "_error_time" : "_error_faces");
+                "plots/" + stems(d) + (by_time ? "_error_time" : "_error_faces");
             write_file_atomic(out_dir / (stem + ".svg"), plot_svg(p));
             write_plot_png(p, out_dir / (stem + ".png"));
-            plots.push_back(stem + ".png");
+            plots.push_back({d, "", "", "", stem + ".png", p.title, "plot"});
             out.files.push_back(stem + ".svg");
             out.files.push_back(stem + ".png");
         }
@@ -358,7 +359,7 @@ StudyOutput run_study(Registry& reg, const StudySpec& spec, const fs::path& out_
     std::vector<StudyFigure> figures;
     if (spec.images.enabled) {
         try {
-            figures = write_study_images(reg, spec, out.rows, out_dir);
+            figures = write_study_images(reg, spec, out.rows, out_dir, stems);
         } catch (const render::GraphicsError& e) {
             // Tables without pictures are still worth having on a machine without EGL.
             log << "study: warning: no figures: " << e.what() << "\n";

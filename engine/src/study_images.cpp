@@ -2,6 +2,9 @@
 #include "meshdiff/engine/study_images.h"
 
 #include <algorithm>
+#include <cctype>
+#include <cstdint>
+#include <cstdio>
 #include <cmath>
 #include <map>
 
@@ -37,11 +40,54 @@ std::string unit_suffix(const Report& report, const std::string& metric_key)
     return "";
 }
 
+std::string readable_part(const std::string& name)
+{
+    std::string out;
+    for (const char c : name) {
+        const auto u = static_cast<unsigned char>(c);
+        if (std::isalnum(u) || c == '_') {
+            out += c;
+        } else if (c == '%') {
+            out += "pct";
+        } else if (!out.empty() && out.back() != '-') {
+            out += '-';
+        }
+    }
+    while (!out.empty() && out.back() == '-') {
+        out.pop_back();
+    }
+    return out.empty() ? "x" : out;
+}
+
 }  // namespace
+
+std::string StemNames::operator()(const std::string& name)
+{
+    for (const auto& [n, part] : taken_) {
+        if (n == name) {
+            return part;
+        }
+    }
+    std::string part = readable_part(name);
+    const bool clash =
+        std::any_of(taken_.begin(), taken_.end(), [&](const auto& t) { return t.second == part; });
+    if (clash) {
+        // FNV-1a of the name itself: the same name keeps its file name from run to run.
+        std::uint32_t h = 2166136261u;
+        for (const char c : name) {
+            h = (h ^ static_cast<unsigned char>(c)) * 16777619u;
+        }
+        char hex[16];
+        std::snprintf(hex, sizeof hex, "-%06x", h & 0xFFFFFFu);
+        part += hex;
+    }
+    taken_.emplace_back(name, part);
+    return part;
+}
 
 std::vector<StudyFigure> write_study_images(Registry& reg, const StudySpec& spec,
                                             const std::vector<StudyRow>& rows,
-                                            const fs::path& out_dir)
+                                            const fs::path& out_dir, StemNames& stems)
 {
     std::vector<StudyFigure> figures;
     fs::create_directories(out_dir / "figures");
@@ -55,7 +101,8 @@ std::vector<StudyFigure> write_study_images(Registry& reg, const StudySpec& spec
     constexpr double label_px = 14;  // label text height of the panels
 
     for (const StudyGroup& g : study_groups(rows)) {
-        const std::string stem = file_stem(g.dataset) + "_" + file_stem(g.level);
+        const std::string folder = "figures/" + stems(g.dataset) + "/" + stems(g.level) + "/";
+        fs::create_directories(out_dir / folder / "meshes");
         // The reference with each method's fields, and the methods' meshes.
         std::vector<TriangleMesh> fields(g.rows.size());
         std::vector<TriangleMesh> meshes(g.rows.size());
@@ -80,12 +127,11 @@ std::vector<StudyFigure> write_study_images(Registry& reg, const StudySpec& spec
                 labelled(font, render::render_to_image(renderer, {&gpu}, camera, style, w, h),
                          g.rows[i]->method + ", " + std::to_string(meshes[i].n_faces()) + " faces",
                          label_px));
+            const std::string path = folder + "meshes/" + stems(g.rows[i]->method) + ".png";
+            mesh_panels.back().write_png(out_dir / path);
+            figures.push_back({g.dataset, g.level, "", g.rows[i]->method, path,
+                               g.rows[i]->method + ": its mesh, shaded with its edges", "mesh"});
         }
-        const std::string mesh_path = "figures/" + stem + "_meshes.png";
-        compose(font, mesh_panels, g.dataset + ", " + g.level + ": the meshes", {}, label_px)
-            .write_png(out_dir / mesh_path);
-        figures.push_back({g.dataset, g.level, "", "", mesh_path,
-                           g.dataset + ", " + g.level + ": the meshes of every method"});
 
         // The difference images of the paper, as the metrics declare them (distances and the
         // curvature differences: the curvature of the reference alone is the same for every
@@ -132,6 +178,16 @@ std::vector<StudyFigure> write_study_images(Registry& reg, const StudySpec& spec
 
             std::vector<render::Image> panels;
             MappingOutput last;
+            const std::string field_part = stems(name);
+            fs::create_directories(out_dir / folder / field_part);
+            // Every method's distribution on one x-axis: the shared range in 48 bins (values
+            // beyond it in the end bins, as their colours), in % of each method's vertices.
+            Plot hist;
+            hist.title = name + ": every method on one axis";
+            hist.x_label = name + unit_suffix(g.rows[0]->report, metric_key);
+            hist.y_label = "% of the vertices";
+            hist.width = 640;
+            hist.height = 400;
             for (std::size_t i = 0; i < g.rows.size(); ++i) {
                 ScalarField field;
                 field.name = name;
@@ -146,16 +202,29 @@ std::vector<StudyFigure> write_study_images(Registry& reg, const StudySpec& spec
                     labelled(font, render::render_to_image(renderer, {&gpu}, camera, style, w, h),
                              g.rows[i]->method + ", " + std::to_string(g.rows[i]->faces) + " faces",
                              label_px));
-                // A histogram of each method's field, in the shared colours and range.
-                const Stats st = summarize(field.values, {}, spec.overflow_threshold, 48);
-                render::ColorBar colors{name, last.range, last.ramp, last.legend, {}};
-                const std::string hist_path = "figures/" + stem + "_" + file_stem(name) + "_" +
-                                              file_stem(g.rows[i]->method) + "_histogram.png";
-                render::draw_histogram(font, st.histogram, colors, name + ", " + g.rows[i]->method,
-                                       420, 260)
-                    .write_png(out_dir / hist_path);
-                figures.push_back({g.dataset, g.level, name, g.rows[i]->method, hist_path,
-                                   "histogram of " + name + " for " + g.rows[i]->method});
+                const std::string panel_path =
+                    folder + field_part + "/" + stems(g.rows[i]->method) + ".png";
+                panels.back().write_png(out_dir / panel_path);
+                figures.push_back({g.dataset, g.level, name, g.rows[i]->method, panel_path,
+                                   name + " of " + g.rows[i]->method + " on the reference",
+                                   "panel"});
+                constexpr int bins = 48;
+                std::vector<double> counts(bins, 0);
+                double n = 0;
+                for (const double v : field.values) {
+                    if (!std::isfinite(v) || std::abs(v) > spec.overflow_threshold) {
+                        continue;
+                    }
+                    const double t = (v - lo) / (hi - lo);
+                    counts[std::clamp(static_cast<int>(t * bins), 0, bins - 1)] += 1;
+                    n += 1;
+                }
+                PlotSeries series{g.rows[i]->method, {}};
+                for (int b = 0; b < bins && n > 0; ++b) {
+                    series.points.emplace_back(lo + (b + 0.5) * (hi - lo) / bins,
+                                               100 * counts[b] / n);
+                }
+                hist.series.push_back(std::move(series));
             }
             render::ColorBar bar{name + unit_suffix(g.rows[0]->report, metric_key),
                                  last.range,
@@ -183,19 +252,21 @@ std::vector<StudyFigure> write_study_images(Registry& reg, const StudySpec& spec
                           "%s on the reference, every method on one range [%s, %s]: ", name.c_str(),
                           render::format_number(lo).c_str(), render::format_number(hi).c_str());
             const std::string caption = caption_head + describe_range(fr);
-            const std::string strip = "figures/" + stem + "_" + file_stem(name) + ".png";
+            const std::string strip = folder + field_part + ".png";
             compose(font, panels, g.dataset + ", " + g.level + ": " + name, {caption}, label_px)
                 .write_png(out_dir / strip);
-            const std::string bar_stem = "figures/" + stem + "_" + file_stem(name) + "_bar";
+            const std::string bar_stem = folder + field_part + "_bar";
             bar_image.write_png(out_dir / (bar_stem + ".png"));
             write_file_atomic(out_dir / (bar_stem + ".svg"), render::color_bar_svg(font, bar, h));
-            // The strip goes first among this field's figures: the page shows it before the
-            // histograms.
-            const auto first_hist =
-                std::find_if(figures.begin(), figures.end(), [&](const StudyFigure& f) {
-                    return f.dataset == g.dataset && f.level == g.level && f.field == name;
-                });
-            figures.insert(first_hist, {g.dataset, g.level, name, "", strip, caption});
+            figures.push_back(
+                {g.dataset, g.level, name, "", bar_stem + ".png", "colour bar of " + name, "bar"});
+            const std::string hist_stem = folder + field_part + "_histogram";
+            write_file_atomic(out_dir / (hist_stem + ".svg"), plot_svg(hist));
+            write_plot_png(hist, out_dir / (hist_stem + ".png"));
+            figures.push_back({g.dataset, g.level, name, "", hist_stem + ".png",
+                               name + ": the distribution of every method on one axis",
+                               "histogram"});
+            figures.push_back({g.dataset, g.level, name, "", strip, caption, "strip"});
         }
     }
     return figures;

@@ -22,6 +22,6 @@ double plotted_error(const StudyRow& r, std::string& name);
 //! index.html: the tables, the figures and the plots, written atomically. \throw IOError.
 void write_index_html(const StudySpec& spec, const std::vector<StudyRow>& rows,
                       const std::vector<StudyFigure>& figures,
-                      const std::vector<std::string>& plots, const std::filesystem::path& out);
+                      const std::vector<StudyFigure>& plots, const std::filesystem::path& out);
 
 }  // namespace meshdiff::engine

@@ -377,9 +377,22 @@ double plotted_error(const StudyRow& r, std::string& name)
     return value;
 }
 
+namespace {
+
+//! One picture of the page: a thumbnail that enlarges on click (the page's script).
+std::string picture(const StudyFigure& f, const char* cls)
+{
+    return "<figure class=\"" + std::string(cls) + "\"><a href=\"" + html_escape(f.path) +
+           "\" class=\"zoom\"><img src=\"" + html_escape(f.path) + "\" alt=\"" +
+           html_escape(f.caption) + "\" loading=\"eager\"></a><figcaption>" +
+           html_escape(f.method.empty() ? f.caption : f.method) + "</figcaption></figure>\n";
+}
+
+}  // namespace
+
 void write_index_html(const StudySpec& spec, const std::vector<StudyRow>& rows,
                       const std::vector<StudyFigure>& figures,
-                      const std::vector<std::string>& plots, const fs::path& out)
+                      const std::vector<StudyFigure>& plots, const fs::path& out)
 {
     std::string h =
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" +
@@ -388,39 +401,118 @@ void write_index_html(const StudySpec& spec, const std::vector<StudyRow>& rows,
         "body{font-family:DejaVu Sans,Helvetica,Arial,sans-serif;margin:2em;max-width:1400px}\n"
         "table{border-collapse:collapse;margin-bottom:1.5em;font-size:0.9em}\n"
         "th,td{border:1px solid #bbb;padding:3px 8px;text-align:right}\n"
-        "th{background:#eee}td:first-child{text-align:left}\n"
-        "figure{display:inline-block;margin:0.5em;vertical-align:top}\n"
-        "figure img{max-width:640px;border:1px solid #ccc}\n"
-        "figcaption{font-size:0.85em;max-width:640px}\n</style>\n</head>\n<body>\n<h1>" +
+        "th{background:#eee;cursor:pointer}td:first-child{text-align:left}\n"
+        "th.asc::after{content:' \\25B2'}th.desc::after{content:' \\25BC'}\n"
+        ".grid{display:grid;grid-template-columns:repeat(auto-fill,minmax(300px,1fr));gap:8px;"
+        "align-items:start}\n"
+        "figure{margin:0}figure img{width:100%;border:1px solid #ccc;cursor:zoom-in}\n"
+        "figure.bar img{width:auto;max-height:320px}\n"
+        "figure.plot{display:inline-block;width:48%;margin-right:1%}\n"
+        "figcaption{font-size:0.85em}\n.caption{font-size:0.85em;color:#444}\n"
+        "#zoom{display:none;position:fixed;inset:0;background:rgba(0,0,0,0.85);z-index:9;"
+        "cursor:zoom-out;text-align:center}\n"
+        "#zoom img{max-width:96vw;max-height:96vh;margin-top:2vh;background:#fff}\n"
+        "</style>\n</head>\n<body>\n<h1>" +
         html_escape(spec.name) + "</h1>\n";
     if (!spec.description.empty())
         h += "<p>" + html_escape(spec.description) + "</p>\n";
     h += "<p>meshdiff " + std::string(version()) + ", seed " + std::to_string(spec.seed) +
          ". Data: <a href=\"results.csv\">results.csv</a>, <a "
-         "href=\"tables.md\">tables.md</a>.</p>\n";
-    for (const StudyGroup& g : study_groups(rows)) {
-        h += "<h2>" + html_escape(g.dataset + " — " + g.level) + "</h2>\n";
-        h += quality_table(g).html();
-        const Table av = measure_table(g);
-        if (!av.rows.empty())
-            h += av.html();
-        for (const StudyFigure& f : figures) {
-            if (f.dataset != g.dataset || f.level != g.level)
-                continue;
-            h += "<figure><img src=\"" + html_escape(f.path) + "\" alt=\"" +
-                 html_escape(f.caption) + "\"><figcaption>" + html_escape(f.caption) +
-                 "</figcaption></figure>\n";
+         "href=\"tables.md\">tables.md</a>. Click a column to sort a table, a picture to "
+         "enlarge it.</p>\n";
+    // Each dataset: its groups (tables, then per field a grid of every method's picture with
+    // the colour bar, and one histogram of every method on one axis), then its error against
+    // faces and time, table and plots together.
+    const std::vector<Table> by_faces = error_by_faces_tables(rows);
+    std::vector<std::string> datasets;
+    for (const auto& r : rows) {
+        if (std::find(datasets.begin(), datasets.end(), r.dataset) == datasets.end()) {
+            datasets.push_back(r.dataset);
         }
     }
-    h += "<h2>Error against face count and time</h2>\n";
-    for (const Table& t : error_by_faces_tables(rows)) h += t.html();
-    for (const auto& p : plots) {
-        h += "<figure><img src=\"" + html_escape(p) + "\" alt=\"" + html_escape(p) +
-             "\"></figure>\n";
+    const auto groups = study_groups(rows);
+    for (std::size_t d = 0; d < datasets.size(); ++d) {
+        for (const StudyGroup& g : groups) {
+            if (g.dataset != datasets[d])
+                continue;
+            h += "<h2>" + html_escape(g.dataset + " — " + g.level) + "</h2>\n";
+            h += quality_table(g).html();
+            const Table av = measure_table(g);
+            if (!av.rows.empty())
+                h += av.html();
+            auto of = [&](const std::string& kind, const std::string& field) {
+                std::vector<const StudyFigure*> out;
+                for (const StudyFigure& f : figures) {
+                    if (f.dataset == g.dataset && f.level == g.level && f.kind == kind &&
+                        f.field == field) {
+                        out.push_back(&f);
+                    }
+                }
+                return out;
+            };
+            if (const auto meshes = of("mesh", ""); !meshes.empty()) {
+                h += "<h3>The meshes</h3>\n<div class=\"grid\">\n";
+                for (const auto* f : meshes) h += picture(*f, "panel");
+                h += "</div>\n";
+            }
+            std::vector<std::string> fields;
+            for (const StudyFigure& f : figures) {
+                if (f.dataset == g.dataset && f.level == g.level && f.kind == "strip") {
+                    fields.push_back(f.field);
+                }
+            }
+            for (const std::string& field : fields) {
+                const auto strip = of("strip", field);
+                h += "<h3>" + html_escape(field) + "</h3>\n<p class=\"caption\">" +
+                     html_escape(strip.front()->caption) + " (<a href=\"" +
+                     html_escape(strip.front()->path) + "\">the whole strip</a>)</p>\n";
+                h += "<div class=\"grid\">\n";
+                for (const auto* f : of("panel", field)) h += picture(*f, "panel");
+                for (const auto* f : of("bar", field)) h += picture(*f, "bar");
+                h += "</div>\n";
+                for (const auto* f : of("histogram", field)) h += picture(*f, "plot");
+            }
+        }
+        h += "<h2>" + html_escape(datasets[d]) + ": error against face count and time</h2>\n";
+        if (d < by_faces.size())
+            h += by_faces[d].html();
+        for (const StudyFigure& p : plots) {
+            if (p.dataset == datasets[d])
+                h += picture(p, "plot");
+        }
     }
-    // Marks the page once every picture has loaded, so a headless browser can check it.
-    h += "<script>\nwindow.addEventListener('load', function () {\n"
-         "  var imgs = document.images, ok = 0;\n"
+    // Sortable tables (numbers by value, the rest as text) and the enlarging pictures; marks
+    // the page once every picture has loaded, so a headless browser can check it.
+    h += "<div id=\"zoom\"><img alt=\"\"></div>\n"
+         "<script>\n"
+         "document.querySelectorAll('table').forEach(function (t) {\n"
+         "  t.querySelectorAll('th').forEach(function (th, col) {\n"
+         "    th.addEventListener('click', function () {\n"
+         "      var rows = Array.from(t.rows).slice(1), asc = !th.classList.contains('asc');\n"
+         "      t.querySelectorAll('th').forEach(function (x) { x.className = ''; });\n"
+         "      th.className = asc ? 'asc' : 'desc';\n"
+         "      rows.sort(function (a, b) {\n"
+         "        var x = a.cells[col].textContent, y = b.cells[col].textContent;\n"
+         "        var nx = parseFloat(x), ny = parseFloat(y);\n"
+         "        var c = isNaN(nx) || isNaN(ny) ? x.localeCompare(y) : nx - ny;\n"
+         "        return asc ? c : -c;\n"
+         "      });\n"
+         "      rows.forEach(function (r) { t.appendChild(r); });\n"
+         "    });\n"
+         "  });\n"
+         "});\n"
+         "var zoom = document.getElementById('zoom');\n"
+         "document.querySelectorAll('a.zoom').forEach(function (a) {\n"
+         "  a.addEventListener('click', function (e) {\n"
+         "    e.preventDefault();\n"
+         "    zoom.firstChild.src = a.getAttribute('href');\n"
+         "    zoom.style.display = 'block';\n"
+         "  });\n"
+         "});\n"
+         "zoom.addEventListener('click', function () { zoom.style.display = 'none'; });\n"
+         "window.addEventListener('load', function () {\n"
+         "  var imgs = Array.from(document.images).filter(function (i) {\n"
+         "    return i.parentNode !== zoom; }), ok = 0;\n"
          "  for (var i = 0; i < imgs.length; ++i) if (imgs[i].complete && imgs[i].naturalWidth > "
          "0) ++ok;\n"
          "  document.body.setAttribute('data-images-loaded', ok + '/' + imgs.length);\n"

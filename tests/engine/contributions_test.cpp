@@ -197,15 +197,13 @@ TEST(Contributions, StudyDrawsTheDeclaredFiguresOnly)
     const engine::StudyOutput out = engine::run_study(registry(), spec, dir / "out", 0, true, log);
     std::vector<std::string> pictures;
     for (const auto& f : out.files) {
-        if (f.parent_path() == "figures" && f.extension() == ".png") {
+        if (f.string().rfind("figures/", 0) == 0 && f.extension() == ".png") {
             pictures.push_back(f.filename().string());
         }
     }
+    // A drawn field has its strip, figures/DATASET/LEVEL/FIELD.png.
     const auto drawn = [&](const std::string& field) {
-        return std::any_of(pictures.begin(), pictures.end(), [&](const std::string& name) {
-            return name.find("_" + field + "_") != std::string::npos ||
-                   name.find("_" + field + ".") != std::string::npos;
-        });
+        return std::find(pictures.begin(), pictures.end(), field + ".png") != pictures.end();
     };
     // distance and signed_distance (metric.distance), the fixture's field: declared.
     EXPECT_TRUE(drawn("distance"));

@@ -313,11 +313,11 @@ TEST(StudyPage, RendersInHeadlessChromiumWithEveryImageLoaded)
     std::ostringstream log;
     engine::run_study(registry(), spec, dir / "out", 0, true, log);
     const fs::path dom = dir / "dom.html";
-    const std::string cmd = chromium +
-                            " --headless --no-sandbox --disable-gpu --allow-file-access-from-files "
-                            "--virtual-time-budget=5000 --dump-dom file://" +
-                            (dir / "out" / "index.html").string() + " > " + dom.string() +
-                            " 2>/dev/null";
+    const std::string cmd =
+        chromium +
+        " --headless --no-sandbox --disable-gpu --allow-file-access-from-files "
+        "--window-size=1400,1000 --virtual-time-budget=5000 --dump-dom file://" +
+        (dir / "out" / "index.html").string() + " > " + dom.string() + " 2>/dev/null";
     ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
     const std::string html = test::read_bytes(dom);
     const auto at = html.find("data-images-loaded=\"");
@@ -327,6 +327,20 @@ TEST(StudyPage, RendersInHeadlessChromiumWithEveryImageLoaded)
     ASSERT_NE(slash, std::string::npos) << value;
     EXPECT_EQ(value.substr(0, slash), value.substr(slash + 1)) << "images loaded: " << value;
     EXPECT_GE(std::stoi(value.substr(slash + 1)), 4) << value;
+    // The layout: grids of per-method panels that enlarge on click, one histogram per field
+    // with every method on one axis, the error plots with their dataset, sortable tables, and
+    // file names in folders without doubled underscores.
+    EXPECT_NE(html.find("class=\"grid\""), std::string::npos);
+    EXPECT_NE(html.find("class=\"zoom\""), std::string::npos);
+    EXPECT_NE(html.find("figures/sphere/400-faces/distance/quadric.png"), std::string::npos);
+    EXPECT_NE(html.find("figures/sphere/400-faces/distance_histogram.png"), std::string::npos);
+    EXPECT_EQ(html.find("_quadric_histogram"), std::string::npos);  // no per-method histograms
+    EXPECT_LT(html.find("sphere: error against face count and time"),
+              html.find("plots/sphere_error_faces.png"));
+    EXPECT_NE(html.find("localeCompare"), std::string::npos);
+    for (const auto& e : fs::recursive_directory_iterator(dir / "out" / "figures")) {
+        EXPECT_EQ(e.path().filename().string().find("__"), std::string::npos) << e.path();
+    }
 }
 
 TEST(Study, NumbersMatchASeparateCompareRun)
