@@ -13,6 +13,7 @@
 #include "meshdiff/render/headless_context.h"
 #include "meshdiff/shapes.h"
 #include "meshdiff/engine/render_picture.h"
+#include "meshdiff/engine/study_images.h"
 #include "cli_run.h"
 #include "test_support.h"
 
@@ -390,6 +391,25 @@ TEST(RenderCommand, JpegIsJpegAndOtherExtensionsAreRefused)
 }
 
 }  // namespace
+
+TEST(StemNames, StudyFileNamesAreReadableAndNeverShared)
+{
+    engine::StemNames names;
+    EXPECT_EQ(names("15% of the faces"), "15pct-of-the-faces");
+    EXPECT_EQ(names("ratio 0.2"), "ratio-0-2");
+    EXPECT_EQ(names("quadric"), "quadric");
+    EXPECT_EQ(names("a/b"), "a-b");
+    const std::string second = names("a-b");  // meets a/b: its own hash
+    EXPECT_EQ(second.rfind("a-b-", 0), 0u) << second;
+    EXPECT_EQ(second.size(), 10u);
+    EXPECT_EQ(names("a/b"), "a-b");    // the same name keeps its part
+    EXPECT_EQ(names("a-b"), second);
+    EXPECT_EQ(names("%%%"), "pctpctpct");
+    EXPECT_EQ(names("///"), "x");
+    engine::StemNames again;  // the hash is the name's own: the same in every run
+    (void)again("a/b");
+    EXPECT_EQ(again("a-b"), second);
+}
 
 TEST(FileStem, NamesThatMeetWhenSanitisedStayApart)
 {
