@@ -9,6 +9,8 @@
 #include <tbb/task_group.h>
 
 #include "meshdiff/errors.h"
+#include "meshdiff/metric.h"
+#include "meshdiff/comparison.h"
 #include "meshdiff/output_files.h"
 #include "meshdiff/geometry.h"
 #include "meshdiff/mesh_io.h"
@@ -294,8 +296,7 @@ std::vector<const ScalarField*> fields_to_draw(const CompareOutput& r,
             for (const ScalarField& f : r.vertex_fields) {
                 have += (have.empty() ? "" : ", ") + f.name;
             }
-            throw ParamError("--image-fields: no per-vertex field '" + n + "' (has: " + have +
-                             ")");
+            throw ParamError("--image-fields: no per-vertex field '" + n + "' (has: " + have + ")");
         }
     }
     for (const ScalarField& f : r.vertex_fields) {
@@ -307,6 +308,42 @@ std::vector<const ScalarField*> fields_to_draw(const CompareOutput& r,
 }
 
 }  // namespace
+
+std::vector<double> own_field_of_other(Registry& reg, const CompareOutput& r,
+                                       const std::string& field, std::string& key)
+{
+    const std::string suffix = "_difference";
+    if (field.size() <= suffix.size() ||
+        field.compare(field.size() - suffix.size(), suffix.size(), suffix) != 0 ||
+        r.other.n_faces() == 0) {
+        return {};
+    }
+    key = field.substr(0, field.size() - suffix.size());
+    const std::string base_name = key + "_base";
+    const bool has_base = std::any_of(r.vertex_fields.begin(), r.vertex_fields.end(),
+                                      [&](const ScalarField& f) { return f.name == base_name; });
+    const ComponentInfo* info = reg.try_find(ComponentKind::Metric, key);
+    if (!has_base || !info) {
+        return {};
+    }
+    ParamOverrides overrides;
+    for (const auto& [k, v] : r.report.settings.params) {
+        if (k.rfind(info->id + ".", 0) == 0) {
+            overrides[k] = format_param(v);
+        }
+    }
+    const Comparison cmp(r.other, r.other);
+    MetricResult own = Registry::invoke(*info, [&] {
+        return reg.metric(*info).compute(cmp, Registry::params_for(*info, overrides),
+                                         Progress::none());
+    });
+    for (MetricField& f : own.fields) {
+        if (f.field.name == base_name && f.field.values.size() == r.other.n_vertices()) {
+            return std::move(f.field.values);
+        }
+    }
+    return {};
+}
 
 std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const ImageSettings& s,
                                    Progress& progress)
@@ -437,10 +474,58 @@ std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const 
         std::vector<std::string> captions = {range_caption(field, stats, mapped.range)};
         captions.push_back(fr ? "range: " + describe_range(*fr)
                               : "range: as the mapping's own `range` parameter sets it");
-        write_png(
-            s.dir / (stem + "_triptych.png"),
-            compose(font, {other_plain, base_plain, field_view, bar_img}, title, captions, px),
-            written);
+        // A curvature difference: OTHER and BASE in their own curvature, on one range with one
+        // bar (the paper's Figures 8-10), then the difference on its own bar.
+        std::vector<Image> panels = {other_plain, base_plain};
+        std::string key;
+        const std::vector<double> other_own = own_field_of_other(reg, r, field.name, key);
+        const auto base_own =
+            std::find_if(r.vertex_fields.begin(), r.vertex_fields.end(),
+                         [&](const ScalarField& f) { return f.name == key + "_base"; });
+        if (!other_own.empty() && base_own != r.vertex_fields.end()) {
+            const FigureRange own_range =
+                pooled_range({&base_own->values, &other_own}, parse_range_rule("clip:99"),
+                             r.report.settings.overflow_threshold);
+            if (!own_range.empty) {
+                const ComponentInfo& own_info = choose_mapping(
+                    reg, s.mapping, own_range.is_signed ? FieldKind::Signed : FieldKind::Magnitude);
+                ParamOverrides own_overrides = s.overrides;
+                own_overrides[own_info.id + ".range"] = fixed_range_text(own_range.range);
+                ScalarField other_field = *base_own;
+                other_field.values = other_own;
+                other_field.kind = own_range.is_signed ? FieldKind::Signed : FieldKind::Magnitude;
+                ScalarField base_field = *base_own;
+                base_field.kind = other_field.kind;
+                const MappingOutput other_mapped = apply_mapping(
+                    reg, own_info, own_overrides, {.mesh = r.other, .field = other_field});
+                const MappingOutput base_mapped = apply_mapping(
+                    reg, own_info, own_overrides, {.mesh = *r.base, .field = base_field});
+                const GpuMesh other_coloured(r.other, other_mapped.colors);
+                base.set_colors(base_mapped.colors);
+                panels = {labelled(font, view({&other_coloured}, camera),
+                                   faces_label("OTHER", other_name, r.other) + ", own " + key, px),
+                          labelled(font, view({&base}, camera),
+                                   faces_label("BASE", base_name, *r.base) + ", own " + key, px)};
+                base.set_colors({});
+                ColorBar own_bar;
+                own_bar.title = key + (base_own->unit.empty() ? "" : " [" + base_own->unit + "]");
+                own_bar.range = base_mapped.range;
+                own_bar.ramp = base_mapped.ramp;
+                own_bar.clipped_high = own_range.above;
+                own_bar.clipped_low = own_range.below;
+                if (own_range.above + own_range.below > 0) {
+                    own_bar.notes.push_back(vertices(own_range.above + own_range.below) +
+                                            " of both beyond the range (caps)");
+                }
+                panels.push_back(draw_color_bar(font, own_bar, field_view.height(), scale));
+                captions.push_back("left and middle: each mesh's own " + key +
+                                   ", one range: " + describe_range(own_range));
+            }
+        }
+        panels.push_back(field_view);
+        panels.push_back(bar_img);
+        write_png(s.dir / (stem + "_triptych.png"), compose(font, panels, title, captions, px),
+                  written);
         write_png(s.dir / (stem + "_colorbar.png"), draw_color_bar(font, bar, 480, 1.0), written);
         write_text(s.dir / (stem + "_colorbar.svg"), color_bar_svg(font, bar, 480), written);
         char hist_title[160];

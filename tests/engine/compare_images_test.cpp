@@ -208,10 +208,10 @@ TEST(CompareImages, ByDefaultOnlyEachMetricsMainFieldsAndNoAnimation)
 {
     MESHDIFF_REQUIRE_GL();
     const fs::path dir = test::temp_dir();
-    const std::vector<std::string> run = {"compare",   "gen:icosphere?subdivisions=3",
-                                          "gen:icosphere?subdivisions=1&radius=1.02",
-                                          "--metrics", "distance,gaussian_curvature",
-                                          "--size",    "160x120"};
+    const std::vector<std::string> run = {
+        "compare",   "gen:icosphere?subdivisions=3", "gen:icosphere?subdivisions=1&radius=1.02",
+        "--metrics", "distance,gaussian_curvature",  "--size",
+        "160x120"};
     auto with = [&](std::vector<std::string> extra, const fs::path& out) {
         std::vector<std::string> args = run;
         args.push_back("--images");
@@ -238,6 +238,39 @@ TEST(CompareImages, ByDefaultOnlyEachMetricsMainFieldsAndNoAnimation)
               std::string::npos)
         << bad.err;
     EXPECT_EQ(test::run_cli({"compare", "gen:cube", "gen:cube", "--animation"}).status, 2);
+}
+
+TEST(CompareImages, CurvatureTriptychsColourEachMeshWithItsOwnCurvature)
+{
+    // Spheres of radius 1 (BASE) and 2 (OTHER): OTHER's own Gaussian curvature is 1/4 at every
+    // vertex, what the left panel of the paper's Figures 8-10 shows.
+    Registry reg;
+    reg.load_directory(test::plugin_dir());
+    engine::CompareSettings cs;
+    cs.base = "gen:icosphere?subdivisions=3";
+    cs.other = "gen:icosphere?subdivisions=3&radius=2";
+    cs.metrics = {"gaussian_curvature"};
+    cs.keep_fields = true;
+    cs.keep_other = true;
+    const engine::CompareOutput r = engine::run_compare(reg, cs, Progress::none());
+    std::string key;
+    const std::vector<double> own =
+        engine::own_field_of_other(reg, r, "gaussian_curvature_difference", key);
+    EXPECT_EQ(key, "gaussian_curvature");
+    ASSERT_EQ(own.size(), r.other.n_vertices());
+    double mean = 0;
+    for (const double k : own) mean += k / double(own.size());
+    EXPECT_NEAR(mean, 0.25, 0.25 * 0.02);
+    EXPECT_TRUE(engine::own_field_of_other(reg, r, "distance", key).empty());
+    MESHDIFF_REQUIRE_GL();
+    engine::ImageSettings s;
+    s.dir = test::temp_dir();
+    s.panel_width = 160;
+    s.panel_height = 120;
+    engine::write_images(reg, r, s);
+    // OTHER, BASE (each in its own curvature), their shared bar, the difference and its bar.
+    const render::Image tri = png(s.dir / "gaussian_curvature_difference_triptych.png");
+    EXPECT_GT(tri.width(), 3 * 160 + 2 * 60);
 }
 
 TEST(CompareImages, OneOutlierNoLongerSetsTheRangeAndTheClippedEndIsMarked)
@@ -402,7 +435,7 @@ TEST(StemNames, StudyFileNamesAreReadableAndNeverShared)
     const std::string second = names("a-b");  // meets a/b: its own hash
     EXPECT_EQ(second.rfind("a-b-", 0), 0u) << second;
     EXPECT_EQ(second.size(), 10u);
-    EXPECT_EQ(names("a/b"), "a-b");    // the same name keeps its part
+    EXPECT_EQ(names("a/b"), "a-b");  // the same name keeps its part
     EXPECT_EQ(names("a-b"), second);
     EXPECT_EQ(names("%%%"), "pctpctpct");
     EXPECT_EQ(names("///"), "x");

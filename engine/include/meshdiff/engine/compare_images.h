@@ -52,6 +52,13 @@ std::vector<std::filesystem::path> write_images(Registry& registry, const Compar
                                                 const ImageSettings& settings,
                                                 Progress& progress = Progress::none());
 
+//! \brief OTHER's own values of a curvature difference's quantity, on OTHER's vertices (the
+//! left panel of the paper's Figures 8-10): for a field `KEY_difference` with `KEY_base` among
+//! the run's fields and a metric of short name KEY, that metric run on OTHER against itself with
+//! the run's parameters; `key` gets KEY. Empty when `field` is not such a difference.
+std::vector<double> own_field_of_other(Registry& registry, const CompareOutput& result,
+                                       const std::string& field, std::string& key);
+
 //! The mapping for a field: `requested` when not empty, else rainbow or (signed) coolwarm.
 //! \throw Error naming the known mappings when there is no such one.
 const ComponentInfo& choose_mapping(const Registry& registry, const std::string& requested,
