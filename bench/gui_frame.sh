@@ -2,7 +2,9 @@
 # Frame times of meshdiff-gui on a 1M-triangle pair under Mesa llvmpipe in Xvfb (never a test).
 #   bench/gui_frame.sh [BUILD_DIR]
 # The GUI prints, with --screenshot, the mean time of its idle frames, the time of the last
-# redraw of the three views and of the last mapping (a recolour uploads colours only).
+# redraw of the three views and of the last mapping (a recolour uploads colours only); with
+# --orbit 24, the mean and largest drawing time per frame while the camera turns (the proxies)
+# and the full-resolution drawing once it rests.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build="${1:-build}"
@@ -12,5 +14,5 @@ for mapping in rainbow glyph; do
   echo "mapping.$mapping:"
   /usr/bin/time -f "  whole run %e s, peak %M KB" xvfb-run -a -s '-screen 0 1280x800x24' \
     "$build/bin/meshdiff-gui" "$base" "$other" --metrics distance --mapping "$mapping" \
-    --screenshot /tmp/meshdiff_gui_bench.png --frames 20 | sed 's/^/  /'
+    --screenshot /tmp/meshdiff_gui_bench.png --frames 20 --orbit 24 | sed 's/^/  /'
 done

@@ -2,9 +2,12 @@
 # meshdiff-gui: the interactive host (paper Figure 5). The widget model, the camera and the
 # session file are a plain library (meshdiff_gui_lib, unit tested without a window); Dear ImGui,
 # GLFW and the window live only in the executable.
-add_library(meshdiff_gui_lib STATIC widget_model.cpp view_camera.cpp session.cpp numbers_model.cpp)
+add_library(meshdiff_gui_lib STATIC widget_model.cpp view_camera.cpp session.cpp numbers_model.cpp
+  view_proxy.cpp)
 target_include_directories(meshdiff_gui_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(meshdiff_gui_lib PUBLIC meshdiff_engine nlohmann_json::nlohmann_json meshdiff_app_log)
+find_package(meshoptimizer REQUIRED CONFIG)
+target_link_libraries(meshdiff_gui_lib PUBLIC meshdiff_engine nlohmann_json::nlohmann_json meshdiff_app_log
+  PRIVATE meshoptimizer::meshoptimizer)
 
 find_package(glfw3 REQUIRED)
 set(OpenGL_GL_PREFERENCE GLVND)

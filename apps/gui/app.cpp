@@ -351,9 +351,29 @@ void App::remap()
             gpu_base_ = std::make_unique<GpuMesh>(*h.out.base, h.out.base->colors);
             gpu_diff_ = std::make_unique<GpuMesh>(*h.out.base);
             uploaded_base_ = h.out.base.get();
+            // 20k triangles per view: llvmpipe draws about 0.34 µs per triangle plus a fixed
+            // cost per view, so a frame of three views fits 50 ms (30k measured 51 ms).
+            proxy_base_ = make_proxy(*h.out.base, proxy_faces);
+            gpu_proxy_base_.reset();
+            gpu_proxy_diff_.reset();
+            if (!proxy_base_.mesh.faces.empty()) {
+                gpu_proxy_base_ = std::make_unique<GpuMesh>(
+                    proxy_base_.mesh, h.out.base->colors.empty()
+                                          ? std::vector<Rgba>{}
+                                          : gather(h.out.base->colors, proxy_base_));
+                gpu_proxy_diff_ = std::make_unique<GpuMesh>(proxy_base_.mesh);
+            }
         }
         if (uploaded_other_ != &h.other) {
             gpu_other_ = std::make_unique<GpuMesh>(h.other, h.other.colors);
+            proxy_other_ = make_proxy(h.other, proxy_faces);
+            gpu_proxy_other_.reset();
+            if (!proxy_other_.mesh.faces.empty()) {
+                gpu_proxy_other_ = std::make_unique<GpuMesh>(
+                    proxy_other_.mesh, h.other.colors.empty()
+                                           ? std::vector<Rgba>{}
+                                           : gather(h.other.colors, proxy_other_));
+            }
             uploaded_other_ = &h.other;
         }
         const ScalarField* f = current_field();
@@ -361,6 +381,10 @@ void App::remap()
         mapped_ = MappingOutput{};
         if (!f) {
             gpu_diff_->set_colors(std::vector<Rgba>(h.out.base->n_vertices(), neutral));
+            if (gpu_proxy_diff_) {
+                gpu_proxy_diff_->set_colors(
+                    std::vector<Rgba>(proxy_base_.mesh.n_vertices(), neutral));
+            }
             return;
         }
         const ComponentInfo& info = active_mapping();
@@ -385,6 +409,9 @@ void App::remap()
             gpu_extra_ = std::make_unique<GpuMesh>(mapped_.geometry, mapped_.geometry.colors);
         }
         gpu_diff_->set_offset(mapped_.mesh_offset);
+        if (gpu_proxy_diff_) {
+            gpu_proxy_diff_->set_offset(mapped_.mesh_offset);
+        }
         // The report's own histogram of the field (the Stats of the run), not a second count.
         const auto& fields = h.out.vertex_fields;
         const std::size_t index = static_cast<std::size_t>(f - fields.data());
@@ -404,6 +431,9 @@ void App::remap()
         mapped_ = MappingOutput{};
         if (gpu_diff_) {
             gpu_diff_->set_colors(std::vector<Rgba>(h.out.base->n_vertices(), neutral));
+        }
+        if (gpu_proxy_diff_) {
+            gpu_proxy_diff_->set_colors(std::vector<Rgba>(proxy_base_.mesh.n_vertices(), neutral));
         }
     }
 }
@@ -425,6 +455,9 @@ void App::recolour()
         c[i].a *= opacity_;
     }
     gpu_diff_->set_colors(c);
+    if (gpu_proxy_diff_) {
+        gpu_proxy_diff_->set_colors(gather(c, proxy_base_));
+    }
     glFinish();
     recolour_ms_ =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

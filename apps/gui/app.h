@@ -31,6 +31,9 @@ struct AppOptions
     std::string screenshot;    //!< write the window as PNG after `frames` idle frames, then exit
     int frames = 0;            //!< 0: run until the window is closed
     int width = 1400, height = 860;
+    //! Script: turn the camera through 360° in N steps once the first result is shown, and
+    //! print the mean and largest drawing time per step and the full drawing at rest.
+    int orbit = 0;
     //! The log (apps/log): --log-level, -v, --log-file; MESHDIFF_LOG is read too.
     std::string log_level, log_file;
     bool verbose = false;

@@ -103,6 +103,12 @@ void App::frame()
             }
         }
     }
+    // --orbit N: one step of the turn per frame once the first result is shown.
+    const bool orbit_ready = !results_.empty() && !worker_.busy() && !remap_;
+    if (options_.orbit > 0 && orbit_ready && orbit_done_ < options_.orbit) {
+        orbit_.azimuth += 360.0 / options_.orbit;
+        ++orbit_done_;
+    }
     layout_views(io.DisplaySize.x, io.DisplaySize.y);
     draw_views();
     draw_panel();
@@ -113,6 +119,28 @@ void App::frame()
         render_views();
     } catch (const std::exception& e) {
         set_error(e.what());
+    }
+    if (options_.orbit > 0 && !orbit_reported_ && drew_views_) {
+        if (proxy_drawn_ || orbit_done_ < options_.orbit) {
+            orbit_ms_.push_back(render_ms_);
+        } else if (orbit_done_ == options_.orbit) {
+            // The turn is over and the camera rested: this frame drew full resolution.
+            double sum = 0, top = 0;
+            for (const double ms : orbit_ms_) {
+                sum += ms;
+                top = std::max(top, ms);
+            }
+            std::ostringstream line;
+            line.precision(4);
+            line << "orbit " << options_.orbit
+                 << " steps: " << (orbit_ms_.empty() ? 0 : sum / double(orbit_ms_.size()))
+                 << " ms mean, " << top << " ms max per frame while moving (proxies of "
+                 << proxy_base_.mesh.n_faces() << " and " << proxy_other_.mesh.n_faces()
+                 << " triangles; 0: the mesh itself); full resolution at rest " << render_ms_
+                 << " ms";
+            set_status(line.str());
+            orbit_reported_ = true;
+        }
     }
     int fw = 0, fh = 0;
     glfwGetFramebufferSize(window_, &fw, &fh);
@@ -161,7 +189,8 @@ void App::frame()
     if (!options_.screenshot.empty()) {
         // Wait for the computations (with a ceiling, so a hung plugin cannot hang a test).
         const double waited = std::chrono::duration<double>(now - start_).count();
-        if (idle_frames_ >= options_.frames || waited > 300) {
+        const bool orbit_pending = options_.orbit > 0 && !orbit_reported_ && waited <= 300;
+        if ((idle_frames_ >= options_.frames && !orbit_pending) || waited > 300) {
             try {
                 read_window(fw, fh).write_png(options_.screenshot);
                 std::ostringstream line;

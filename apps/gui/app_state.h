@@ -42,6 +42,7 @@
 #include "session.h"
 #include "meshdiff/engine/simplify.h"
 #include "view_camera.h"
+#include "view_proxy.h"
 #include "widget_model.h"
 #include "app.h"
 #include "view_target.h"
@@ -53,6 +54,8 @@ using render::GpuMesh;
 using render::Image;
 
 constexpr float panel_width = 430;
+//! Triangles of a view's proxy while the camera moves (view_proxy.h).
+constexpr std::size_t proxy_faces = 20000;
 constexpr Rgba neutral{0.78f, 0.78f, 0.78f, 1};
 constexpr Rgba other_tint{0.62f, 0.72f, 0.86f, 1};
 
@@ -128,7 +131,7 @@ public:
     //! Nothing animates and no script waits: the loop may sleep until an event.
     bool waiting() const
     {
-        return options_.screenshot.empty() && !playing_ && !remap_ && !recolour_ &&
+        return options_.screenshot.empty() && !playing_ && !remap_ && !recolour_ && !proxy_drawn_ &&
                options_.inspect_x < 0 && (exported_ || results_.empty());
     }
     void drop(const std::vector<std::string>& paths);
@@ -179,6 +182,16 @@ private:
     const app::AppLog* log_;       //!< its last lines make the Log panel; null: no panel
     float panel_w_ = panel_width;  //!< the panel's width, as the user resized it
     bool full_range_ = false;      //!< "Data range" pressed: the mapping's own range, not clip:99
+    // While the camera moves: coarse stand-ins of the views' meshes (view_proxy.h).
+    ProxyMesh proxy_base_, proxy_other_;
+    std::unique_ptr<GpuMesh> gpu_proxy_base_, gpu_proxy_other_, gpu_proxy_diff_;
+    std::string drawn_camera_;  //!< the camera of the last drawing
+    std::chrono::steady_clock::time_point last_motion_{};
+    bool proxy_drawn_ = false;  //!< the views show proxies: full resolution follows at rest
+    // --orbit N: the frames' drawing times while the camera turns, then the one at rest.
+    int orbit_done_ = 0;
+    std::vector<double> orbit_ms_;
+    bool orbit_reported_ = false;
     Registry reg_;
     std::map<std::string, ParamEditor> editors_;  //!< every metric, mapping and simplifier
     std::map<std::string, bool> metric_on_;

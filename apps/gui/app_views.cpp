@@ -37,12 +37,22 @@ void App::layout_views(float w, float h)
 
 void App::render_views()
 {
-    // Software GL (llvmpipe) takes seconds for a 1M-triangle view: draw only what changed.
+    // Software GL (llvmpipe) takes seconds for a 1M-triangle view: draw only what changed, and
+    // while the camera moves (it changed in the last 0.2 s) draw the proxies; full resolution
+    // follows once it rests.
+    std::ostringstream camera;
+    camera.precision(17);
+    camera << orbit_.azimuth << ' ' << orbit_.elevation << ' ' << orbit_.zoom << ' ' << orbit_.pan.x
+           << ' ' << orbit_.pan.y << ' ' << orbit_.pan.z;
+    const auto now = std::chrono::steady_clock::now();
+    if (camera.str() != drawn_camera_) {
+        last_motion_ = now;
+    }
+    const bool moving = now - last_motion_ < std::chrono::milliseconds(200);
+    const bool proxies = moving && (gpu_proxy_base_ || gpu_proxy_other_);
     std::ostringstream key;
-    key.precision(17);
-    key << orbit_.azimuth << ' ' << orbit_.elevation << ' ' << orbit_.zoom << ' ' << orbit_.pan.x
-        << ' ' << orbit_.pan.y << ' ' << orbit_.pan.z << ' ' << int(shading_) << ' ' << int(layout_)
-        << ' ' << scene_version_;
+    key << camera.str() << ' ' << int(shading_) << ' ' << int(layout_) << ' ' << scene_version_
+        << ' ' << proxies;
     for (const auto& v : views_) {
         key << ' ' << int(v.kind) << ' ' << v.w << ' ' << v.h;
     }
@@ -50,6 +60,8 @@ void App::render_views()
         return;
     }
     drawn_key_ = key.str();
+    drawn_camera_ = camera.str();
+    proxy_drawn_ = proxies;
     drew_views_ = true;
     const auto t0 = std::chrono::steady_clock::now();
     const Aabb box = scene_box();
@@ -64,14 +76,16 @@ void App::render_views()
         if (!results_.empty() && gpu_base_) {
             switch (v.kind) {
                 case ViewKind::Base:
-                    meshes = {gpu_base_.get()};
+                    meshes = {proxies && gpu_proxy_base_ ? gpu_proxy_base_.get() : gpu_base_.get()};
                     break;
                 case ViewKind::Other:
-                    meshes = {gpu_other_.get()};
+                    meshes = {proxies && gpu_proxy_other_ ? gpu_proxy_other_.get()
+                                                          : gpu_other_.get()};
                     break;
                 case ViewKind::Difference:
-                    meshes = {gpu_diff_.get()};
-                    if (gpu_extra_) {
+                    meshes = {proxies && gpu_proxy_diff_ ? gpu_proxy_diff_.get() : gpu_diff_.get()};
+                    // Glyphs and overlays are extra geometry: left out while moving.
+                    if (gpu_extra_ && !proxies) {
                         meshes.push_back(gpu_extra_.get());
                     }
                     break;

@@ -39,6 +39,8 @@ constexpr const char* usage = R"(usage: meshdiff-gui [BASE [OTHER]] [options]
   --cancel-after S       press Cancel S seconds into the first computation
   --screenshot OUT.png   write the window after --frames N idle frames and exit
   --frames N             frames to draw after the last computation ends
+  --orbit N              turn the camera 360° in N frames once the result is shown, then
+                         print the drawing time per frame (mean, max) and at rest
   -v, --verbose          log at debug level (plugin loading, timings); the Log panel shows it
   --log-level L          trace, debug, info, warn (default) or error; MESHDIFF_LOG=L too
   --log-file FILE        append the log to FILE, timestamped, at the level but at least info
@@ -140,6 +142,11 @@ int main(int argc, char** argv)
             }
             o.inspect_x = x;
             o.inspect_y = y;
+        } else if (a == "--orbit") {
+            if (!parse_int(value(), o.orbit) || o.orbit < 1 || o.orbit > 100000) {
+                std::cerr << "meshdiff-gui: --orbit expects a number of steps (1 or more)\n";
+                return 2;
+            }
         } else if (a == "--log-level") {
             o.log_level = value();
         } else if (a == "--log-file") {

@@ -226,6 +226,28 @@ TEST(GuiScript, BadOptionsAndOutputsStopBeforeAWindowOpens)
     EXPECT_FALSE(fs::exists(dir / "r.json"));
 }
 
+TEST(GuiScript, OrbitTurnsTheCameraAndPrintsTheFrameTimes)
+{
+    if (!have_xvfb()) {
+        GTEST_SKIP() << "xvfb-run is missing (scripts/setup installs it)";
+    }
+    const fs::path dir = test::temp_dir();
+    // A 160k-triangle BASE gets a proxy while the camera turns; the 320-triangle OTHER does not.
+    const GuiRun r = run_gui(
+        "'gen:sphere?slices=400&stacks=200' 'gen:icosphere?subdivisions=2' "
+        "--metrics distance --orbit 6 --screenshot '" +
+        (dir / "s.png").string() + "' --frames 2");
+    ASSERT_EQ(r.rc, 0) << r.out;
+    const auto at = r.out.find("orbit 6 steps: ");
+    ASSERT_NE(at, std::string::npos) << r.out;
+    const std::string line = r.out.substr(at, r.out.find('\n', at) - at);
+    EXPECT_NE(line.find("ms mean"), std::string::npos) << line;
+    EXPECT_NE(line.find("full resolution at rest"), std::string::npos) << line;
+    EXPECT_EQ(line.find("proxies of 0 and"), std::string::npos) << line;  // BASE had one
+    EXPECT_NE(line.find(" and 0 triangles"), std::string::npos) << line;  // OTHER is small
+    EXPECT_EQ(run_gui("gen:sphere gen:torus --orbit 0").rc, 2);
+}
+
 TEST(GuiScript, ExportsAppearTogetherOrNotAtAll)
 {
     if (!have_xvfb()) {
