@@ -227,16 +227,6 @@ std::string gz_cut_after(const std::string& text, std::size_t keep)
     return z.substr(0, std::max(z_head.size(), z.size() / 2));
 }
 
-std::string message_of(const std::function<void()>& f)
-{
-    try {
-        f();
-    } catch (const std::exception& e) {
-        return e.what();
-    }
-    return "";
-}
-
 }  // namespace
 
 TEST(LoadMesh, AGzipFileStopsAtTheFirstBadTokenOfItsHead)
@@ -251,14 +241,14 @@ TEST(LoadMesh, AGzipFileStopsAtTheFirstBadTokenOfItsHead)
     const fs::path bomb = dir / "bomb.off.gz";
     write_file_atomic(bomb.string() + ".tmp", gz_cut_after(zeros, 1 << 17));
     fs::rename(bomb.string() + ".tmp", bomb);
-    std::string what = message_of([&] { load_mesh(reg, bomb.string()); });
+    std::string what = test::error_message<Error>([&] { load_mesh(reg, bomb.string()); });
     EXPECT_NE(what.find(bomb.string() + ":1: expected the vertex count"), std::string::npos)
         << what;
     // The same behind a valid first line: the zeros are 4 KiB of control bytes in a row.
     const fs::path bomb2 = dir / "bomb2.off.gz";
     write_file_atomic(bomb2.string() + ".tmp", gz_cut_after("OFF\n" + zeros, 1 << 17));
     fs::rename(bomb2.string() + ".tmp", bomb2);
-    what = message_of([&] { load_mesh(reg, bomb2.string()); });
+    what = test::error_message<Error>([&] { load_mesh(reg, bomb2.string()); });
     EXPECT_NE(what.find(bomb2.string() + ":2: expected the vertex count"), std::string::npos)
         << what;
 
@@ -270,12 +260,13 @@ TEST(LoadMesh, AGzipFileStopsAtTheFirstBadTokenOfItsHead)
     }
     text += "3 0 1 2\n";
     write_file_atomic(dir / "plain.off", text);
-    const std::string whole = message_of([&] { load_mesh(reg, (dir / "plain.off").string()); });
+    const std::string whole =
+        test::error_message<Error>([&] { load_mesh(reg, (dir / "plain.off").string()); });
     ASSERT_NE(whole.find("plain.off:4: "), std::string::npos) << whole;
     const fs::path cut = dir / "cut.off.gz";
     write_file_atomic(cut.string() + ".tmp", gz_cut_after(text, 1 << 17));
     fs::rename(cut.string() + ".tmp", cut);
-    what = message_of([&] { load_mesh(reg, cut.string()); });
+    what = test::error_message<Error>([&] { load_mesh(reg, cut.string()); });
     std::string expected = whole;
     expected.replace(whole.find((dir / "plain.off").string()), (dir / "plain.off").string().size(),
                      cut.string());
@@ -285,7 +276,7 @@ TEST(LoadMesh, AGzipFileStopsAtTheFirstBadTokenOfItsHead)
     const fs::path stl = dir / "zeros.stl.gz";
     write_file_atomic(stl.string() + ".tmp", gz_cut_after(zeros, 1 << 17));
     fs::rename(stl.string() + ".tmp", stl);
-    what = message_of([&] { load_mesh(reg, stl.string()); });
+    what = test::error_message<Error>([&] { load_mesh(reg, stl.string()); });
     EXPECT_NE(what.find("byte 80: no triangles"), std::string::npos) << what;
 }
 

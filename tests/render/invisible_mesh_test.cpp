@@ -14,6 +14,7 @@
 #include "meshdiff/render/image.h"
 #include "meshdiff/render/renderer.h"
 #include "meshdiff/shapes.h"
+#include "gl_fixture.h"
 #include "test_support.h"
 
 using namespace meshdiff;
@@ -38,37 +39,10 @@ std::size_t differing_pixels(const Image& a, const Image& b)
     return n;
 }
 
-class InvisibleMeshGl : public ::testing::Test
+//! The shared fixture under its own suite name.
+class InvisibleMeshGl : public Gl
 {
-protected:
-    static void SetUpTestSuite()
-    {
-        try {
-            context_ = std::make_unique<HeadlessContext>();
-            renderer_ = std::make_unique<MeshRenderer>();
-        } catch (const GraphicsError& e) {
-            error_ = e.what();
-        }
-    }
-    static void TearDownTestSuite()
-    {
-        renderer_.reset();
-        context_.reset();
-    }
-    void SetUp() override
-    {
-        if (!context_) {
-            GTEST_SKIP() << "no headless OpenGL: " << error_;
-        }
-    }
-    static std::unique_ptr<HeadlessContext> context_;
-    static std::unique_ptr<MeshRenderer> renderer_;
-    static std::string error_;
 };
-
-std::unique_ptr<HeadlessContext> InvisibleMeshGl::context_;
-std::unique_ptr<MeshRenderer> InvisibleMeshGl::renderer_;
-std::string InvisibleMeshGl::error_;
 
 TEST_F(InvisibleMeshGl, FullyTransparentMeshNeitherShowsNorOccludes)
 {

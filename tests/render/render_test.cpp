@@ -16,6 +16,7 @@
 #include "meshdiff/render/image.h"
 #include "meshdiff/render/renderer.h"
 #include "meshdiff/shapes.h"
+#include "gl_fixture.h"
 #include "test_support.h"
 
 using namespace meshdiff;
@@ -233,37 +234,6 @@ TEST(Font, TextStaysInsideItsBox)
 }
 
 // Every OpenGL test shares one context; without EGL they skip with its error.
-class Gl : public ::testing::Test
-{
-protected:
-    static void SetUpTestSuite()
-    {
-        try {
-            context_ = std::make_unique<HeadlessContext>();
-            renderer_ = std::make_unique<MeshRenderer>();
-        } catch (const GraphicsError& e) {
-            error_ = e.what();
-        }
-    }
-    static void TearDownTestSuite()
-    {
-        renderer_.reset();
-        context_.reset();
-    }
-    void SetUp() override
-    {
-        if (!context_) {
-            GTEST_SKIP() << "no headless OpenGL: " << error_;
-        }
-    }
-    static std::unique_ptr<HeadlessContext> context_;
-    static std::unique_ptr<MeshRenderer> renderer_;
-    static std::string error_;
-};
-
-std::unique_ptr<HeadlessContext> Gl::context_;
-std::unique_ptr<MeshRenderer> Gl::renderer_;
-std::string Gl::error_;
 
 TEST_F(Gl, ContextIsOpenGl33Core)
 {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "mapping_normals.h"
 #include "meshdiff/errors.h"
 #include "meshdiff/geometry.h"
 
@@ -25,23 +26,6 @@ constexpr std::uint32_t box_faces[12][3] = {
     {1, 3, 7}, {1, 7, 5},  // +u
 };
 // clang-format on
-
-std::vector<Vec3> unit_normals(const MappingInput& input)
-{
-    if (!input.vertex_normals) {
-        return vertex_normals(input.mesh);
-    }
-    if (input.vertex_normals->size() != input.mesh.n_vertices()) {
-        throw InvalidInputError(std::string(id) + ": " +
-                                std::to_string(input.vertex_normals->size()) +
-                                " vertex normals, but the mesh has " +
-                                std::to_string(input.mesh.n_vertices()) + " vertices");
-    }
-    std::vector<Vec3> n(input.vertex_normals->size());
-    std::transform(input.vertex_normals->begin(), input.vertex_normals->end(), n.begin(),
-                   [](const Vec3& v) { return is_finite(v) ? normalized(v) : Vec3{}; });
-    return n;
-}
 
 }  // namespace
 
@@ -81,7 +65,7 @@ void append_box(TriangleMesh& out, const Vec3& base, const Vec3& dir, double len
 MappingOutput box_glyphs(const MappingInput& input, const GlyphSettings& settings)
 {
     mapping::check_field(input, id);
-    const std::vector<Vec3> normals = unit_normals(input);
+    const std::vector<Vec3> normals = mapping_unit_normals(input, id);
     mapping::Colorized c = mapping::colorize(input.field, settings.colors);
     MappingOutput out;
     mapping::set_colour_bar(out, c);

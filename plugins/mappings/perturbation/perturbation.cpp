@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <string>
 
+#include "mapping_normals.h"
 #include "meshdiff/errors.h"
 #include "meshdiff/geometry.h"
 
@@ -13,23 +14,6 @@ namespace meshdiff::perturbation {
 namespace {
 
 constexpr const char* id = "mapping.perturbation";
-
-std::vector<Vec3> unit_normals(const MappingInput& input)
-{
-    if (!input.vertex_normals) {
-        return vertex_normals(input.mesh);
-    }
-    if (input.vertex_normals->size() != input.mesh.n_vertices()) {
-        throw InvalidInputError(std::string(id) + ": " +
-                                std::to_string(input.vertex_normals->size()) +
-                                " vertex normals, but the mesh has " +
-                                std::to_string(input.mesh.n_vertices()) + " vertices");
-    }
-    std::vector<Vec3> n(input.vertex_normals->size());
-    std::transform(input.vertex_normals->begin(), input.vertex_normals->end(), n.begin(),
-                   [](const Vec3& v) { return is_finite(v) ? normalized(v) : Vec3{}; });
-    return n;
-}
 
 std::string number(double x)
 {
@@ -59,7 +43,7 @@ double bump_height(double v, double m, double diag, const PerturbationSettings& 
 MappingOutput displace(const MappingInput& input, const PerturbationSettings& settings)
 {
     mapping::check_field(input, id);
-    const std::vector<Vec3> normals = unit_normals(input);
+    const std::vector<Vec3> normals = mapping_unit_normals(input, id);
     mapping::ColormapSettings cs = settings.colors;
     if (settings.colormap) {
         cs.colormap = *settings.colormap;
