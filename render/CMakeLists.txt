@@ -15,6 +15,6 @@ target_include_directories(meshdiff_render PUBLIC $<BUILD_INTERFACE:${CMAKE_CURR
 # in libstb.so; the headers are under <stb/...>.
 find_library(MESHDIFF_STB_LIBRARY stb REQUIRED)
 target_link_libraries(meshdiff_render PUBLIC meshdiff_core
-  PRIVATE OpenGL::OpenGL OpenGL::EGL ${MESHDIFF_STB_LIBRARY})
+  PRIVATE OpenGL::OpenGL OpenGL::EGL ${MESHDIFF_STB_LIBRARY} ZLIB::ZLIB)
 target_compile_definitions(meshdiff_render PRIVATE
   MESHDIFF_DEFAULT_FONT="/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf")

@@ -5,6 +5,8 @@
 #include <cctype>
 #include <cmath>
 
+#include <zlib.h>
+
 #include <stb/stb_image.h>
 #include <stb/stb_image_write.h>
 
@@ -134,21 +136,64 @@ void append_bytes(void* context, void* data, int size)
 
 }  // namespace
 
+namespace {
+
+void put_u32(std::string& out, std::uint32_t v)
+{
+    for (int shift = 24; shift >= 0; shift -= 8) {
+        out += static_cast<char>((v >> shift) & 0xFF);
+    }
+}
+
+//! One PNG chunk: length, type, data, CRC-32 of type and data (zlib's crc32).
+void put_chunk(std::string& out, const char type[4], const std::string& data)
+{
+    put_u32(out, static_cast<std::uint32_t>(data.size()));
+    const std::size_t start = out.size();
+    out.append(type, 4);
+    out += data;
+    const auto crc = crc32(0L, reinterpret_cast<const Bytef*>(out.data() + start),
+                           static_cast<uInt>(out.size() - start));
+    put_u32(out, static_cast<std::uint32_t>(crc));
+}
+
+}  // namespace
+
 std::string Image::encode_png() const
 {
     if (empty()) {
         throw IOError("cannot encode an empty image as PNG");
     }
-    std::string out;
-    // Fast deflate: level 8 (stb's default) took a fifth of `compare --images`; level 3
-    // writes files about a tenth larger in half the time.
-    // Set once (a static's initialisation is thread-safe): PNGs are encoded on several threads.
-    static const bool fast = (stbi_write_png_compression_level = 3, true);
-    (void)fast;
-    if (!stbi_write_png_to_func(append_bytes, &out, width_, height_, 4, pixels_.data(),
-                                width_ * 4)) {
+    // PNG written with zlib directly: each row filtered by "Sub" (rendered pictures are flat
+    // regions and smooth ramps, which Sub turns into runs of zeros), deflated at zlib's fastest
+    // level. stb's own deflate took a quarter of `compare --images` at its default level.
+    const std::size_t row = 4 * static_cast<std::size_t>(width_);
+    std::string raw((row + 1) * static_cast<std::size_t>(height_), '\0');
+    const auto* px = reinterpret_cast<const unsigned char*>(pixels_.data());
+    for (int y = 0; y < height_; ++y) {
+        unsigned char* dst = reinterpret_cast<unsigned char*>(raw.data()) + (row + 1) * y;
+        const unsigned char* src = px + row * y;
+        dst[0] = 1;  // Sub
+        for (std::size_t i = 0; i < row; ++i) {
+            dst[1 + i] = static_cast<unsigned char>(src[i] - (i >= 4 ? src[i - 4] : 0));
+        }
+    }
+    uLongf packed_size = compressBound(static_cast<uLong>(raw.size()));
+    std::string packed(packed_size, '\0');
+    if (compress2(reinterpret_cast<Bytef*>(packed.data()), &packed_size,
+                  reinterpret_cast<const Bytef*>(raw.data()), static_cast<uLong>(raw.size()),
+                  Z_BEST_SPEED) != Z_OK) {
         throw IOError("PNG encoding failed");
     }
+    packed.resize(packed_size);
+    std::string out("\x89PNG\r\n\x1a\n", 8);
+    std::string ihdr;
+    put_u32(ihdr, static_cast<std::uint32_t>(width_));
+    put_u32(ihdr, static_cast<std::uint32_t>(height_));
+    ihdr += std::string("\x08\x06\x00\x00\x00", 5);  // 8-bit RGBA, deflate, no interlace
+    put_chunk(out, "IHDR", ihdr);
+    put_chunk(out, "IDAT", packed);
+    put_chunk(out, "IEND", "");
     return out;
 }
 
