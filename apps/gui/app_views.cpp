@@ -11,9 +11,10 @@ void App::layout_views(float w, float h)
     std::vector<std::pair<ViewKind, ImVec4>> want;
     const float vw = w - x0, vh = h - y0;
     if (layout_ == Layout::SideBySide) {
+        // The paper's order (Figures 7-10), as the figures: OTHER | BASE | difference on BASE.
         const float cw = std::floor(vw / 3);
-        want = {{ViewKind::Base, {x0, y0, cw, vh}},
-                {ViewKind::Other, {x0 + cw, y0, cw, vh}},
+        want = {{ViewKind::Other, {x0, y0, cw, vh}},
+                {ViewKind::Base, {x0 + cw, y0, cw, vh}},
                 {ViewKind::Difference, {x0 + 2 * cw, y0, vw - 2 * cw, vh}}};
     } else {
         want = {{ViewKind::Difference, {x0, y0, vw, vh}}};
