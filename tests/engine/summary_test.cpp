@@ -97,3 +97,16 @@ TEST(Summary, BothDirectionsAreOneTableAndWarningsArePlainLines)
         EXPECT_EQ(l.find("[\""), std::string::npos) << l;  // no inline JSON arrays
     }
 }
+
+TEST(Summary, SampledModesSayTheirSamplesAndSeed)
+{
+    const auto r = test::run_cli({"compare", "gen:sphere", "gen:icosphere", "--metrics",
+                                  "distance", "--set", "distance.mode=montecarlo", "--set",
+                                  "distance.samples=5000", "--seed", "7"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("distance.samples: 5000  [count]"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("distance.seed: 7  [number]"), std::string::npos) << r.out;
+    const auto exact = test::run_cli({"compare", "gen:sphere", "gen:icosphere", "--metrics",
+                                      "distance"});
+    EXPECT_EQ(exact.out.find("distance.samples"), std::string::npos) << exact.out;
+}

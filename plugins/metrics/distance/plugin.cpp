@@ -23,11 +23,16 @@ ScalarField field(std::string name, std::string label, FieldKind kind, std::vect
 class DistanceMetric final : public Metric
 {
 public:
-    MetricContributions contributions(const ParamSet&) const override
+    MetricContributions contributions(const ParamSet& params) const override
     {
         MetricContributions c;
         c.summary = {{"field", "distance", "length"},
                      {"normals_opposite", "pairs with opposite normals", ""}};
+        if (params.get<std::string>("mode") == "montecarlo") {
+            // A sampled run says how many samples and which seed, so it can be repeated.
+            c.summary.push_back({"samples", "Monte Carlo samples", "", Better::Neither});
+            c.summary.push_back({"seed", "seed", "number", Better::Neither});
+        }
         c.quality = {{"field.mean", "distance avg", "length"},
                      {"field.max", "distance max", "length"}};
         c.gui = {{"field.mean", "distance mean", "length"},
