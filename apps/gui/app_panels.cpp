@@ -131,7 +131,7 @@ bool App::draw_editor(ParamEditor& ed)
 void App::draw_numbers()
 {
     const auto rows = numbers_model(results_[current_].holder->out.report);
-    if (!ImGui::BeginTable("numbers", 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
+    if (!ImGui::BeginTable("numbers", 4, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
         return;
     }
     std::string metric;
@@ -149,6 +149,8 @@ void App::draw_numbers()
         ImGui::TextUnformatted(r.value.c_str());
         ImGui::TableNextColumn();
         ImGui::TextDisabled("%s", r.unit.c_str());
+        ImGui::TableNextColumn();
+        ImGui::TextDisabled("%s", r.percent_of_diagonal.c_str());
     }
     ImGui::EndTable();
 }

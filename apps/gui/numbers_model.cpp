@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "numbers_model.h"
 
+#include <cmath>
+#include <optional>
+
 #include "meshdiff/engine/summary.h"
 
 namespace meshdiff::gui {
@@ -19,9 +22,16 @@ std::vector<NumberRow> numbers_model(const engine::Report& report)
                 columns.push_back({path, path, "", Better::Neither});
             }
         }
+        // A length also as a percentage of BASE's bounding-box diagonal, as the console shows.
+        const double diagonal = report.base.box.diagonal();
         for (const MetricColumn& c : columns) {
-            rows.push_back(
-                {m.key, c.label, engine::format_value(m.value(c.path), "%.6g"), c.unit, c.better});
+            const std::optional<double> v = m.value(c.path);
+            std::string text = engine::format_value(v, "%.6g");
+            std::string percent;
+            if (v && c.unit == "length" && std::isfinite(diagonal) && diagonal > 0) {
+                percent = engine::format_value(100 * *v / diagonal, "%.3g") + "% of diag";
+            }
+            rows.push_back({m.key, c.label, text, c.unit, c.better, percent});
         }
     }
     return rows;

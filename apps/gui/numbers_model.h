@@ -17,6 +17,8 @@ struct NumberRow
     std::string value;   //!< formatted, "–" when the report has none
     std::string unit;
     Better better = Better::Lower;
+    //! A length's share of BASE's bounding-box diagonal ("1.63% of diag"); empty otherwise.
+    std::string percent_of_diagonal;
 };
 
 //! \brief One row per declared GUI number of every metric of the forward report, in report

@@ -2,6 +2,7 @@
 #include "numbers_model.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <gtest/gtest.h>
 
@@ -37,6 +38,11 @@ TEST(NumbersModel, ShowsWhatEveryMetricDeclaresForTheGuiIncludingAFixturePlugin)
     EXPECT_EQ(distance->value,
               engine::format_value(out.report.metric("distance")->value("field.max"), "%.6g"));
     EXPECT_EQ(distance->unit, "length");
+    // Lengths also as a share of BASE's diagonal (the unit sphere's box: 2·sqrt(3)).
+    const double max = *out.report.metric("distance")->value("field.max");
+    EXPECT_EQ(distance->percent_of_diagonal,
+              engine::format_value(100 * max / (2 * std::sqrt(3.0)), "%.3g") + "% of diag");
+    EXPECT_EQ(fixture->percent_of_diagonal, "");  // degrees are no length
 }
 
 TEST(NumbersModel, AMetricThatDeclaresNothingShowsItsStatsAndScalars)
