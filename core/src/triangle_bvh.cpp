@@ -504,6 +504,10 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh, int threads, int leaf_size) :
             }
         },
         4096);
+    // The primitives are in leaf_faces_ now: freed before the 4-wide nodes are allocated, so
+    // the build's peak is prims + binary nodes + leaf faces (64 bytes per face), not all of
+    // them and the nodes too (85; the 50M-triangle compare peaked during this build).
+    std::vector<Prim>().swap(prims);
     nodes_.reserve(nf / (leaf + 2) + 1);
     collapse(bin, 0);
 }
