@@ -387,6 +387,20 @@ void App::remap()
             }
             return;
         }
+        if (f->kind == FieldKind::Flags && layout_ != Layout::Overlay) {
+            // Categories, not a scale: one colour per flag and a counted legend, as the figures.
+            mapped_ = engine::flag_colors(*f);
+            map_ms_ =
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                    .count();
+            gpu_diff_->set_offset({0, 0, 0});
+            if (gpu_proxy_diff_) {
+                gpu_proxy_diff_->set_offset({0, 0, 0});
+            }
+            histogram_ = {};
+            recolour_ = true;
+            return;
+        }
         const ComponentInfo& info = active_mapping();
         MappingInput in{*h.out.base, *f};
         in.other = &h.other;

@@ -158,7 +158,18 @@ void App::draw_numbers()
 void App::draw_color_bar()
 {
     const ScalarField* f = current_field();
-    if (!f || mapped_.ramp.empty()) {
+    if (!f) {
+        return;
+    }
+    if (mapped_.ramp.empty()) {
+        // A flag field (or a mapping without a scale): its legend only.
+        ImGui::TextWrapped("%s", f->name.c_str());
+        for (const auto& e : mapped_.legend) {
+            ImGui::ColorButton(e.label.c_str(), ImVec4(e.color.r, e.color.g, e.color.b, 1),
+                               ImGuiColorEditFlags_NoTooltip, ImVec2(12, 12));
+            ImGui::SameLine();
+            ImGui::TextWrapped("%s", e.label.c_str());
+        }
         return;
     }
     ImDrawList* dl = ImGui::GetWindowDrawList();

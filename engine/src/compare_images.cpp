@@ -187,57 +187,6 @@ std::string range_caption(const ScalarField& f, const Stats& s, const MapRange& 
     return out;
 }
 
-//! A bitmask field (FieldKind::Flags) by category: each vertex in the colour of its most
-//! telling flag, unflagged ones light grey, one legend line per flag with its count (Okabe-Ito
-//! colours, told apart with colour blindness too).
-MappingOutput flag_colors(const ScalarField& f)
-{
-    const Rgba palette[] = {{0.00f, 0.45f, 0.70f, 1}, {0.84f, 0.37f, 0.00f, 1},
-                            {0.80f, 0.47f, 0.65f, 1}, {0.10f, 0.10f, 0.10f, 1},
-                            {0.90f, 0.62f, 0.00f, 1}, {0.00f, 0.62f, 0.45f, 1},
-                            {0.94f, 0.89f, 0.26f, 1}, {0.34f, 0.71f, 0.91f, 1}};
-    const Rgba none{0.85f, 0.85f, 0.85f, 1};
-    const std::size_t n = std::min<std::size_t>(f.categories.size(), 8);
-    // Which flag colours a vertex with several: the rarest first, so a few non-manifold
-    // vertices on a long boundary still show.
-    std::vector<std::size_t> count(n, 0);
-    std::size_t unflagged = 0;
-    for (const double v : f.values) {
-        const auto bits = std::isfinite(v) && v >= 0 ? static_cast<std::uint64_t>(v) : 0;
-        unflagged += bits == 0 ? 1 : 0;
-        for (std::size_t i = 0; i < n; ++i) {
-            count[i] += (bits >> i) & 1u;
-        }
-    }
-    std::vector<std::size_t> order;
-    for (std::size_t i = 0; i < n; ++i) {
-        if (count[i] > 0 && !f.categories[i].empty()) {
-            order.push_back(i);
-        }
-    }
-    std::stable_sort(order.begin(), order.end(),
-                     [&](std::size_t a, std::size_t b) { return count[a] < count[b]; });
-    MappingOutput out;
-    out.colors.assign(f.values.size(), none);
-    for (std::size_t k = 0; k < f.values.size(); ++k) {
-        const double v = f.values[k];
-        const auto bits = std::isfinite(v) && v >= 0 ? static_cast<std::uint64_t>(v) : 0;
-        for (const std::size_t i : order) {
-            if ((bits >> i) & 1u) {
-                out.colors[k] = palette[i];
-                break;
-            }
-        }
-    }
-    for (std::size_t i = 0; i < n; ++i) {
-        if (!f.categories[i].empty()) {
-            out.legend.push_back({palette[i], f.categories[i] + ": " + vertices(count[i])});
-        }
-    }
-    out.legend.push_back({none, "no flag: " + vertices(unflagged)});
-    return out;
-}
-
 void write_text(const fs::path& p, const std::string& bytes, std::vector<fs::path>& written)
 {
     write_file_atomic(p, bytes);
@@ -308,6 +257,54 @@ std::vector<const ScalarField*> fields_to_draw(const CompareOutput& r,
 }
 
 }  // namespace
+
+MappingOutput flag_colors(const ScalarField& f)
+{
+    const Rgba palette[] = {{0.00f, 0.45f, 0.70f, 1}, {0.84f, 0.37f, 0.00f, 1},
+                            {0.80f, 0.47f, 0.65f, 1}, {0.10f, 0.10f, 0.10f, 1},
+                            {0.90f, 0.62f, 0.00f, 1}, {0.00f, 0.62f, 0.45f, 1},
+                            {0.94f, 0.89f, 0.26f, 1}, {0.34f, 0.71f, 0.91f, 1}};
+    const Rgba none{0.85f, 0.85f, 0.85f, 1};
+    const std::size_t n = std::min<std::size_t>(f.categories.size(), 8);
+    // Which flag colours a vertex with several: the rarest first, so a few non-manifold
+    // vertices on a long boundary still show.
+    std::vector<std::size_t> count(n, 0);
+    std::size_t unflagged = 0;
+    for (const double v : f.values) {
+        const auto bits = std::isfinite(v) && v >= 0 ? static_cast<std::uint64_t>(v) : 0;
+        unflagged += bits == 0 ? 1 : 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            count[i] += (bits >> i) & 1u;
+        }
+    }
+    std::vector<std::size_t> order;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (count[i] > 0 && !f.categories[i].empty()) {
+            order.push_back(i);
+        }
+    }
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return count[a] < count[b]; });
+    MappingOutput out;
+    out.colors.assign(f.values.size(), none);
+    for (std::size_t k = 0; k < f.values.size(); ++k) {
+        const double v = f.values[k];
+        const auto bits = std::isfinite(v) && v >= 0 ? static_cast<std::uint64_t>(v) : 0;
+        for (const std::size_t i : order) {
+            if ((bits >> i) & 1u) {
+                out.colors[k] = palette[i];
+                break;
+            }
+        }
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!f.categories[i].empty()) {
+            out.legend.push_back({palette[i], f.categories[i] + ": " + vertices(count[i])});
+        }
+    }
+    out.legend.push_back({none, "no flag: " + vertices(unflagged)});
+    return out;
+}
 
 std::vector<double> own_field_of_other(Registry& reg, const CompareOutput& r,
                                        const std::string& field, std::string& key)

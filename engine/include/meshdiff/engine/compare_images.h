@@ -52,6 +52,12 @@ std::vector<std::filesystem::path> write_images(Registry& registry, const Compar
                                                 const ImageSettings& settings,
                                                 Progress& progress = Progress::none());
 
+//! \brief A bitmask field (FieldKind::Flags) by category: each vertex in the colour of its
+//! rarest flag (so a few non-manifold vertices on a long boundary still show), unflagged ones
+//! light grey, one legend line per flag with its count (Okabe-Ito colours, told apart with
+//! colour blindness too). No ramp: a flag field has no scale.
+MappingOutput flag_colors(const ScalarField& field);
+
 //! \brief OTHER's own values of a curvature difference's quantity, on OTHER's vertices (the
 //! left panel of the paper's Figures 8-10): for a field `KEY_difference` with `KEY_base` among
 //! the run's fields and a metric of short name KEY, that metric run on OTHER against itself with
