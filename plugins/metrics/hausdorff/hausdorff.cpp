@@ -165,7 +165,15 @@ private:
         return squared_norm(ap - ab * (vb / denom) - ac * (vc / denom));
     }
 
-    Point corner(std::uint32_t v) const { return {s_.positions[v], hits_[v].d, hits_[v].f}; }
+    Point corner(std::uint32_t v) const
+    {
+        // Given the comparison pairs, they are the hits: read in place rather than copied into
+        // 16 bytes more per vertex (a 50M-triangle BASE: 400 MB).
+        if (hits_.empty()) {
+            return {s_.positions[v], pairs_[v].distance, pairs_[v].face};
+        }
+        return {s_.positions[v], hits_[v].d, hits_[v].f};
+    }
 
     // u(T) = min over the corners' faces g of max_i d(c_i, g) (Tang et al. 2009): stops as soon
     // as one face proves u <= `enough`, since then the triangle is culled anyway. Where that
@@ -295,7 +303,6 @@ template <class Index>
 void Refiner<Index>::locate_vertices()
 {
     const std::size_t nv = s_.n_vertices();
-    hits_.assign(nv, Hit{});
     std::vector<bool> used(nv, false);
     for (const Face& f : s_.faces) {
         for (std::uint32_t v : f) {
@@ -312,11 +319,11 @@ void Refiner<Index>::locate_vertices()
                 throw InvalidInputError("hausdorff: vertex " + std::to_string(v) +
                                         " has no closest point on the other mesh");
             }
-            hits_[v] = {c.distance, c.face};
             out_.lower = std::max(out_.lower, c.distance);
         }
-        return;
+        return;  // hits_ stays empty: corner() reads the pairs
     }
+    hits_.assign(nv, Hit{});
 
     // Spatial (Morton) order, so that each vertex starts its descent from the face found for
     // a vertex near it; ties go to the lower id, so the order is fixed by the mesh alone.
