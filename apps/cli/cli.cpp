@@ -158,6 +158,25 @@ void check_output_paths(const std::vector<InputSource>& inputs,
 
 namespace {
 
+//! An error's one line; a filesystem error's "filesystem error: cannot create directories: No
+//! such file or directory [/proc/x]" as "/proc/x: cannot create directories: No such file ...".
+std::string error_text(const std::exception& e)
+{
+    const auto* fe = dynamic_cast<const fs::filesystem_error*>(&e);
+    if (!fe) {
+        return e.what();
+    }
+    std::string what = fe->what();
+    const std::string prefix = "filesystem error: ";
+    if (what.rfind(prefix, 0) == 0) {
+        what = what.substr(prefix.size());
+    }
+    if (const auto bracket = what.find(" ["); bracket != std::string::npos) {
+        what = what.substr(0, bracket);
+    }
+    return (fe->path1().empty() ? "" : fe->path1().string() + ": ") + what;
+}
+
 double since(std::chrono::steady_clock::time_point t)
 {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
@@ -417,32 +436,16 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     } catch (const Cancelled&) {
         err << "meshdiff: cancelled\n";
         return Failure;
-    } catch (const fs::filesystem_error& e) {
-        // "filesystem error: cannot create directories: No such file or directory [/proc/x]"
-        // as "/proc/x: cannot create directories: No such file or directory".
-        std::string what = e.what();
-        const std::string prefix = "filesystem error: ";
-        if (what.rfind(prefix, 0) == 0) {
-            what = what.substr(prefix.size());
-        }
-        if (const auto bracket = what.find(" ["); bracket != std::string::npos) {
-            what = what.substr(0, bracket);
-        }
-        const std::string path = e.path1().empty() ? "" : e.path1().string() + ": ";
-        err << "meshdiff: error: " << escape_control(path + what) << "\n";
-        if (app_log) {
-            app_log->to_file(LogLevel::Error, escape_control(path + what));
-        }
-        return Failure;
     } catch (const std::bad_alloc&) {
         // Loading names the file and stage itself; this is the rest of the run.
         err << "meshdiff: error: " << name << ": out of memory\n";
         return Failure;
     } catch (const std::exception& e) {
         // Escaped: a newline in a file name or plugin id must not forge a second line.
-        err << "meshdiff: error: " << escape_control(e.what()) << "\n";
+        const std::string line = escape_control(error_text(e));
+        err << "meshdiff: error: " << line << "\n";
         if (app_log) {
-            app_log->to_file(LogLevel::Error, escape_control(e.what()));
+            app_log->to_file(LogLevel::Error, line);
         }
         return Failure;
     }

@@ -407,14 +407,11 @@ void App::remap()
         // As compare --images: clip:99 unless the range was set (the slider, the Range field) or
         // the full data range asked for, so that one sliver no longer paints BASE blue.
         ParamOverrides overrides = editors_.at(info.id).overrides();
-        const bool has_range = std::any_of(info.params.begin(), info.params.end(),
-                                           [](const ParamSpec& p) { return p.key == "range"; });
-        if (has_range && !full_range_ && overrides.count(info.id + ".range") == 0) {
-            const engine::FigureRange fr = engine::pooled_range(
-                {&f->values}, engine::parse_range_rule("clip:99"), default_overflow_threshold);
-            if (!fr.empty) {
-                overrides[info.id + ".range"] = engine::fixed_range_text(fr.range);
-            }
+        if (!full_range_) {
+            engine::use_figure_range(
+                info,
+                engine::pooled_range({&f->values}, engine::RangeRule{}, default_overflow_threshold),
+                overrides);
         }
         mapped_ = engine::apply_mapping(reg_, info, overrides, in);
         map_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)

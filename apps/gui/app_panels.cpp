@@ -243,9 +243,7 @@ void App::draw_range_slider(const ScalarField& f)
 {
     const ComponentInfo& info = active_mapping();
     ParamEditor& ed = editors_.at(info.id);
-    const bool has_range = std::any_of(info.params.begin(), info.params.end(),
-                                       [](const ParamSpec& p) { return p.key == "range"; });
-    if (!has_range) {
+    if (!engine::takes_range(info)) {
         return;
     }
     double data_lo = INFINITY, data_hi = -INFINITY;

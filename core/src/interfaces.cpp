@@ -2,7 +2,7 @@
 // Key functions of the interfaces, so their vtables and RTTI live in core.
 #include <algorithm>
 #include <charconv>
-#include <optional>
+#include <exception>
 #include <string>
 
 #include "meshdiff/errors.h"
@@ -53,31 +53,28 @@ bool has_control_run(std::string_view bytes, std::size_t run)
     return false;
 }
 
-//! Parses `bytes` as the head of `source`; \return the error, if it is positioned before line
-//! `before` (0: anywhere). Errors of other kinds (parameters) propagate.
-std::optional<std::string> positioned_error(const Reader& reader, const ReadInput& head,
-                                            std::string_view bytes, const ParamSet& params,
-                                            std::size_t before, bool& invalid)
+//! Parses `bytes` as the head; \return the reader's error, to rethrow as it was, when it is
+//! positioned before line `before` (0: anywhere). Parameter errors propagate at once.
+std::exception_ptr positioned_error(const Reader& reader, const ReadInput& head,
+                                    std::string_view bytes, const ParamSet& params,
+                                    std::size_t before)
 {
     Progress quiet;
     try {
         (void)reader.read(ReadInput{head.source, bytes, head.threads}, params, quiet);
     } catch (const Cancelled&) {
         throw;
-    } catch (const IOError& e) {
-        const std::size_t line = error_line(e.what(), head.source);
-        if (line >= 1 && (before == 0 || line < before)) {
-            invalid = false;
-            return std::string(e.what());
+    } catch (const Error& e) {
+        if (dynamic_cast<const IOError*>(&e) == nullptr &&
+            dynamic_cast<const InvalidInputError*>(&e) == nullptr) {
+            throw;  // a parameter error is the same for the whole file
         }
-    } catch (const InvalidInputError& e) {
         const std::size_t line = error_line(e.what(), head.source);
         if (line >= 1 && (before == 0 || line < before)) {
-            invalid = true;
-            return std::string(e.what());
+            return std::current_exception();
         }
     }
-    return std::nullopt;
+    return nullptr;
 }
 
 }  // namespace
@@ -86,22 +83,18 @@ void check_head_by_parsing(const Reader& reader, const ReadInput& head, const Pa
 {
     const std::string_view bytes = head.bytes;
     const std::size_t cut = bytes.rfind('\n');
-    bool invalid = false;
-    std::optional<std::string> error;
+    std::exception_ptr error;
     if (cut != std::string_view::npos) {
         const std::string_view lines = bytes.substr(0, cut + 1);
         const auto whole_lines =
             static_cast<std::size_t>(std::count(lines.begin(), lines.end(), '\n'));
-        error = positioned_error(reader, head, lines, params, whole_lines, invalid);
+        error = positioned_error(reader, head, lines, params, whole_lines);
     }
     if (!error && has_control_run(bytes, 4096)) {
-        error = positioned_error(reader, head, bytes, params, 0, invalid);
-    }
-    if (error && invalid) {
-        throw InvalidInputError(*error);
+        error = positioned_error(reader, head, bytes, params, 0);
     }
     if (error) {
-        throw IOError(*error);
+        std::rethrow_exception(error);
     }
 }
 

@@ -422,34 +422,15 @@ std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const 
         // (`--set rainbow.range=data` is the paper's dynamic scaling), so that one sliver's
         // curvature of 1e10 no longer paints the whole triptych in the bottom colour.
         ParamOverrides overrides = s.overrides;
-        std::optional<FigureRange> fr;
-        const bool has_range = std::any_of(info.params.begin(), info.params.end(),
-                                           [](const ParamSpec& p) { return p.key == "range"; });
-        const bool user_range = overrides.count(info.id + ".range") > 0 ||
-                                overrides.count(std::string(info.short_name()) + ".range") > 0;
-        if (has_range && !user_range) {
-            fr = pooled_range({&field.values}, parse_range_rule("clip:99"),
-                              r.report.settings.overflow_threshold);
-            if (!fr->empty) {
-                overrides[info.id + ".range"] = fixed_range_text(fr->range);
-            } else {
-                fr.reset();
-            }
-        }
+        const FigureRange clip =
+            pooled_range({&field.values}, RangeRule{}, r.report.settings.overflow_threshold);
+        const std::optional<FigureRange> fr =
+            use_figure_range(info, clip, overrides) ? std::optional(clip) : std::nullopt;
         const MappingOutput mapped = apply_mapping(
             reg, info, overrides, {.mesh = *r.base, .field = field, .other = &r.other});
         ColorBar bar = field_color_bar(field, mapped, stats);
         if (fr) {
-            bar.clipped_high = fr->above;
-            bar.clipped_low = fr->below;
-            if (fr->above > 0) {
-                bar.notes.push_back(vertices(fr->above) + " above " + format_number(fr->range.hi) +
-                                    " (top cap)");
-            }
-            if (fr->below > 0) {
-                bar.notes.push_back(vertices(fr->below) + " below " + format_number(fr->range.lo) +
-                                    " (bottom cap)");
-            }
+            mark_clipped(bar, *fr);
         }
 
         base.set_colors(mapped.colors);
@@ -480,17 +461,18 @@ std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const 
             std::find_if(r.vertex_fields.begin(), r.vertex_fields.end(),
                          [&](const ScalarField& f) { return f.name == key + "_base"; });
         if (!other_own.empty() && base_own != r.vertex_fields.end()) {
-            const FigureRange own_range =
-                pooled_range({&base_own->values, &other_own}, parse_range_rule("clip:99"),
-                             r.report.settings.overflow_threshold);
-            if (!own_range.empty) {
-                const ComponentInfo& own_info = choose_mapping(
-                    reg, s.mapping, own_range.is_signed ? FieldKind::Signed : FieldKind::Magnitude);
-                ParamOverrides own_overrides = s.overrides;
-                own_overrides[own_info.id + ".range"] = fixed_range_text(own_range.range);
+            // The two meshes' own values pooled: the sign picks the mapping (coolwarm for a
+            // signed curvature), and clip:99 of the pool is its range unless the user set one.
+            const FigureRange pooled = pooled_range({&base_own->values, &other_own}, RangeRule{},
+                                                    r.report.settings.overflow_threshold);
+            const ComponentInfo& own_info = choose_mapping(
+                reg, s.mapping, pooled.is_signed ? FieldKind::Signed : FieldKind::Magnitude);
+            ParamOverrides own_overrides = s.overrides;
+            const bool own_range = use_figure_range(own_info, pooled, own_overrides);
+            if (!pooled.empty) {
                 ScalarField other_field = *base_own;
                 other_field.values = other_own;
-                other_field.kind = own_range.is_signed ? FieldKind::Signed : FieldKind::Magnitude;
+                other_field.kind = pooled.is_signed ? FieldKind::Signed : FieldKind::Magnitude;
                 ScalarField base_field = *base_own;
                 base_field.kind = other_field.kind;
                 const MappingOutput other_mapped = apply_mapping(
@@ -508,15 +490,13 @@ std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const 
                 own_bar.title = key + (base_own->unit.empty() ? "" : " [" + base_own->unit + "]");
                 own_bar.range = base_mapped.range;
                 own_bar.ramp = base_mapped.ramp;
-                own_bar.clipped_high = own_range.above;
-                own_bar.clipped_low = own_range.below;
-                if (own_range.above + own_range.below > 0) {
-                    own_bar.notes.push_back(vertices(own_range.above + own_range.below) +
-                                            " of both beyond the range (caps)");
+                if (own_range) {
+                    mark_clipped(own_bar, pooled);
                 }
                 panels.push_back(draw_color_bar(font, own_bar, field_view.height(), scale));
-                captions.push_back("left and middle: each mesh's own " + key +
-                                   ", one range: " + describe_range(own_range));
+                captions.push_back("left and middle: each mesh's own " + key + ", one range: " +
+                                   (own_range ? describe_range(pooled)
+                                              : "as the mapping's own `range` parameter sets it"));
             }
         }
         panels.push_back(field_view);

@@ -153,12 +153,10 @@ FigureRange pooled_range(const std::vector<const std::vector<double>*>& fields,
                 hi = percentile(valid, rule.p);
             }
             break;
-        case RangeRule::Kind::Percentile: {
-            std::vector<double> copy = valid;
-            lo = percentile(copy, rule.p);
-            hi = percentile(copy, 100 - rule.p);
+        case RangeRule::Kind::Percentile:
+            lo = percentile(valid, rule.p);
+            hi = percentile(valid, 100 - rule.p);
             break;
-        }
         case RangeRule::Kind::Fixed:
             lo = rule.lo;
             hi = rule.hi;
@@ -234,6 +232,41 @@ std::string describe_range(const FigureRange& r)
         s += ")";
     }
     return s;
+}
+
+bool takes_range(const ComponentInfo& mapping)
+{
+    return std::any_of(mapping.params.begin(), mapping.params.end(),
+                       [](const ParamSpec& p) { return p.key == "range"; });
+}
+
+bool use_figure_range(const ComponentInfo& mapping, const FigureRange& range,
+                      ParamOverrides& overrides)
+{
+    const bool user_range = overrides.count(mapping.id + ".range") > 0 ||
+                            overrides.count(std::string(mapping.short_name()) + ".range") > 0;
+    if (user_range || range.empty || !takes_range(mapping)) {
+        return false;
+    }
+    overrides[mapping.id + ".range"] = fixed_range_text(range.range);
+    return true;
+}
+
+void mark_clipped(render::ColorBar& bar, const FigureRange& range)
+{
+    auto vertices = [](std::size_t n) {
+        return std::to_string(n) + (n == 1 ? " vertex" : " vertices");
+    };
+    bar.clipped_high = range.above;
+    bar.clipped_low = range.below;
+    if (range.above > 0) {
+        bar.notes.push_back(vertices(range.above) + " above " +
+                            render::format_number(range.range.hi) + " (top cap)");
+    }
+    if (range.below > 0) {
+        bar.notes.push_back(vertices(range.below) + " below " +
+                            render::format_number(range.range.lo) + " (bottom cap)");
+    }
 }
 
 }  // namespace meshdiff::engine

@@ -231,16 +231,7 @@ std::vector<StudyFigure> write_study_images(Registry& reg, const StudySpec& spec
                                  last.ramp,
                                  last.legend,
                                  {}};
-            bar.clipped_high = fr.above;
-            bar.clipped_low = fr.below;
-            if (fr.above > 0) {
-                bar.notes.push_back(std::to_string(fr.above) + " above " +
-                                    render::format_number(hi) + " (top cap)");
-            }
-            if (fr.below > 0) {
-                bar.notes.push_back(std::to_string(fr.below) + " below " +
-                                    render::format_number(lo) + " (bottom cap)");
-            }
+            mark_clipped(bar, fr);
             if (overflow > 0) {
                 bar.notes.push_back(std::to_string(overflow) +
                                     " overflowed or undefined values left out of the range");

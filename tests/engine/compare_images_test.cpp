@@ -23,6 +23,25 @@ namespace fs = std::filesystem;
 
 namespace {
 
+//! The figures' settings of these tests: a fresh folder, small panels.
+engine::ImageSettings small_images()
+{
+    engine::ImageSettings s;
+    s.dir = test::temp_dir();
+    s.panel_width = 160;
+    s.panel_height = 120;
+    return s;
+}
+
+//! A hand-made result on two plane grids of n × n and m × m cells, fields to be added.
+engine::CompareOutput plane_result(int n, int m)
+{
+    engine::CompareOutput r;
+    r.base = std::make_shared<const TriangleMesh>(shapes::plane_grid(n, n, 1.0));
+    r.other = shapes::plane_grid(m, m, 1.0);
+    return r;
+}
+
 // Skips when there is no headless OpenGL here (CI without Mesa's EGL); says why.
 #define MESHDIFF_REQUIRE_GL()                               \
     try {                                                   \
@@ -160,9 +179,7 @@ TEST(CompareImages, OverflowIsLeftOutOfTheRangeAndCountedInTheLegend)
     MESHDIFF_REQUIRE_GL();
     Registry reg;
     reg.load_directory(test::plugin_dir());
-    engine::CompareOutput result;
-    result.base = std::make_shared<const TriangleMesh>(shapes::plane_grid(8, 8, 1.0));
-    result.other = shapes::plane_grid(4, 4, 1.0);
+    engine::CompareOutput result = plane_result(8, 4);
     ScalarField f;
     f.name = "mean_curvature_difference";
     f.unit = "1/length";
@@ -172,10 +189,7 @@ TEST(CompareImages, OverflowIsLeftOutOfTheRangeAndCountedInTheLegend)
     f.values[3] = 1e40;  // the paper's Table 1: a curvature that went to "infinity"
     f.values[5] = std::numeric_limits<double>::infinity();
     result.vertex_fields.push_back(f);
-    engine::ImageSettings s;
-    s.dir = test::temp_dir();
-    s.panel_width = 160;
-    s.panel_height = 120;
+    engine::ImageSettings s = small_images();
     s.animation = true;
     const auto files = engine::write_images(reg, result, s);
     // The field's five, side by side, overlay, the animation strip, and 12 + 12 numbered frames
@@ -263,10 +277,7 @@ TEST(CompareImages, CurvatureTriptychsColourEachMeshWithItsOwnCurvature)
     EXPECT_NEAR(mean, 0.25, 0.25 * 0.02);
     EXPECT_TRUE(engine::own_field_of_other(reg, r, "distance", key).empty());
     MESHDIFF_REQUIRE_GL();
-    engine::ImageSettings s;
-    s.dir = test::temp_dir();
-    s.panel_width = 160;
-    s.panel_height = 120;
+    engine::ImageSettings s = small_images();
     engine::write_images(reg, r, s);
     // OTHER, BASE (each in its own curvature), their shared bar, the difference and its bar.
     const render::Image tri = png(s.dir / "gaussian_curvature_difference_triptych.png");
@@ -278,9 +289,7 @@ TEST(CompareImages, OneOutlierNoLongerSetsTheRangeAndTheClippedEndIsMarked)
     MESHDIFF_REQUIRE_GL();
     Registry reg;
     reg.load_directory(test::plugin_dir());
-    engine::CompareOutput result;
-    result.base = std::make_shared<const TriangleMesh>(shapes::plane_grid(10, 10, 1.0));
-    result.other = shapes::plane_grid(4, 4, 1.0);
+    engine::CompareOutput result = plane_result(10, 4);
     ScalarField f;
     f.name = "gaussian_curvature_difference";
     f.unit = "1/length^2";
@@ -289,10 +298,7 @@ TEST(CompareImages, OneOutlierNoLongerSetsTheRangeAndTheClippedEndIsMarked)
     }
     f.values[17] = 1.5e9;  // one sliver (the demo's strip was uniformly blue)
     result.vertex_fields.push_back(f);
-    engine::ImageSettings s;
-    s.dir = test::temp_dir();
-    s.panel_width = 160;
-    s.panel_height = 120;
+    engine::ImageSettings s = small_images();
     engine::write_images(reg, result, s);
     const std::string svg = test::read_bytes(s.dir / "gaussian_curvature_difference_colorbar.svg");
     // clip:99 of the pooled values: up to 0.9, the sliver drawn in the top colour, a cap and a
@@ -316,9 +322,7 @@ TEST(CompareImages, FlagFieldsAreDrawnByCategoryWithALegend)
     MESHDIFF_REQUIRE_GL();
     Registry reg;
     reg.load_directory(test::plugin_dir());
-    engine::CompareOutput result;
-    result.base = std::make_shared<const TriangleMesh>(shapes::plane_grid(6, 6, 1.0));
-    result.other = shapes::plane_grid(3, 3, 1.0);
+    engine::CompareOutput result = plane_result(6, 3);
     ScalarField f;
     f.name = "mean_curvature_flags";
     f.kind = FieldKind::Flags;
@@ -328,10 +332,7 @@ TEST(CompareImages, FlagFieldsAreDrawnByCategoryWithALegend)
     f.values[1] = 1 + 2;  // boundary and non-manifold: drawn as the rarer, non-manifold
     f.values[2] = 1;
     result.vertex_fields.push_back(f);
-    engine::ImageSettings s;
-    s.dir = test::temp_dir();
-    s.panel_width = 160;
-    s.panel_height = 120;
+    engine::ImageSettings s = small_images();
     engine::write_images(reg, result, s);
     EXPECT_TRUE(fs::exists(s.dir / "mean_curvature_flags_triptych.png"));
     EXPECT_FALSE(fs::exists(s.dir / "mean_curvature_flags_histogram.png"));  // no scale to bin

@@ -178,6 +178,12 @@ TEST(Figures, ClippedEndsGetATriangleCapInTheEndColour)
     bar.clipped_low = 2;
     const Image low = draw_color_bar(font, bar, 300);
     EXPECT_NE(low.at(21, 200).b, 0);  // still the ramp in the middle
+    // The bottom cap: the ramp ends 22 rows higher (row 254 of a 300-row bar, legend-less), and
+    // the rows below it hold the triangle in the bottom colour (blue).
+    const Rgba8 bottom_tip = low.at(21, 262);
+    EXPECT_GT(bottom_tip.b, 200);
+    EXPECT_LT(bottom_tip.r, 60);
+    EXPECT_GT(low.at(11, 272).g, 200);  // white beside the point
 }
 
 TEST(Image, PngRoundTripKeepsEveryPixel)

@@ -161,4 +161,16 @@ Rgba parse_hex_color(std::string_view key, std::string_view text)
             static_cast<float>(channel[2] / 255.0), static_cast<float>(channel[3] / 255.0)};
 }
 
+std::string legend_number(double v)
+{
+    char s[32];
+    std::snprintf(s, sizeof s, "%.3g", v);
+    return s;
+}
+
+std::string legend_field_name(const ScalarField& field)
+{
+    return field.name.empty() ? std::string("the field") : field.name;
+}
+
 }  // namespace meshdiff::mapping

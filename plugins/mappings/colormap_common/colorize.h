@@ -77,6 +77,12 @@ void set_colour_bar(MappingOutput& out, const Colorized& c);
 //!        vertices"
 void check_field(const MappingInput& input, std::string_view mapping_id);
 
+//! A number as legend lines show it: three significant digits ("0.00451", "3.49").
+std::string legend_number(double v);
+
+//! The field's name for a legend line, "the field" when it has none.
+std::string legend_field_name(const ScalarField& field);
+
 //! \brief Parses "#rrggbb" or "#rrggbbaa" (the '#' optional, hex digits in any case) into a
 //! colour with channels in [0, 1].
 //! \throw ParamError "KEY: 'xyz' is not a colour #rrggbb or #rrggbbaa".

@@ -15,18 +15,6 @@ namespace {
 
 constexpr const char* id = "mapping.perturbation";
 
-std::string number(double x)
-{
-    char s[32];
-    std::snprintf(s, sizeof s, "%.3g", x);
-    return s;
-}
-
-std::string field_name(const ScalarField& f)
-{
-    return f.name.empty() ? std::string("the field") : f.name;
-}
-
 }  // namespace
 
 double bump_height(double v, double m, double diag, const PerturbationSettings& settings)
@@ -79,18 +67,19 @@ MappingOutput displace(const MappingInput& input, const PerturbationSettings& se
 
     // The legend: what a unit of the field is in bump height, then the undisplaced values.
     const Rgba swatch = settings.colormap ? c.ramp.back() : plain_color;
-    const std::string name = field_name(input.field);
+    const std::string name = mapping::legend_field_name(input.field);
     const std::string unit = input.field.unit.empty() ? "" : " (" + input.field.unit + ")";
     const double tallest = settings.scale * diag;
     std::string scale_line;
     if (!(tallest > 0)) {
         scale_line = "bump height: none (scale 0)";
     } else if (m > 0) {
-        scale_line =
-            "bump height: 1 unit of " + name + unit + " = " + number(tallest / m) + " mesh units";
+        scale_line = "bump height: 1 unit of " + name + unit + " = " +
+                     mapping::legend_number(tallest / m) + " mesh units";
     } else {
         // A range of zeros (range=percentile on a sparse field): any other value is beyond it.
-        scale_line = "bump height: none at 0, " + number(tallest) + " mesh units elsewhere";
+        scale_line =
+            "bump height: none at 0, " + mapping::legend_number(tallest) + " mesh units elsewhere";
     }
     if (!settings.signed_values) {
         scale_line += ", |v| outward";

@@ -14,13 +14,6 @@ namespace {
 
 constexpr const char* id = "mapping.texture";
 
-std::string number(double x)
-{
-    char s[32];
-    std::snprintf(s, sizeof s, "%.3g", x);
-    return s;
-}
-
 // The point where level L crosses the edge (i, j), interpolated from the lower vertex index so
 // that both faces of the edge compute the same bits. \pre values differ on the two sides of L.
 Vec3 crossing(const TriangleMesh& mesh, const std::vector<double>& values, std::uint32_t i,
@@ -182,11 +175,11 @@ MappingOutput contour_texture(const MappingInput& input, const TextureSettings& 
         }
     }
 
-    const std::string name = input.field.name.empty() ? "the field" : input.field.name;
+    const std::string name = mapping::legend_field_name(input.field);
     const std::string units = input.field.unit.empty() ? "units of " + name : input.field.unit;
     if (spacing > 0) {
         out.legend.push_back(
-            {line_color, "contours every " + number(spacing) + " (" + units + ")"});
+            {line_color, "contours every " + mapping::legend_number(spacing) + " (" + units + ")"});
     } else {
         out.legend.push_back({line_color, "contours: none (" + name + " spans no range)"});
     }

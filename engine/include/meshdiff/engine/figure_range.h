@@ -8,7 +8,12 @@
 #include <string_view>
 #include <vector>
 
+#include <optional>
+
+#include "meshdiff/component.h"
 #include "meshdiff/mapping.h"
+#include "meshdiff/registry.h"
+#include "meshdiff/render/figures.h"
 
 namespace meshdiff::engine {
 
@@ -52,5 +57,19 @@ std::string fixed_range_text(const MapRange& range);
 //! What the caption says about the range: "up to the 99th percentile of the values (37 above
 //! it, drawn in the top colour; range rule `data` for the full range)".
 std::string describe_range(const FigureRange& r);
+
+//! Whether a mapping takes a `range` parameter (the colormaps do; overlay, animation do not).
+bool takes_range(const ComponentInfo& mapping);
+
+//! \brief Makes a figure's mapping use `range` (compare --images, the GUI: clip:99 of the
+//! field): sets `MAPPING.range=fixed:LO,HI` in `overrides`, unless they already give the mapping
+//! a range of its own (by id or short name; `data` is the paper's dynamic scaling), the mapping
+//! takes none, or the range is empty. \return whether it did.
+bool use_figure_range(const ComponentInfo& mapping, const FigureRange& range,
+                      ParamOverrides& overrides);
+
+//! Marks the values a range clipped on its colour bar: the caps and a note per clipped end
+//! ("349 above 2.496e+05 (top cap)").
+void mark_clipped(render::ColorBar& bar, const FigureRange& range);
 
 }  // namespace meshdiff::engine
