@@ -2,6 +2,7 @@
 #include "meshdiff/engine/compare_images.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <optional>
@@ -9,6 +10,7 @@
 #include <tbb/task_group.h>
 
 #include "meshdiff/errors.h"
+#include "meshdiff/log.h"
 #include "meshdiff/metric.h"
 #include "meshdiff/comparison.h"
 #include "meshdiff/output_files.h"
@@ -17,6 +19,7 @@
 #include "meshdiff/render/camera.h"
 #include "meshdiff/render/font.h"
 #include "meshdiff/render/headless_context.h"
+#include "meshdiff/render/visibility_buffer.h"
 #include "meshdiff/spatial.h"
 #include "meshdiff/engine/figure_range.h"
 
@@ -358,6 +361,8 @@ std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const 
     const double scale = std::clamp(s.panel_height / 480.0, 0.75, 3.0);
     const double px = 16 * scale;
 
+    using Clock = std::chrono::steady_clock;
+    const auto t_start = Clock::now();
     const HeadlessContext context;
     const MeshRenderer renderer;
     GpuMesh base(*r.base);
@@ -369,14 +374,40 @@ std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const 
     DrawStyle style;
     style.shading = s.shading;
     style.wire_width = static_cast<float>(std::max(1.0, scale));
-    const int pw = s.panel_width, ph = s.panel_height;
+    const OffscreenTarget target(s.panel_width, s.panel_height);
+    const auto t_context = Clock::now();
+    int views = 0;
+    double view_seconds = 0;
     auto view = [&](const std::vector<const GpuMesh*>& meshes, const Camera& cam) {
-        return render_to_image(renderer, meshes, cam, style, pw, ph);
+        const auto t0 = Clock::now();
+        Image img = render_to_image(renderer, target, meshes, cam, style);
+        ++views;
+        view_seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+        return img;
+    };
+    // BASE is shown in up to nine colourings on one camera: drawn once into a visibility buffer,
+    // each colouring is then a pass over the pixels instead of a draw (where the style allows).
+    std::optional<VisibilityBuffer> base_visible;
+    if (VisibilityBuffer::can_shade(style, {})) {
+        const auto t0 = Clock::now();
+        base_visible.emplace(*r.base, base, camera, style, s.panel_width, s.panel_height);
+        ++views;
+        view_seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+    }
+    // BASE in per-vertex colours, unmoved and alone (empty: the neutral grey).
+    auto base_view = [&](const std::vector<Rgba>& colors) {
+        if (base_visible && VisibilityBuffer::can_shade(style, colors)) {
+            return base_visible->shade(colors);
+        }
+        base.set_colors(colors);
+        Image img = view({&base}, camera);
+        base.set_colors({});
+        return img;
     };
     const std::string base_name = display_name(s.base_name);
     const std::string other_name = display_name(s.other_name);
     const Image base_plain =
-        labelled(font, view({&base}, camera), faces_label("BASE", base_name, *r.base), px);
+        labelled(font, base_view({}), faces_label("BASE", base_name, *r.base), px);
     const Image other_plain =
         labelled(font, view({&other}, camera), faces_label("OTHER", other_name, r.other), px);
 
@@ -394,10 +425,8 @@ std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const 
             // Categories, not a scale: one colour per flag and a legend, no colour bar and no
             // histogram of bit values.
             const MappingOutput flags = flag_colors(field);
-            base.set_colors(flags.colors);
             const Image field_view =
-                labelled(font, view({&base}, camera), field.name + " on BASE (by flag)", px);
-            base.set_colors({});
+                labelled(font, base_view(flags.colors), field.name + " on BASE (by flag)", px);
             ColorBar legend;
             legend.title = field.name;
             legend.legend = flags.legend;
@@ -433,18 +462,24 @@ std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const 
             mark_clipped(bar, *fr);
         }
 
-        base.set_colors(mapped.colors);
-        base.set_offset(mapped.mesh_offset);
-        std::vector<const GpuMesh*> meshes = {&base};
-        std::optional<GpuMesh> extra;
-        if (!mapped.geometry.faces.empty()) {
-            extra.emplace(mapped.geometry, mapped.geometry.colors);
-            meshes.push_back(&*extra);
+        Image field_picture;
+        if (mapped.geometry.faces.empty() && mapped.mesh_offset == Vec3{0, 0, 0}) {
+            field_picture = base_view(mapped.colors);
+        } else {
+            base.set_colors(mapped.colors);
+            base.set_offset(mapped.mesh_offset);
+            std::vector<const GpuMesh*> meshes = {&base};
+            std::optional<GpuMesh> extra;
+            if (!mapped.geometry.faces.empty()) {
+                extra.emplace(mapped.geometry, mapped.geometry.colors);
+                meshes.push_back(&*extra);
+            }
+            field_picture = view(meshes, camera);
+            base.set_colors({});
+            base.set_offset({0, 0, 0});
         }
         const Image field_view =
-            labelled(font, view(meshes, camera), field.name + " on BASE (" + info.id + ")", px);
-        base.set_colors({});
-        base.set_offset({0, 0, 0});
+            labelled(font, field_picture, field.name + " on BASE (" + info.id + ")", px);
         Image bar_img = draw_color_bar(font, bar, field_view.height(), scale);
 
         const std::string title = field.name + (field.label.empty() ? "" : ": " + field.label) +
@@ -480,12 +515,10 @@ std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const 
                 const MappingOutput base_mapped = apply_mapping(
                     reg, own_info, own_overrides, {.mesh = *r.base, .field = base_field});
                 const GpuMesh other_coloured(r.other, other_mapped.colors);
-                base.set_colors(base_mapped.colors);
                 panels = {labelled(font, view({&other_coloured}, camera),
                                    faces_label("OTHER", other_name, r.other) + ", own " + key, px),
-                          labelled(font, view({&base}, camera),
+                          labelled(font, base_view(base_mapped.colors),
                                    faces_label("BASE", base_name, *r.base) + ", own " + key, px)};
-                base.set_colors({});
                 ColorBar own_bar;
                 own_bar.title = key + (base_own->unit.empty() ? "" : " [" + base_own->unit + "]");
                 own_bar.range = base_mapped.range;
@@ -573,13 +606,11 @@ std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const 
                         colors[i] = mapped.colors[i];
                     }
                 }
-                base.set_colors(colors);
-                strip.push_back(labelled(font, view({&base}, camera),
+                strip.push_back(labelled(font, base_view(colors),
                                          "t = " + format_number(t) + ": first " +
                                              std::to_string(k * 100 / frames) + " % by rank",
                                          px));
             }
-            base.set_colors({});
             const ColorBar bar = field_color_bar(
                 field, mapped,
                 summarize(field.values, weights, r.report.settings.overflow_threshold, s.bins));
@@ -610,10 +641,8 @@ std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const 
                         colors[i] = mapped.colors[i];
                     }
                 }
-                base.set_colors(colors);
-                write_png(frame_name("reveal", k + 1), view({&base}, camera), written);
+                write_png(frame_name("reveal", k + 1), base_view(colors), written);
             }
-            base.set_colors({});
             if (r.other.n_faces() > 0) {
                 const TriangleBvh other_index(r.other);
                 const ClosestPoints pairs = other_index.closest_all(r.base->positions, 0);
@@ -637,7 +666,18 @@ std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const 
             }
         }
     }
+    const auto t_drawn = Clock::now();
     pngs.wait();
+    if (log_enabled(LogLevel::Debug)) {
+        const auto seconds = [](Clock::time_point a, Clock::time_point b) {
+            return format_number(std::chrono::duration<double>(b - a).count());
+        };
+        log_message(LogLevel::Debug,
+                    "figures: GL context and meshes " + seconds(t_start, t_context) + " s, " +
+                        std::to_string(views) + " views " + format_number(view_seconds) +
+                        " s, the rest drawn by " + seconds(t_context, t_drawn) + " s, PNGs done " +
+                        seconds(t_drawn, Clock::now()) + " s later");
+    }
     progress.check(1.0, "figures");
     return written;
 }

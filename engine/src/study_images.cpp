@@ -96,6 +96,7 @@ std::vector<StudyFigure> write_study_images(Registry& reg, const StudySpec& spec
     const ComponentInfo& mapping_info = reg.find(ComponentKind::Mapping, spec.images.mapping);
     const Mapping& mapping = reg.mapping(mapping_info);
     const int w = spec.images.width, h = spec.images.height;
+    const render::OffscreenTarget target(w, h);
     const double aspect = static_cast<double>(w) / h;
     const render::Font& font = render::Font::default_font();
     constexpr double label_px = 14;  // label text height of the panels
@@ -124,7 +125,7 @@ std::vector<StudyFigure> write_study_images(Registry& reg, const StudySpec& spec
             render::DrawStyle style;
             style.shading = render::Shading::WireframeShaded;
             mesh_panels.push_back(
-                labelled(font, render::render_to_image(renderer, {&gpu}, camera, style, w, h),
+                labelled(font, render::render_to_image(renderer, target, {&gpu}, camera, style),
                          g.rows[i]->method + ", " + std::to_string(meshes[i].n_faces()) + " faces",
                          label_px));
             const std::string path = folder + "meshes/" + stems(g.rows[i]->method) + ".png";
@@ -199,7 +200,7 @@ std::vector<StudyFigure> write_study_images(Registry& reg, const StudySpec& spec
                 render::DrawStyle style;
                 style.shading = render::Shading::Smooth;
                 panels.push_back(
-                    labelled(font, render::render_to_image(renderer, {&gpu}, camera, style, w, h),
+                    labelled(font, render::render_to_image(renderer, target, {&gpu}, camera, style),
                              g.rows[i]->method + ", " + std::to_string(g.rows[i]->faces) + " faces",
                              label_px));
                 const std::string panel_path =

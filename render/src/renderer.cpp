@@ -5,8 +5,7 @@
 #include <string>
 #include <utility>
 
-#define GL_GLEXT_PROTOTYPES 1
-#include <GL/glcorearb.h>
+#include "gl_program.h"
 
 #include "meshdiff/errors.h"
 #include "meshdiff/geometry.h"
@@ -33,8 +32,6 @@ Shading parse_shading(std::string_view name)
 }
 
 namespace {
-
-constexpr Rgba neutral_grey{0.75f, 0.75f, 0.75f, 1};
 
 std::vector<float> pack_colors(const std::vector<Rgba>& colors, std::size_t n)
 {
@@ -78,6 +75,29 @@ void main()
 }
 )";
 
+// Flat and smooth shading need no geometry shader: the fragment shader finds the face normal
+// from derivatives. llvmpipe runs a geometry shader on the drawing thread, per triangle, so
+// skipping it roughly halves a picture's time there.
+constexpr const char* plain_vertex_src = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec4 a_color;
+uniform mat4 u_view;
+uniform mat4 u_projection;
+uniform vec3 u_offset;
+out vec3 f_eye_pos;
+out vec3 f_normal;
+out vec4 f_color;
+void main()
+{
+    vec4 p = u_view * vec4(a_position + u_offset, 1.0);
+    f_eye_pos = p.xyz;
+    f_normal = mat3(u_view) * a_normal;
+    f_color = a_color;
+    gl_Position = u_projection * p;
+}
+)";
+
 constexpr const char* geometry_src = R"(#version 330 core
 layout(triangles) in;
 layout(triangle_strip, max_vertices = 3) out;
@@ -112,11 +132,15 @@ void main()
 }
 )";
 
-constexpr const char* fragment_src = R"(#version 330 core
+constexpr const char* fragment_body = R"(
 in vec3 f_normal;
-flat in vec3 f_face_normal;
 in vec4 f_color;
+#if WIRE
+flat in vec3 f_face_normal;
 noperspective in vec3 f_edge;
+#else
+in vec3 f_eye_pos;
+#endif
 uniform int u_shading;  // 0 flat, 1 smooth, 2 wireframe, 3 wireframe over smooth
 uniform int u_pass;     // 0 opaque fragments, 1 transparent fragments
 uniform bool u_lighting;
@@ -126,13 +150,21 @@ uniform float u_wire_width;
 out vec4 o_color;
 void main()
 {
+#if WIRE
     vec3 n = f_face_normal;
+#else
+    // The face normal from the screen derivatives of the eye position: a quad's derivatives
+    // come from one triangle's plane, so this is that triangle's normal.
+    vec3 n = cross(dFdx(f_eye_pos), dFdy(f_eye_pos));
+    n = length(n) > 0.0 ? normalize(n) : vec3(0.0, 0.0, 1.0);
+#endif
     if (u_shading != 0 && length(f_normal) > 1e-12) {
         n = normalize(f_normal);
     }
     // Headlight along the view axis, two-sided: the back of an open sheet is lit like its front.
     float shade = u_lighting ? u_ambient + (1.0 - u_ambient) * abs(n.z) : 1.0;
     vec4 c = vec4(f_color.rgb * shade, f_color.a);
+#if WIRE
     float d = min(f_edge.x, min(f_edge.y, f_edge.z));
     float wire = 1.0 - smoothstep(u_wire_width - 0.5, u_wire_width + 0.5, d);
     if (u_shading == 2) {
@@ -143,6 +175,7 @@ void main()
     } else if (u_shading == 3) {
         c.rgb = mix(c.rgb, u_wire_color.rgb, wire * u_wire_color.a);
     }
+#endif
     bool opaque = c.a >= 0.999;
     if ((u_pass == 0) != opaque) {
         discard;
@@ -151,22 +184,6 @@ void main()
 }
 )";
 
-unsigned compile(GLenum kind, const char* src)
-{
-    const GLuint s = glCreateShader(kind);
-    glShaderSource(s, 1, &src, nullptr);
-    glCompileShader(s);
-    GLint ok = 0;
-    glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-    if (!ok) {
-        char log[2048] = {};
-        glGetShaderInfoLog(s, sizeof log, nullptr, log);
-        glDeleteShader(s);
-        throw GraphicsError(std::string("renderer: shader does not compile: ") + log);
-    }
-    return s;
-}
-
 GLint uniform(unsigned program, const char* name)
 {
     return glGetUniformLocation(program, name);
@@ -174,8 +191,16 @@ GLint uniform(unsigned program, const char* name)
 
 }  // namespace
 
+bool any_translucent(const std::vector<Rgba>& colors)
+{
+    return std::any_of(colors.begin(), colors.end(), [](const Rgba& c) { return c.a < 0.999f; });
+}
+
 GpuMesh::GpuMesh(const TriangleMesh& mesh, const std::vector<Rgba>& colors)
-    : vertex_count_(mesh.n_vertices()), index_count_(3 * mesh.n_faces()), box_(bounding_box(mesh))
+    : vertex_count_(mesh.n_vertices()),
+      index_count_(3 * mesh.n_faces()),
+      box_(bounding_box(mesh)),
+      translucent_(any_translucent(colors))
 {
     if (mesh.empty()) {
         throw InvalidInputError("renderer: the mesh has no faces to draw");
@@ -220,7 +245,8 @@ GpuMesh::GpuMesh(GpuMesh&& o) noexcept
       vertex_count_(o.vertex_count_),
       index_count_(o.index_count_),
       box_(o.box_),
-      offset_(o.offset_)
+      offset_(o.offset_),
+      translucent_(o.translucent_)
 {
 }
 
@@ -236,6 +262,7 @@ GpuMesh::~GpuMesh()
 void GpuMesh::set_colors(const std::vector<Rgba>& colors)
 {
     check_colors(colors, vertex_count_);
+    translucent_ = any_translucent(colors);
     const std::vector<float> data = pack_colors(colors, vertex_count_);
     glBindBuffer(GL_ARRAY_BUFFER, colors_);
     glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(data.size() * sizeof(float)),
@@ -249,30 +276,24 @@ Aabb GpuMesh::bounds() const
 
 MeshRenderer::MeshRenderer()
 {
-    const GLuint vs = compile(GL_VERTEX_SHADER, vertex_src);
-    const GLuint gs = compile(GL_GEOMETRY_SHADER, geometry_src);
-    const GLuint fs = compile(GL_FRAGMENT_SHADER, fragment_src);
-    program_ = glCreateProgram();
-    for (GLuint s : {vs, gs, fs}) {
-        glAttachShader(program_, s);
-    }
-    glLinkProgram(program_);
-    for (GLuint s : {vs, gs, fs}) {
-        glDeleteShader(s);
-    }
-    GLint ok = 0;
-    glGetProgramiv(program_, GL_LINK_STATUS, &ok);
-    if (!ok) {
-        char log[2048] = {};
-        glGetProgramInfoLog(program_, sizeof log, nullptr, log);
+    const std::string wire_fs = std::string("#version 330 core\n#define WIRE 1\n") + fragment_body;
+    const std::string plain_fs = std::string("#version 330 core\n#define WIRE 0\n") + fragment_body;
+    program_ = detail::link_program({{GL_VERTEX_SHADER, vertex_src},
+                                     {GL_GEOMETRY_SHADER, geometry_src},
+                                     {GL_FRAGMENT_SHADER, wire_fs.c_str()}});
+    try {
+        plain_program_ = detail::link_program(
+            {{GL_VERTEX_SHADER, plain_vertex_src}, {GL_FRAGMENT_SHADER, plain_fs.c_str()}});
+    } catch (...) {
         glDeleteProgram(program_);
-        throw GraphicsError(std::string("renderer: shaders do not link: ") + log);
+        throw;
     }
 }
 
 MeshRenderer::~MeshRenderer()
 {
     glDeleteProgram(program_);
+    glDeleteProgram(plain_program_);
 }
 
 void MeshRenderer::draw(const std::vector<const GpuMesh*>& meshes, const Camera& camera,
@@ -286,19 +307,28 @@ void MeshRenderer::draw(const std::vector<const GpuMesh*>& meshes, const Camera&
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDisable(GL_CULL_FACE);
-    glUseProgram(program_);
-    glUniformMatrix4fv(uniform(program_, "u_view"), 1, GL_FALSE, camera.view.data());
-    glUniformMatrix4fv(uniform(program_, "u_projection"), 1, GL_FALSE, camera.projection.data());
-    glUniform2f(uniform(program_, "u_viewport"), float(width), float(height));
-    glUniform1i(uniform(program_, "u_shading"), static_cast<int>(style.shading));
-    glUniform1i(uniform(program_, "u_lighting"), style.lighting ? 1 : 0);
-    glUniform1f(uniform(program_, "u_ambient"), style.ambient);
-    glUniform4f(uniform(program_, "u_wire_color"), style.wire_color.r, style.wire_color.g,
+    const bool wire =
+        style.shading == Shading::Wireframe || style.shading == Shading::WireframeShaded;
+    const unsigned program = wire ? program_ : plain_program_;
+    glUseProgram(program);
+    glUniformMatrix4fv(uniform(program, "u_view"), 1, GL_FALSE, camera.view.data());
+    glUniformMatrix4fv(uniform(program, "u_projection"), 1, GL_FALSE, camera.projection.data());
+    glUniform2f(uniform(program, "u_viewport"), float(width), float(height));
+    glUniform1i(uniform(program, "u_shading"), static_cast<int>(style.shading));
+    glUniform1i(uniform(program, "u_lighting"), style.lighting ? 1 : 0);
+    glUniform1f(uniform(program, "u_ambient"), style.ambient);
+    glUniform4f(uniform(program, "u_wire_color"), style.wire_color.r, style.wire_color.g,
                 style.wire_color.b, style.wire_color.a);
-    glUniform1f(uniform(program_, "u_wire_width"), style.wire_width);
-    const GLint pass = uniform(program_, "u_pass");
-    const GLint offset = uniform(program_, "u_offset");
-    for (int p = 0; p < 2; ++p) {
+    glUniform1f(uniform(program, "u_wire_width"), style.wire_width);
+    const GLint pass = uniform(program, "u_pass");
+    const GLint offset = uniform(program, "u_offset");
+    // The transparent pass has fragments to draw only where a colour is translucent or the
+    // wireframe fades its edges; otherwise it would rasterise and shade every triangle again to
+    // discard every fragment (on llvmpipe, half the time of a picture).
+    const bool any_transparent = style.shading == Shading::Wireframe ||
+                                 std::any_of(meshes.begin(), meshes.end(),
+                                             [](const GpuMesh* m) { return m->translucent(); });
+    for (int p = 0; p < (any_transparent ? 2 : 1); ++p) {
         glUniform1i(pass, p);
         if (p == 0) {
             glDisable(GL_BLEND);
@@ -405,13 +435,20 @@ Image read_framebuffer(unsigned fbo, int width, int height)
     return img;
 }
 
+Image render_to_image(const MeshRenderer& renderer, const OffscreenTarget& target,
+                      const std::vector<const GpuMesh*>& meshes, const Camera& camera,
+                      const DrawStyle& style)
+{
+    target.bind();
+    renderer.draw(meshes, camera, style, target.width(), target.height());
+    return target.read();
+}
+
 Image render_to_image(const MeshRenderer& renderer, const std::vector<const GpuMesh*>& meshes,
                       const Camera& camera, const DrawStyle& style, int width, int height)
 {
     const OffscreenTarget target(width, height);
-    target.bind();
-    renderer.draw(meshes, camera, style, width, height);
-    return target.read();
+    return render_to_image(renderer, target, meshes, camera, style);
 }
 
 }  // namespace meshdiff::render

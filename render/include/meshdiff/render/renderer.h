@@ -34,6 +34,12 @@ struct DrawStyle
     float wire_width = 1.0f;  //!< pixels
 };
 
+//! The colour of a mesh drawn without colours.
+inline constexpr Rgba neutral_grey{0.75f, 0.75f, 0.75f, 1};
+
+//! Whether any colour has alpha < 0.999: the fragment shader's test for a transparent fragment.
+bool any_translucent(const std::vector<Rgba>& colors);
+
 //! \brief One mesh in GPU memory: positions and normals uploaded once, colours in their own
 //! buffer so that a new mapping recolours without touching the geometry.
 //! \pre a GL 3.3 context is current whenever a member is called, and while it is destroyed.
@@ -60,12 +66,15 @@ public:
 
     unsigned vao() const { return vao_; }
     std::size_t index_count() const { return index_count_; }
+    //! Whether any vertex colour has alpha < 0.999 (the renderer's transparent pass needs it).
+    bool translucent() const { return translucent_; }
 
 private:
     unsigned vao_ = 0, positions_ = 0, normals_ = 0, colors_ = 0, indices_ = 0;
     std::size_t vertex_count_ = 0, index_count_ = 0;
     Aabb box_;
     Vec3 offset_;
+    bool translucent_ = false;
 };
 
 //! \brief The shader program and the two-pass draw.
@@ -87,7 +96,8 @@ public:
               const DrawStyle& style, int width, int height) const;
 
 private:
-    unsigned program_ = 0;
+    unsigned program_ = 0;        //!< with the geometry shader: the wireframe styles
+    unsigned plain_program_ = 0;  //!< without: flat and smooth
 };
 
 //! \brief A multisampled framebuffer object with a resolve target and readback.
@@ -120,6 +130,12 @@ private:
 //! \brief The width × height RGBA pixels of framebuffer `fbo` (single-sampled), row 0 at the top
 //! (GL's rows go bottom-up). Leaves the default framebuffer bound. \pre a current GL context.
 Image read_framebuffer(unsigned fbo, int width, int height);
+
+//! Renders `meshes` into `target` and reads it back: one target serves every picture of its size
+//! (a new one per picture costs its multisampled buffers' allocation and zeroing each time).
+Image render_to_image(const MeshRenderer& renderer, const OffscreenTarget& target,
+                      const std::vector<const GpuMesh*>& meshes, const Camera& camera,
+                      const DrawStyle& style);
 
 //! Renders `meshes` into a new width × height image: OffscreenTarget + MeshRenderer::draw.
 Image render_to_image(const MeshRenderer& renderer, const std::vector<const GpuMesh*>& meshes,

@@ -1,0 +1,226 @@
+// SPDX-License-Identifier: MIT
+#include "meshdiff/render/visibility_buffer.h"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <string>
+
+#include "gl_program.h"
+#include "meshdiff/errors.h"
+#include "meshdiff/render/headless_context.h"
+#include "meshdiff/parallel.h"
+
+namespace meshdiff::render {
+
+namespace {
+
+// The renderer's vertex and geometry stages, less the colour: the geometry shader hands each
+// corner its barycentric unit vector (interpolated perspective-correctly, as the renderer's
+// colours are) and the face index through gl_PrimitiveID.
+constexpr const char* id_vertex_src = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+uniform mat4 u_view;
+uniform mat4 u_projection;
+uniform vec3 u_offset;
+out VertexData { vec3 eye_pos; vec3 normal; } v_out;
+void main()
+{
+    vec4 p = u_view * vec4(a_position + u_offset, 1.0);
+    v_out.eye_pos = p.xyz;
+    v_out.normal = mat3(u_view) * a_normal;
+    gl_Position = u_projection * p;
+}
+)";
+
+constexpr const char* id_geometry_src = R"(#version 330 core
+layout(triangles) in;
+layout(triangle_strip, max_vertices = 3) out;
+in VertexData { vec3 eye_pos; vec3 normal; } g_in[];
+out vec3 f_normal;
+flat out vec3 f_face_normal;
+out vec2 f_bary;
+void main()
+{
+    vec3 fn = cross(g_in[1].eye_pos - g_in[0].eye_pos, g_in[2].eye_pos - g_in[0].eye_pos);
+    fn = length(fn) > 0.0 ? normalize(fn) : vec3(0.0, 0.0, 1.0);
+    for (int i = 0; i < 3; ++i) {
+        f_normal = g_in[i].normal;
+        f_face_normal = fn;
+        f_bary = vec2(i == 1 ? 1.0 : 0.0, i == 2 ? 1.0 : 0.0);
+        gl_PrimitiveID = gl_PrimitiveIDIn;
+        gl_Position = gl_in[i].gl_Position;
+        EmitVertex();
+    }
+    EndPrimitive();
+}
+)";
+
+// The light exactly as the renderer's fragment shader computes it.
+constexpr const char* id_fragment_src = R"(#version 330 core
+in vec3 f_normal;
+flat in vec3 f_face_normal;
+in vec2 f_bary;
+uniform int u_shading;
+uniform bool u_lighting;
+uniform float u_ambient;
+out uvec4 o_sample;
+void main()
+{
+    vec3 n = f_face_normal;
+    if (u_shading != 0 && length(f_normal) > 1e-12) {
+        n = normalize(f_normal);
+    }
+    float shade = u_lighting ? u_ambient + (1.0 - u_ambient) * abs(n.z) : 1.0;
+    o_sample = uvec4(uint(gl_PrimitiveID) + 1u, floatBitsToUint(f_bary.x),
+                     floatBitsToUint(f_bary.y), floatBitsToUint(shade));
+}
+)";
+
+// A colour channel as an RGBA8 framebuffer stores it (round to nearest).
+int to_unorm8(float v)
+{
+    return static_cast<int>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
+}
+
+}  // namespace
+
+bool VisibilityBuffer::can_shade(const DrawStyle& style, const std::vector<Rgba>& colors)
+{
+    return (style.shading == Shading::Flat || style.shading == Shading::Smooth) &&
+           !any_translucent(colors);
+}
+
+VisibilityBuffer::VisibilityBuffer(const TriangleMesh& mesh, const GpuMesh& gpu,
+                                   const Camera& camera, const DrawStyle& style, int width,
+                                   int height)
+    : mesh_(&mesh), width_(width), height_(height), background_(style.background)
+{
+    const int sw = 2 * width, sh = 2 * height;
+    GLint max_size = 0;
+    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
+    if (width < 1 || height < 1 || sw > max_size || sh > max_size) {
+        throw InvalidInputError("picture size " + std::to_string(width) + "x" +
+                                std::to_string(height) + " is outside 1.." +
+                                std::to_string(max_size / 2) + " (supersampled 2x)");
+    }
+    const GLuint program = detail::link_program({{GL_VERTEX_SHADER, id_vertex_src},
+                                                 {GL_GEOMETRY_SHADER, id_geometry_src},
+                                                 {GL_FRAGMENT_SHADER, id_fragment_src}});
+    GLuint fbo = 0, rbs[2] = {0, 0};
+    glGenRenderbuffers(2, rbs);
+    glBindRenderbuffer(GL_RENDERBUFFER, rbs[0]);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA32UI, sw, sh);
+    glBindRenderbuffer(GL_RENDERBUFFER, rbs[1]);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, sw, sh);
+    glGenFramebuffers(1, &fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rbs[0]);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, rbs[1]);
+    const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    auto release = [&] {
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        glDeleteFramebuffers(1, &fbo);
+        glDeleteRenderbuffers(2, rbs);
+        glDeleteProgram(program);
+    };
+    if (status != GL_FRAMEBUFFER_COMPLETE) {
+        release();
+        throw GraphicsError("visibility buffer: framebuffer incomplete (status " +
+                            std::to_string(status) + ")");
+    }
+    glViewport(0, 0, sw, sh);
+    const GLuint zero[4] = {0, 0, 0, 0};
+    glClearBufferuiv(GL_COLOR, 0, zero);
+    glClearDepth(1.0);
+    glDepthMask(GL_TRUE);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_BLEND);
+    glUseProgram(program);
+    glUniformMatrix4fv(glGetUniformLocation(program, "u_view"), 1, GL_FALSE, camera.view.data());
+    glUniformMatrix4fv(glGetUniformLocation(program, "u_projection"), 1, GL_FALSE,
+                       camera.projection.data());
+    glUniform3f(glGetUniformLocation(program, "u_offset"), float(gpu.offset().x),
+                float(gpu.offset().y), float(gpu.offset().z));
+    glUniform1i(glGetUniformLocation(program, "u_shading"), static_cast<int>(style.shading));
+    glUniform1i(glGetUniformLocation(program, "u_lighting"), style.lighting ? 1 : 0);
+    glUniform1f(glGetUniformLocation(program, "u_ambient"), style.ambient);
+    glBindVertexArray(gpu.vao());
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(gpu.index_count()), GL_UNSIGNED_INT, nullptr);
+    glBindVertexArray(0);
+
+    std::vector<std::uint32_t> raw(4 * static_cast<std::size_t>(sw) * sh);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glReadPixels(0, 0, sw, sh, GL_RGBA_INTEGER, GL_UNSIGNED_INT, raw.data());
+    release();
+    // GL rows go bottom-up; the samples top-down, as the images.
+    samples_.resize(static_cast<std::size_t>(sw) * sh);
+    const std::uint32_t n_faces = static_cast<std::uint32_t>(mesh.n_faces());
+    for (int y = 0; y < sh; ++y) {
+        const std::uint32_t* row = raw.data() + 4 * static_cast<std::size_t>(sh - 1 - y) * sw;
+        Sample* out = samples_.data() + static_cast<std::size_t>(y) * sw;
+        for (int x = 0; x < sw; ++x) {
+            const std::uint32_t* v = row + 4 * x;
+            // A face index past the mesh would be a driver fault; drawn as background, never
+            // read out of bounds.
+            out[x] = {v[0] <= n_faces ? v[0] : 0u, std::bit_cast<float>(v[1]),
+                      std::bit_cast<float>(v[2]), std::bit_cast<float>(v[3])};
+        }
+    }
+}
+
+Image VisibilityBuffer::shade(const std::vector<Rgba>& colors) const
+{
+    const std::size_t nv = mesh_->n_vertices();
+    if (!colors.empty() && colors.size() != nv) {
+        throw InvalidInputError("visibility buffer: " + std::to_string(colors.size()) +
+                                " colours for " + std::to_string(nv) + " vertices");
+    }
+    Image img(width_, height_);
+    const int sw = 2 * width_;
+    const int bg[4] = {to_unorm8(background_.r), to_unorm8(background_.g), to_unorm8(background_.b),
+                       to_unorm8(background_.a)};
+    std::vector<Rgba8>& pixels = img.pixels();
+    parallel_for(
+        static_cast<std::size_t>(height_), 0,
+        [&](std::size_t y0, std::size_t y1) {
+            for (std::size_t y = y0; y < y1; ++y) {
+                for (int x = 0; x < width_; ++x) {
+                    int sum[4] = {0, 0, 0, 0};
+                    for (int k = 0; k < 4; ++k) {
+                        const Sample& s =
+                            samples_[(2 * y + (k >> 1)) * static_cast<std::size_t>(sw) + 2 * x +
+                                     (k & 1)];
+                        if (s.face == 0) {
+                            for (int c = 0; c < 4; ++c) sum[c] += bg[c];
+                            continue;
+                        }
+                        const Face& f = mesh_->faces[s.face - 1];
+                        const float b0 = 1.0f - s.b1 - s.b2;
+                        const auto at = [&](std::uint32_t v) -> const Rgba& {
+                            return colors.empty() ? neutral_grey : colors[v];
+                        };
+                        const Rgba &c0 = at(f[0]), &c1 = at(f[1]), &c2 = at(f[2]);
+                        sum[0] += to_unorm8((b0 * c0.r + s.b1 * c1.r + s.b2 * c2.r) * s.light);
+                        sum[1] += to_unorm8((b0 * c0.g + s.b1 * c1.g + s.b2 * c2.g) * s.light);
+                        sum[2] += to_unorm8((b0 * c0.b + s.b1 * c1.b + s.b2 * c2.b) * s.light);
+                        sum[3] += to_unorm8(b0 * c0.a + s.b1 * c1.a + s.b2 * c2.a);
+                    }
+                    pixels[y * static_cast<std::size_t>(width_) + x] = {
+                        static_cast<std::uint8_t>((sum[0] + 2) / 4),
+                        static_cast<std::uint8_t>((sum[1] + 2) / 4),
+                        static_cast<std::uint8_t>((sum[2] + 2) / 4),
+                        static_cast<std::uint8_t>((sum[3] + 2) / 4)};
+                }
+            }
+        },
+        8);
+    return img;
+}
+
+}  // namespace meshdiff::render
