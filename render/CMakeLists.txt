@@ -9,7 +9,8 @@ find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 # (CLI, GUI, Python) shares one copy of it.
 add_library(meshdiff_render OBJECT
   src/image.cpp src/font.cpp src/camera.cpp src/figures.cpp
-  src/headless_context.cpp src/renderer.cpp src/gl_program.cpp src/visibility_buffer.cpp)
+  src/headless_context.cpp src/renderer.cpp src/gl_program.cpp src/visibility_buffer.cpp
+  src/prepared_renderer.cpp)
 target_include_directories(meshdiff_render PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 # Debian's libstb-dev ships the implementations of stb_image, stb_image_write and stb_truetype
 # in libstb.so; the headers are under <stb/...>.

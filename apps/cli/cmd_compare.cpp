@@ -130,6 +130,11 @@ int run_compare_command(Registry& reg, const Invocation& in, std::ostream& out)
     } else if (in.vm.count("image-fields") || in.vm["animation"].as<bool>()) {
         throw UsageError("--image-fields and --animation need --images DIR");
     }
+    // The GL context and shaders get ready while the comparison runs.
+    std::optional<render::PreparedRenderer> gl;
+    if (images) {
+        gl.emplace();
+    }
     prefault_for_inputs({s.base, s.other}, s.threads);
     Progress progress = make_progress(in);
     engine::CompareOutput r = engine::run_compare(reg, s, progress);
@@ -149,7 +154,8 @@ int run_compare_command(Registry& reg, const Invocation& in, std::ostream& out)
             engine::write_fields_csv(sink, *r.base, r.vertex_fields);
         });
     }
-    const std::size_t pictures = images ? engine::write_images(reg, r, is, progress).size() : 0;
+    const std::size_t pictures =
+        images ? engine::write_images(reg, r, is, progress, &*gl).size() : 0;
     if (fields) {
         // Last, since it takes the fields over instead of copying them once more.
         TriangleMesh m = *r.base;

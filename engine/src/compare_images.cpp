@@ -346,7 +346,7 @@ std::vector<double> own_field_of_other(Registry& reg, const CompareOutput& r,
 }
 
 std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const ImageSettings& s,
-                                   Progress& progress)
+                                   Progress& progress, PreparedRenderer* prepared)
 {
     const std::vector<const ScalarField*> drawn = fields_to_draw(r, s.fields);
     // One step per field and one for the shared pictures (side by side, overlay, animation).
@@ -363,8 +363,13 @@ std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const 
 
     using Clock = std::chrono::steady_clock;
     const auto t_start = Clock::now();
-    const HeadlessContext context;
-    const MeshRenderer renderer;
+    std::optional<HeadlessContext> own_context;
+    std::optional<MeshRenderer> own_renderer;
+    if (!prepared) {
+        own_context.emplace();
+        own_renderer.emplace();
+    }
+    const MeshRenderer& renderer = prepared ? prepared->take() : *own_renderer;
     GpuMesh base(*r.base);
     const GpuMesh other(r.other);
     const double aspect = double(s.panel_width) / s.panel_height;
@@ -390,7 +395,7 @@ std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const 
     std::optional<VisibilityBuffer> base_visible;
     if (VisibilityBuffer::can_shade(style, {})) {
         const auto t0 = Clock::now();
-        base_visible.emplace(*r.base, base, camera, style, s.panel_width, s.panel_height);
+        base_visible.emplace(renderer, *r.base, base, camera, style, s.panel_width, s.panel_height);
         ++views;
         view_seconds += std::chrono::duration<double>(Clock::now() - t0).count();
     }

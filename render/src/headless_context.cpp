@@ -111,6 +111,13 @@ void HeadlessContext::make_current() const
     }
 }
 
+void HeadlessContext::release_current() const
+{
+    if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT)) {
+        fail("eglMakeCurrent (release)");
+    }
+}
+
 std::string HeadlessContext::description() const
 {
     const auto* r = reinterpret_cast<const char*>(glGetString(GL_RENDERER));

@@ -189,6 +189,69 @@ GLint uniform(unsigned program, const char* name)
     return glGetUniformLocation(program, name);
 }
 
+// The visibility buffer's program: the vertex and geometry stages above, less the colour: the
+// geometry shader hands each corner its barycentric unit vector (interpolated
+// perspective-correctly, as the renderer's colours are) and the face index through gl_PrimitiveID.
+constexpr const char* id_vertex_src = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+uniform mat4 u_view;
+uniform mat4 u_projection;
+uniform vec3 u_offset;
+out VertexData { vec3 eye_pos; vec3 normal; } v_out;
+void main()
+{
+    vec4 p = u_view * vec4(a_position + u_offset, 1.0);
+    v_out.eye_pos = p.xyz;
+    v_out.normal = mat3(u_view) * a_normal;
+    gl_Position = u_projection * p;
+}
+)";
+
+constexpr const char* id_geometry_src = R"(#version 330 core
+layout(triangles) in;
+layout(triangle_strip, max_vertices = 3) out;
+in VertexData { vec3 eye_pos; vec3 normal; } g_in[];
+out vec3 f_normal;
+flat out vec3 f_face_normal;
+out vec2 f_bary;
+void main()
+{
+    vec3 fn = cross(g_in[1].eye_pos - g_in[0].eye_pos, g_in[2].eye_pos - g_in[0].eye_pos);
+    fn = length(fn) > 0.0 ? normalize(fn) : vec3(0.0, 0.0, 1.0);
+    for (int i = 0; i < 3; ++i) {
+        f_normal = g_in[i].normal;
+        f_face_normal = fn;
+        f_bary = vec2(i == 1 ? 1.0 : 0.0, i == 2 ? 1.0 : 0.0);
+        gl_PrimitiveID = gl_PrimitiveIDIn;
+        gl_Position = gl_in[i].gl_Position;
+        EmitVertex();
+    }
+    EndPrimitive();
+}
+)";
+
+// The light exactly as the renderer's fragment shader computes it.
+constexpr const char* id_fragment_src = R"(#version 330 core
+in vec3 f_normal;
+flat in vec3 f_face_normal;
+in vec2 f_bary;
+uniform int u_shading;
+uniform bool u_lighting;
+uniform float u_ambient;
+out uvec4 o_sample;
+void main()
+{
+    vec3 n = f_face_normal;
+    if (u_shading != 0 && length(f_normal) > 1e-12) {
+        n = normalize(f_normal);
+    }
+    float shade = u_lighting ? u_ambient + (1.0 - u_ambient) * abs(n.z) : 1.0;
+    o_sample = uvec4(uint(gl_PrimitiveID) + 1u, floatBitsToUint(f_bary.x),
+                     floatBitsToUint(f_bary.y), floatBitsToUint(shade));
+}
+)";
+
 }  // namespace
 
 bool any_translucent(const std::vector<Rgba>& colors)
@@ -284,8 +347,12 @@ MeshRenderer::MeshRenderer()
     try {
         plain_program_ = detail::link_program(
             {{GL_VERTEX_SHADER, plain_vertex_src}, {GL_FRAGMENT_SHADER, plain_fs.c_str()}});
+        visibility_program_ = detail::link_program({{GL_VERTEX_SHADER, id_vertex_src},
+                                                    {GL_GEOMETRY_SHADER, id_geometry_src},
+                                                    {GL_FRAGMENT_SHADER, id_fragment_src}});
     } catch (...) {
         glDeleteProgram(program_);
+        glDeleteProgram(plain_program_);
         throw;
     }
 }
@@ -294,6 +361,7 @@ MeshRenderer::~MeshRenderer()
 {
     glDeleteProgram(program_);
     glDeleteProgram(plain_program_);
+    glDeleteProgram(visibility_program_);
 }
 
 void MeshRenderer::draw(const std::vector<const GpuMesh*>& meshes, const Camera& camera,
@@ -340,6 +408,9 @@ void MeshRenderer::draw(const std::vector<const GpuMesh*>& meshes, const Camera&
             glDepthMask(GL_FALSE);
         }
         for (const GpuMesh* m : meshes) {
+            if (p == 1 && !m->translucent() && style.shading != Shading::Wireframe) {
+                continue;  // every fragment of it is opaque: none to blend
+            }
             glUniform3f(offset, float(m->offset().x), float(m->offset().y), float(m->offset().z));
             glBindVertexArray(m->vao());
             glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(m->index_count()), GL_UNSIGNED_INT,

@@ -2,11 +2,12 @@
 #include "meshdiff/render/visibility_buffer.h"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <string>
 
-#include "gl_program.h"
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/glcorearb.h>
+
 #include "meshdiff/errors.h"
 #include "meshdiff/render/headless_context.h"
 #include "meshdiff/parallel.h"
@@ -15,73 +16,10 @@ namespace meshdiff::render {
 
 namespace {
 
-// The renderer's vertex and geometry stages, less the colour: the geometry shader hands each
-// corner its barycentric unit vector (interpolated perspective-correctly, as the renderer's
-// colours are) and the face index through gl_PrimitiveID.
-constexpr const char* id_vertex_src = R"(#version 330 core
-layout(location = 0) in vec3 a_position;
-layout(location = 1) in vec3 a_normal;
-uniform mat4 u_view;
-uniform mat4 u_projection;
-uniform vec3 u_offset;
-out VertexData { vec3 eye_pos; vec3 normal; } v_out;
-void main()
-{
-    vec4 p = u_view * vec4(a_position + u_offset, 1.0);
-    v_out.eye_pos = p.xyz;
-    v_out.normal = mat3(u_view) * a_normal;
-    gl_Position = u_projection * p;
-}
-)";
-
-constexpr const char* id_geometry_src = R"(#version 330 core
-layout(triangles) in;
-layout(triangle_strip, max_vertices = 3) out;
-in VertexData { vec3 eye_pos; vec3 normal; } g_in[];
-out vec3 f_normal;
-flat out vec3 f_face_normal;
-out vec2 f_bary;
-void main()
-{
-    vec3 fn = cross(g_in[1].eye_pos - g_in[0].eye_pos, g_in[2].eye_pos - g_in[0].eye_pos);
-    fn = length(fn) > 0.0 ? normalize(fn) : vec3(0.0, 0.0, 1.0);
-    for (int i = 0; i < 3; ++i) {
-        f_normal = g_in[i].normal;
-        f_face_normal = fn;
-        f_bary = vec2(i == 1 ? 1.0 : 0.0, i == 2 ? 1.0 : 0.0);
-        gl_PrimitiveID = gl_PrimitiveIDIn;
-        gl_Position = gl_in[i].gl_Position;
-        EmitVertex();
-    }
-    EndPrimitive();
-}
-)";
-
-// The light exactly as the renderer's fragment shader computes it.
-constexpr const char* id_fragment_src = R"(#version 330 core
-in vec3 f_normal;
-flat in vec3 f_face_normal;
-in vec2 f_bary;
-uniform int u_shading;
-uniform bool u_lighting;
-uniform float u_ambient;
-out uvec4 o_sample;
-void main()
-{
-    vec3 n = f_face_normal;
-    if (u_shading != 0 && length(f_normal) > 1e-12) {
-        n = normalize(f_normal);
-    }
-    float shade = u_lighting ? u_ambient + (1.0 - u_ambient) * abs(n.z) : 1.0;
-    o_sample = uvec4(uint(gl_PrimitiveID) + 1u, floatBitsToUint(f_bary.x),
-                     floatBitsToUint(f_bary.y), floatBitsToUint(shade));
-}
-)";
-
-// A colour channel as an RGBA8 framebuffer stores it (round to nearest).
+// A colour channel as an RGBA8 framebuffer stores it (round to nearest; NaN as 0).
 int to_unorm8(float v)
 {
-    return static_cast<int>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
+    return static_cast<int>((v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f) * 255.0f + 0.5f);
 }
 
 }  // namespace
@@ -92,9 +30,9 @@ bool VisibilityBuffer::can_shade(const DrawStyle& style, const std::vector<Rgba>
            !any_translucent(colors);
 }
 
-VisibilityBuffer::VisibilityBuffer(const TriangleMesh& mesh, const GpuMesh& gpu,
-                                   const Camera& camera, const DrawStyle& style, int width,
-                                   int height)
+VisibilityBuffer::VisibilityBuffer(const MeshRenderer& renderer, const TriangleMesh& mesh,
+                                   const GpuMesh& gpu, const Camera& camera, const DrawStyle& style,
+                                   int width, int height)
     : mesh_(&mesh), width_(width), height_(height), background_(style.background)
 {
     const int sw = 2 * width, sh = 2 * height;
@@ -105,9 +43,7 @@ VisibilityBuffer::VisibilityBuffer(const TriangleMesh& mesh, const GpuMesh& gpu,
                                 std::to_string(height) + " is outside 1.." +
                                 std::to_string(max_size / 2) + " (supersampled 2x)");
     }
-    const GLuint program = detail::link_program({{GL_VERTEX_SHADER, id_vertex_src},
-                                                 {GL_GEOMETRY_SHADER, id_geometry_src},
-                                                 {GL_FRAGMENT_SHADER, id_fragment_src}});
+    const GLuint program = renderer.visibility_program();
     GLuint fbo = 0, rbs[2] = {0, 0};
     glGenRenderbuffers(2, rbs);
     glBindRenderbuffer(GL_RENDERBUFFER, rbs[0]);
@@ -123,7 +59,6 @@ VisibilityBuffer::VisibilityBuffer(const TriangleMesh& mesh, const GpuMesh& gpu,
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
         glDeleteFramebuffers(1, &fbo);
         glDeleteRenderbuffers(2, rbs);
-        glDeleteProgram(program);
     };
     if (status != GL_FRAMEBUFFER_COMPLETE) {
         release();
@@ -153,23 +88,24 @@ VisibilityBuffer::VisibilityBuffer(const TriangleMesh& mesh, const GpuMesh& gpu,
     glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(gpu.index_count()), GL_UNSIGNED_INT, nullptr);
     glBindVertexArray(0);
 
-    std::vector<std::uint32_t> raw(4 * static_cast<std::size_t>(sw) * sh);
+    // Read straight into the samples (four 32-bit words each, in the target's channel order).
+    static_assert(sizeof(Sample) == 4 * sizeof(std::uint32_t));
+    samples_.resize(static_cast<std::size_t>(sw) * sh);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
-    glReadPixels(0, 0, sw, sh, GL_RGBA_INTEGER, GL_UNSIGNED_INT, raw.data());
+    glReadPixels(0, 0, sw, sh, GL_RGBA_INTEGER, GL_UNSIGNED_INT, samples_.data());
     release();
     // GL rows go bottom-up; the samples top-down, as the images.
-    samples_.resize(static_cast<std::size_t>(sw) * sh);
+    for (int y = 0; y < sh / 2; ++y) {
+        std::swap_ranges(samples_.begin() + static_cast<std::ptrdiff_t>(y) * sw,
+                         samples_.begin() + static_cast<std::ptrdiff_t>(y + 1) * sw,
+                         samples_.begin() + static_cast<std::ptrdiff_t>(sh - 1 - y) * sw);
+    }
+    // A face index past the mesh would be a driver fault: background, never read out of bounds.
     const std::uint32_t n_faces = static_cast<std::uint32_t>(mesh.n_faces());
-    for (int y = 0; y < sh; ++y) {
-        const std::uint32_t* row = raw.data() + 4 * static_cast<std::size_t>(sh - 1 - y) * sw;
-        Sample* out = samples_.data() + static_cast<std::size_t>(y) * sw;
-        for (int x = 0; x < sw; ++x) {
-            const std::uint32_t* v = row + 4 * x;
-            // A face index past the mesh would be a driver fault; drawn as background, never
-            // read out of bounds.
-            out[x] = {v[0] <= n_faces ? v[0] : 0u, std::bit_cast<float>(v[1]),
-                      std::bit_cast<float>(v[2]), std::bit_cast<float>(v[3])};
+    for (Sample& sample : samples_) {
+        if (sample.face > n_faces) {
+            sample.face = 0;
         }
     }
 }

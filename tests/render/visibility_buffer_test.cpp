@@ -63,7 +63,7 @@ TEST_F(Gl, VisibilityBufferShadesAsTheRendererDraws)
     for (Shading shading : {Shading::Smooth, Shading::Flat}) {
         DrawStyle style;
         style.shading = shading;
-        const VisibilityBuffer visible(sphere, gpu, cam, style, w, h);
+        const VisibilityBuffer visible(*renderer_, sphere, gpu, cam, style, w, h);
         ASSERT_EQ(visible.width(), w);
         ASSERT_EQ(visible.height(), h);
         for (const std::vector<Rgba>& colors : {std::vector<Rgba>{}, corner_colours(sphere)}) {
@@ -102,8 +102,10 @@ TEST_F(Gl, VisibilityBufferCoversOnlyWhatTheRendererStylesAllow)
     const TriangleMesh sphere = shapes::icosphere(1.0, 2);
     const GpuMesh gpu(sphere);
     const Camera cam = fit_camera(gpu.bounds(), 0, 0, 1);
-    const VisibilityBuffer visible(sphere, gpu, cam, DrawStyle{}, 32, 32);
+    const VisibilityBuffer visible(*renderer_, sphere, gpu, cam, DrawStyle{}, 32, 32);
     EXPECT_THROW(visible.shade(std::vector<Rgba>(3)), InvalidInputError);
-    EXPECT_THROW(VisibilityBuffer(sphere, gpu, cam, DrawStyle{}, 0, 32), InvalidInputError);
-    EXPECT_THROW(VisibilityBuffer(sphere, gpu, cam, DrawStyle{}, 1 << 20, 32), InvalidInputError);
+    EXPECT_THROW(VisibilityBuffer(*renderer_, sphere, gpu, cam, DrawStyle{}, 0, 32),
+                 InvalidInputError);
+    EXPECT_THROW(VisibilityBuffer(*renderer_, sphere, gpu, cam, DrawStyle{}, 1 << 20, 32),
+                 InvalidInputError);
 }

@@ -10,6 +10,7 @@
 #include "meshdiff/mapping.h"
 #include "meshdiff/registry.h"
 #include "meshdiff/render/figures.h"
+#include "meshdiff/render/prepared_renderer.h"
 #include "meshdiff/render/renderer.h"
 #include "meshdiff/stats.h"
 #include "meshdiff/engine/compare.h"
@@ -48,9 +49,12 @@ struct ImageSettings
 //! \return the files written, in that order.
 //! \throw IOError, InvalidInputError, ParamError, Error (no such mapping), GraphicsError.
 //! `progress` gets one report per field ("figures", i of n) and can cancel between fields.
+//! `prepared`, when given, is the renderer to draw with (made while the compare ran, see
+//! render::PreparedRenderer); otherwise a context is made here.
 std::vector<std::filesystem::path> write_images(Registry& registry, const CompareOutput& result,
                                                 const ImageSettings& settings,
-                                                Progress& progress = Progress::none());
+                                                Progress& progress = Progress::none(),
+                                                render::PreparedRenderer* prepared = nullptr);
 
 //! \brief A bitmask field (FieldKind::Flags) by category: each vertex in the colour of its
 //! rarest flag (so a few non-manifold vertices on a long boundary still show), unflagged ones

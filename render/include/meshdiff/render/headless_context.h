@@ -28,8 +28,11 @@ public:
     HeadlessContext(const HeadlessContext&) = delete;
     HeadlessContext& operator=(const HeadlessContext&) = delete;
 
-    //! Makes the context current on the calling thread again.
+    //! Makes the context current on the calling thread again (after release_current, on any
+    //! thread: a context is current on one thread at a time).
     void make_current() const;
+    //! Makes no context current on the calling thread, so that another thread can take this one.
+    void release_current() const;
     //! GL_RENDERER and GL_VERSION, e.g. "llvmpipe (LLVM 15.0.6, 256 bits), 4.5 (Core Profile)".
     std::string description() const;
 

@@ -94,10 +94,13 @@ public:
     //! Clears and draws `meshes` into the bound framebuffer of size width × height.
     void draw(const std::vector<const GpuMesh*>& meshes, const Camera& camera,
               const DrawStyle& style, int width, int height) const;
+    //! The program VisibilityBuffer draws with: face, barycentrics and light per sample.
+    unsigned visibility_program() const { return visibility_program_; }
 
 private:
     unsigned program_ = 0;        //!< with the geometry shader: the wireframe styles
     unsigned plain_program_ = 0;  //!< without: flat and smooth
+    unsigned visibility_program_ = 0;
 };
 
 //! \brief A multisampled framebuffer object with a resolve target and readback.

@@ -32,8 +32,8 @@ public:
     //! Draws `gpu` (its offset included) once, at twice width and height without multisampling.
     //! \throw InvalidInputError for a size outside what the GL renderbuffers allow (at 2×);
     //!        GraphicsError when the shaders or the framebuffer fail.
-    VisibilityBuffer(const TriangleMesh& mesh, const GpuMesh& gpu, const Camera& camera,
-                     const DrawStyle& style, int width, int height);
+    VisibilityBuffer(const MeshRenderer& renderer, const TriangleMesh& mesh, const GpuMesh& gpu,
+                     const Camera& camera, const DrawStyle& style, int width, int height);
 
     //! Whether shade() gives what MeshRenderer would draw: flat or smooth shading and every
     //! colour opaque (alpha ≥ 0.999, the fragment shader's own test).
@@ -52,6 +52,7 @@ private:
         std::uint32_t face;  //!< the face index + 1; 0 is the background
         float b1, b2;        //!< barycentric weights of the face's second and third corners
         float light;         //!< ambient + (1 − ambient)·|n·l|, or 1 without lighting
+        // The fragment shader writes the floats' bits to an RGBA32UI target, read back as is.
     };
     const TriangleMesh* mesh_;
     int width_, height_;
