@@ -13,17 +13,29 @@ namespace meshdiff {
 
 namespace {
 
-// One lazily computed value.
+// One lazily computed value, which release_base_pairs() can drop (a once_flag cannot be reset).
+// Like call_once, a `make` that throws leaves it unmade for the next caller.
 template <class T>
 struct Lazy
 {
-    std::once_flag once;
+    std::mutex mutex;
+    bool made = false;
     T value;
     template <class F>
     const T& get(F&& make)
     {
-        std::call_once(once, [&] { value = make(); });
+        const std::lock_guard lock(mutex);
+        if (!made) {
+            value = make();
+            made = true;
+        }
         return value;
+    }
+    void reset()
+    {
+        const std::lock_guard lock(mutex);
+        T().swap(value);
+        made = false;
     }
 };
 
@@ -191,6 +203,15 @@ std::shared_ptr<const void> Comparison::cached(
         entry->value = std::move(value);
     });
     return entry->value;
+}
+
+void Comparison::release_base_pairs() const
+{
+    Side& s = shared_->sides[flipped_ ? 1 : 0];
+    for (auto& p : s.pairs) {
+        p.reset();
+    }
+    s.vertex_areas.reset();
 }
 
 void Comparison::release(const std::string& key) const

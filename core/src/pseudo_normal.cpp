@@ -14,10 +14,14 @@ FeatureKind feature_of(const ClosestPoint& q)
     return zeros == 0 ? FeatureKind::Face : zeros == 1 ? FeatureKind::Edge : FeatureKind::Vertex;
 }
 
-Vec3 pseudo_normal(const MeshAdjacency& adjacency, std::span<const Vec3> face_normals,
-                   const ClosestPoint& q)
+namespace {
+
+// normal(g): the unit normal of face g, stored or computed.
+template <class FaceNormal>
+Vec3 pseudo_normal_with(const MeshAdjacency& adjacency, const FaceNormal& normal,
+                        const ClosestPoint& q)
 {
-    const Vec3& own = face_normals[q.face];
+    const Vec3 own = normal(q.face);
     const FeatureKind kind = feature_of(q);
     if (kind == FeatureKind::Face) {
         return own;
@@ -37,7 +41,7 @@ Vec3 pseudo_normal(const MeshAdjacency& adjacency, std::span<const Vec3> face_no
             if ((i > 0 && faces[i - 1] == g) || (o[0] != w && o[1] != w && o[2] != w)) {
                 continue;
             }
-            sum += face_normals[g];
+            sum += normal(g);
         }
     } else {
         const int corner = q.bary[0] > 0 ? 0 : q.bary[1] > 0 ? 1 : 2;
@@ -54,7 +58,7 @@ Vec3 pseudo_normal(const MeshAdjacency& adjacency, std::span<const Vec3> face_no
             const Vec3 e1 = mesh.positions[o[(k + 1) % 3]] - a;
             const Vec3 e2 = mesh.positions[o[(k + 2) % 3]] - a;
             const double angle = std::atan2(norm(cross(e1, e2)), dot(e1, e2));
-            sum += angle * face_normals[g];
+            sum += angle * normal(g);
         }
     }
     // A fold or an inconsistently oriented edge can cancel the sum: then the face's own.
@@ -62,9 +66,25 @@ Vec3 pseudo_normal(const MeshAdjacency& adjacency, std::span<const Vec3> face_no
     return len2 > 1e-24 * std::max(1.0, squared_norm(own)) ? sum : own;
 }
 
+}  // namespace
+
+Vec3 pseudo_normal(const MeshAdjacency& adjacency, std::span<const Vec3> face_normals,
+                   const ClosestPoint& q)
+{
+    return pseudo_normal_with(
+        adjacency, [&](std::size_t f) -> const Vec3& { return face_normals[f]; }, q);
+}
+
+Vec3 pseudo_normal(const MeshAdjacency& adjacency, const ClosestPoint& q)
+{
+    const TriangleMesh& mesh = adjacency.mesh();
+    return pseudo_normal_with(
+        adjacency, [&](std::size_t f) { return face_unit_normal(mesh, f); }, q);
+}
+
 PairNormals::PairNormals(std::span<const ClosestPoint> pairs, const MeshAdjacency& adjacency,
-                         std::span<const Vec3> face_normals, int threads)
-    : pairs_(pairs), face_normals_(face_normals), slot_(pairs.size())
+                         int threads)
+    : pairs_(pairs), mesh_(&adjacency.mesh()), slot_(pairs.size())
 {
     // Slots in pair order (serial: cheap, and the same at any thread count), then the normals
     // in parallel.
@@ -78,7 +98,7 @@ PairNormals::PairNormals(std::span<const ClosestPoint> pairs, const MeshAdjacenc
     normals_.resize(special.size());
     parallel_for(special.size(), threads, [&](std::size_t b, std::size_t e) {
         for (std::size_t k = b; k < e; ++k) {
-            normals_[k] = pseudo_normal(adjacency, face_normals, pairs[special[k]]);
+            normals_[k] = pseudo_normal(adjacency, pairs[special[k]]);
         }
     });
 }

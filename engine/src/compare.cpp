@@ -262,12 +262,10 @@ CompareOutput compare_meshes(Registry& reg, std::shared_ptr<const TriangleMesh> 
     }
 
     const Comparison cmp(*out.base, other, s.seed, s.threads, s.overflow_threshold);
-    // The shared work, done once and timed on its own: both indices and the comparison pairs.
+    // The shared work of a direction, done once and timed on its own: the index of its OTHER
+    // and the comparison pairs.
     auto t0 = std::chrono::steady_clock::now();
     cmp.pairs(NormalCheck::Count, progress);
-    if (s.both_directions) {
-        cmp.reversed().pairs(NormalCheck::Count, progress);
-    }
     report.timings.emplace_back("index", seconds_since(t0));
 
     // The metrics first: the input summaries reuse what the summary metrics reported for both
@@ -275,6 +273,12 @@ CompareOutput compare_meshes(Registry& reg, std::shared_ptr<const TriangleMesh> 
     KnownScalars known;
     run_metrics(reg, cmp, plan, s, progress, report, false, !s.both_directions, &out, &known);
     if (s.both_directions) {
+        // BASE's pairs are done with before BASE's index is built for the reverse: at no time
+        // are both held (at 50M triangles, 1.2 GB of pairs and areas and 1.9 GB of index).
+        cmp.release_base_pairs();
+        t0 = std::chrono::steady_clock::now();
+        cmp.reversed().pairs(NormalCheck::Count, progress);
+        report.timings.emplace_back("reverse.index", seconds_since(t0));
         run_metrics(reg, cmp.reversed(), plan, s, progress, report, true, true, nullptr, nullptr);
     }
     report.base = mesh_summary(reg, *out.base, s.base, s.full_summaries, &known, "base");

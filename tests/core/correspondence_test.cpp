@@ -152,9 +152,8 @@ TEST(NormalCheck, CountWithoutStoredNormalsEqualsTheCountFromVertexNormals)
     }
     const TriangleBvh index(other, 1);
     const ClosestPoints pairs = index.closest_all(base.positions, 2);
-    const std::vector<Vec3> fn = face_normals(other);
     const MeshAdjacency adjacency(other);
-    const PairNormals normals(pairs, adjacency, fn, 2);
+    const PairNormals normals(pairs, adjacency, 2);
     const std::size_t want = count_normals_opposite(normals, vertex_normals(base), 2);
     std::vector<double> scratch(7, -1.0);
     for (int threads : {1, 2, 0}) {
@@ -164,7 +163,7 @@ TEST(NormalCheck, CountWithoutStoredNormalsEqualsTheCountFromVertexNormals)
     EXPECT_LT(want, 2 * base.n_vertices() / 3);
     EXPECT_EQ(scratch.size(), base.n_vertices());
     ClosestPoints short_pairs(pairs.begin(), pairs.begin() + 5);
-    const PairNormals short_normals(short_pairs, adjacency, fn, 1);
+    const PairNormals short_normals(short_pairs, adjacency, 1);
     EXPECT_THROW(count_normals_opposite(base, short_normals, scratch), InvalidInputError);
 }
 

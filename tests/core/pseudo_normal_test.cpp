@@ -67,6 +67,17 @@ TEST(PseudoNormal, CubeCornerAndEdgeNormalsAreTheSymmetricOnes)
     EXPECT_NEAR(e.x, 1 / std::sqrt(2.0), 1e-12);
     EXPECT_NEAR(e.y, 1 / std::sqrt(2.0), 1e-12);
     EXPECT_NEAR(e.z, 0, 1e-12);
+    // Without stored face normals: the same bits, at a face, an edge and a corner.
+    for (const ClosestPoint& q : {at_corner, at_edge, bvh.closest(Vec3{0.2, 0.3, corner.z + 1})}) {
+        const Vec3 stored = pseudo_normal(adj, fn, q), computed = pseudo_normal(adj, q);
+        EXPECT_EQ(stored.x, computed.x);
+        EXPECT_EQ(stored.y, computed.y);
+        EXPECT_EQ(stored.z, computed.z);
+    }
+    for (std::size_t f = 0; f < cube.n_faces(); ++f) {
+        const Vec3 n_f = face_unit_normal(cube, f);
+        EXPECT_TRUE(n_f.x == fn[f].x && n_f.y == fn[f].y && n_f.z == fn[f].z) << f;
+    }
 }
 
 TEST(PseudoNormal, SignMatchesTheWindingNumberOnAClosedTorus)

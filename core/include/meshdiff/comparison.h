@@ -76,6 +76,14 @@ public:
         const TriangleMesh& mesh, const std::string& key,
         const std::function<std::shared_ptr<const void>()>& make) const;
 
+    //! \brief Frees what only this direction reads: the comparison pairs of BASE's vertices (both
+    //! NormalChecks, 40 bytes per vertex) and BASE's vertex areas; pairs() and
+    //! base_vertex_areas() compute them again if asked. compare --both-directions calls it
+    //! between the directions: the reverse reads BASE's index, not these, and a 50M-triangle
+    //! BASE gives back 1.2 GB before its index is built.
+    //! \pre no span or reference from those getters is held, and none of them runs.
+    void release_base_pairs() const;
+
     //! Drops the cached values of `key` for both meshes; a later cached() with that key makes
     //! its value again, and holders of the old value keep it. Thread-safe; not while a `make`
     //! of that key runs.

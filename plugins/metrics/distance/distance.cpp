@@ -33,12 +33,13 @@ double unit(std::mt19937_64& rng)
 DistanceFields exact_distance(const Comparison& cmp, NormalCheck check, Progress& progress)
 {
     const auto& pairs = cmp.pairs(check, progress);
-    const auto& fn = cmp.other_face_normals();
     const auto& base = cmp.base();
     const auto& other = cmp.other();
     // n'(q) on an edge or at a vertex is the angle-weighted pseudo-normal (DESIGN §3), from
-    // OTHER's adjacency (shared with metric.hausdorff and the curvature metrics).
-    const PairNormals normals(pairs, *shared_adjacency(cmp, other), fn, cmp.threads());
+    // OTHER's adjacency (shared with metric.hausdorff and the curvature metrics). The face
+    // normals are computed where read: with BASE as OTHER (the reverse direction of a 50M scan)
+    // storing them would cost 24 bytes per BASE face.
+    const PairNormals normals(pairs, *shared_adjacency(cmp, other), cmp.threads());
     DistanceFields out;
     // Count: the normal check sums into the signed field's storage before the field is
     // written, and the base's vertex normals are never made. Reject made them for the pairs.
