@@ -107,11 +107,15 @@ namespace {
 
 // `queries`: the other mesh, whose vertices are this side's queries. A tree asked more
 // queries than it has faces gets leaves of 2 faces (queries about 10% faster, the build about
-// 30% slower); otherwise 4 (on a 1M-face mesh asked 50k queries, the build dominates).
+// 30% slower); otherwise 4 (on a 1M-face mesh asked 50k queries, the build dominates); and one
+// asked fewer than 1/16 as many queries as it has faces (the reverse direction of a scan
+// against its simplification) leaves of 7, the most a node holds: 14 instead of 21 bytes of
+// nodes per face, and a shorter build, where the queries cost little either way.
 const TriangleBvh& index_of(Side& s, const TriangleMesh& queries, int threads)
 {
     std::call_once(s.index_once, [&] {
-        const int leaf = queries.n_vertices() >= s.mesh->n_faces() ? 2 : 4;
+        const std::size_t q = queries.n_vertices(), nf = s.mesh->n_faces();
+        const int leaf = q >= nf ? 2 : 16 * q >= nf ? 4 : 7;
         s.index = std::make_unique<TriangleBvh>(*s.mesh, threads, leaf);
     });
     return *s.index;
@@ -212,6 +216,7 @@ void Comparison::release_base_pairs() const
         p.reset();
     }
     s.vertex_areas.reset();
+    s.vertex_normals.reset();
 }
 
 void Comparison::release(const std::string& key) const

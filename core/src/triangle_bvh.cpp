@@ -467,7 +467,11 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh, int threads, int leaf_size) :
         subtrees.size(), threads,
         [&](std::size_t begin, std::size_t end) {
             for (std::size_t i = begin; i < end; ++i) {
-                local[i].reserve(2 * (subtrees[i].end - subtrees[i].begin) / leaf + 2);
+                // A binary SAH tree with leaves of at most `leaf` faces has about 2.2/leaf
+                // nodes per face (measured: 1.09-1.18 at 2, 0.59-0.63 at 4): reserved with
+                // room, so that the array does not double (and hold both copies) as it grows.
+                const std::size_t n = subtrees[i].end - subtrees[i].begin;
+                local[i].reserve(std::min(2 * n, n * 13 / (5 * leaf)) + 16);
                 local[i].emplace_back();
                 BuildTask task = subtrees[i];
                 task.node = 0;
@@ -475,6 +479,19 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh, int threads, int leaf_size) :
             }
         },
         1);
+    // The primitives' order is all the leaves need from them now: kept (4 bytes per face) and
+    // the primitives freed before the binary nodes are merged and collapsed, so that the build
+    // never holds primitives, two copies of the binary nodes and the leaf faces at once.
+    std::vector<std::uint32_t> order(nf);
+    parallel_for(
+        nf, threads,
+        [&](std::size_t begin, std::size_t end) {
+            for (std::size_t i = begin; i < end; ++i) {
+                order[i] = prims[i].face;
+            }
+        },
+        1 << 16);
+    std::vector<Prim>().swap(prims);
     std::size_t total = bin.size();
     for (const auto& l : local) {
         total += l.size() - 1;
@@ -492,24 +509,21 @@ TriangleBvh::TriangleBvh(const TriangleMesh& mesh, int threads, int leaf_size) :
         bin.insert(bin.end(), local[i].begin() + 1, local[i].end());
         std::vector<BinaryNode>().swap(local[i]);
     }
+    nodes_.reserve(nf / (leaf + 2) + 1);
+    collapse(bin, 0);
+    std::vector<BinaryNode>().swap(bin);
     leaf_faces_.resize(nf);
     parallel_for(
         nf, threads,
         [&](std::size_t begin, std::size_t end) {
             for (std::size_t i = begin; i < end; ++i) {
-                const Face& f = mesh.faces[prims[i].face];
+                const Face& f = mesh.faces[order[i]];
                 const bool regular =
                     is_regular(mesh.positions[f[0]], mesh.positions[f[1]], mesh.positions[f[2]]);
-                leaf_faces_[i] = {f, prims[i].face | (regular ? regular_bit : 0u)};
+                leaf_faces_[i] = {f, order[i] | (regular ? regular_bit : 0u)};
             }
         },
         4096);
-    // The primitives are in leaf_faces_ now: freed before the 4-wide nodes are allocated, so
-    // the build's peak is prims + binary nodes + leaf faces (64 bytes per face), not all of
-    // them and the nodes too (85; the 50M-triangle compare peaked during this build).
-    std::vector<Prim>().swap(prims);
-    nodes_.reserve(nf / (leaf + 2) + 1);
-    collapse(bin, 0);
 }
 
 std::uint32_t TriangleBvh::collapse(const std::vector<BinaryNode>& bin, std::uint32_t b)

@@ -4,11 +4,14 @@
 
 #include <algorithm>
 #include <chrono>
-#include <map>
 #include <cstdio>
+#include <map>
 #include <numeric>
 
+#include <sys/resource.h>
+
 #include "meshdiff/errors.h"
+#include "meshdiff/log.h"
 #include "meshdiff/limits.h"
 #include "meshdiff/mesh_adjacency.h"
 #include "meshdiff/mesh_io.h"
@@ -21,6 +24,17 @@
 namespace meshdiff::engine {
 
 namespace {
+
+// Where a large run peaks, at debug: the process's high-water mark after each stage.
+void log_peak_memory(const std::string& stage)
+{
+    if (log_enabled(LogLevel::Debug)) {
+        rusage usage{};
+        getrusage(RUSAGE_SELF, &usage);
+        log_message(LogLevel::Debug, "compare: after " + stage + ": peak resident " +
+                                         std::to_string(usage.ru_maxrss / 1024) + " MB");
+    }
+}
 
 double seconds_since(std::chrono::steady_clock::time_point t0)
 {
@@ -186,6 +200,7 @@ void run_metrics(Registry& reg, const Comparison& cmp, const std::vector<Planned
         }
         m.scalars = r.scalars;
         m.warnings = std::move(r.warnings);
+        log_peak_memory(stage);
         progress.check(1.0, stage);  // with its statistics, which take a while at 50M
     }
     for (std::size_t i = 0; i < plan.size(); ++i) {
@@ -267,6 +282,7 @@ CompareOutput compare_meshes(Registry& reg, std::shared_ptr<const TriangleMesh> 
     auto t0 = std::chrono::steady_clock::now();
     cmp.pairs(NormalCheck::Count, progress);
     report.timings.emplace_back("index", seconds_since(t0));
+    log_peak_memory("index");
 
     // The metrics first: the input summaries reuse what the summary metrics reported for both
     // meshes instead of running them again.
@@ -279,6 +295,7 @@ CompareOutput compare_meshes(Registry& reg, std::shared_ptr<const TriangleMesh> 
         t0 = std::chrono::steady_clock::now();
         cmp.reversed().pairs(NormalCheck::Count, progress);
         report.timings.emplace_back("reverse.index", seconds_since(t0));
+        log_peak_memory("reverse: index");
         run_metrics(reg, cmp.reversed(), plan, s, progress, report, true, true, nullptr, nullptr);
     }
     report.base = mesh_summary(reg, *out.base, s.base, s.full_summaries, &known, "base");

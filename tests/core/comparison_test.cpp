@@ -140,3 +140,31 @@ TEST(ComparisonCache, MeshOutsideTheComparisonIsRejected)
                  InvalidInputError);
     EXPECT_EQ(calls, 0);
 }
+
+TEST(ComparisonRelease, BasePairsAreMadeAgainTheSameAndTheReverseKeepsItsOwn)
+{
+    const TriangleMesh base = shapes::torus(1.0, 0.3, 60, 30);
+    const TriangleMesh other = shapes::torus(1.05, 0.28, 23, 11);
+    const Comparison cmp(base, other, 0, 2);
+    const std::vector<ClosestPoint> pairs(cmp.pairs().begin(), cmp.pairs().end());
+    const std::vector<double> areas = cmp.base_vertex_areas();
+    const std::vector<Vec3> normals = cmp.base_vertex_normals();
+    const std::vector<ClosestPoint> reverse(cmp.reversed().pairs().begin(),
+                                            cmp.reversed().pairs().end());
+    cmp.release_base_pairs();
+    // Made again on request, bit for bit; the reverse direction's pairs were never dropped.
+    ASSERT_EQ(cmp.pairs().size(), pairs.size());
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+        EXPECT_EQ(cmp.pairs()[i].face, pairs[i].face) << i;
+        EXPECT_EQ(cmp.pairs()[i].distance, pairs[i].distance) << i;
+    }
+    EXPECT_EQ(cmp.base_vertex_areas(), areas);
+    EXPECT_EQ(cmp.base_vertex_normals().size(), normals.size());
+    for (std::size_t i = 0; i < normals.size(); ++i) {
+        EXPECT_EQ(cmp.base_vertex_normals()[i].x, normals[i].x) << i;
+    }
+    ASSERT_EQ(cmp.reversed().pairs().size(), reverse.size());
+    for (std::size_t i = 0; i < reverse.size(); ++i) {
+        EXPECT_EQ(cmp.reversed().pairs()[i].face, reverse[i].face) << i;
+    }
+}

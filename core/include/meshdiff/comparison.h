@@ -77,10 +77,11 @@ public:
         const std::function<std::shared_ptr<const void>()>& make) const;
 
     //! \brief Frees what only this direction reads: the comparison pairs of BASE's vertices (both
-    //! NormalChecks, 40 bytes per vertex) and BASE's vertex areas; pairs() and
-    //! base_vertex_areas() compute them again if asked. compare --both-directions calls it
-    //! between the directions: the reverse reads BASE's index, not these, and a 50M-triangle
-    //! BASE gives back 1.2 GB before its index is built.
+    //! NormalChecks, 40 bytes per vertex), BASE's vertex areas and vertex normals; the getters
+    //! compute them again if asked. compare --both-directions calls it between the directions:
+    //! the reverse reads BASE's index, not these (its mean curvature makes the normals again,
+    //! once the index is built), and a 50M-triangle BASE gives back 1.8 GB before its index is
+    //! built, the run's peak otherwise.
     //! \pre no span or reference from those getters is held, and none of them runs.
     void release_base_pairs() const;
 
