@@ -61,28 +61,49 @@ public:
         mesh_.neighbours(u, ring_);
         fans_.clear();
         fan_faces_.clear();
+        // Each fan's error is computed only as far as it can still be the least: a fan whose
+        // error exceeds the least so far stops there (infinity). The least, and every fan that
+        // ties it, are exact, so the winner is the one full evaluations give.
+        double least = infinity;
         for (std::uint32_t v : ring_) {
             if (!mesh_.plan_collapse(u, v, min_cos_, plan_, &ring_))
                 continue;
-            fans_.push_back({fan_error(plan_.new_faces, infinity), v, fan_faces_.size(),
-                             plan_.new_faces.size()});
+            const double e = fan_error(plan_.new_faces, least);
+            least = std::min(least, e);
+            fans_.push_back({e, v, fan_faces_.size(), plan_.new_faces.size()});
             fan_faces_.insert(fan_faces_.end(), plan_.new_faces.begin(), plan_.new_faces.end());
         }
-        std::sort(fans_.begin(), fans_.end(), [](const Fan& a, const Fan& b) {
-            return a.error != b.error ? a.error < b.error : a.apex < b.apex;
-        });
-        // The fan of least error whose faces all agree with the input under them; only the
-        // fans tried pay for the closest-point queries.
-        for (const Fan& fan : fans_) {
-            faces_.assign(fan_faces_.begin() + static_cast<std::ptrdiff_t>(fan.first),
-                          fan_faces_.begin() + static_cast<std::ptrdiff_t>(fan.first + fan.count));
-            double centroid = 0;
-            if (!bounded::agree_with_input(in_, index_, normals_, faces_, centroid))
-                continue;
-            best = fan.apex;
-            return std::max(fan.error, centroid);
+        for (bool exact = false;; exact = true) {
+            std::sort(fans_.begin(), fans_.end(), [](const Fan& a, const Fan& b) {
+                return a.error != b.error ? a.error < b.error : a.apex < b.apex;
+            });
+            // The fan of least error whose faces all agree with the input under them; only the
+            // fans tried pay for the closest-point queries.
+            for (const Fan& fan : fans_) {
+                if (!exact && fan.error > least)
+                    break;  // its error was cut short: make every error exact first
+                faces_.assign(
+                    fan_faces_.begin() + static_cast<std::ptrdiff_t>(fan.first),
+                    fan_faces_.begin() + static_cast<std::ptrdiff_t>(fan.first + fan.count));
+                double centroid = 0;
+                if (!bounded::agree_with_input(in_, index_, normals_, faces_, centroid))
+                    continue;
+                best = fan.apex;
+                return std::max(fan.error, centroid);
+            }
+            if (exact || fans_.empty())
+                return infinity;
+            // Every fan that tied the least disagrees with the input (rare): the next ones need
+            // their whole errors.
+            for (Fan& fan : fans_) {
+                if (fan.error > least) {
+                    faces_.assign(
+                        fan_faces_.begin() + static_cast<std::ptrdiff_t>(fan.first),
+                        fan_faces_.begin() + static_cast<std::ptrdiff_t>(fan.first + fan.count));
+                    fan.error = fan_error(faces_, infinity);
+                }
+            }
         }
-        return infinity;
     }
 
     //! Plans u -> v again (its link may have changed since it was evaluated).
@@ -143,8 +164,9 @@ private:
             points_.insert(points_.end(), covered_[f].begin(), covered_[f].end());
     }
 
-    //! max over points_ of the distance to the nearest of `faces`; infinity once it reaches
-    //! `cutoff` (that fan cannot win).
+    //! max over points_ of the distance to the nearest of `faces`; infinity once it exceeds
+    //! `cutoff` (that fan can neither win nor tie). The test is on the rounded square root, as
+    //! the errors are compared, so a fan whose error rounds to the cutoff is never cut.
     double fan_error(const std::vector<Face>& faces, double cutoff) const
     {
         const double cut2 = cutoff * cutoff;
@@ -159,7 +181,7 @@ private:
                     break;  // this point cannot raise the maximum
             }
             worst = std::max(worst, d);
-            if (worst >= cut2)
+            if (worst > cut2 && std::sqrt(worst) > cutoff)
                 return infinity;
         }
         return std::sqrt(worst);
@@ -174,7 +196,7 @@ private:
     std::vector<double> error_;                        // per current face
     struct Fan
     {
-        double error;
+        double error;  //!< infinity where its evaluation stopped early
         std::uint32_t apex;
         std::size_t first, count;  // its faces in fan_faces_
     };
