@@ -66,41 +66,59 @@ public:
         // ties it, are exact, so the winner is the one full evaluations give.
         double least = infinity;
         for (std::uint32_t v : ring_) {
-            if (!mesh_.plan_collapse(u, v, min_cos_, plan_, &ring_))
+            // The fan's faces as plan_collapse makes them: u -> v in every face of u's star
+            // without v, in star order. Whether the removal is valid is asked only of the fans
+            // that can win (see below).
+            raw_.clear();
+            bool has_v = false;
+            for (std::uint32_t f : mesh_.star(u)) {
+                Face t = mesh_.face(f);
+                if (t[0] == v || t[1] == v || t[2] == v) {
+                    has_v = true;
+                    continue;
+                }
+                for (std::uint32_t& w : t)
+                    if (w == u)
+                        w = v;
+                raw_.push_back(t);
+            }
+            if (!has_v || raw_.empty())
                 continue;
-            const double e = fan_error(plan_.new_faces, least);
+            const double e = fan_error(raw_, least);
             least = std::min(least, e);
-            fans_.push_back({e, v, fan_faces_.size(), plan_.new_faces.size()});
-            fan_faces_.insert(fan_faces_.end(), plan_.new_faces.begin(), plan_.new_faces.end());
+            fans_.push_back({e, v, fan_faces_.size(), raw_.size(), false});
+            fan_faces_.insert(fan_faces_.end(), raw_.begin(), raw_.end());
         }
         for (bool exact = false;; exact = true) {
             std::sort(fans_.begin(), fans_.end(), [](const Fan& a, const Fan& b) {
                 return a.error != b.error ? a.error < b.error : a.apex < b.apex;
             });
-            // The fan of least error whose faces all agree with the input under them; only the
-            // fans tried pay for the closest-point queries.
-            for (const Fan& fan : fans_) {
+            // The valid fan of least error whose faces all agree with the input under them; only
+            // the fans tried pay for the validity check and the closest-point queries.
+            for (Fan& fan : fans_) {
+                if (fan.rejected)
+                    continue;
                 if (!exact && fan.error > least)
-                    break;  // its error was cut short: make every error exact first
-                faces_.assign(
-                    fan_faces_.begin() + static_cast<std::ptrdiff_t>(fan.first),
-                    fan_faces_.begin() + static_cast<std::ptrdiff_t>(fan.first + fan.count));
+                    break;  // its error may have been cut short: make every error exact first
+                fan.rejected = true;  // unless it wins below
+                if (!mesh_.plan_collapse(u, fan.apex, min_cos_, plan_, &ring_))
+                    continue;
                 double centroid = 0;
-                if (!bounded::agree_with_input(in_, index_, normals_, faces_, centroid))
+                if (!bounded::agree_with_input(in_, index_, normals_, plan_.new_faces, centroid))
                     continue;
                 best = fan.apex;
                 return std::max(fan.error, centroid);
             }
             if (exact || fans_.empty())
                 return infinity;
-            // Every fan that tied the least disagrees with the input (rare): the next ones need
-            // their whole errors.
+            // Every fan that tied the least was invalid or disagrees with the input: the others
+            // need their whole errors.
             for (Fan& fan : fans_) {
-                if (fan.error > least) {
-                    faces_.assign(
+                if (!fan.rejected && fan.error > least) {
+                    raw_.assign(
                         fan_faces_.begin() + static_cast<std::ptrdiff_t>(fan.first),
                         fan_faces_.begin() + static_cast<std::ptrdiff_t>(fan.first + fan.count));
-                    fan.error = fan_error(faces_, infinity);
+                    fan.error = fan_error(raw_, infinity);
                 }
             }
         }
@@ -199,9 +217,10 @@ private:
         double error;  //!< infinity where its evaluation stopped early
         std::uint32_t apex;
         std::size_t first, count;  // its faces in fan_faces_
+        bool rejected;             //!< tried: invalid, or disagrees with the input
     };
     std::vector<Fan> fans_;
-    std::vector<Face> fan_faces_, faces_;
+    std::vector<Face> fan_faces_, raw_;
     std::vector<std::uint32_t> points_, ring_;
     CollapsePlan plan_;
 };
@@ -220,14 +239,24 @@ SimplifyResult simplify(const TriangleMesh& input, const Settings& settings, Pro
     GlobalError tracker(input, mesh, min_cos);
 
     std::vector<std::uint32_t> stamp(input.n_vertices(), 0), apex(input.n_vertices(), 0);
+    // Lazy updates: a removal only marks its neighbours stale; a stale vertex is evaluated again
+    // when its (old) entry reaches the top, and goes back in with its new error. One evaluation
+    // per pop instead of one per neighbour per removal; a vertex with no entry (no valid fan
+    // before) is evaluated at once, as it may have one now. The bound is unaffected: every
+    // removal's error is tracked exactly, whatever the order.
+    std::vector<std::uint8_t> stale(input.n_vertices(), 0), queued(input.n_vertices(), 0);
     std::priority_queue<Entry> heap;
     auto push = [&](std::uint32_t u) {
         ++stamp[u];
+        stale[u] = 0;
+        queued[u] = 0;
         if (!mesh.removable(u))
             return;
         const double e = tracker.evaluate(u, apex[u]);
-        if (std::isfinite(e))
+        if (std::isfinite(e)) {
             heap.push({e, u, stamp[u]});
+            queued[u] = 1;
+        }
     };
     for (std::uint32_t u = 0; u < input.n_vertices(); ++u) push(u);
 
@@ -241,6 +270,10 @@ SimplifyResult simplify(const TriangleMesh& input, const Settings& settings, Pro
         heap.pop();
         if (e.stamp != stamp[e.u] || !mesh.removable(e.u))
             continue;
+        if (stale[e.u]) {
+            push(e.u);
+            continue;
+        }
         if (e.error > settings.max_error)
             break;
         if (++pops % 1024 == 0) {
@@ -259,7 +292,13 @@ SimplifyResult simplify(const TriangleMesh& input, const Settings& settings, Pro
         mesh.apply(tracker.plan());
         global = std::max(global, e.error);
         ++removals;
-        for (std::uint32_t w : ring) push(w);
+        queued[e.u] = 0;
+        for (std::uint32_t w : ring) {
+            if (queued[w])
+                stale[w] = 1;
+            else
+                push(w);
+        }
     }
 
     SimplifyResult result;
