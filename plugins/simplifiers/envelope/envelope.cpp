@@ -64,6 +64,7 @@ public:
           sides_(adjacency_, 1),
           bvh_(input),
           normals_(face_normals(input)),
+          vertex_face_(bounded::first_face_of_vertices(input)),
           owned_(input.n_faces()),
           covers_(input.n_faces()),
           mark_(input.n_faces(), 0)
@@ -79,7 +80,8 @@ public:
     {
         // No new face may face away from the input under it (a fold inside the envelope).
         double centroid = 0;
-        if (!bounded::agree_with_input(in_, bvh_, normals_, plan.new_faces, centroid)) {
+        if (!bounded::agree_with_input(in_, bvh_, normals_, plan.new_faces, centroid,
+                                       vertex_face_)) {
             ++rejected_orientation;
             return false;
         }
@@ -271,6 +273,7 @@ private:
     FaceSides sides_;
     TriangleBvh bvh_;
     std::vector<Vec3> normals_;
+    std::vector<std::uint32_t> vertex_face_;  // the closest-point queries' hints
     ProjectionScratch scratch_;
     std::vector<std::vector<std::uint32_t>> owned_;  // per current face: input faces on it
     std::vector<Covers> covers_;                     // per input face
@@ -325,8 +328,14 @@ SimplifyResult simplify(const TriangleMesh& input, const Settings& settings, Pro
     std::vector<std::uint32_t> stamp(input.n_vertices(), 0);
     std::vector<std::uint32_t> ring;
     std::priority_queue<Entry> heap;
+    // Lazy updates, as in jade: a collapse marks the queued vertices around it stale, and a stale
+    // entry is costed again when it reaches the top; a vertex with no entry is costed at once.
+    // The bound is checked on every collapse made, whatever the order.
+    std::vector<std::uint8_t> stale(input.n_vertices(), 0), queued(input.n_vertices(), 0);
     auto push = [&](std::uint32_t u) {
         ++stamp[u];
+        stale[u] = 0;
+        queued[u] = 0;
         if (!mesh.removable(u))
             return;
         mesh.neighbours(u, ring);
@@ -334,8 +343,16 @@ SimplifyResult simplify(const TriangleMesh& input, const Settings& settings, Pro
         for (std::uint32_t v : ring)
             if (mesh.removable(v))
                 best = std::min(best, cost(u, v));
-        if (std::isfinite(best))
+        if (std::isfinite(best)) {
             heap.push({best, u, stamp[u]});
+            queued[u] = 1;
+        }
+    };
+    auto touch = [&](std::uint32_t w) {
+        if (queued[w])
+            stale[w] = 1;
+        else
+            push(w);
     };
     for (std::uint32_t u = 0; u < input.n_vertices(); ++u) push(u);
 
@@ -349,6 +366,10 @@ SimplifyResult simplify(const TriangleMesh& input, const Settings& settings, Pro
         heap.pop();
         if (e.stamp != stamp[e.u] || !mesh.removable(e.u))
             continue;
+        if (stale[e.u]) {
+            push(e.u);
+            continue;
+        }
         if (++pops % 1024 == 0) {
             const double done =
                 static_cast<double>(start_faces - mesh.face_count()) /
@@ -378,14 +399,16 @@ SimplifyResult simplify(const TriangleMesh& input, const Settings& settings, Pro
             break;
         }
         if (!done) {
-            // Stuck until a neighbour changes: push() from that collapse brings it back.
+            // Stuck until a neighbour changes: touch() from that collapse brings it back.
             ++stamp[u];
+            queued[u] = 0;
             continue;
         }
-        push(plan.v);
+        queued[u] = 0;
+        touch(plan.v);
         mesh.neighbours(plan.v, ring);
         const std::vector<std::uint32_t> around = ring;
-        for (std::uint32_t w : around) push(w);
+        for (std::uint32_t w : around) touch(w);
     }
 
     SimplifyResult result;

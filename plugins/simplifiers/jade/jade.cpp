@@ -49,6 +49,7 @@ public:
           min_cos_(min_cos),
           index_(input),
           normals_(face_normals(input)),
+          vertex_face_(bounded::first_face_of_vertices(input)),
           covered_(input.n_faces()),
           error_(input.n_faces(), 0.0)
     {
@@ -104,7 +105,8 @@ public:
                 if (!mesh_.plan_collapse(u, fan.apex, min_cos_, plan_, &ring_))
                     continue;
                 double centroid = 0;
-                if (!bounded::agree_with_input(in_, index_, normals_, plan_.new_faces, centroid))
+                if (!bounded::agree_with_input(in_, index_, normals_, plan_.new_faces, centroid,
+                                               vertex_face_))
                     continue;
                 best = fan.apex;
                 return std::max(fan.error, centroid);
@@ -160,7 +162,8 @@ public:
         for (std::size_t i = 0; i < plan_.new_faces.size(); ++i) {
             const Face& t = plan_.new_faces[i];
             const std::uint32_t f = plan_.modified[i];
-            error_[f] = std::max(error_[f], bounded::closest_to_centroid(in_, index_, t).distance);
+            error_[f] = std::max(
+                error_[f], bounded::closest_to_centroid(in_, index_, t, vertex_face_).distance);
         }
     }
 
@@ -210,6 +213,7 @@ private:
     double min_cos_;
     TriangleBvh index_;
     std::vector<Vec3> normals_;
+    std::vector<std::uint32_t> vertex_face_;           // the closest-point queries' hints
     std::vector<std::vector<std::uint32_t>> covered_;  // per current face
     std::vector<double> error_;                        // per current face
     struct Fan
