@@ -44,7 +44,7 @@ void register_components(Registrar& r)
              "one whose removal raises the tracked distance of the removed input vertices to "
              "the current faces the least. The reported error bounds the distance of every "
              "input vertex to the output. Output vertices are input vertices.",
-         .version = "1.0",
+         .version = "1.1",
          .params = {{.key = "max_normal_change_deg",
                      .label = "Largest normal change",
                      .help = "A removal may turn no face's normal by more than this; keeps "
