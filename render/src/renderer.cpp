@@ -54,46 +54,38 @@ void check_colors(const std::vector<Rgba>& colors, std::size_t n)
     }
 }
 
-// The vertex shader moves to eye space; the geometry shader sees whole triangles, so it gives
-// the face normal (flat shading) and each corner's window-space distance to the opposite edge
-// (single-pass wireframe, Bærentzen et al. 2006) without unindexing the mesh.
-constexpr const char* vertex_src = R"(#version 330 core
+// The vertex shader moves to eye space. With GEOMETRY, a geometry shader follows: it sees whole
+// triangles, so it gives the face normal (flat shading) and each corner's window-space distance
+// to the opposite edge (single-pass wireframe, Bærentzen et al. 2006) without unindexing the
+// mesh. Without, the fragment shader finds the face normal from derivatives: flat and smooth
+// shading need no geometry shader, which llvmpipe runs per triangle on the drawing thread (a
+// picture then takes about half the time there).
+constexpr const char* vertex_body = R"(
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec4 a_color;
 uniform mat4 u_view;
 uniform mat4 u_projection;
 uniform vec3 u_offset;
+#if GEOMETRY
 out VertexData { vec3 eye_pos; vec3 normal; vec4 color; } v_out;
-void main()
-{
-    vec4 p = u_view * vec4(a_position + u_offset, 1.0);
-    v_out.eye_pos = p.xyz;
-    v_out.normal = mat3(u_view) * a_normal;
-    v_out.color = a_color;
-    gl_Position = u_projection * p;
-}
-)";
-
-// Flat and smooth shading need no geometry shader: the fragment shader finds the face normal
-// from derivatives. llvmpipe runs a geometry shader on the drawing thread, per triangle, so
-// skipping it roughly halves a picture's time there.
-constexpr const char* plain_vertex_src = R"(#version 330 core
-layout(location = 0) in vec3 a_position;
-layout(location = 1) in vec3 a_normal;
-layout(location = 2) in vec4 a_color;
-uniform mat4 u_view;
-uniform mat4 u_projection;
-uniform vec3 u_offset;
+#define EYE_POS v_out.eye_pos
+#define NORMAL v_out.normal
+#define COLOR v_out.color
+#else
 out vec3 f_eye_pos;
 out vec3 f_normal;
 out vec4 f_color;
+#define EYE_POS f_eye_pos
+#define NORMAL f_normal
+#define COLOR f_color
+#endif
 void main()
 {
     vec4 p = u_view * vec4(a_position + u_offset, 1.0);
-    f_eye_pos = p.xyz;
-    f_normal = mat3(u_view) * a_normal;
-    f_color = a_color;
+    EYE_POS = p.xyz;
+    NORMAL = mat3(u_view) * a_normal;
+    COLOR = a_color;
     gl_Position = u_projection * p;
 }
 )";
@@ -189,29 +181,14 @@ GLint uniform(unsigned program, const char* name)
     return glGetUniformLocation(program, name);
 }
 
-// The visibility buffer's program: the vertex and geometry stages above, less the colour: the
-// geometry shader hands each corner its barycentric unit vector (interpolated
-// perspective-correctly, as the renderer's colours are) and the face index through gl_PrimitiveID.
-constexpr const char* id_vertex_src = R"(#version 330 core
-layout(location = 0) in vec3 a_position;
-layout(location = 1) in vec3 a_normal;
-uniform mat4 u_view;
-uniform mat4 u_projection;
-uniform vec3 u_offset;
-out VertexData { vec3 eye_pos; vec3 normal; } v_out;
-void main()
-{
-    vec4 p = u_view * vec4(a_position + u_offset, 1.0);
-    v_out.eye_pos = p.xyz;
-    v_out.normal = mat3(u_view) * a_normal;
-    gl_Position = u_projection * p;
-}
-)";
+// The visibility buffer's program: the vertex stage above, and a geometry stage that hands
+// each corner its barycentric unit vector (interpolated perspective-correctly, as the colours
+// are) and the face index through gl_PrimitiveID.
 
 constexpr const char* id_geometry_src = R"(#version 330 core
 layout(triangles) in;
 layout(triangle_strip, max_vertices = 3) out;
-in VertexData { vec3 eye_pos; vec3 normal; } g_in[];
+in VertexData { vec3 eye_pos; vec3 normal; vec4 color; } g_in[];
 out vec3 f_normal;
 flat out vec3 f_face_normal;
 out vec2 f_bary;
@@ -339,15 +316,20 @@ Aabb GpuMesh::bounds() const
 
 MeshRenderer::MeshRenderer()
 {
-    const std::string wire_fs = std::string("#version 330 core\n#define WIRE 1\n") + fragment_body;
-    const std::string plain_fs = std::string("#version 330 core\n#define WIRE 0\n") + fragment_body;
-    program_ = detail::link_program({{GL_VERTEX_SHADER, vertex_src},
+    const auto version = [](const char* define) {
+        return std::string("#version 330 core\n#define ") + define + "\n";
+    };
+    const std::string geometry_vs = version("GEOMETRY 1") + vertex_body;
+    const std::string plain_vs = version("GEOMETRY 0") + vertex_body;
+    const std::string wire_fs = version("WIRE 1") + fragment_body;
+    const std::string plain_fs = version("WIRE 0") + fragment_body;
+    program_ = detail::link_program({{GL_VERTEX_SHADER, geometry_vs.c_str()},
                                      {GL_GEOMETRY_SHADER, geometry_src},
                                      {GL_FRAGMENT_SHADER, wire_fs.c_str()}});
     try {
         plain_program_ = detail::link_program(
-            {{GL_VERTEX_SHADER, plain_vertex_src}, {GL_FRAGMENT_SHADER, plain_fs.c_str()}});
-        visibility_program_ = detail::link_program({{GL_VERTEX_SHADER, id_vertex_src},
+            {{GL_VERTEX_SHADER, plain_vs.c_str()}, {GL_FRAGMENT_SHADER, plain_fs.c_str()}});
+        visibility_program_ = detail::link_program({{GL_VERTEX_SHADER, geometry_vs.c_str()},
                                                     {GL_GEOMETRY_SHADER, id_geometry_src},
                                                     {GL_FRAGMENT_SHADER, id_fragment_src}});
     } catch (...) {
