@@ -41,11 +41,10 @@ MemoryEstimate estimate_compare(Registry& registry, const MeshCounts& base, cons
         working = std::max(working, declared(registry.find(ComponentKind::Metric, id)));
     }
     const double fb = base.faces, fo = other.faces;
-    double bytes = process_bytes + base_bytes_per_face * (fb + fo) + other_bytes_per_face * fo;
-    if (both_directions) {
-        bytes += other_bytes_per_face * fb;
-    }
-    bytes += working * (both_directions ? std::max(fb, fo) : fb);
+    const double forward = other_bytes_per_face * fo + working * fb;
+    const double reverse = reverse_bytes_per_face * fb + working * fo;
+    double bytes = process_bytes + base_bytes_per_face * (fb + fo) +
+                   (both_directions ? std::max(forward, reverse) : forward);
     if (keep_fields) {
         bytes += kept_field_bytes_per_face * fb;
     }

@@ -158,7 +158,12 @@ TEST(MemoryEstimate, CompareGrowsWithEachSideAndTheMetrics)
     const double msdm2 = reg.find(ComponentKind::Metric, "msdm2").bytes_per_face;
     EXPECT_DOUBLE_EQ(light.bytes, engine_share + distance * 1e7);
     EXPECT_DOUBLE_EQ(heavy.bytes, engine_share + msdm2 * 1e7);
-    EXPECT_DOUBLE_EQ(both.bytes, light.bytes + engine::other_bytes_per_face * 1e7);
+    // Both directions: the larger of the two, as the forward's pairs go before the reverse.
+    EXPECT_DOUBLE_EQ(both.bytes,
+                     light.bytes - engine::other_bytes_per_face * 1e5 - distance * 1e7 +
+                         std::max(engine::other_bytes_per_face * 1e5 + distance * 1e7,
+                                  engine::reverse_bytes_per_face * 1e7 + distance * 1e5));
+    EXPECT_GT(both.bytes, light.bytes);
     EXPECT_DOUBLE_EQ(kept.bytes, light.bytes + engine::kept_field_bytes_per_face * 1e7);
     EXPECT_EQ(light.what, "compare of 10M against 100k triangles");
     EXPECT_EQ(both.what, "compare of 10M against 100k triangles, both directions");

@@ -28,6 +28,11 @@ struct MemoryEstimate
 //! run keeps for --csv, --fields and --images (about 17 of 8 bytes per vertex, 70 B per face).
 inline constexpr double base_bytes_per_face = 62;
 inline constexpr double other_bytes_per_face = 82;
+//! The reverse direction of --both-directions per face of BASE: BASE's index as OTHER and what
+//! the reverse metrics hold of it (measured 55 B at 50M triangles). The forward direction's
+//! pairs and normals are released before it (Comparison::release_base_pairs), so the run needs
+//! the larger of the two directions, not their sum.
+inline constexpr double reverse_bytes_per_face = 60;
 inline constexpr double process_bytes = 16e6;
 inline constexpr double kept_field_bytes_per_face = 70;
 //! A metric or simplifier that declares no bytes_per_face is taken at this.
