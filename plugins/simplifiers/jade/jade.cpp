@@ -243,11 +243,11 @@ SimplifyResult simplify(const TriangleMesh& input, const Settings& settings, Pro
     GlobalError tracker(input, mesh, min_cos);
 
     std::vector<std::uint32_t> stamp(input.n_vertices(), 0), apex(input.n_vertices(), 0);
-    // Lazy updates: a removal only marks its neighbours stale; a stale vertex is evaluated again
-    // when its (old) entry reaches the top, and goes back in with its new error. One evaluation
-    // per pop instead of one per neighbour per removal; a vertex with no entry (no valid fan
-    // before) is evaluated at once, as it may have one now. The bound is unaffected: every
-    // removal's error is tracked exactly, whatever the order.
+    // Lazy updates (unless eager_updates): a removal only marks its neighbours stale; a stale
+    // vertex is evaluated again when its (old) entry reaches the top, and goes back in with its
+    // new error. One evaluation per pop instead of one per neighbour per removal; a vertex with
+    // no entry (no valid fan before) is evaluated at once, as it may have one now. The bound is
+    // unaffected: every removal's error is tracked exactly, whatever the order.
     std::vector<std::uint8_t> stale(input.n_vertices(), 0), queued(input.n_vertices(), 0);
     std::priority_queue<Entry> heap;
     auto push = [&](std::uint32_t u) {
@@ -298,7 +298,7 @@ SimplifyResult simplify(const TriangleMesh& input, const Settings& settings, Pro
         ++removals;
         queued[e.u] = 0;
         for (std::uint32_t w : ring) {
-            if (queued[w])
+            if (queued[w] && !settings.eager_updates)
                 stale[w] = 1;
             else
                 push(w);

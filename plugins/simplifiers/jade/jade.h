@@ -20,6 +20,10 @@ struct Settings
     //! Stop before a removal whose error would exceed this (mesh units; infinity: none).
     double max_error = std::numeric_limits<double>::infinity();
     double max_normal_change_deg = 60;  //!< largest turn of a face's normal in one removal
+    //! After a removal, its neighbours' errors are made again at once (true: the strict order,
+    //! always the least error next) or when each reaches the top of the queue (false: about
+    //! 1.5x faster; a vertex whose error fell meanwhile waits behind its old one).
+    bool eager_updates = false;
 };
 
 //! \brief Removes vertices one at a time, smallest global error first.

@@ -28,6 +28,7 @@ public:
         else
             s.target_faces = target.faces_for(input.n_faces());
         s.max_normal_change_deg = params.get<double>("max_normal_change_deg");
+        s.eager_updates = params.get<std::string>("updates") == "eager";
         return jade::simplify(input, s, progress);
     }
 };
@@ -54,7 +55,17 @@ void register_components(Registrar& r)
                      .min = 1.0,
                      .max = 89.0,
                      .unit = Unit::Degrees,
-                     .advanced = true}},
+                     .advanced = true},
+                    {.key = "updates",
+                     .label = "Updates",
+                     .help = "lazy: a removal's neighbours get their new errors when each "
+                             "reaches the top of the queue (fast); eager: at once, so the next "
+                             "removal is always the least error, Jade's strict order (about "
+                             "1.5x slower, slightly smaller errors on small meshes). The "
+                             "reported error is exact either way.",
+                     .type = ParamType::Choice,
+                     .default_value = std::string("lazy"),
+                     .choices = {"lazy", "eager"}}},
          .bytes_per_face = 197},
         [] { return std::unique_ptr<Simplifier>(new JadeSimplifier); });
 }

@@ -25,10 +25,11 @@ using test::expect_valid_result;
 using test::load_data_mesh;
 using test::max_normal_deviation_deg;
 
-SimplifyResult run_faces(const TriangleMesh& in, std::size_t target)
+SimplifyResult run_faces(const TriangleMesh& in, std::size_t target, bool eager = false)
 {
     jade::Settings s;
     s.target_faces = target;
+    s.eager_updates = eager;
     return jade::simplify(in, s);
 }
 
@@ -66,14 +67,18 @@ TEST(JadeTest, TrackedErrorBoundsEveryInputVertexAndIsTight)
     for (const char* name : {"cow.off", "footbones.ply", "bun_zipper_res2.ply"}) {
         MESHDIFF_REQUIRE_DATA(name);
         const TriangleMesh in = load_data_mesh(name);
-        const SimplifyResult r = run_faces(in, in.n_faces() / 8);
-        expect_valid_result(in, r);
-        const double d = vertex_distance(in, r.mesh);
-        EXPECT_LE(d, r.reported_error * (1 + 1e-12)) << name;
-        // Each removed vertex is measured against the face it was given, so the tracked
-        // maximum is the true one wherever that face is also the nearest.
-        EXPECT_GE(d, 0.5 * r.reported_error) << name;
-        EXPECT_GT(r.reported_error, 0.0) << name;
+        // Both update orders: the bound holds whatever order the removals come in.
+        for (bool eager : {false, true}) {
+            const SimplifyResult r = run_faces(in, in.n_faces() / 8, eager);
+            expect_valid_result(in, r);
+            const double d = vertex_distance(in, r.mesh);
+            EXPECT_LE(d, r.reported_error * (1 + 1e-12)) << name << " eager " << eager;
+            // Each removed vertex is measured against the face it was given, so the tracked
+            // maximum is the true one wherever that face is also the nearest.
+            EXPECT_GE(d, 0.5 * r.reported_error) << name << " eager " << eager;
+            EXPECT_GT(r.reported_error, 0.0) << name << " eager " << eager;
+            expect_faces_near(r, in.n_faces() / 8);
+        }
     }
 }
 
