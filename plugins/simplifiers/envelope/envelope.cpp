@@ -60,8 +60,8 @@ public:
           eps_(s.epsilon),
           eps2_(s.epsilon * s.epsilon),
           depth_(s.max_subdivision),
-          adjacency_(input, 1),
-          sides_(adjacency_, 1),
+          adjacency_(input),  // all cores: the same result at any thread count
+          sides_(adjacency_),
           bvh_(input),
           normals_(face_normals(input)),
           vertex_face_(bounded::first_face_of_vertices(input)),
