@@ -24,6 +24,12 @@ int to_unorm8(float v)
 
 }  // namespace
 
+std::size_t VisibilityBuffer::bytes_for(int width, int height)
+{
+    return 4 * static_cast<std::size_t>(std::max(width, 0)) *
+           static_cast<std::size_t>(std::max(height, 0)) * sizeof(Sample);
+}
+
 bool VisibilityBuffer::can_shade(const DrawStyle& style, const std::vector<Rgba>& colors)
 {
     return (style.shading == Shading::Flat || style.shading == Shading::Smooth) &&
@@ -43,6 +49,7 @@ VisibilityBuffer::VisibilityBuffer(const MeshRenderer& renderer, const TriangleM
                                 std::to_string(height) + " is outside 1.." +
                                 std::to_string(max_size / 2) + " (supersampled 2x)");
     }
+    samples_.resize(static_cast<std::size_t>(sw) * sh);  // before any GL object to free
     const GLuint program = renderer.visibility_program();
     GLuint fbo = 0, rbs[2] = {0, 0};
     glGenRenderbuffers(2, rbs);
@@ -90,7 +97,6 @@ VisibilityBuffer::VisibilityBuffer(const MeshRenderer& renderer, const TriangleM
 
     // Read straight into the samples (four 32-bit words each, in the target's channel order).
     static_assert(sizeof(Sample) == 4 * sizeof(std::uint32_t));
-    samples_.resize(static_cast<std::size_t>(sw) * sh);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
     glReadPixels(0, 0, sw, sh, GL_RGBA_INTEGER, GL_UNSIGNED_INT, samples_.data());

@@ -35,6 +35,10 @@ public:
     VisibilityBuffer(const MeshRenderer& renderer, const TriangleMesh& mesh, const GpuMesh& gpu,
                      const Camera& camera, const DrawStyle& style, int width, int height);
 
+    //! The samples' bytes for a width × height picture (64 per pixel; as much again in the GL
+    //! target while it is read): callers keep large pictures to the plain draw.
+    static std::size_t bytes_for(int width, int height);
+
     //! Whether shade() gives what MeshRenderer would draw: flat or smooth shading and every
     //! colour opaque (alpha ≥ 0.999, the fragment shader's own test).
     static bool can_shade(const DrawStyle& style, const std::vector<Rgba>& colors);
