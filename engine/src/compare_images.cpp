@@ -383,12 +383,16 @@ std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const 
     const auto t_context = Clock::now();
     int views = 0;
     double view_seconds = 0;
-    auto view = [&](const std::vector<const GpuMesh*>& meshes, const Camera& cam) {
+    // Every GL draw counted and timed, for the debug line at the end.
+    auto timed = [&](auto&& draw) {
         const auto t0 = Clock::now();
-        Image img = render_to_image(renderer, target, meshes, cam, style);
+        auto result = draw();
         ++views;
         view_seconds += std::chrono::duration<double>(Clock::now() - t0).count();
-        return img;
+        return result;
+    };
+    auto view = [&](const std::vector<const GpuMesh*>& meshes, const Camera& cam) {
+        return timed([&] { return render_to_image(renderer, target, meshes, cam, style); });
     };
     // BASE is shown in up to nine colourings on one camera: drawn once into a visibility buffer,
     // each colouring is then a pass over the pixels instead of a draw (where the style allows).
@@ -398,10 +402,10 @@ std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const 
     constexpr std::size_t visibility_budget = std::size_t(256) << 20;
     if (VisibilityBuffer::can_shade(style, {}) &&
         VisibilityBuffer::bytes_for(s.panel_width, s.panel_height) <= visibility_budget) {
-        const auto t0 = Clock::now();
-        base_visible.emplace(renderer, *r.base, base, camera, style, s.panel_width, s.panel_height);
-        ++views;
-        view_seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+        timed([&] {
+            return &base_visible.emplace(renderer, *r.base, base, camera, style, s.panel_width,
+                                         s.panel_height);
+        });
     }
     // BASE in per-vertex colours, unmoved and alone (empty: the neutral grey).
     auto base_view = [&](const std::vector<Rgba>& colors) {
@@ -500,7 +504,7 @@ std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const 
         // bar (the paper's Figures 8-10), then the difference on its own bar.
         std::vector<Image> panels = {other_plain, base_plain};
         std::string key;
-        const std::vector<double> other_own = own_field_of_other(reg, r, field.name, key);
+        std::vector<double> other_own = own_field_of_other(reg, r, field.name, key);
         const auto base_own =
             std::find_if(r.vertex_fields.begin(), r.vertex_fields.end(),
                          [&](const ScalarField& f) { return f.name == key + "_base"; });
@@ -514,11 +518,18 @@ std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const 
             ParamOverrides own_overrides = s.overrides;
             const bool own_range = use_figure_range(own_info, pooled, own_overrides);
             if (!pooled.empty) {
-                ScalarField other_field = *base_own;
-                other_field.values = other_own;
-                other_field.kind = pooled.is_signed ? FieldKind::Signed : FieldKind::Magnitude;
+                // BASE's own field as it is, but for the kind the pool gives; OTHER's the same
+                // with its values (metadata copied, not BASE's values).
+                const FieldKind kind = pooled.is_signed ? FieldKind::Signed : FieldKind::Magnitude;
+                ScalarField other_field{.name = base_own->name,
+                                        .label = base_own->label,
+                                        .location = base_own->location,
+                                        .side = base_own->side,
+                                        .kind = kind,
+                                        .unit = base_own->unit,
+                                        .values = std::move(other_own)};
                 ScalarField base_field = *base_own;
-                base_field.kind = other_field.kind;
+                base_field.kind = kind;
                 const MappingOutput other_mapped = apply_mapping(
                     reg, own_info, own_overrides, {.mesh = r.other, .field = other_field});
                 const MappingOutput base_mapped = apply_mapping(
@@ -605,17 +616,21 @@ std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const 
             apply_mapping(reg, *info, s.overrides, {.mesh = *r.base, .field = field});
         if (mapped.reveal.size() == r.base->n_vertices() &&
             mapped.colors.size() == r.base->n_vertices()) {
-            constexpr int frames = 5;
-            std::vector<Image> strip;
-            for (int k = 1; k <= frames; ++k) {
-                const float t = float(k) / frames;
-                std::vector<Rgba> colors(r.base->n_vertices(), Rgba{0.75f, 0.75f, 0.75f, 1});
+            // The vertices revealed by time t in their colour, the rest neutral grey.
+            auto revealed = [&](float t) {
+                std::vector<Rgba> colors(r.base->n_vertices(), neutral_grey);
                 for (std::size_t i = 0; i < colors.size(); ++i) {
                     if (mapped.reveal[i] <= t) {
                         colors[i] = mapped.colors[i];
                     }
                 }
-                strip.push_back(labelled(font, base_view(colors),
+                return colors;
+            };
+            constexpr int frames = 5;
+            std::vector<Image> strip;
+            for (int k = 1; k <= frames; ++k) {
+                const float t = float(k) / frames;
+                strip.push_back(labelled(font, base_view(revealed(t)),
                                          "t = " + format_number(t) + ": first " +
                                              std::to_string(k * 100 / frames) + " % by rank",
                                          px));
@@ -644,13 +659,7 @@ std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const 
             };
             for (int k = 0; k < movie_frames; ++k) {
                 const float t = float(k + 1) / movie_frames;
-                std::vector<Rgba> colors(r.base->n_vertices(), Rgba{0.75f, 0.75f, 0.75f, 1});
-                for (std::size_t i = 0; i < colors.size(); ++i) {
-                    if (mapped.reveal[i] <= t) {
-                        colors[i] = mapped.colors[i];
-                    }
-                }
-                write_png(frame_name("reveal", k + 1), base_view(colors), written);
+                write_png(frame_name("reveal", k + 1), base_view(revealed(t)), written);
             }
             if (r.other.n_faces() > 0) {
                 const TriangleBvh other_index(r.other);

@@ -124,6 +124,23 @@ void main()
 }
 )";
 
+// The light of a fragment, shared by the picture's and the visibility buffer's fragment shaders
+// so that the two agree: the face normal, or with smooth shading the interpolated vertex normal;
+// a headlight along the view axis, two-sided (the back of an open sheet is lit like its front).
+constexpr const char* light_src = R"(
+uniform int u_shading;  // 0 flat, 1 smooth, 2 wireframe, 3 wireframe over smooth
+uniform bool u_lighting;
+uniform float u_ambient;
+float light(vec3 face_normal, vec3 vertex_normal)
+{
+    vec3 n = face_normal;
+    if (u_shading != 0 && length(vertex_normal) > 1e-12) {
+        n = normalize(vertex_normal);
+    }
+    return u_lighting ? u_ambient + (1.0 - u_ambient) * abs(n.z) : 1.0;
+}
+)";
+
 constexpr const char* fragment_body = R"(
 in vec3 f_normal;
 in vec4 f_color;
@@ -133,10 +150,7 @@ noperspective in vec3 f_edge;
 #else
 in vec3 f_eye_pos;
 #endif
-uniform int u_shading;  // 0 flat, 1 smooth, 2 wireframe, 3 wireframe over smooth
-uniform int u_pass;     // 0 opaque fragments, 1 transparent fragments
-uniform bool u_lighting;
-uniform float u_ambient;
+uniform int u_pass;  // 0 opaque fragments, 1 transparent fragments
 uniform vec4 u_wire_color;
 uniform float u_wire_width;
 out vec4 o_color;
@@ -150,12 +164,7 @@ void main()
     vec3 n = cross(dFdx(f_eye_pos), dFdy(f_eye_pos));
     n = length(n) > 0.0 ? normalize(n) : vec3(0.0, 0.0, 1.0);
 #endif
-    if (u_shading != 0 && length(f_normal) > 1e-12) {
-        n = normalize(f_normal);
-    }
-    // Headlight along the view axis, two-sided: the back of an open sheet is lit like its front.
-    float shade = u_lighting ? u_ambient + (1.0 - u_ambient) * abs(n.z) : 1.0;
-    vec4 c = vec4(f_color.rgb * shade, f_color.a);
+    vec4 c = vec4(f_color.rgb * light(n, f_normal), f_color.a);
 #if WIRE
     float d = min(f_edge.x, min(f_edge.y, f_edge.z));
     float wire = 1.0 - smoothstep(u_wire_width - 0.5, u_wire_width + 0.5, d);
@@ -208,24 +217,15 @@ void main()
 }
 )";
 
-// The light exactly as the renderer's fragment shader computes it.
-constexpr const char* id_fragment_src = R"(#version 330 core
+constexpr const char* id_fragment_body = R"(
 in vec3 f_normal;
 flat in vec3 f_face_normal;
 in vec2 f_bary;
-uniform int u_shading;
-uniform bool u_lighting;
-uniform float u_ambient;
 out uvec4 o_sample;
 void main()
 {
-    vec3 n = f_face_normal;
-    if (u_shading != 0 && length(f_normal) > 1e-12) {
-        n = normalize(f_normal);
-    }
-    float shade = u_lighting ? u_ambient + (1.0 - u_ambient) * abs(n.z) : 1.0;
     o_sample = uvec4(uint(gl_PrimitiveID) + 1u, floatBitsToUint(f_bary.x),
-                     floatBitsToUint(f_bary.y), floatBitsToUint(shade));
+                     floatBitsToUint(f_bary.y), floatBitsToUint(light(f_face_normal, f_normal)));
 }
 )";
 
@@ -321,8 +321,9 @@ MeshRenderer::MeshRenderer()
     };
     const std::string geometry_vs = version("GEOMETRY 1") + vertex_body;
     const std::string plain_vs = version("GEOMETRY 0") + vertex_body;
-    const std::string wire_fs = version("WIRE 1") + fragment_body;
-    const std::string plain_fs = version("WIRE 0") + fragment_body;
+    const std::string wire_fs = version("WIRE 1") + light_src + fragment_body;
+    const std::string plain_fs = version("WIRE 0") + light_src + fragment_body;
+    const std::string id_fs = std::string("#version 330 core\n") + light_src + id_fragment_body;
     program_ = detail::link_program({{GL_VERTEX_SHADER, geometry_vs.c_str()},
                                      {GL_GEOMETRY_SHADER, geometry_src},
                                      {GL_FRAGMENT_SHADER, wire_fs.c_str()}});
@@ -331,7 +332,7 @@ MeshRenderer::MeshRenderer()
             {{GL_VERTEX_SHADER, plain_vs.c_str()}, {GL_FRAGMENT_SHADER, plain_fs.c_str()}});
         visibility_program_ = detail::link_program({{GL_VERTEX_SHADER, geometry_vs.c_str()},
                                                     {GL_GEOMETRY_SHADER, id_geometry_src},
-                                                    {GL_FRAGMENT_SHADER, id_fragment_src}});
+                                                    {GL_FRAGMENT_SHADER, id_fs.c_str()}});
     } catch (...) {
         glDeleteProgram(program_);
         glDeleteProgram(plain_program_);
@@ -346,20 +347,21 @@ MeshRenderer::~MeshRenderer()
     glDeleteProgram(visibility_program_);
 }
 
-void MeshRenderer::draw(const std::vector<const GpuMesh*>& meshes, const Camera& camera,
-                        const DrawStyle& style, int width, int height) const
+namespace {
+
+// What every draw sets first: the viewport, a cleared depth buffer and depth test, the program
+// and the uniforms every program reads (unknown names are -1, which GL ignores).
+void start_draw(unsigned program, const Camera& camera, const DrawStyle& style, int width,
+                int height)
 {
     glViewport(0, 0, width, height);
-    glClearColor(style.background.r, style.background.g, style.background.b, style.background.a);
     glClearDepth(1.0);
     glDepthMask(GL_TRUE);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glClear(GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDisable(GL_CULL_FACE);
-    const bool wire =
-        style.shading == Shading::Wireframe || style.shading == Shading::WireframeShaded;
-    const unsigned program = wire ? program_ : plain_program_;
+    glDisable(GL_BLEND);
     glUseProgram(program);
     glUniformMatrix4fv(uniform(program, "u_view"), 1, GL_FALSE, camera.view.data());
     glUniformMatrix4fv(uniform(program, "u_projection"), 1, GL_FALSE, camera.projection.data());
@@ -367,41 +369,62 @@ void MeshRenderer::draw(const std::vector<const GpuMesh*>& meshes, const Camera&
     glUniform1i(uniform(program, "u_shading"), static_cast<int>(style.shading));
     glUniform1i(uniform(program, "u_lighting"), style.lighting ? 1 : 0);
     glUniform1f(uniform(program, "u_ambient"), style.ambient);
+}
+
+void draw_mesh(GLint offset, const GpuMesh& m)
+{
+    glUniform3f(offset, float(m.offset().x), float(m.offset().y), float(m.offset().z));
+    glBindVertexArray(m.vao());
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(m.index_count()), GL_UNSIGNED_INT, nullptr);
+}
+
+}  // namespace
+
+void MeshRenderer::draw(const std::vector<const GpuMesh*>& meshes, const Camera& camera,
+                        const DrawStyle& style, int width, int height) const
+{
+    const bool wire =
+        style.shading == Shading::Wireframe || style.shading == Shading::WireframeShaded;
+    const unsigned program = wire ? program_ : plain_program_;
+    glClearColor(style.background.r, style.background.g, style.background.b, style.background.a);
+    glClear(GL_COLOR_BUFFER_BIT);
+    start_draw(program, camera, style, width, height);
     glUniform4f(uniform(program, "u_wire_color"), style.wire_color.r, style.wire_color.g,
                 style.wire_color.b, style.wire_color.a);
     glUniform1f(uniform(program, "u_wire_width"), style.wire_width);
     const GLint pass = uniform(program, "u_pass");
     const GLint offset = uniform(program, "u_offset");
-    // The transparent pass has fragments to draw only where a colour is translucent or the
-    // wireframe fades its edges; otherwise it would rasterise and shade every triangle again to
-    // discard every fragment (on llvmpipe, half the time of a picture).
-    const bool any_transparent = style.shading == Shading::Wireframe ||
-                                 std::any_of(meshes.begin(), meshes.end(),
-                                             [](const GpuMesh* m) { return m->translucent(); });
-    for (int p = 0; p < (any_transparent ? 2 : 1); ++p) {
+    for (int p = 0; p < 2; ++p) {
         glUniform1i(pass, p);
-        if (p == 0) {
-            glDisable(GL_BLEND);
-            glDepthMask(GL_TRUE);
-        } else {
+        if (p == 1) {
             glEnable(GL_BLEND);
             glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE,
                                 GL_ONE_MINUS_SRC_ALPHA);
             glDepthMask(GL_FALSE);
         }
         for (const GpuMesh* m : meshes) {
+            // The transparent pass draws only meshes with a translucent colour, or the wireframe
+            // that fades its edges: any other would be rasterised and shaded again to discard
+            // every fragment (on llvmpipe, half the time of a picture).
             if (p == 1 && !m->translucent() && style.shading != Shading::Wireframe) {
-                continue;  // every fragment of it is opaque: none to blend
+                continue;
             }
-            glUniform3f(offset, float(m->offset().x), float(m->offset().y), float(m->offset().z));
-            glBindVertexArray(m->vao());
-            glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(m->index_count()), GL_UNSIGNED_INT,
-                           nullptr);
+            draw_mesh(offset, *m);
         }
     }
     glBindVertexArray(0);
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
+}
+
+void MeshRenderer::draw_visibility(const GpuMesh& mesh, const Camera& camera,
+                                   const DrawStyle& style, int width, int height) const
+{
+    const GLuint zero[4] = {0, 0, 0, 0};
+    glClearBufferuiv(GL_COLOR, 0, zero);
+    start_draw(visibility_program_, camera, style, width, height);
+    draw_mesh(uniform(visibility_program_, "u_offset"), mesh);
+    glBindVertexArray(0);
 }
 
 OffscreenTarget::OffscreenTarget(int width, int height, int samples)

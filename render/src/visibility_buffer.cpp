@@ -50,7 +50,6 @@ VisibilityBuffer::VisibilityBuffer(const MeshRenderer& renderer, const TriangleM
                                 std::to_string(max_size / 2) + " (supersampled 2x)");
     }
     samples_.resize(static_cast<std::size_t>(sw) * sh);  // before any GL object to free
-    const GLuint program = renderer.visibility_program();
     GLuint fbo = 0, rbs[2] = {0, 0};
     glGenRenderbuffers(2, rbs);
     glBindRenderbuffer(GL_RENDERBUFFER, rbs[0]);
@@ -72,28 +71,7 @@ VisibilityBuffer::VisibilityBuffer(const MeshRenderer& renderer, const TriangleM
         throw GraphicsError("visibility buffer: framebuffer incomplete (status " +
                             std::to_string(status) + ")");
     }
-    glViewport(0, 0, sw, sh);
-    const GLuint zero[4] = {0, 0, 0, 0};
-    glClearBufferuiv(GL_COLOR, 0, zero);
-    glClearDepth(1.0);
-    glDepthMask(GL_TRUE);
-    glClear(GL_DEPTH_BUFFER_BIT);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDisable(GL_CULL_FACE);
-    glDisable(GL_BLEND);
-    glUseProgram(program);
-    glUniformMatrix4fv(glGetUniformLocation(program, "u_view"), 1, GL_FALSE, camera.view.data());
-    glUniformMatrix4fv(glGetUniformLocation(program, "u_projection"), 1, GL_FALSE,
-                       camera.projection.data());
-    glUniform3f(glGetUniformLocation(program, "u_offset"), float(gpu.offset().x),
-                float(gpu.offset().y), float(gpu.offset().z));
-    glUniform1i(glGetUniformLocation(program, "u_shading"), static_cast<int>(style.shading));
-    glUniform1i(glGetUniformLocation(program, "u_lighting"), style.lighting ? 1 : 0);
-    glUniform1f(glGetUniformLocation(program, "u_ambient"), style.ambient);
-    glBindVertexArray(gpu.vao());
-    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(gpu.index_count()), GL_UNSIGNED_INT, nullptr);
-    glBindVertexArray(0);
+    renderer.draw_visibility(gpu, camera, style, sw, sh);
 
     // Read straight into the samples (four 32-bit words each, in the target's channel order).
     static_assert(sizeof(Sample) == 4 * sizeof(std::uint32_t));

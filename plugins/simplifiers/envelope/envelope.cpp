@@ -7,11 +7,11 @@
 #include <cstdint>
 #include <limits>
 #include <numbers>
-#include <queue>
 #include <string>
 #include <vector>
 
 #include "dynamic_mesh.h"
+#include "vertex_queue.h"
 #include "meshdiff/errors.h"
 #include "meshdiff/geometry.h"
 #include "meshdiff/params.h"
@@ -64,7 +64,6 @@ public:
           sides_(adjacency_),
           bvh_(input),
           normals_(face_normals(input)),
-          vertex_face_(bounded::first_face_of_vertices(input)),
           owned_(input.n_faces()),
           covers_(input.n_faces()),
           mark_(input.n_faces(), 0)
@@ -81,7 +80,7 @@ public:
         // No new face may face away from the input under it (a fold inside the envelope).
         double centroid = 0;
         if (!bounded::agree_with_input(in_, bvh_, normals_, plan.new_faces, centroid,
-                                       vertex_face_)) {
+                                       [this](std::uint32_t v) { return seed(v); })) {
             ++rejected_orientation;
             return false;
         }
@@ -273,7 +272,6 @@ private:
     FaceSides sides_;
     TriangleBvh bvh_;
     std::vector<Vec3> normals_;
-    std::vector<std::uint32_t> vertex_face_;  // the closest-point queries' hints
     ProjectionScratch scratch_;
     std::vector<std::vector<std::uint32_t>> owned_;  // per current face: input faces on it
     std::vector<Covers> covers_;                     // per input face
@@ -282,18 +280,6 @@ private:
     std::vector<Tri> local_, candidates_;
     std::vector<std::uint32_t> affected_;
     std::vector<Covers> new_covers_;
-};
-
-struct Entry
-{
-    double cost;
-    std::uint32_t u;
-    std::uint32_t stamp;
-    bool operator<(const Entry& o) const
-    {
-        // std::priority_queue pops the largest: invert for the cheapest, ties by vertex index.
-        return cost != o.cost ? cost > o.cost : u > o.u;
-    }
 };
 
 }  // namespace
@@ -325,49 +311,37 @@ SimplifyResult simplify(const TriangleMesh& input, const Settings& settings, Pro
         return std::max(0.0, q.expanded(input.positions[v]));
     };
 
-    std::vector<std::uint32_t> stamp(input.n_vertices(), 0);
     std::vector<std::uint32_t> ring;
-    std::priority_queue<Entry> heap;
-    // Lazy updates, as in jade: a collapse marks the queued vertices around it stale, and a stale
-    // entry is costed again when it reaches the top; a vertex with no entry is costed at once.
-    // The bound is checked on every collapse made, whatever the order.
-    std::vector<std::uint8_t> stale(input.n_vertices(), 0), queued(input.n_vertices(), 0);
-    auto push = [&](std::uint32_t u) {
-        ++stamp[u];
-        stale[u] = 0;
-        queued[u] = 0;
-        if (!mesh.removable(u))
+    // Lazy updates, as in jade (bounded::VertexQueue); the bound is checked on every collapse
+    // made, whatever the order.
+    bounded::VertexQueue queue(input.n_vertices(), true);
+    auto evaluate = [&](std::uint32_t u) {
+        if (!mesh.removable(u)) {
+            queue.drop(u);
             return;
+        }
         mesh.neighbours(u, ring);
         double best = std::numeric_limits<double>::infinity();
         for (std::uint32_t v : ring)
             if (mesh.removable(v))
                 best = std::min(best, cost(u, v));
-        if (std::isfinite(best)) {
-            heap.push({best, u, stamp[u]});
-            queued[u] = 1;
-        }
+        queue.put(u, best);
     };
-    auto touch = [&](std::uint32_t w) {
-        if (queued[w])
-            stale[w] = 1;
-        else
-            push(w);
-    };
-    for (std::uint32_t u = 0; u < input.n_vertices(); ++u) push(u);
+    for (std::uint32_t u = 0; u < input.n_vertices(); ++u) evaluate(u);
 
     const std::size_t start_faces = mesh.face_count();
     const std::size_t target = settings.target_faces;
     std::size_t collapses = 0, rejected_by_bound = 0, rejected_by_topology = 0, pops = 0;
     CollapsePlan plan;
     std::vector<std::pair<double, std::uint32_t>> options;
-    while (!heap.empty() && mesh.face_count() > target) {
-        const Entry e = heap.top();
-        heap.pop();
-        if (e.stamp != stamp[e.u] || !mesh.removable(e.u))
+    std::uint32_t u = 0;
+    double key = 0;
+    bool stale = false;
+    while (mesh.face_count() > target && queue.pop(u, key, stale)) {
+        if (!mesh.removable(u))
             continue;
-        if (stale[e.u]) {
-            push(e.u);
+        if (stale) {
+            evaluate(u);
             continue;
         }
         if (++pops % 1024 == 0) {
@@ -376,7 +350,6 @@ SimplifyResult simplify(const TriangleMesh& input, const Settings& settings, Pro
                 static_cast<double>(start_faces - std::min(target, start_faces) + 1);
             progress.check(std::min(1.0, done), "envelope");
         }
-        const std::uint32_t u = e.u;
         mesh.neighbours(u, ring);
         options.clear();
         for (std::uint32_t v : ring)
@@ -398,17 +371,15 @@ SimplifyResult simplify(const TriangleMesh& input, const Settings& settings, Pro
             done = true;
             break;
         }
-        if (!done) {
-            // Stuck until a neighbour changes: touch() from that collapse brings it back.
-            ++stamp[u];
-            queued[u] = 0;
-            continue;
-        }
-        queued[u] = 0;
-        touch(plan.v);
+        if (!done)
+            continue;  // stuck (no entry) until a collapse next to it evaluates it again
+        if (queue.changed_near(plan.v))
+            evaluate(plan.v);
         mesh.neighbours(plan.v, ring);
         const std::vector<std::uint32_t> around = ring;
-        for (std::uint32_t w : around) touch(w);
+        for (std::uint32_t w : around)
+            if (queue.changed_near(w))
+                evaluate(w);
     }
 
     SimplifyResult result;

@@ -6,11 +6,11 @@
 #include <cstdint>
 #include <limits>
 #include <numbers>
-#include <queue>
 #include <string>
 #include <vector>
 
 #include "dynamic_mesh.h"
+#include "vertex_queue.h"
 #include "meshdiff/errors.h"
 #include "meshdiff/geometry.h"
 #include "meshdiff/triangle_bvh.h"
@@ -27,18 +27,6 @@ using bounded::point_triangle_sq;
 
 constexpr double infinity = std::numeric_limits<double>::infinity();
 
-struct Entry
-{
-    double error;
-    std::uint32_t u;
-    std::uint32_t stamp;
-    bool operator<(const Entry& o) const
-    {
-        // std::priority_queue pops the largest: invert for the least error, ties by index.
-        return error != o.error ? error > o.error : u > o.u;
-    }
-};
-
 //! Jade's bookkeeping: the removed input vertices each current face covers.
 class GlobalError
 {
@@ -49,7 +37,6 @@ public:
           min_cos_(min_cos),
           index_(input),
           normals_(face_normals(input)),
-          vertex_face_(bounded::first_face_of_vertices(input)),
           covered_(input.n_faces()),
           error_(input.n_faces(), 0.0)
     {
@@ -106,17 +93,17 @@ public:
                     continue;
                 double centroid = 0;
                 if (!bounded::agree_with_input(in_, index_, normals_, plan_.new_faces, centroid,
-                                               vertex_face_))
+                                               hint_))
                     continue;
                 best = fan.apex;
                 return std::max(fan.error, centroid);
             }
             if (exact || fans_.empty())
                 return infinity;
-            // Every fan that tied the least was invalid or disagrees with the input: the others
-            // need their whole errors.
+            // Every fan that tied the least was invalid or disagrees with the input: the ones cut
+            // short (infinity; a finite error is whole) need their whole errors.
             for (Fan& fan : fans_) {
-                if (!fan.rejected && fan.error > least) {
+                if (!fan.rejected && std::isinf(fan.error)) {
                     raw_.assign(
                         fan_faces_.begin() + static_cast<std::ptrdiff_t>(fan.first),
                         fan_faces_.begin() + static_cast<std::ptrdiff_t>(fan.first + fan.count));
@@ -162,8 +149,8 @@ public:
         for (std::size_t i = 0; i < plan_.new_faces.size(); ++i) {
             const Face& t = plan_.new_faces[i];
             const std::uint32_t f = plan_.modified[i];
-            error_[f] = std::max(
-                error_[f], bounded::closest_to_centroid(in_, index_, t, vertex_face_).distance);
+            error_[f] =
+                std::max(error_[f], bounded::closest_to_centroid(in_, index_, t, hint_).distance);
         }
     }
 
@@ -211,9 +198,19 @@ private:
     const TriangleMesh& in_;
     const DynamicMesh& mesh_;
     double min_cos_;
+    //! Where a centroid query starts: a current face at the vertex (its id is an input face's,
+    //! near it; any face gives the same answer, a near one gives it sooner).
+    struct Hint
+    {
+        const DynamicMesh* mesh;
+        std::uint32_t operator()(std::uint32_t v) const
+        {
+            const auto& star = mesh->star(v);
+            return star.empty() ? no_face : star[0];
+        }
+    } hint_{&mesh_};
     TriangleBvh index_;
     std::vector<Vec3> normals_;
-    std::vector<std::uint32_t> vertex_face_;           // the closest-point queries' hints
     std::vector<std::vector<std::uint32_t>> covered_;  // per current face
     std::vector<double> error_;                        // per current face
     struct Fan
@@ -242,43 +239,34 @@ SimplifyResult simplify(const TriangleMesh& input, const Settings& settings, Pro
     const double min_cos = std::cos(settings.max_normal_change_deg * std::numbers::pi / 180.0);
     GlobalError tracker(input, mesh, min_cos);
 
-    std::vector<std::uint32_t> stamp(input.n_vertices(), 0), apex(input.n_vertices(), 0);
-    // Lazy updates (unless eager_updates): a removal only marks its neighbours stale; a stale
-    // vertex is evaluated again when its (old) entry reaches the top, and goes back in with its
-    // new error. One evaluation per pop instead of one per neighbour per removal; a vertex with
-    // no entry (no valid fan before) is evaluated at once, as it may have one now. The bound is
-    // unaffected: every removal's error is tracked exactly, whatever the order.
-    std::vector<std::uint8_t> stale(input.n_vertices(), 0), queued(input.n_vertices(), 0);
-    std::priority_queue<Entry> heap;
-    auto push = [&](std::uint32_t u) {
-        ++stamp[u];
-        stale[u] = 0;
-        queued[u] = 0;
-        if (!mesh.removable(u))
-            return;
-        const double e = tracker.evaluate(u, apex[u]);
-        if (std::isfinite(e)) {
-            heap.push({e, u, stamp[u]});
-            queued[u] = 1;
-        }
+    std::vector<std::uint32_t> apex(input.n_vertices(), 0);
+    // Lazy updates unless eager_updates (bounded::VertexQueue). The bound is unaffected: every
+    // removal's error is tracked exactly, whatever the order.
+    bounded::VertexQueue queue(input.n_vertices(), !settings.eager_updates);
+    auto evaluate = [&](std::uint32_t u) {
+        if (mesh.removable(u))
+            queue.put(u, tracker.evaluate(u, apex[u]));
+        else
+            queue.drop(u);
     };
-    for (std::uint32_t u = 0; u < input.n_vertices(); ++u) push(u);
+    for (std::uint32_t u = 0; u < input.n_vertices(); ++u) evaluate(u);
 
     const std::size_t start_faces = mesh.face_count();
     const std::size_t target = settings.target_faces;
     std::size_t removals = 0, pops = 0;
     double global = 0;
     std::vector<std::uint32_t> ring;
-    while (!heap.empty() && mesh.face_count() > target) {
-        const Entry e = heap.top();
-        heap.pop();
-        if (e.stamp != stamp[e.u] || !mesh.removable(e.u))
+    std::uint32_t u = 0;
+    double error = 0;
+    bool stale = false;
+    while (mesh.face_count() > target && queue.pop(u, error, stale)) {
+        if (!mesh.removable(u))
             continue;
-        if (stale[e.u]) {
-            push(e.u);
+        if (stale) {
+            evaluate(u);
             continue;
         }
-        if (e.error > settings.max_error)
+        if (error > settings.max_error)
             break;
         if (++pops % 1024 == 0) {
             const double done =
@@ -286,23 +274,19 @@ SimplifyResult simplify(const TriangleMesh& input, const Settings& settings, Pro
                 static_cast<double>(start_faces - std::min(target, start_faces) + 1);
             progress.check(std::min(1.0, done), "jade");
         }
-        if (!tracker.replan(e.u, apex[e.u])) {
+        if (!tracker.replan(u, apex[u])) {
             // The link changed around u since it was evaluated: evaluate it again.
-            push(e.u);
+            evaluate(u);
             continue;
         }
-        mesh.neighbours(e.u, ring);
+        mesh.neighbours(u, ring);
         tracker.commit();
         mesh.apply(tracker.plan());
-        global = std::max(global, e.error);
+        global = std::max(global, error);
         ++removals;
-        queued[e.u] = 0;
-        for (std::uint32_t w : ring) {
-            if (queued[w] && !settings.eager_updates)
-                stale[w] = 1;
-            else
-                push(w);
-        }
+        for (std::uint32_t w : ring)
+            if (queue.changed_near(w))
+                evaluate(w);
     }
 
     SimplifyResult result;

@@ -4,11 +4,13 @@
 // targets, determinism, non-manifold inputs, and the plugin adapter.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "jade.h"
+#include "vertex_queue.h"
 #include "meshdiff/errors.h"
 #include "meshdiff/registry.h"
 #include "meshdiff/shapes.h"
@@ -45,6 +47,44 @@ double vertex_distance(const TriangleMesh& in, const TriangleMesh& out)
         if (used[v])
             worst = std::max(worst, index.closest(in.positions[v]).distance);
     return worst;
+}
+
+// The queue jade and envelope share: least key first, ties by vertex index, one live entry
+// per vertex, and the two update rules.
+TEST(VertexQueue, LeastKeyFirstOneEntryPerVertexAndLazyOrEagerUpdates)
+{
+    bounded::VertexQueue q(5, true);
+    q.put(3, 2.0);
+    q.put(1, 2.0);  // ties with 3: the lower index first
+    q.put(4, 1.0);
+    q.put(4, 5.0);                                      // replaces 4's entry
+    q.put(2, std::numeric_limits<double>::infinity());  // no entry
+    q.put(0, 0.5);
+    q.drop(0);
+    std::uint32_t u = 9;
+    double key = 0;
+    bool stale = true;
+    ASSERT_TRUE(q.pop(u, key, stale));
+    EXPECT_EQ(u, 1u);
+    EXPECT_EQ(key, 2.0);
+    EXPECT_FALSE(stale);
+    // Lazy: a queued vertex is marked stale, one without an entry is to be evaluated now.
+    EXPECT_FALSE(q.changed_near(3));
+    EXPECT_TRUE(q.changed_near(2));
+    EXPECT_TRUE(q.changed_near(1));  // popped: no entry any more
+    ASSERT_TRUE(q.pop(u, key, stale));
+    EXPECT_EQ(u, 3u);
+    EXPECT_TRUE(stale);
+    ASSERT_TRUE(q.pop(u, key, stale));
+    EXPECT_EQ(u, 4u);
+    EXPECT_EQ(key, 5.0);
+    EXPECT_FALSE(q.pop(u, key, stale));
+
+    bounded::VertexQueue eager(2, false);
+    eager.put(0, 1.0);
+    EXPECT_TRUE(eager.changed_near(0));  // always evaluated at once
+    ASSERT_TRUE(eager.pop(u, key, stale));
+    EXPECT_FALSE(stale);
 }
 
 TEST(JadeTest, ClosedManifoldsKeepTopologyAndNoFaceFlips)

@@ -94,8 +94,11 @@ public:
     //! Clears and draws `meshes` into the bound framebuffer of size width × height.
     void draw(const std::vector<const GpuMesh*>& meshes, const Camera& camera,
               const DrawStyle& style, int width, int height) const;
-    //! The program VisibilityBuffer draws with: face, barycentrics and light per sample.
-    unsigned visibility_program() const { return visibility_program_; }
+    //! Clears the bound RGBA32UI framebuffer to 0 and draws `mesh` into it as VisibilityBuffer
+    //! reads it: per sample the face index + 1, two barycentric weights and the light (float
+    //! bits), with the light of draw()'s fragment shader.
+    void draw_visibility(const GpuMesh& mesh, const Camera& camera, const DrawStyle& style,
+                         int width, int height) const;
 
 private:
     unsigned program_ = 0;        //!< with the geometry shader: the wireframe styles
