@@ -239,6 +239,15 @@ Stats summarize_in_place(std::vector<double>& kept, const std::vector<double>& w
 
 }  // namespace
 
+double quantile(std::vector<double>& values, double q)
+{
+    const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
+    const std::size_t r = lower_rank(q, values.size());
+    double a = 0, b = 0;
+    select_ranks(values, *lo, *hi, {{r, &a}, {std::min(r + 1, values.size() - 1), &b}});
+    return interpolate(q, values.size(), a, b);
+}
+
 Stats summarize(const std::vector<double>& values, const std::vector<double>& weights,
                 double overflow_threshold, int bins)
 {

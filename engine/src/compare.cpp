@@ -290,7 +290,7 @@ CompareOutput compare_meshes(Registry& reg, std::shared_ptr<const TriangleMesh> 
     run_metrics(reg, cmp, plan, s, progress, report, false, !s.both_directions, &out, &known);
     if (s.both_directions) {
         // BASE's pairs are done with before BASE's index is built for the reverse: at no time
-        // are both held (at 50M triangles, 1.2 GB of pairs and areas and 1.9 GB of index).
+        // are both held (at 50M triangles, 1.2 GB of pairs and areas, and 1.5 GB of index).
         cmp.release_base_pairs();
         t0 = std::chrono::steady_clock::now();
         cmp.reversed().pairs(NormalCheck::Count, progress);

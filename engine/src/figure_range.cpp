@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "meshdiff/errors.h"
+#include "meshdiff/stats.h"
 
 namespace meshdiff::engine {
 
@@ -24,20 +25,6 @@ bool number(std::string_view text, double& out)
     throw ParamError("range '" + std::string(text) + "': " + why +
                      "; expected clip:P (the default clip:99), data, percentile:P or "
                      "fixed:LO,HI");
-}
-
-//! numpy's default percentile (linear between the closest ranks) of `v`, which it reorders.
-double percentile(std::vector<double>& v, double p)
-{
-    const double at = p / 100.0 * double(v.size() - 1);
-    const auto k = static_cast<std::size_t>(std::floor(at));
-    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
-    const double a = v[k];
-    if (k + 1 >= v.size()) {
-        return a;
-    }
-    const double b = *std::min_element(v.begin() + static_cast<std::ptrdiff_t>(k) + 1, v.end());
-    return a + (at - double(k)) * (b - a);
 }
 
 std::string ordinal(double p)
@@ -147,15 +134,15 @@ FigureRange pooled_range(const std::vector<const std::vector<double>*>& fields,
                 for (double& v : valid) {
                     v = std::fabs(v);
                 }
-                hi = percentile(valid, rule.p);
+                hi = quantile(valid, rule.p / 100);
                 lo = -hi;
             } else {
-                hi = percentile(valid, rule.p);
+                hi = quantile(valid, rule.p / 100);
             }
             break;
         case RangeRule::Kind::Percentile:
-            lo = percentile(valid, rule.p);
-            hi = percentile(valid, 100 - rule.p);
+            lo = quantile(valid, rule.p / 100);
+            hi = quantile(valid, (100 - rule.p) / 100);
             break;
         case RangeRule::Kind::Fixed:
             lo = rule.lo;

@@ -175,3 +175,24 @@ TEST(Stats, SummarizingInPlaceGivesTheSameStatsAsACopy)
         EXPECT_EQ(copy.histogram.counts, in_place.histogram.counts);
     }
 }
+
+TEST(Stats, QuantileBySelectionEqualsTheSortedOne)
+{
+    // Few values (nth_element), and many with a heavy tail (the binned selection, one level
+    // down where the bulk falls into one bin): every quantile as quantile_sorted gives it.
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> u(0, 1);
+    for (std::size_t n : {std::size_t{1}, std::size_t{2}, std::size_t{101}, std::size_t{50000}}) {
+        std::vector<double> v(n);
+        for (double& x : v) {
+            x = u(rng);
+            x = x < 0.001 ? 1e9 * x : x;  // a few huge values
+        }
+        std::vector<double> sorted = v;
+        std::sort(sorted.begin(), sorted.end());
+        for (double q : {0.0, 0.01, 0.5, 0.95, 0.99, 1.0}) {
+            std::vector<double> work = v;
+            EXPECT_EQ(quantile(work, q), quantile_sorted(sorted, q)) << n << " " << q;
+        }
+    }
+}

@@ -51,4 +51,9 @@ MESHDIFF_CORE_API Stats summarize(std::vector<double>&& values,
 //! (the "type 7" rule of R and numpy). \pre sorted is non-empty and ascending.
 MESHDIFF_CORE_API double quantile_sorted(const std::vector<double>& sorted, double q);
 
+//! \return the same q-quantile of unsorted finite values, found by selection (about two passes
+//! over them, as summarize() finds its median and percentiles) instead of a sort; `values` is
+//! reordered. \pre values is non-empty and finite, q in [0,1].
+MESHDIFF_CORE_API double quantile(std::vector<double>& values, double q);
+
 }  // namespace meshdiff

@@ -8,8 +8,6 @@
 #include <string_view>
 #include <vector>
 
-#include <optional>
-
 #include "meshdiff/component.h"
 #include "meshdiff/mapping.h"
 #include "meshdiff/registry.h"
