@@ -397,11 +397,8 @@ std::vector<fs::path> write_images(Registry& reg, const CompareOutput& r, const 
     // BASE is shown in up to nine colourings on one camera: drawn once into a visibility buffer,
     // each colouring is then a pass over the pixels instead of a draw (where the style allows).
     std::optional<VisibilityBuffer> base_visible;
-    // Up to 256 MB of samples (panels up to about 2000 x 2000): beyond, the plain draws, whose
-    // multisampled target needs a quarter of that.
-    constexpr std::size_t visibility_budget = std::size_t(256) << 20;
     if (VisibilityBuffer::can_shade(style, {}) &&
-        VisibilityBuffer::bytes_for(s.panel_width, s.panel_height) <= visibility_budget) {
+        VisibilityBuffer::affordable(s.panel_width, s.panel_height)) {
         timed([&] {
             return &base_visible.emplace(renderer, *r.base, base, camera, style, s.panel_width,
                                          s.panel_height);

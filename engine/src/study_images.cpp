@@ -2,6 +2,7 @@
 #include "meshdiff/engine/study_images.h"
 
 #include <algorithm>
+#include <optional>
 #include <cctype>
 #include <cstdint>
 #include <cstdio>
@@ -16,6 +17,7 @@
 #include "meshdiff/render/headless_context.h"
 #include "meshdiff/render/image.h"
 #include "meshdiff/render/renderer.h"
+#include "meshdiff/render/visibility_buffer.h"
 #include "meshdiff/stats.h"
 #include "meshdiff/engine/compare_images.h"
 #include "meshdiff/engine/figure_range.h"
@@ -152,6 +154,27 @@ std::vector<StudyFigure> write_study_images(Registry& reg, const StudySpec& spec
                 }
             }
         }
+        // Every method's field is drawn on the same reference: one copy of it on the GPU, drawn
+        // once into a visibility buffer and shaded per method (the methods' copies of the
+        // reference hold the same vertices).
+        render::GpuMesh reference(fields[0]);
+        render::DrawStyle smooth;
+        smooth.shading = render::Shading::Smooth;
+        std::optional<render::VisibilityBuffer> visible;
+        if (render::VisibilityBuffer::affordable(w, h)) {
+            visible.emplace(renderer, fields[0], reference, camera, smooth, w, h);
+        }
+        auto on_reference = [&](std::size_t i, const std::vector<Rgba>& colors) {
+            if (fields[i].n_vertices() != fields[0].n_vertices()) {  // not the same copy after all
+                const render::GpuMesh own(fields[i], colors);
+                return render::render_to_image(renderer, target, {&own}, camera, smooth);
+            }
+            if (visible && render::VisibilityBuffer::can_shade(smooth, colors)) {
+                return visible->shade(colors);
+            }
+            reference.set_colors(colors);
+            return render::render_to_image(renderer, target, {&reference}, camera, smooth);
+        };
         for (const auto& [name, metric_key] : names) {
             // One range for every method of the group: the pictures compare (USERS.md 5). The
             // rule: the field's own, its metric's, else the study's (default clip:99, so that
@@ -196,11 +219,8 @@ std::vector<StudyFigure> write_study_images(Registry& reg, const StudySpec& spec
                 field.values = *values[i];
                 const MappingInput input{fields[i], field};
                 last = Registry::invoke(mapping_info, [&] { return mapping.map(input, params); });
-                const render::GpuMesh gpu(fields[i], last.colors);
-                render::DrawStyle style;
-                style.shading = render::Shading::Smooth;
                 panels.push_back(
-                    labelled(font, render::render_to_image(renderer, target, {&gpu}, camera, style),
+                    labelled(font, on_reference(i, last.colors),
                              g.rows[i]->method + ", " + std::to_string(g.rows[i]->faces) + " faces",
                              label_px));
                 const std::string panel_path =

@@ -24,10 +24,12 @@ int to_unorm8(float v)
 
 }  // namespace
 
-std::size_t VisibilityBuffer::bytes_for(int width, int height)
+bool VisibilityBuffer::affordable(int width, int height)
 {
+    constexpr std::size_t budget = std::size_t(256) << 20;
     return 4 * static_cast<std::size_t>(std::max(width, 0)) *
-           static_cast<std::size_t>(std::max(height, 0)) * sizeof(Sample);
+               static_cast<std::size_t>(std::max(height, 0)) * sizeof(Sample) <=
+           budget;
 }
 
 bool VisibilityBuffer::can_shade(const DrawStyle& style, const std::vector<Rgba>& colors)

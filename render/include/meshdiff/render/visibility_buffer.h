@@ -35,9 +35,10 @@ public:
     VisibilityBuffer(const MeshRenderer& renderer, const TriangleMesh& mesh, const GpuMesh& gpu,
                      const Camera& camera, const DrawStyle& style, int width, int height);
 
-    //! The samples' bytes for a width × height picture (64 per pixel; as much again in the GL
-    //! target while it is read): callers keep large pictures to the plain draw.
-    static std::size_t bytes_for(int width, int height);
+    //! Whether a width × height buffer is worth its memory: its samples take 64 bytes per pixel
+    //! (as much again in the GL target while it is read), 4× a multisampled picture's, so up to
+    //! 256 MB of samples (about 2000 × 2000 pixels); larger pictures are drawn as they are.
+    static bool affordable(int width, int height);
 
     //! Whether shade() gives what MeshRenderer would draw: flat or smooth shading and every
     //! colour opaque (alpha ≥ 0.999, the fragment shader's own test).
