@@ -28,8 +28,9 @@ std::vector<NumberRow> numbers_model(const engine::Report& report)
             const std::optional<double> v = m.value(c.path);
             std::string text = engine::format_value(v, "%.6g");
             std::string percent;
-            if (v && c.unit == "length" && std::isfinite(diagonal) && diagonal > 0) {
-                percent = engine::format_value(100 * *v / diagonal, "%.3g") + "% of diag";
+            if (v && c.unit == "length") {
+                percent = engine::percent_of_diagonal(*v, diagonal);
+                percent += percent.empty() ? "" : " of diag";
             }
             rows.push_back({m.key, c.label, text, c.unit, c.better, percent});
         }

@@ -52,8 +52,8 @@ std::string value_text(double v, bool length, double diagonal)
     std::string out = v == std::rint(v) && std::fabs(v) < 1e15
                           ? std::to_string(static_cast<long long>(v))
                           : format_value(v, "%.6g");
-    if (length && diagonal > 0) {
-        out += " (" + format_value(100 * v / diagonal, "%.3g") + "%)";
+    if (const std::string percent = percent_of_diagonal(v, diagonal); length && !percent.empty()) {
+        out += " (" + percent + ")";
     }
     return out;
 }
@@ -150,6 +150,14 @@ std::string format_value(const std::optional<double>& v, const char* format)
     char buf[64];
     std::snprintf(buf, sizeof buf, format, *v);
     return buf;
+}
+
+std::string percent_of_diagonal(double length, double diagonal)
+{
+    if (!(diagonal > 0) || !std::isfinite(diagonal)) {
+        return "";
+    }
+    return format_value(100 * length / diagonal, "%.3g") + "%";
 }
 
 MeshSummary mesh_summary(Registry& reg, const TriangleMesh& mesh, const std::string& path,

@@ -40,4 +40,8 @@ std::string format_report(const Report& report);
 //! A number as the tables and summaries print it ("%.4g" by default); "–" for none.
 std::string format_value(const std::optional<double>& v, const char* format = "%.4g");
 
+//! A length as a percentage of BASE's bounding-box diagonal, as Metro and MeshLab give it:
+//! "1.63%"; empty when the diagonal is not a positive finite number.
+std::string percent_of_diagonal(double length, double diagonal);
+
 }  // namespace meshdiff::engine
