@@ -6,7 +6,10 @@
 #   bench/large/run.sh [BUILD_DIR] [CACHE_DIR] [SCALE]
 # The inputs are gen:bumpy spheres (frequency 1581: 49.99M triangles; 224: 1.0M; 158: 499k;
 # 22: 9.7k; 707: 10.0M), written once to binary PLY in CACHE_DIR (default build/large-inputs)
-# through the Python module. SCALE (default 1) divides the large sizes by SCALE² for a trial
+# through the Python module. Each compare pair is one surface (seed 1) at two resolutions, as a
+# scan and its coarse level: their distance shrinks with the coarse mesh's edges. (Two seeds
+# gave two surfaces 0.016 apart at every size, twice the 500k mesh's edge but a third of the 10k
+# one's, so a 50M query tested more faces than a 1M one: 2.8x the time per query.) SCALE (default 1) divides the large sizes by SCALE² for a trial
 # run. Whole processes, wall time and peak RSS by /usr/bin/time; warm (each command run once
 # untimed right before its timed run). Needs ~25 GB free disk at scale 1 and ~12 GB of memory.
 set -euo pipefail
@@ -18,13 +21,13 @@ exe="$build/bin/meshdiff"
 mkdir -p "$cache"
 export PYTHONPATH="$build/python${PYTHONPATH:+:$PYTHONPATH}"
 f_big=$((1581 / scale)); f_big_other=$((158 / scale)); f_10m=$((707 / scale))
-make() {  # make NAME FREQUENCY
+make() {  # make NAME FREQUENCY SEED
   local out="$cache/$1.ply"
   [ -s "$out" ] || /usr/bin/python3 -c "import meshdiff; meshdiff.save(meshdiff.load('gen:bumpy?frequency=$2&seed=$3'), '$out')"
   echo "$out"
 }
-big=$(make big $f_big 1); big_other=$(make big_other $f_big_other 2)
-one=$(make one 224 1); one_other=$(make one_other 22 2)
+big=$(make big $f_big 1); big_other=$(make big_other_s1 $f_big_other 1)
+one=$(make one 224 1); one_other=$(make one_other_s1 22 1)
 ten=$(make ten $f_10m 1)
 faces() { "$exe" info "$1" --json | /usr/bin/python3 -c "import json,sys; print(json.load(sys.stdin)['faces'])"; }
 run() {  # run LABEL INPUT_FACES CMD... -> "LABEL seconds peak_MB bytes_per_triangle"

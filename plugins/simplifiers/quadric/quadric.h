@@ -70,9 +70,10 @@ struct Settings
 //!      one fan, are locked (never moved or removed), so non-manifold input gives a result.
 //!   2. Schedule::Passes (default), after meshoptimizer's simplifier [Kapoulkine,
 //!      meshoptimizer 0.18, simplifier.cpp]: each pass evaluates every live edge once (in
-//!      parallel, over fixed blocks of faces), sorts the collapses by cost (stable radix sort
-//!      of the float-rounded cost, so ties keep face order) and tries them in that order, each
-//!      evaluated again exactly; an edge with an end that survived a collapse of this pass is
+//!      parallel, over fixed blocks of faces), sorts the collapses into bins of cost (the float
+//!      cost's exponent and top 4 mantissa bits, as meshoptimizer's sortEdgeCollapses: costs
+//!      within 1/16 share a bin, which keeps face order, so a pass sweeps memory) and tries
+//!      them in that order, each evaluated again exactly; an edge with an end that survived a collapse of this pass is
 //!      skipped (its cost is stale), and the pass ends when the target is met, or at the first
 //!      collapse costing more than 1.5x the cost of the goal-th cheapest one (goal = the
 //!      collapses still needed) once it has done a sixth of the goal. Passes repeat until the
