@@ -11,7 +11,8 @@
 # gave two surfaces 0.016 apart at every size, twice the 500k mesh's edge but a third of the 10k
 # one's, so a 50M query tested more faces than a 1M one: 2.8x the time per query.) SCALE (default 1) divides the large sizes by SCALE² for a trial
 # run. Whole processes, wall time and peak RSS by /usr/bin/time; warm (each command run once
-# untimed right before its timed run). Needs ~25 GB free disk at scale 1 and ~12 GB of memory.
+# untimed right before its timed runs; the fastest of three for commands under 30 s). Needs
+# ~25 GB free disk at scale 1 and ~12 GB of memory.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 build=$(realpath "${1:-$root/build}")
@@ -35,10 +36,18 @@ run() {  # run LABEL INPUT_FACES CMD... -> "LABEL seconds peak_MB bytes_per_tria
   # Warm, as bench/run.sh: the same command once untimed right before. The VM hands memory the
   # guest freed back to the host, and a process touching it again pays ~1-2 ms per MB in host
   # page faults (seconds for a 50M run; it made `info` of the 50M file take 2.9-6.4 s cold).
+  # A command under 30 s is timed three times and its fastest run kept (the VM's neighbours
+  # moved single runs by up to 40 % within minutes); a longer one once. So a ratio of a large
+  # run to a small one errs high, never low.
   "$@" >/dev/null 2>&1 || true
-  /usr/bin/time -f "%e %M" -o "$cache/time.txt" "$@" >/dev/null 2>&1 || true
-  local t; t=$(tail -1 "$cache/time.txt")
-  local s=${t% *} kb=${t#* }
+  local s="" kb="" runs=1 i=0
+  while [ $i -lt $runs ]; do
+    /usr/bin/time -f "%e %M" -o "$cache/time.txt" "$@" >/dev/null 2>&1 || true
+    local t; t=$(tail -1 "$cache/time.txt")
+    if [ -z "$s" ] || [ "$(echo "${t% *} < $s" | bc -l)" = 1 ]; then s=${t% *}; kb=${t#* }; fi
+    [ $i -eq 0 ] && [ "$(echo "$s < 30" | bc -l)" = 1 ] && runs=3
+    i=$((i + 1))
+  done
   printf '%-44s %8.2f s %8.0f MB %6.0f B/tri\n' "$label" "$s" "$((kb / 1024))" "$(echo "$kb * 1024 / $tri" | bc -l)"
   echo "$label $s $kb" >> "$cache/results.txt"
 }

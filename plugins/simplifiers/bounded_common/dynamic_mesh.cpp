@@ -131,7 +131,8 @@ void DynamicMesh::neighbours(std::uint32_t v, std::vector<std::uint32_t>& out) c
 }
 
 bool DynamicMesh::plan_collapse(std::uint32_t u, std::uint32_t v, double min_normal_cos,
-                                CollapsePlan& plan, const std::vector<std::uint32_t>* ring_u) const
+                                CollapsePlan& plan, const std::vector<std::uint32_t>* ring_u,
+                                std::vector<std::uint32_t>* ring_v) const
 {
     plan.u = u;
     plan.v = v;
@@ -159,17 +160,18 @@ bool DynamicMesh::plan_collapse(std::uint32_t u, std::uint32_t v, double min_nor
         ring_u = &scratch_u_;
     }
     const std::vector<std::uint32_t>& nu = *ring_u;
-    neighbours(v, scratch_v_);
+    std::vector<std::uint32_t>& nv = ring_v != nullptr ? *ring_v : scratch_v_;
+    neighbours(v, nv);
     std::uint32_t opposite[2] = {u, u};
     for (std::size_t i = 0; i < shared; ++i)
         for (std::uint32_t w : faces_[plan.removed[i]])
             if (w != u && w != v)
                 opposite[i] = w;
     std::size_t common = 0;
-    for (std::size_t i = 0, j = 0; i < nu.size() && j < scratch_v_.size();) {
-        if (nu[i] < scratch_v_[j]) {
+    for (std::size_t i = 0, j = 0; i < nu.size() && j < nv.size();) {
+        if (nu[i] < nv[j]) {
             ++i;
-        } else if (scratch_v_[j] < nu[i]) {
+        } else if (nv[j] < nu[i]) {
             ++j;
         } else {
             const std::uint32_t w = nu[i];

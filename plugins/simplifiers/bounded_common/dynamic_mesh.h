@@ -56,9 +56,12 @@ public:
     //! would be duplicated or nothing of u's star would remain, or a face would flip or lose its
     //! area: its new normal must keep a positive dot product with its old one, and the angle
     //! between them must not exceed the angle whose cosine is `min_normal_cos`.
-    //! `ring_u`, when given, is neighbours(u) (saves recomputing it for each v).
+    //! `ring_u`, when given, is neighbours(u) (saves recomputing it for each v). `ring_v`, when
+    //! given, is where neighbours(v) is made; else the mesh's own storage, so that calls at
+    //! once on several threads must each give their own.
     bool plan_collapse(std::uint32_t u, std::uint32_t v, double min_normal_cos, CollapsePlan& plan,
-                       const std::vector<std::uint32_t>* ring_u = nullptr) const;
+                       const std::vector<std::uint32_t>* ring_u = nullptr,
+                       std::vector<std::uint32_t>* ring_v = nullptr) const;
     //! Applies a plan returned by plan_collapse for the current state.
     void apply(const CollapsePlan& plan);
 

@@ -14,6 +14,7 @@
 #include "vertex_queue.h"
 #include "meshdiff/errors.h"
 #include "meshdiff/geometry.h"
+#include "meshdiff/parallel.h"
 #include "meshdiff/params.h"
 #include "meshdiff/projection_bound.h"
 #include "meshdiff/closest_point.h"
@@ -50,6 +51,34 @@ Vec3 mid(const Vec3& a, const Vec3& b)
     return (a + b) * 0.5;
 }
 
+//! The projection bound's working memory of this thread: one per thread, not per check, as
+//! the 35 KiB of each of a batch's checks pushed each other out of the cache (a batch of 64 on
+//! one thread took 1.5x the time of the same checks one after another).
+ProjectionScratch& thread_scratch()
+{
+    thread_local ProjectionScratch scratch;
+    return scratch;
+}
+
+//! What one check needs of its own, so that the collapses of a batch are checked at once.
+struct Work
+{
+    std::vector<Tri> local, candidates;
+    std::vector<std::uint32_t> affected;  //!< input faces whose bound (b) is made again
+    std::vector<Covers> new_covers;       //!< their new covers (affected order)
+    //! What the check read that another collapse of its batch may have written meanwhile:
+    //! the input faces whose covers it read, and the current faces outside u's star it read.
+    std::vector<std::uint32_t> inputs_read, faces_read;
+    std::vector<std::uint32_t> ring_v;  //!< plan_collapse's neighbours of v
+    std::size_t rejected_orientation = 0, rejected_to_input = 0, rejected_to_output = 0;
+    std::size_t rejected_by_bound = 0;
+    void clear_record()
+    {
+        inputs_read.clear();
+        faces_read.clear();
+    }
+};
+
 //! The two bounds of envelope.h, and which input faces rely on which current faces.
 class Bounds
 {
@@ -66,7 +95,8 @@ public:
           normals_(face_normals(input)),
           owned_(input.n_faces()),
           covers_(input.n_faces()),
-          mark_(input.n_faces(), 0)
+          face_stamp_(input.n_faces(), 0),
+          input_stamp_(input.n_faces(), 0)
     {
         for (std::size_t f = 0; f < input.n_faces(); ++f) {
             owned_[f] = {static_cast<std::uint32_t>(f)};
@@ -74,81 +104,103 @@ public:
         }
     }
 
-    //! Both bounds for a planned collapse; on success commit() makes them current.
-    bool check(const CollapsePlan& plan)
+    //! Both bounds for a planned collapse, into `w` (nothing shared is written, so checks of
+    //! collapses far apart run at once); on success commit(plan, w) makes them current.
+    bool check(const CollapsePlan& plan, Work& w) const
     {
         // No new face may face away from the input under it (a fold inside the envelope).
         double centroid = 0;
         if (!bounded::agree_with_input(in_, bvh_, normals_, plan.new_faces, centroid,
                                        [this](std::uint32_t v) { return seed(v); })) {
-            ++rejected_orientation;
+            ++w.rejected_orientation;
             return false;
         }
         // (a) every new triangle within ε of the input surface.
         for (const Face& t : plan.new_faces) {
             const std::array<std::uint32_t, 3> seeds = {seed(t[0]), seed(t[1]), seed(t[2])};
-            if (!to_input(in_.positions[t[0]], in_.positions[t[1]], in_.positions[t[2]], seeds,
-                          0)) {
-                ++rejected_to_input;
+            if (!to_input(in_.positions[t[0]], in_.positions[t[1]], in_.positions[t[2]], seeds, 0,
+                          thread_scratch())) {
+                ++w.rejected_to_input;
                 return false;
             }
         }
         // (b) every input face that relied on a changed or removed face, within ε of S'.
-        local_.clear();
+        w.local.clear();
         for (std::size_t i = 0; i < plan.modified.size(); ++i) {
             const Face& t = plan.new_faces[i];
-            local_.push_back(
+            w.local.push_back(
                 {in_.positions[t[0]], in_.positions[t[1]], in_.positions[t[2]], plan.modified[i]});
         }
         for (std::uint32_t f : mesh_.star(plan.v)) {
             if (std::find(plan.removed.begin(), plan.removed.end(), f) != plan.removed.end())
                 continue;
-            local_.push_back(current(f));
+            w.local.push_back(current(f));
         }
-        ++epoch_;
-        affected_.clear();
+        w.affected.clear();
         auto gather = [&](std::uint32_t f) {
             for (std::uint32_t g : owned_[f]) {
-                if (mark_[g] == epoch_ || !holds(covers_[g], f))
+                w.inputs_read.push_back(g);
+                if (!holds(covers_[g], f) ||
+                    std::find(w.affected.begin(), w.affected.end(), g) != w.affected.end())
                     continue;
-                mark_[g] = epoch_;
-                affected_.push_back(g);
+                w.affected.push_back(g);
             }
         };
         for (std::uint32_t f : plan.removed) gather(f);
         for (std::uint32_t f : plan.modified) gather(f);
-        new_covers_.resize(affected_.size());
-        for (std::size_t k = 0; k < affected_.size(); ++k) {
-            const Face& g = in_.faces[affected_[k]];
-            order_candidates(covers_[affected_[k]], plan);
+        w.new_covers.resize(w.affected.size());
+        for (std::size_t k = 0; k < w.affected.size(); ++k) {
+            const Face& g = in_.faces[w.affected[k]];
+            order_candidates(covers_[w.affected[k]], plan, w);
             Covers cov = {none, none, none, none};
-            if (!to_current(in_.positions[g[0]], in_.positions[g[1]], in_.positions[g[2]], 0,
-                            cov)) {
-                ++rejected_to_output;
+            if (!to_current(in_.positions[g[0]], in_.positions[g[1]], in_.positions[g[2]], 0, cov,
+                            w.candidates)) {
+                ++w.rejected_to_output;
                 return false;
             }
-            new_covers_[k] = cov;
+            w.new_covers[k] = cov;
         }
         return true;
     }
 
-    //! Registers the bounds found by the last successful check(plan); call before apply(plan).
-    void commit(const CollapsePlan& plan)
+    //! Registers the bounds found by check(plan, w); call before apply(plan). What it writes is
+    //! stamped with `batch`, for still_valid().
+    void commit(const CollapsePlan& plan, const Work& w, std::uint32_t batch)
     {
-        for (std::uint32_t f : plan.removed) std::vector<std::uint32_t>().swap(owned_[f]);
-        for (std::uint32_t f : plan.modified) owned_[f].clear();
-        for (std::size_t k = 0; k < affected_.size(); ++k) {
-            const std::uint32_t g = affected_[k];
-            covers_[g] = new_covers_[k];
-            for (std::uint32_t f : covers_[g])
-                if (f != none)
+        for (std::uint32_t f : plan.removed) {
+            std::vector<std::uint32_t>().swap(owned_[f]);
+            face_stamp_[f] = batch;
+        }
+        for (std::uint32_t f : plan.modified) {
+            owned_[f].clear();
+            face_stamp_[f] = batch;
+        }
+        for (std::size_t k = 0; k < w.affected.size(); ++k) {
+            const std::uint32_t g = w.affected[k];
+            covers_[g] = w.new_covers[k];
+            input_stamp_[g] = batch;
+            for (std::uint32_t f : covers_[g]) {
+                if (f != none) {
                     add_owned(f, g);
+                    face_stamp_[f] = batch;
+                }
+            }
         }
     }
 
-    std::size_t rejected_orientation = 0;  //!< a new face facing away from the input
-    std::size_t rejected_to_input = 0;     //!< bound (a) not proven
-    std::size_t rejected_to_output = 0;    //!< bound (b) not proven
+    //! Whether the check of `plan` into `w` saw what it would see now: nothing it read was
+    //! written by a commit of this batch. Collapses of a batch are far enough apart that their
+    //! stars are disjoint; what a check reads beyond its stars (the covers of the input faces
+    //! on u's star, and the current faces those covers name) is what it recorded.
+    bool still_valid(const CollapsePlan& plan, const Work& w, std::uint32_t batch) const
+    {
+        auto written = [&](std::uint32_t f) { return face_stamp_[f] == batch; };
+        return std::none_of(plan.removed.begin(), plan.removed.end(), written) &&
+               std::none_of(plan.modified.begin(), plan.modified.end(), written) &&
+               std::none_of(w.faces_read.begin(), w.faces_read.end(), written) &&
+               std::none_of(w.inputs_read.begin(), w.inputs_read.end(),
+                            [&](std::uint32_t g) { return input_stamp_[g] == batch; });
+    }
 
 private:
     std::uint32_t seed(std::uint32_t v) const { return adjacency_.faces_of(v)[0]; }
@@ -173,9 +225,10 @@ private:
 
     //! Bound (a) on the triangle (a, b, c) with faces of S near its corners as seeds.
     bool to_input(const Vec3& a, const Vec3& b, const Vec3& c,
-                  const std::array<std::uint32_t, 3>& seeds, int depth)
+                  const std::array<std::uint32_t, 3>& seeds, int depth,
+                  ProjectionScratch& scratch) const
     {
-        const double up = projection_bound(in_, sides_, a, b, c, seeds, eps_, eps_, scratch_);
+        const double up = projection_bound(in_, sides_, a, b, c, seeds, eps_, eps_, scratch);
         if (up <= eps_)
             return true;
         for (int i = 0; i < 3; ++i) {
@@ -200,38 +253,44 @@ private:
         const ClosestPoint qca = bvh_.closest(ca, eps_);
         if (qca.face == no_face)
             return false;
-        return to_input(a, ab, ca, {seeds[0], qab.face, qca.face}, depth + 1) &&
-               to_input(ab, b, bc, {qab.face, seeds[1], qbc.face}, depth + 1) &&
-               to_input(ca, bc, c, {qca.face, qbc.face, seeds[2]}, depth + 1) &&
-               to_input(ab, bc, ca, {qab.face, qbc.face, qca.face}, depth + 1);
+        return to_input(a, ab, ca, {seeds[0], qab.face, qca.face}, depth + 1, scratch) &&
+               to_input(ab, b, bc, {qab.face, seeds[1], qbc.face}, depth + 1, scratch) &&
+               to_input(ca, bc, c, {qca.face, qbc.face, seeds[2]}, depth + 1, scratch) &&
+               to_input(ab, bc, ca, {qab.face, qbc.face, qca.face}, depth + 1, scratch);
     }
 
-    //! candidates_: the faces an input face relied on first (they were good before), then the
-    //! new and unchanged faces around v.
-    void order_candidates(const Covers& old, const CollapsePlan& plan)
+    //! w.candidates: the faces an input face relied on first (they were good before), then
+    //! the new and unchanged faces around v.
+    void order_candidates(const Covers& old, const CollapsePlan& plan, Work& w) const
     {
-        candidates_.clear();
+        w.candidates.clear();
         for (std::uint32_t f : old) {
             if (f == none)
                 continue;
             if (std::find(plan.removed.begin(), plan.removed.end(), f) != plan.removed.end())
                 continue;
-            const auto it =
-                std::find_if(local_.begin(), local_.end(), [&](const Tri& t) { return t.id == f; });
-            candidates_.push_back(it != local_.end() ? *it : current(f));
+            const auto it = std::find_if(w.local.begin(), w.local.end(),
+                                         [&](const Tri& t) { return t.id == f; });
+            if (it != w.local.end()) {
+                w.candidates.push_back(*it);
+            } else {
+                w.faces_read.push_back(f);
+                w.candidates.push_back(current(f));
+            }
         }
-        for (const Tri& t : local_) {
-            const bool seen = std::any_of(candidates_.begin(), candidates_.end(),
+        for (const Tri& t : w.local) {
+            const bool seen = std::any_of(w.candidates.begin(), w.candidates.end(),
                                           [&](const Tri& c) { return c.id == t.id; });
             if (!seen)
-                candidates_.push_back(t);
+                w.candidates.push_back(t);
         }
     }
 
-    //! Bound (b) on the input triangle (a, b, c) against candidates_; adds the faces used.
-    bool to_current(const Vec3& a, const Vec3& b, const Vec3& c, int depth, Covers& cov)
+    //! Bound (b) on the input triangle (a, b, c) against `candidates`; adds the faces used.
+    bool to_current(const Vec3& a, const Vec3& b, const Vec3& c, int depth, Covers& cov,
+                    const std::vector<Tri>& candidates) const
     {
-        for (const Tri& t : candidates_) {
+        for (const Tri& t : candidates) {
             if (corner_bound_sq(a, b, c, t.a, t.b, t.c) > eps2_)
                 continue;
             if (holds(cov, t.id))
@@ -247,8 +306,10 @@ private:
         if (depth >= depth_)
             return false;
         const Vec3 ab = mid(a, b), bc = mid(b, c), ca = mid(c, a);
-        return to_current(a, ab, ca, depth + 1, cov) && to_current(ab, b, bc, depth + 1, cov) &&
-               to_current(ca, bc, c, depth + 1, cov) && to_current(ab, bc, ca, depth + 1, cov);
+        return to_current(a, ab, ca, depth + 1, cov, candidates) &&
+               to_current(ab, b, bc, depth + 1, cov, candidates) &&
+               to_current(ca, bc, c, depth + 1, cov, candidates) &&
+               to_current(ab, bc, ca, depth + 1, cov, candidates);
     }
 
     //! Stale entries (faces g no longer relies on f) are dropped whenever a list doubles.
@@ -272,14 +333,11 @@ private:
     FaceSides sides_;
     TriangleBvh bvh_;
     std::vector<Vec3> normals_;
-    ProjectionScratch scratch_;
     std::vector<std::vector<std::uint32_t>> owned_;  // per current face: input faces on it
     std::vector<Covers> covers_;                     // per input face
-    std::vector<std::uint32_t> mark_;
-    std::uint32_t epoch_ = 0;
-    std::vector<Tri> local_, candidates_;
-    std::vector<std::uint32_t> affected_;
-    std::vector<Covers> new_covers_;
+    //! The batch whose commit last wrote a current face (its corners, owned list or removal),
+    //! and the covers of an input face.
+    std::vector<std::uint32_t> face_stamp_, input_stamp_;
 };
 
 }  // namespace
@@ -311,77 +369,178 @@ SimplifyResult simplify(const TriangleMesh& input, const Settings& settings, Pro
         return std::max(0.0, q.expanded(input.positions[v]));
     };
 
-    std::vector<std::uint32_t> ring;
     // Lazy updates, as in jade (bounded::VertexQueue); the bound is checked on every collapse
     // made, whatever the order.
     bounded::VertexQueue queue(input.n_vertices(), true);
-    auto evaluate = [&](std::uint32_t u) {
-        if (!mesh.removable(u)) {
+    // The key of u: its cheapest collapse (a neighbour met twice gives the same cost twice,
+    // which leaves the least alone); NaN when u is not removable. Reads only.
+    auto least_cost = [&](std::uint32_t u) {
+        if (!mesh.removable(u))
+            return std::numeric_limits<double>::quiet_NaN();
+        double best = std::numeric_limits<double>::infinity();
+        for (std::uint32_t g : mesh.star(u))
+            for (std::uint32_t v : mesh.face(g))
+                if (v != u && mesh.removable(v))
+                    best = std::min(best, cost(u, v));
+        return best;
+    };
+    auto requeue = [&](std::uint32_t u, double key) {
+        if (std::isnan(key))
             queue.drop(u);
+        else
+            queue.put(u, key);
+    };
+    auto evaluate = [&](std::uint32_t u) { requeue(u, least_cost(u)); };
+    {
+        std::vector<double> keys(input.n_vertices());
+        parallel_for(input.n_vertices(), settings.threads, [&](std::size_t b0, std::size_t b1) {
+            for (std::size_t u = b0; u < b1; ++u)
+                keys[u] = least_cost(static_cast<std::uint32_t>(u));
+        });
+        for (std::uint32_t u = 0; u < input.n_vertices(); ++u) requeue(u, keys[u]);
+    }
+
+    // Batches: the next vertices of the queue whose closed 1-rings are disjoint, so three edges
+    // apart or more (a vertex whose ring meets one already taken waits for the next batch), are
+    // planned and checked at once, then committed one by one in queue order. A plan reads the
+    // stars, states and quadrics of u's ring and the faces in those stars; a commit writes the
+    // stars of u's ring, the faces at u, u's state and v's quadric: so no commit of a batch
+    // writes what another's plan read. Why: the checks are almost all of the time and read
+    // only what lies around their collapse. A collapse writes only its own star and, through
+    // the covers, faces and input faces it records; a check that read any of those (recorded
+    // in its Work) is made again at its turn, so each commit is exactly the sequential one of
+    // its turn, and the batches, not the threads, fix the result.
+    constexpr std::size_t batch_size = 64;
+    struct Item
+    {
+        std::uint32_t u = 0;
+        std::uint32_t v = 0;  // the other end of the planned collapse
+        bool found = false;
+        CollapsePlan plan;
+        Work work;
+        std::vector<std::uint32_t> ring;
+        std::vector<std::pair<double, std::uint32_t>> options;
+    };
+    std::vector<Item> items(batch_size);
+    std::vector<std::uint32_t> zone(input.n_vertices(), 0);
+    std::uint32_t batch = 0;
+    // Calls f(x) for u and its neighbours (repeats included).
+    auto closed_ring = [&](std::uint32_t u, const auto& f) {
+        for (std::uint32_t g : mesh.star(u))
+            for (std::uint32_t x : mesh.face(g)) f(x);
+    };
+    // Plans u's cheapest collapse that passes the checks (against the state of now).
+    auto plan_item = [&](Item& it) {
+        it.found = false;
+        it.work.clear_record();
+        mesh.neighbours(it.u, it.ring);
+        it.options.clear();
+        for (std::uint32_t v : it.ring)
+            if (mesh.removable(v))
+                it.options.emplace_back(cost(it.u, v), v);
+        std::sort(it.options.begin(), it.options.end());
+        for (const auto& [c, v] : it.options) {
+            if (!mesh.plan_collapse(it.u, v, min_cos, it.plan, &it.ring, &it.work.ring_v))
+                continue;
+            if (!bounds.check(it.plan, it.work)) {
+                ++it.work.rejected_by_bound;
+                continue;
+            }
+            it.v = v;
+            it.found = true;
             return;
         }
-        mesh.neighbours(u, ring);
-        double best = std::numeric_limits<double>::infinity();
-        for (std::uint32_t v : ring)
-            if (mesh.removable(v))
-                best = std::min(best, cost(u, v));
-        queue.put(u, best);
     };
-    for (std::uint32_t u = 0; u < input.n_vertices(); ++u) evaluate(u);
 
     const std::size_t start_faces = mesh.face_count();
     const std::size_t target = settings.target_faces;
     std::size_t collapses = 0, rejected_by_bound = 0, rejected_by_topology = 0, pops = 0;
-    CollapsePlan plan;
-    std::vector<std::pair<double, std::uint32_t>> options;
+    std::size_t rejected_orientation = 0, rejected_to_input = 0, rejected_to_output = 0;
+    std::size_t rechecked = 0, batches = 0;
+    std::vector<std::pair<std::uint32_t, double>> deferred;
+    std::vector<std::pair<std::uint32_t, double>> stale_keys(4 * batch_size);
     std::uint32_t u = 0;
     double key = 0;
     bool stale = false;
-    while (mesh.face_count() > target && queue.pop(u, key, stale)) {
-        if (!mesh.removable(u))
-            continue;
-        if (stale) {
-            evaluate(u);
-            continue;
-        }
-        if (++pops % 1024 == 0) {
-            const double done =
-                static_cast<double>(start_faces - mesh.face_count()) /
-                static_cast<double>(start_faces - std::min(target, start_faces) + 1);
-            progress.check(std::min(1.0, done), "envelope");
-        }
-        mesh.neighbours(u, ring);
-        options.clear();
-        for (std::uint32_t v : ring)
-            if (mesh.removable(v))
-                options.emplace_back(cost(u, v), v);
-        std::sort(options.begin(), options.end());
-        bool done = false;
-        for (const auto& [c, v] : options) {
-            if (!mesh.plan_collapse(u, v, min_cos, plan, &ring))
+    while (mesh.face_count() > target) {
+        ++batch;
+        std::size_t n = 0, n_stale = 0;
+        deferred.clear();
+        while (n < batch_size && deferred.size() < batch_size && queue.pop(u, key, stale)) {
+            if (!mesh.removable(u))
                 continue;
-            if (!bounds.check(plan)) {
-                ++rejected_by_bound;
+            if (stale) {
+                // evaluated with the batch's plans, and put back before its commits (which
+                // mark it stale again where they change its neighbourhood)
+                if (n_stale < stale_keys.size()) {
+                    stale_keys[n_stale++].first = u;
+                } else {
+                    evaluate(u);
+                }
                 continue;
             }
-            bounds.commit(plan);
-            mesh.apply(plan);
-            quadric[v] += quadric[u];
-            ++collapses;
-            done = true;
-            break;
+            if (++pops % 1024 == 0) {
+                const double done =
+                    static_cast<double>(start_faces - mesh.face_count()) /
+                    static_cast<double>(start_faces - std::min(target, start_faces) + 1);
+                progress.check(std::min(1.0, done), "envelope");
+            }
+            bool taken = false;
+            closed_ring(u, [&](std::uint32_t x) { taken = taken || zone[x] == batch; });
+            if (taken) {
+                deferred.emplace_back(u, key);
+                continue;
+            }
+            closed_ring(u, [&](std::uint32_t x) { zone[x] = batch; });
+            items[n++].u = u;
         }
-        if (!done)
-            continue;  // stuck (no entry) until a collapse next to it evaluates it again
-        if (queue.changed_near(plan.v))
-            evaluate(plan.v);
-        mesh.neighbours(plan.v, ring);
-        const std::vector<std::uint32_t> around = ring;
-        for (std::uint32_t w : around)
-            if (queue.changed_near(w))
-                evaluate(w);
+        for (const auto& [w, k] : deferred) queue.put(w, k);
+        if (n == 0 && n_stale == 0)
+            break;
+        ++batches;
+        parallel_for(
+            n + n_stale, settings.threads,
+            [&](std::size_t b0, std::size_t b1) {
+                for (std::size_t i = b0; i < b1; ++i) {
+                    if (i < n)
+                        plan_item(items[i]);
+                    else
+                        stale_keys[i - n].second = least_cost(stale_keys[i - n].first);
+                }
+            },
+            1);
+        for (std::size_t k = 0; k < n_stale; ++k)
+            requeue(stale_keys[k].first, stale_keys[k].second);
+        for (std::size_t i = 0; i < n && mesh.face_count() > target; ++i) {
+            Item& it = items[i];
+            if (!bounds.still_valid(it.plan, it.work, batch)) {
+                ++rechecked;
+                it.work.rejected_orientation = it.work.rejected_to_input = 0;
+                it.work.rejected_to_output = it.work.rejected_by_bound = 0;
+                plan_item(it);
+            }
+            rejected_by_bound += it.work.rejected_by_bound;
+            rejected_orientation += it.work.rejected_orientation;
+            rejected_to_input += it.work.rejected_to_input;
+            rejected_to_output += it.work.rejected_to_output;
+            it.work.rejected_orientation = it.work.rejected_to_input = 0;
+            it.work.rejected_to_output = it.work.rejected_by_bound = 0;
+            if (!it.found)
+                continue;  // stuck (no entry) until a collapse next to it evaluates it again
+            bounds.commit(it.plan, it.work, batch);
+            mesh.apply(it.plan);
+            quadric[it.v] += quadric[it.u];
+            ++collapses;
+            if (queue.changed_near(it.plan.v))
+                evaluate(it.plan.v);
+            mesh.neighbours(it.plan.v, it.ring);
+            for (std::uint32_t w : it.ring)
+                if (queue.changed_near(w))
+                    evaluate(w);
+        }
     }
 
+    progress.check(1.0, "envelope");
     SimplifyResult result;
     result.mesh = mesh.extract(result.vertex_origin);
     result.reported_error = settings.epsilon;
@@ -394,9 +553,11 @@ SimplifyResult simplify(const TriangleMesh& input, const Settings& settings, Pro
     result.scalars = {{"guaranteed_bound", settings.epsilon},
                       {"collapses", static_cast<double>(collapses)},
                       {"rejected_by_bound", static_cast<double>(rejected_by_bound)},
-                      {"rejected_orientation", static_cast<double>(bounds.rejected_orientation)},
-                      {"rejected_to_input", static_cast<double>(bounds.rejected_to_input)},
-                      {"rejected_to_output", static_cast<double>(bounds.rejected_to_output)},
+                      {"rejected_orientation", static_cast<double>(rejected_orientation)},
+                      {"rejected_to_input", static_cast<double>(rejected_to_input)},
+                      {"rejected_to_output", static_cast<double>(rejected_to_output)},
+                      {"batches", static_cast<double>(batches)},
+                      {"rechecked", static_cast<double>(rechecked)},
                       {"rejected_by_topology", static_cast<double>(rejected_by_topology)},
                       {"heap_pops", static_cast<double>(pops)},
                       {"locked_vertices", static_cast<double>(mesh.locked_vertices())}};

@@ -19,6 +19,7 @@ struct Settings
     std::size_t target_faces = 0;  //!< stop at or below this many faces (0: as far as ε allows)
     int max_subdivision = 4;       //!< subdivision levels of a triangle the bounds may use
     double max_normal_change_deg = 60;  //!< largest turn of a face's normal in one collapse
+    int threads = 0;  //!< threads of the batches' checks (0 = all cores); no effect on the result
 };
 
 //! \brief Simplifies `input` by half-edge collapses u -> v (output vertices are input vertices,
@@ -46,7 +47,11 @@ struct Settings
 //! keep genus, closedness and orientation); locked (non-manifold) vertices never move. No
 //! new face may turn by more than max_normal_change_deg, nor face away from the input face
 //! closest to its centroid (a fold that stays inside the envelope is still refused).
-//! Deterministic: one sequential pass with ties broken by vertex index.
+//! Order: batches of up to 64 queued vertices, cheapest first (ties by vertex index), whose
+//! 2-rings are disjoint are planned and checked at once, then committed in queue order; a check
+//! that read something an earlier commit of its batch wrote is made again at its turn. So every
+//! collapse is proven against the mesh it is applied to, and the result is the same at any
+//! thread count.
 //! \return the mesh, reported_error = ε (the guaranteed bound), vertex_origin, warnings when the
 //! face target is not reached, scalars guaranteed_bound, collapses, rejected_by_bound,
 //! locked_vertices.

@@ -91,7 +91,7 @@ void register_components(Registrar& r)
              "within ε of the new triangles (convexity and projection bounds, not estimates). "
              "Output vertices are input vertices. The reported error is the guaranteed bound "
              "on both one-sided Hausdorff distances.",
-         .version = "1.1",
+         .version = "1.2",
          .params = params(),
          .bytes_per_face = 316},
         [] { return std::unique_ptr<Simplifier>(new EnvelopeSimplifier); });

@@ -232,7 +232,7 @@ private:
     //! distances of the paper's meshes at 10 % stay within a few % of the full order's.
     static void sort_candidates(Big<Candidate>& c, Big<Candidate>& scratch)
     {
-        constexpr int shift = 23 - 4;  // drop all but 4 of the 23 mantissa bits
+        constexpr int shift = 23 - 4;                     // drop all but 4 of the 23 mantissa bits
         constexpr std::uint32_t none = (0xFFu << 4) + 1;  // above +inf's bin (0xFF0)
         std::vector<std::uint32_t> start(none + 2, 0);
         auto bin = [](const Candidate& x) {

@@ -190,6 +190,32 @@ TEST(EnvelopeTest, SameInputSameOutputAndTheInputIsUntouched)
         ASSERT_EQ(a.mesh.positions[v], in.positions[a.vertex_origin[v]]);
 }
 
+TEST(EnvelopeTest, BatchesGiveTheSameResultAtAnyThreadCountAndRecheckWhatTheyShare)
+{
+    // The batch's checks run at once; those that read what an earlier commit of the batch
+    // wrote are made again. The result must not depend on the threads, and the bound must hold
+    // with the re-checks in play (a collapse proven on a stale state would break it).
+    // (A tight bound re-makes many covers, some of them shared by two checks of a batch.)
+    MESHDIFF_REQUIRE_DATA("fandisk.off");
+    const TriangleMesh in = load_data_mesh("fandisk.off");
+    envelope::Settings s;
+    s.epsilon = 0.005 * bounding_box(in).diagonal();
+    s.threads = 1;
+    const SimplifyResult one = envelope::simplify(in, s);
+    s.threads = 2;
+    const SimplifyResult two = envelope::simplify(in, s);
+    test::expect_same_result(one, two);
+    auto scalar = [&](const char* name) {
+        const auto it = std::find_if(two.scalars.begin(), two.scalars.end(),
+                                     [&](const auto& kv) { return kv.first == name; });
+        return it == two.scalars.end() ? -1.0 : it->second;
+    };
+    EXPECT_GT(scalar("rechecked"), 0.0);
+    EXPECT_GT(scalar("batches"), 0.0);
+    EXPECT_LT(scalar("batches"), scalar("collapses"));
+    expect_within_bound(in, two, s.epsilon);
+}
+
 TEST(EnvelopeTest, NonManifoldInputsGiveABoundedResult)
 {
     for (const char* name : {"Spider_binary.stl", "bun_zipper_res4.ply"}) {
