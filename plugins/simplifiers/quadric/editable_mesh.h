@@ -117,9 +117,37 @@ double triangle_quality(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Ve
     return s > 0 ? 2 * std::numbers::sqrt3 * norm(n) / s : 0;
 }
 
+//! \brief One flag of every vertex, a bit of its state word, read and written as a char array
+//! would be (flag[v], flag[v] = x).
+class VertexFlag
+{
+public:
+    VertexFlag(std::vector<std::uint32_t>& words, std::uint32_t bit) : words_(&words), bit_(bit) {}
+    struct Ref
+    {
+        std::uint32_t& word;
+        std::uint32_t bit;
+        operator bool() const { return (word & bit) != 0; }
+        Ref& operator=(bool x)
+        {
+            word = x ? (word | bit) : (word & ~bit);
+            return *this;
+        }
+        Ref& operator=(const Ref& o) { return *this = static_cast<bool>(o); }
+    };
+    Ref operator[](std::size_t v) { return {(*words_)[v], bit_}; }
+    bool operator[](std::size_t v) const { return ((*words_)[v] & bit_) != 0; }
+
+private:
+    std::vector<std::uint32_t>* words_;
+    std::uint32_t bit_;
+};
+
 class EditableMesh
 {
 public:
+    EditableMesh(const EditableMesh&) = delete;
+    EditableMesh& operator=(const EditableMesh&) = delete;
     EditableMesh(const TriangleMesh& input, const Settings& settings)
         : settings_(settings),
           memoryless_(settings.placement == Placement::Memoryless),
@@ -152,12 +180,8 @@ public:
             }
         }
         const std::size_t nv = n_vertices_;
-        alive_.assign(nv, 0);
+        state_.assign(nv, 0);
         for (std::size_t v = 0; v < nv; ++v) alive_[v] = hot_[v].head != nil;
-        locked_.assign(nv, 0);
-        boundary_.assign(nv, 0);
-        twoway_.assign(nv, 0);
-        stalled_.assign(nv, 0);
         count_.assign(nv, 0);
         local_.assign(nv, 0);
         if (memoryless_)
@@ -233,11 +257,7 @@ protected:
             hot_[nn].pos = hot_[v].pos;
             hot_[nn].head = nil;
             hot_[nn].mark = 0;
-            alive_[nn] = 1;
-            locked_[nn] = locked_[v];
-            boundary_[nn] = boundary_[v];
-            twoway_[nn] = twoway_[v];
-            stalled_[nn] = stalled_[v];
+            state_[nn] = state_[v] & ~pass_mask;  // alive, with its flags; no pass yet
             origin_[nn] = origin_[v];
             if (memoryless_)
                 boundary_quadric_[nn] = boundary_quadric_[v];
@@ -252,7 +272,7 @@ protected:
             frec_[nf++] = r;
         }
         n_vertices_ = nn;
-        for (auto* a : {&alive_, &locked_, &boundary_, &twoway_, &stalled_}) a->resize(nn);
+        state_.resize(nn);
         vert_.resize(nn);
         hot_.resize(nn);
         origin_.resize(nn);
@@ -654,11 +674,19 @@ protected:
     };
     Big<Hot> hot_;
     Big<FaceRec> frec_;
-    std::vector<char> alive_, locked_, boundary_, stalled_;
+    //! Per vertex, one word: the flags below in its top byte and, in the low 24 bits, the pass
+    //! in which it last survived a collapse (the passes schedule; 0: none since the last
+    //! compaction). Why one word: a collapse's checks read several flags of each endpoint and
+    //! neighbour, and at 50M faces each separate array cost a cache miss of its own.
+    std::vector<std::uint32_t> state_;
+    static constexpr std::uint32_t pass_mask = (1u << 24) - 1;
+    static constexpr std::uint32_t alive_bit = 1u << 24;
+    VertexFlag alive_{state_, alive_bit}, locked_{state_, 1u << 25}, boundary_{state_, 1u << 26},
+        stalled_{state_, 1u << 27};
     //! Edges between two two-way vertices are collected from their first face (not by index
     //! order): set on boundary and non-manifold vertices, and on both ends of an edge whose
     //! faces disagree in orientation (kept through collapses).
-    std::vector<char> twoway_;
+    VertexFlag twoway_{state_, 1u << 28};
     std::vector<std::uint32_t> count_, local_;
     std::uint32_t token_ = 0;
     std::vector<Quadric> boundary_quadric_;

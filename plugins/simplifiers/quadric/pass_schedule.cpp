@@ -23,16 +23,19 @@ public:
         const std::size_t start = live_faces_;
         const double span = start > face_target ? static_cast<double>(start - face_target) : 1.0;
         Big<Candidate> cand, scratch;
-        // the pass in which a vertex last survived a collapse: its edges' costs are stale then
-        std::vector<std::uint32_t> touched(n_vertices_, 0);
+        // the pass in which a vertex last survived a collapse (state_'s low bits): its edges'
+        // costs are stale then
         std::uint32_t pass = 0;
         std::size_t iteration = 0;
         while (live_faces_ > face_target) {
             progress.check(std::min(1.0, static_cast<double>(start - live_faces_) / span),
                            "simplify");
             if (4 * live_faces_ < 3 * frec_.size()) {
-                compact();
-                touched.assign(n_vertices_, 0);
+                compact();  // clears the passes
+                pass = 0;
+            }
+            if (pass == pass_mask) {
+                for (std::uint32_t& w : state_) w &= ~pass_mask;
                 pass = 0;
             }
             collect_candidates(cand);
@@ -60,7 +63,10 @@ public:
                 const Face& g = frec_[c.he / 3].v;
                 const std::uint32_t x = g[c.he % 3];
                 const std::uint32_t y = g[(c.he % 3 + 1) % 3];
-                if (touched[x] == pass || touched[y] == pass || !alive_[x] || !alive_[y])
+                // one word per end: the pass and the alive flag
+                const std::uint32_t sx = state_[x], sy = state_[y];
+                if ((sx & pass_mask) == pass || (sy & pass_mask) == pass || !(sx & alive_bit) ||
+                    !(sy & alive_bit))
                     continue;
                 const Edge ce{std::min(x, y), std::max(x, y)};
                 if ((++iteration & 4095u) == 0) {
@@ -76,7 +82,7 @@ public:
                 }
                 const std::uint32_t removed = survivor == ce.a ? ce.b : ce.a;
                 merge(survivor, removed, e.pos, false);
-                touched[survivor] = pass;
+                state_[survivor] = (state_[survivor] & ~pass_mask) | pass;
                 max_error_ = std::max(max_error_, e.error);
                 ++collapses_;
                 ++done;
@@ -109,6 +115,8 @@ private:
             const std::uint32_t y = g[(he % 3 + 1) % 3];
             prefetch_line(&hot_[x]);
             prefetch_line(&hot_[y]);
+            prefetch_line(&state_[x]);
+            prefetch_line(&state_[y]);
             prefetch_line(&vert_[x]);
             prefetch_line(&vert_[y]);
             prefetch_line(reinterpret_cast<const char*>(&vert_[x]) + 64);
