@@ -405,11 +405,11 @@ SimplifyResult simplify(const TriangleMesh& input, const Settings& settings, Pro
     // planned and checked at once, then committed one by one in queue order. A plan reads the
     // stars, states and quadrics of u's ring and the faces in those stars; a commit writes the
     // stars of u's ring, the faces at u, u's state and v's quadric: so no commit of a batch
-    // writes what another's plan read. Why: the checks are almost all of the time and read
-    // only what lies around their collapse. A collapse writes only its own star and, through
-    // the covers, faces and input faces it records; a check that read any of those (recorded
-    // in its Work) is made again at its turn, so each commit is exactly the sequential one of
-    // its turn, and the batches, not the threads, fix the result.
+    // writes what another's plan read. Through the covers a commit also writes owned lists and
+    // covers beyond its star (stamped by Bounds::commit); a check that read any of those
+    // (recorded in its Work) is made again at its turn. So each commit is the sequential one of
+    // its turn, and the batches, not the threads, fix the result. Why: the checks are almost
+    // all of the time, and each reads only what lies around its collapse.
     constexpr std::size_t batch_size = 64;
     struct Item
     {
@@ -432,6 +432,8 @@ SimplifyResult simplify(const TriangleMesh& input, const Settings& settings, Pro
     // Plans u's cheapest collapse that passes the checks (against the state of now).
     auto plan_item = [&](Item& it) {
         it.found = false;
+        it.plan.removed.clear();
+        it.plan.modified.clear();
         it.work.clear_record();
         mesh.neighbours(it.u, it.ring);
         it.options.clear();
