@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <memory>
+#include <mutex>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -51,14 +53,32 @@ Vec3 mid(const Vec3& a, const Vec3& b)
     return (a + b) * 0.5;
 }
 
-//! The projection bound's working memory of this thread: one per thread, not per check, as
-//! the 35 KiB of each of a batch's checks pushed each other out of the cache (a batch of 64 on
-//! one thread took 1.5x the time of the same checks one after another).
-ProjectionScratch& thread_scratch()
+//! The projection bound's working memory (35 KiB each), lent to the threads of a batch: one
+//! per running thread, not one per check, as a batch's 64 scratches pushed each other out of
+//! the cache (a batch on one thread took 1.5x the time of the same checks one after another).
+//! Not thread_local: LeakSanitizer's exit check crashed on the dynamic TLS of a plugin.
+class ScratchPool
 {
-    thread_local ProjectionScratch scratch;
-    return scratch;
-}
+public:
+    std::unique_ptr<ProjectionScratch> take()
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (free_.empty())
+            return std::make_unique<ProjectionScratch>();
+        std::unique_ptr<ProjectionScratch> s = std::move(free_.back());
+        free_.pop_back();
+        return s;
+    }
+    void give_back(std::unique_ptr<ProjectionScratch> s)
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        free_.push_back(std::move(s));
+    }
+
+private:
+    std::mutex mutex_;
+    std::vector<std::unique_ptr<ProjectionScratch>> free_;
+};
 
 //! What one check needs of its own, so that the collapses of a batch are checked at once.
 struct Work
@@ -106,7 +126,7 @@ public:
 
     //! Both bounds for a planned collapse, into `w` (nothing shared is written, so checks of
     //! collapses far apart run at once); on success commit(plan, w) makes them current.
-    bool check(const CollapsePlan& plan, Work& w) const
+    bool check(const CollapsePlan& plan, Work& w, ProjectionScratch& scratch) const
     {
         // No new face may face away from the input under it (a fold inside the envelope).
         double centroid = 0;
@@ -119,7 +139,7 @@ public:
         for (const Face& t : plan.new_faces) {
             const std::array<std::uint32_t, 3> seeds = {seed(t[0]), seed(t[1]), seed(t[2])};
             if (!to_input(in_.positions[t[0]], in_.positions[t[1]], in_.positions[t[2]], seeds, 0,
-                          thread_scratch())) {
+                          scratch)) {
                 ++w.rejected_to_input;
                 return false;
             }
@@ -422,6 +442,8 @@ SimplifyResult simplify(const TriangleMesh& input, const Settings& settings, Pro
         std::vector<std::pair<double, std::uint32_t>> options;
     };
     std::vector<Item> items(batch_size);
+    ScratchPool scratches;
+    ProjectionScratch own_scratch;  // the commits' re-checks
     std::vector<std::uint32_t> zone(input.n_vertices(), 0);
     std::uint32_t batch = 0;
     // Calls f(x) for u and its neighbours (repeats included).
@@ -430,7 +452,7 @@ SimplifyResult simplify(const TriangleMesh& input, const Settings& settings, Pro
             for (std::uint32_t x : mesh.face(g)) f(x);
     };
     // Plans u's cheapest collapse that passes the checks (against the state of now).
-    auto plan_item = [&](Item& it) {
+    auto plan_item = [&](Item& it, ProjectionScratch& scratch) {
         it.found = false;
         it.plan.removed.clear();
         it.plan.modified.clear();
@@ -444,7 +466,7 @@ SimplifyResult simplify(const TriangleMesh& input, const Settings& settings, Pro
         for (const auto& [c, v] : it.options) {
             if (!mesh.plan_collapse(it.u, v, min_cos, it.plan, &it.ring, &it.work.ring_v))
                 continue;
-            if (!bounds.check(it.plan, it.work)) {
+            if (!bounds.check(it.plan, it.work, scratch)) {
                 ++it.work.rejected_by_bound;
                 continue;
             }
@@ -503,12 +525,14 @@ SimplifyResult simplify(const TriangleMesh& input, const Settings& settings, Pro
         parallel_for(
             n + n_stale, settings.threads,
             [&](std::size_t b0, std::size_t b1) {
+                std::unique_ptr<ProjectionScratch> scratch = scratches.take();
                 for (std::size_t i = b0; i < b1; ++i) {
                     if (i < n)
-                        plan_item(items[i]);
+                        plan_item(items[i], *scratch);
                     else
                         stale_keys[i - n].second = least_cost(stale_keys[i - n].first);
                 }
+                scratches.give_back(std::move(scratch));
             },
             1);
         for (std::size_t k = 0; k < n_stale; ++k)
@@ -519,7 +543,7 @@ SimplifyResult simplify(const TriangleMesh& input, const Settings& settings, Pro
                 ++rechecked;
                 it.work.rejected_orientation = it.work.rejected_to_input = 0;
                 it.work.rejected_to_output = it.work.rejected_by_bound = 0;
-                plan_item(it);
+                plan_item(it, own_scratch);
             }
             rejected_by_bound += it.work.rejected_by_bound;
             rejected_orientation += it.work.rejected_orientation;
