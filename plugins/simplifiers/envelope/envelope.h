@@ -53,8 +53,9 @@ struct Settings
 //! collapse is proven against the mesh it is applied to, and the result is the same at any
 //! thread count.
 //! \return the mesh, reported_error = ε (the guaranteed bound), vertex_origin, warnings when the
-//! face target is not reached, scalars guaranteed_bound, collapses, rejected_by_bound,
-//! locked_vertices.
+//! face target is not reached, scalars guaranteed_bound, collapses, rejected_by_bound (and by
+//! which check: rejected_orientation, rejected_to_input, rejected_to_output), batches,
+//! rechecked (checks made again at their turn), heap_pops, locked_vertices.
 //! \throw InvalidInputError (ε not positive), Cancelled.
 SimplifyResult simplify(const TriangleMesh& input, const Settings& settings,
                         Progress& progress = Progress::none());
