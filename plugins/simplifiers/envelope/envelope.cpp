@@ -7,12 +7,12 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
-#include <mutex>
 #include <numbers>
 #include <string>
 #include <vector>
 
 #include "dynamic_mesh.h"
+#include "scratch_pool.h"
 #include "vertex_queue.h"
 #include "meshdiff/errors.h"
 #include "meshdiff/geometry.h"
@@ -52,33 +52,6 @@ Vec3 mid(const Vec3& a, const Vec3& b)
 {
     return (a + b) * 0.5;
 }
-
-//! The projection bound's working memory (35 KiB each), lent to the threads of a batch: one
-//! per running thread, not one per check, as a batch's 64 scratches pushed each other out of
-//! the cache (a batch on one thread took 1.5x the time of the same checks one after another).
-//! Not thread_local: LeakSanitizer's exit check crashed on the dynamic TLS of a plugin.
-class ScratchPool
-{
-public:
-    std::unique_ptr<ProjectionScratch> take()
-    {
-        std::lock_guard<std::mutex> lock(mutex_);
-        if (free_.empty())
-            return std::make_unique<ProjectionScratch>();
-        std::unique_ptr<ProjectionScratch> s = std::move(free_.back());
-        free_.pop_back();
-        return s;
-    }
-    void give_back(std::unique_ptr<ProjectionScratch> s)
-    {
-        std::lock_guard<std::mutex> lock(mutex_);
-        free_.push_back(std::move(s));
-    }
-
-private:
-    std::mutex mutex_;
-    std::vector<std::unique_ptr<ProjectionScratch>> free_;
-};
 
 //! What one check needs of its own, so that the collapses of a batch are checked at once.
 struct Work
@@ -442,8 +415,8 @@ SimplifyResult simplify(const TriangleMesh& input, const Settings& settings, Pro
         std::vector<std::pair<double, std::uint32_t>> options;
     };
     std::vector<Item> items(batch_size);
-    ScratchPool scratches;
-    ProjectionScratch own_scratch;  // the commits' re-checks
+    bounded::ScratchPool<ProjectionScratch> scratches;  // one per running thread
+    ProjectionScratch own_scratch;                      // the commits' re-checks
     std::vector<std::uint32_t> zone(input.n_vertices(), 0);
     std::uint32_t batch = 0;
     // Calls f(x) for u and its neighbours (repeats included).

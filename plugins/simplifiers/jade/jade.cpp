@@ -5,14 +5,17 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <string>
 #include <vector>
 
 #include "dynamic_mesh.h"
+#include "scratch_pool.h"
 #include "vertex_queue.h"
 #include "meshdiff/errors.h"
 #include "meshdiff/geometry.h"
+#include "meshdiff/parallel.h"
 #include "meshdiff/triangle_bvh.h"
 #include "orientation_check.h"
 #include "meshdiff/params.h"
@@ -26,6 +29,22 @@ using bounded::DynamicMesh;
 using bounded::point_triangle_sq;
 
 constexpr double infinity = std::numeric_limits<double>::infinity();
+
+//! What one evaluation needs of its own, so that several run at once.
+struct EvalScratch
+{
+    struct Fan
+    {
+        double error;  //!< infinity where its evaluation stopped early
+        std::uint32_t apex;
+        std::size_t first, count;  // its faces in fan_faces
+        bool rejected;             //!< tried: invalid, or disagrees with the input
+    };
+    std::vector<Fan> fans;
+    std::vector<Face> fan_faces, raw;
+    std::vector<std::uint32_t> points, ring, ring_v;
+    CollapsePlan plan;
+};
 
 //! Jade's bookkeeping: the removed input vertices each current face covers.
 class GlobalError
@@ -42,22 +61,23 @@ public:
     {
     }
 
-    //! The least error of removing u over its valid fans; `best` gets the fan's apex.
-    double evaluate(std::uint32_t u, std::uint32_t& best)
+    //! The least error of removing u over its valid fans; `best` gets the fan's apex. Reads
+    //! only (everything it writes is in `w`), so evaluations run at once.
+    double evaluate(std::uint32_t u, std::uint32_t& best, EvalScratch& w) const
     {
-        gather(u);
-        mesh_.neighbours(u, ring_);
-        fans_.clear();
-        fan_faces_.clear();
+        gather(u, w.points);
+        mesh_.neighbours(u, w.ring);
+        w.fans.clear();
+        w.fan_faces.clear();
         // Each fan's error is computed only as far as it can still be the least: a fan whose
         // error exceeds the least so far stops there (infinity). The least, and every fan that
         // ties it, are exact, so the winner is the one full evaluations give.
         double least = infinity;
-        for (std::uint32_t v : ring_) {
+        for (std::uint32_t v : w.ring) {
             // The fan's faces as plan_collapse makes them: u -> v in every face of u's star
             // without v, in star order. Whether the removal is valid is asked only of the fans
             // that can win (see below).
-            raw_.clear();
+            w.raw.clear();
             bool has_v = false;
             for (std::uint32_t f : mesh_.star(u)) {
                 Face t = mesh_.face(f);
@@ -68,46 +88,47 @@ public:
                 for (std::uint32_t& w : t)
                     if (w == u)
                         w = v;
-                raw_.push_back(t);
+                w.raw.push_back(t);
             }
-            if (!has_v || raw_.empty())
+            if (!has_v || w.raw.empty())
                 continue;
-            const double e = fan_error(raw_, least);
+            const double e = fan_error(w.raw, w.points, least);
             least = std::min(least, e);
-            fans_.push_back({e, v, fan_faces_.size(), raw_.size(), false});
-            fan_faces_.insert(fan_faces_.end(), raw_.begin(), raw_.end());
+            w.fans.push_back({e, v, w.fan_faces.size(), w.raw.size(), false});
+            w.fan_faces.insert(w.fan_faces.end(), w.raw.begin(), w.raw.end());
         }
         for (bool exact = false;; exact = true) {
-            std::sort(fans_.begin(), fans_.end(), [](const Fan& a, const Fan& b) {
-                return a.error != b.error ? a.error < b.error : a.apex < b.apex;
-            });
+            std::sort(w.fans.begin(), w.fans.end(),
+                      [](const EvalScratch::Fan& a, const EvalScratch::Fan& b) {
+                          return a.error != b.error ? a.error < b.error : a.apex < b.apex;
+                      });
             // The valid fan of least error whose faces all agree with the input under them; only
             // the fans tried pay for the validity check and the closest-point queries.
-            for (Fan& fan : fans_) {
+            for (EvalScratch::Fan& fan : w.fans) {
                 if (fan.rejected)
                     continue;
                 if (!exact && fan.error > least)
                     break;  // its error may have been cut short: make every error exact first
                 fan.rejected = true;  // unless it wins below
-                if (!mesh_.plan_collapse(u, fan.apex, min_cos_, plan_, &ring_))
+                if (!mesh_.plan_collapse(u, fan.apex, min_cos_, w.plan, &w.ring, &w.ring_v))
                     continue;
                 double centroid = 0;
-                if (!bounded::agree_with_input(in_, index_, normals_, plan_.new_faces, centroid,
+                if (!bounded::agree_with_input(in_, index_, normals_, w.plan.new_faces, centroid,
                                                hint_))
                     continue;
                 best = fan.apex;
                 return std::max(fan.error, centroid);
             }
-            if (exact || fans_.empty())
+            if (exact || w.fans.empty())
                 return infinity;
             // Every fan that tied the least was invalid or disagrees with the input: the ones cut
             // short (infinity; a finite error is whole) need their whole errors.
-            for (Fan& fan : fans_) {
+            for (EvalScratch::Fan& fan : w.fans) {
                 if (!fan.rejected && std::isinf(fan.error)) {
-                    raw_.assign(
-                        fan_faces_.begin() + static_cast<std::ptrdiff_t>(fan.first),
-                        fan_faces_.begin() + static_cast<std::ptrdiff_t>(fan.first + fan.count));
-                    fan.error = fan_error(raw_, infinity);
+                    w.raw.assign(
+                        w.fan_faces.begin() + static_cast<std::ptrdiff_t>(fan.first),
+                        w.fan_faces.begin() + static_cast<std::ptrdiff_t>(fan.first + fan.count));
+                    fan.error = fan_error(w.raw, w.points, infinity);
                 }
             }
         }
@@ -123,7 +144,7 @@ public:
     //! Hands the covered vertices of the planned removal to the new faces; before apply().
     void commit()
     {
-        gather(plan_.u);
+        gather(plan_.u, points_);
         for (std::uint32_t f : plan_.removed) std::vector<std::uint32_t>().swap(covered_[f]);
         for (std::uint32_t f : plan_.modified) {
             covered_[f].clear();
@@ -164,22 +185,23 @@ public:
     }
 
 private:
-    //! points_ = u and every removed vertex covered by u's faces.
-    void gather(std::uint32_t u)
+    //! points = u and every removed vertex covered by u's faces.
+    void gather(std::uint32_t u, std::vector<std::uint32_t>& points) const
     {
-        points_.assign(1, u);
+        points.assign(1, u);
         for (std::uint32_t f : mesh_.star(u))
-            points_.insert(points_.end(), covered_[f].begin(), covered_[f].end());
+            points.insert(points.end(), covered_[f].begin(), covered_[f].end());
     }
 
     //! max over points_ of the distance to the nearest of `faces`; infinity once it exceeds
     //! `cutoff` (that fan can neither win nor tie). The test is on the rounded square root, as
     //! the errors are compared, so a fan whose error rounds to the cutoff is never cut.
-    double fan_error(const std::vector<Face>& faces, double cutoff) const
+    double fan_error(const std::vector<Face>& faces, const std::vector<std::uint32_t>& points,
+                     double cutoff) const
     {
         const double cut2 = cutoff * cutoff;
         double worst = 0;
-        for (std::uint32_t p : points_) {
+        for (std::uint32_t p : points) {
             const Vec3& x = in_.positions[p];
             double d = infinity;
             for (const Face& t : faces) {
@@ -213,17 +235,8 @@ private:
     std::vector<Vec3> normals_;
     std::vector<std::vector<std::uint32_t>> covered_;  // per current face
     std::vector<double> error_;                        // per current face
-    struct Fan
-    {
-        double error;  //!< infinity where its evaluation stopped early
-        std::uint32_t apex;
-        std::size_t first, count;  // its faces in fan_faces_
-        bool rejected;             //!< tried: invalid, or disagrees with the input
-    };
-    std::vector<Fan> fans_;
-    std::vector<Face> fan_faces_, raw_;
-    std::vector<std::uint32_t> points_, ring_;
-    CollapsePlan plan_;
+    std::vector<std::uint32_t> points_;                // commit()'s
+    CollapsePlan plan_;                                // replan() and commit()'s
 };
 
 }  // namespace
@@ -243,13 +256,43 @@ SimplifyResult simplify(const TriangleMesh& input, const Settings& settings, Pro
     // Lazy updates unless eager_updates (bounded::VertexQueue). The bound is unaffected: every
     // removal's error is tracked exactly, whatever the order.
     bounded::VertexQueue queue(input.n_vertices(), !settings.eager_updates);
+    EvalScratch own;  // the evaluations made one by one
     auto evaluate = [&](std::uint32_t u) {
         if (mesh.removable(u))
-            queue.put(u, tracker.evaluate(u, apex[u]));
+            queue.put(u, tracker.evaluate(u, apex[u], own));
         else
             queue.drop(u);
     };
-    for (std::uint32_t u = 0; u < input.n_vertices(); ++u) evaluate(u);
+    // Evaluations read only, so those with no removal between them run at once: every vertex
+    // at the start. (Each run of stale entries met in a row at the top, about 11 on 1M -> 100k,
+    // was tried too: slower on 2 cores, 11.7 s against 11.1 s on one.)
+    bounded::ScratchPool<EvalScratch> scratches;  // one per running thread
+    std::vector<double> keys;
+    auto evaluate_all = [&](const std::vector<std::uint32_t>& vertices) {
+        keys.resize(vertices.size());
+        parallel_for(
+            vertices.size(), settings.threads,
+            [&](std::size_t b0, std::size_t b1) {
+                std::unique_ptr<EvalScratch> w = scratches.take();
+                for (std::size_t i = b0; i < b1; ++i) {
+                    const std::uint32_t v = vertices[i];
+                    keys[i] = mesh.removable(v) ? tracker.evaluate(v, apex[v], *w) : infinity;
+                }
+                scratches.give_back(std::move(w));
+            },
+            8);
+        for (std::size_t i = 0; i < vertices.size(); ++i) {
+            if (mesh.removable(vertices[i]))
+                queue.put(vertices[i], keys[i]);
+            else
+                queue.drop(vertices[i]);
+        }
+    };
+    {
+        std::vector<std::uint32_t> all(input.n_vertices());
+        for (std::uint32_t v = 0; v < input.n_vertices(); ++v) all[v] = v;
+        evaluate_all(all);
+    }
 
     const std::size_t start_faces = mesh.face_count();
     const std::size_t target = settings.target_faces;

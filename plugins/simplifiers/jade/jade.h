@@ -24,6 +24,7 @@ struct Settings
     //! always the least error next) or when each reaches the top of the queue (false: about
     //! 1.5x faster; a vertex whose error fell meanwhile waits behind its old one).
     bool eager_updates = false;
+    int threads = 0;  //!< threads of the evaluations (0 = all cores); no effect on the result
 };
 
 //! \brief Removes vertices one at a time, smallest global error first.

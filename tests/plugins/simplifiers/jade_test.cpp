@@ -184,6 +184,22 @@ TEST(JadeTest, SameInputSameOutputAndTheInputIsUntouched)
         ASSERT_EQ(a.mesh.positions[v], in.positions[a.vertex_origin[v]]);
 }
 
+TEST(JadeTest, TheSameResultAtAnyThreadCount)
+{
+    // The evaluations at the start run at once; they read only, so the threads cannot matter.
+    MESHDIFF_REQUIRE_DATA("bun_zipper_res3.ply");
+    const TriangleMesh in = load_data_mesh("bun_zipper_res3.ply");
+    for (bool eager : {false, true}) {
+        jade::Settings s;
+        s.target_faces = in.n_faces() / 5;
+        s.eager_updates = eager;
+        s.threads = 1;
+        const SimplifyResult one = jade::simplify(in, s);
+        s.threads = 2;
+        test::expect_same_result(one, jade::simplify(in, s));
+    }
+}
+
 TEST(JadeTest, NonManifoldInputsGiveAResult)
 {
     for (const char* name : {"Spider_binary.stl", "bun_zipper_res4.ply", "bun_zipper_res3.ply"}) {
