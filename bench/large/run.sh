@@ -9,8 +9,8 @@
 # through the Python module. Each compare pair is one surface (seed 1) at two resolutions, as a
 # scan and its coarse level: their distance shrinks with the coarse mesh's edges. (Two seeds
 # gave two surfaces 0.016 apart at every size, twice the 500k mesh's edge but a third of the 10k
-# one's, so a 50M query tested more faces than a 1M one: 2.8x the time per query.) SCALE (default 1) divides the large sizes by SCALE² for a trial
-# run. Whole processes, wall time and peak RSS by /usr/bin/time; warm (each command run once
+# one's, so a 50M query tested more faces than a 1M one: 2.8x the time per query.)
+# SCALE (default 1) divides the large sizes by SCALE² for a trial run. Whole processes, wall time and peak RSS by /usr/bin/time; warm (each command run once
 # untimed right before its timed runs; the fastest of three for commands under 30 s). Needs
 # ~25 GB free disk at scale 1 and ~12 GB of memory.
 set -euo pipefail

@@ -52,8 +52,10 @@ std::string value_text(double v, bool length, double diagonal)
     std::string out = v == std::rint(v) && std::fabs(v) < 1e15
                           ? std::to_string(static_cast<long long>(v))
                           : format_value(v, "%.6g");
-    if (const std::string percent = percent_of_diagonal(v, diagonal); length && !percent.empty()) {
-        out += " (" + percent + ")";
+    if (length) {
+        if (const std::string percent = percent_of_diagonal(v, diagonal); !percent.empty()) {
+            out += " (" + percent + ")";
+        }
     }
     return out;
 }

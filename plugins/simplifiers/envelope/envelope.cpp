@@ -53,6 +53,22 @@ Vec3 mid(const Vec3& a, const Vec3& b)
     return (a + b) * 0.5;
 }
 
+//! Collapses refused, by what refused them: the topology and fold checks of plan_collapse, or
+//! a bound check (by_bound: the sum of the three that follow).
+struct Rejections
+{
+    std::size_t by_topology = 0, orientation = 0, to_input = 0, to_output = 0, by_bound = 0;
+    Rejections& operator+=(const Rejections& o)
+    {
+        by_topology += o.by_topology;
+        orientation += o.orientation;
+        to_input += o.to_input;
+        to_output += o.to_output;
+        by_bound += o.by_bound;
+        return *this;
+    }
+};
+
 //! What one check needs of its own, so that the collapses of a batch are checked at once.
 struct Work
 {
@@ -63,12 +79,13 @@ struct Work
     //! the input faces whose covers it read, and the current faces outside u's star it read.
     std::vector<std::uint32_t> inputs_read, faces_read;
     std::vector<std::uint32_t> ring_v;  //!< plan_collapse's neighbours of v
-    std::size_t rejected_orientation = 0, rejected_to_input = 0, rejected_to_output = 0;
-    std::size_t rejected_by_bound = 0;
+    Rejections rejected;                //!< of the planning that made this record
+    //! For a new planning: nothing read, nothing rejected yet.
     void clear_record()
     {
         inputs_read.clear();
         faces_read.clear();
+        rejected = {};
     }
 };
 
@@ -105,7 +122,7 @@ public:
         double centroid = 0;
         if (!bounded::agree_with_input(in_, bvh_, normals_, plan.new_faces, centroid,
                                        [this](std::uint32_t v) { return seed(v); })) {
-            ++w.rejected_orientation;
+            ++w.rejected.orientation;
             return false;
         }
         // (a) every new triangle within ε of the input surface.
@@ -113,7 +130,7 @@ public:
             const std::array<std::uint32_t, 3> seeds = {seed(t[0]), seed(t[1]), seed(t[2])};
             if (!to_input(in_.positions[t[0]], in_.positions[t[1]], in_.positions[t[2]], seeds, 0,
                           scratch)) {
-                ++w.rejected_to_input;
+                ++w.rejected.to_input;
                 return false;
             }
         }
@@ -148,7 +165,7 @@ public:
             Covers cov = {none, none, none, none};
             if (!to_current(in_.positions[g[0]], in_.positions[g[1]], in_.positions[g[2]], 0, cov,
                             w.candidates)) {
-                ++w.rejected_to_output;
+                ++w.rejected.to_output;
                 return false;
             }
             w.new_covers[k] = cov;
@@ -366,31 +383,25 @@ SimplifyResult simplify(const TriangleMesh& input, const Settings& settings, Pro
     // made, whatever the order.
     bounded::VertexQueue queue(input.n_vertices(), true);
     // The key of u: its cheapest collapse (a neighbour met twice gives the same cost twice,
-    // which leaves the least alone); NaN when u is not removable. Reads only.
+    // which leaves the least alone); infinity (no entry) when u is not removable. Reads only.
     auto least_cost = [&](std::uint32_t u) {
-        if (!mesh.removable(u))
-            return std::numeric_limits<double>::quiet_NaN();
         double best = std::numeric_limits<double>::infinity();
+        if (!mesh.removable(u))
+            return best;
         for (std::uint32_t g : mesh.star(u))
             for (std::uint32_t v : mesh.face(g))
                 if (v != u && mesh.removable(v))
                     best = std::min(best, cost(u, v));
         return best;
     };
-    auto requeue = [&](std::uint32_t u, double key) {
-        if (std::isnan(key))
-            queue.drop(u);
-        else
-            queue.put(u, key);
-    };
-    auto evaluate = [&](std::uint32_t u) { requeue(u, least_cost(u)); };
+    auto evaluate = [&](std::uint32_t u) { queue.put(u, least_cost(u)); };
     {
         std::vector<double> keys(input.n_vertices());
         parallel_for(input.n_vertices(), settings.threads, [&](std::size_t b0, std::size_t b1) {
             for (std::size_t u = b0; u < b1; ++u)
                 keys[u] = least_cost(static_cast<std::uint32_t>(u));
         });
-        for (std::uint32_t u = 0; u < input.n_vertices(); ++u) requeue(u, keys[u]);
+        for (std::uint32_t u = 0; u < input.n_vertices(); ++u) queue.put(u, keys[u]);
     }
 
     // Batches: the next vertices of the queue whose closed 1-rings are disjoint, so three edges
@@ -407,8 +418,7 @@ SimplifyResult simplify(const TriangleMesh& input, const Settings& settings, Pro
     struct Item
     {
         std::uint32_t u = 0;
-        std::uint32_t v = 0;  // the other end of the planned collapse
-        bool found = false;
+        bool found = false;  // plan is the collapse to make
         CollapsePlan plan;
         Work work;
         std::vector<std::uint32_t> ring;
@@ -437,13 +447,14 @@ SimplifyResult simplify(const TriangleMesh& input, const Settings& settings, Pro
                 it.options.emplace_back(cost(it.u, v), v);
         std::sort(it.options.begin(), it.options.end());
         for (const auto& [c, v] : it.options) {
-            if (!mesh.plan_collapse(it.u, v, min_cos, it.plan, &it.ring, &it.work.ring_v))
-                continue;
-            if (!bounds.check(it.plan, it.work, scratch)) {
-                ++it.work.rejected_by_bound;
+            if (!mesh.plan_collapse(it.u, v, min_cos, it.plan, &it.ring, &it.work.ring_v)) {
+                ++it.work.rejected.by_topology;
                 continue;
             }
-            it.v = v;
+            if (!bounds.check(it.plan, it.work, scratch)) {
+                ++it.work.rejected.by_bound;
+                continue;
+            }
             it.found = true;
             return;
         }
@@ -451,8 +462,8 @@ SimplifyResult simplify(const TriangleMesh& input, const Settings& settings, Pro
 
     const std::size_t start_faces = mesh.face_count();
     const std::size_t target = settings.target_faces;
-    std::size_t collapses = 0, rejected_by_bound = 0, rejected_by_topology = 0, pops = 0;
-    std::size_t rejected_orientation = 0, rejected_to_input = 0, rejected_to_output = 0;
+    std::size_t collapses = 0, pops = 0;
+    Rejections rejected;
     std::size_t rechecked = 0, batches = 0;
     std::vector<std::pair<std::uint32_t, double>> deferred;
     std::vector<std::pair<std::uint32_t, double>> stale_keys(4 * batch_size);
@@ -509,26 +520,19 @@ SimplifyResult simplify(const TriangleMesh& input, const Settings& settings, Pro
             },
             1);
         for (std::size_t k = 0; k < n_stale; ++k)
-            requeue(stale_keys[k].first, stale_keys[k].second);
+            queue.put(stale_keys[k].first, stale_keys[k].second);
         for (std::size_t i = 0; i < n && mesh.face_count() > target; ++i) {
             Item& it = items[i];
             if (!bounds.still_valid(it.plan, it.work, batch)) {
                 ++rechecked;
-                it.work.rejected_orientation = it.work.rejected_to_input = 0;
-                it.work.rejected_to_output = it.work.rejected_by_bound = 0;
-                plan_item(it, own_scratch);
+                plan_item(it, own_scratch);  // its first planning's rejections are dropped
             }
-            rejected_by_bound += it.work.rejected_by_bound;
-            rejected_orientation += it.work.rejected_orientation;
-            rejected_to_input += it.work.rejected_to_input;
-            rejected_to_output += it.work.rejected_to_output;
-            it.work.rejected_orientation = it.work.rejected_to_input = 0;
-            it.work.rejected_to_output = it.work.rejected_by_bound = 0;
+            rejected += it.work.rejected;
             if (!it.found)
                 continue;  // stuck (no entry) until a collapse next to it evaluates it again
             bounds.commit(it.plan, it.work, batch);
             mesh.apply(it.plan);
-            quadric[it.v] += quadric[it.u];
+            quadric[it.plan.v] += quadric[it.plan.u];
             ++collapses;
             if (queue.changed_near(it.plan.v))
                 evaluate(it.plan.v);
@@ -551,13 +555,13 @@ SimplifyResult simplify(const TriangleMesh& input, const Settings& settings, Pro
     }
     result.scalars = {{"guaranteed_bound", settings.epsilon},
                       {"collapses", static_cast<double>(collapses)},
-                      {"rejected_by_bound", static_cast<double>(rejected_by_bound)},
-                      {"rejected_orientation", static_cast<double>(rejected_orientation)},
-                      {"rejected_to_input", static_cast<double>(rejected_to_input)},
-                      {"rejected_to_output", static_cast<double>(rejected_to_output)},
+                      {"rejected_by_bound", static_cast<double>(rejected.by_bound)},
+                      {"rejected_orientation", static_cast<double>(rejected.orientation)},
+                      {"rejected_to_input", static_cast<double>(rejected.to_input)},
+                      {"rejected_to_output", static_cast<double>(rejected.to_output)},
                       {"batches", static_cast<double>(batches)},
                       {"rechecked", static_cast<double>(rechecked)},
-                      {"rejected_by_topology", static_cast<double>(rejected_by_topology)},
+                      {"rejected_by_topology", static_cast<double>(rejected.by_topology)},
                       {"heap_pops", static_cast<double>(pops)},
                       {"locked_vertices", static_cast<double>(mesh.locked_vertices())}};
     return result;

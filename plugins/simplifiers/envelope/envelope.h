@@ -54,7 +54,8 @@ struct Settings
 //! thread count.
 //! \return the mesh, reported_error = ε (the guaranteed bound), vertex_origin, warnings when the
 //! face target is not reached, scalars guaranteed_bound, collapses, rejected_by_bound (and by
-//! which check: rejected_orientation, rejected_to_input, rejected_to_output), batches,
+//! which check: rejected_orientation, rejected_to_input, rejected_to_output),
+//! rejected_by_topology (plan_collapse's link, boundary and fold checks), batches,
 //! rechecked (checks made again at their turn), heap_pops, locked_vertices.
 //! \throw InvalidInputError (ε not positive), Cancelled.
 SimplifyResult simplify(const TriangleMesh& input, const Settings& settings,

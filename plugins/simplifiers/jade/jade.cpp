@@ -257,41 +257,27 @@ SimplifyResult simplify(const TriangleMesh& input, const Settings& settings, Pro
     // removal's error is tracked exactly, whatever the order.
     bounded::VertexQueue queue(input.n_vertices(), !settings.eager_updates);
     EvalScratch own;  // the evaluations made one by one
-    auto evaluate = [&](std::uint32_t u) {
-        if (mesh.removable(u))
-            queue.put(u, tracker.evaluate(u, apex[u], own));
-        else
-            queue.drop(u);
+    // u's key: its least removal error; infinity (no entry) when it is not removable.
+    auto key_of = [&](std::uint32_t u, EvalScratch& w) {
+        return mesh.removable(u) ? tracker.evaluate(u, apex[u], w) : infinity;
     };
+    auto evaluate = [&](std::uint32_t u) { queue.put(u, key_of(u, own)); };
     // Evaluations read only, so those with no removal between them run at once: every vertex
     // at the start. (Each run of stale entries met in a row at the top, about 11 on 1M -> 100k,
     // was tried too: slower on 2 cores, 11.7 s against 11.1 s on one.)
-    bounded::ScratchPool<EvalScratch> scratches;  // one per running thread
-    std::vector<double> keys;
-    auto evaluate_all = [&](const std::vector<std::uint32_t>& vertices) {
-        keys.resize(vertices.size());
+    {
+        bounded::ScratchPool<EvalScratch> scratches;  // one per running thread
+        std::vector<double> keys(input.n_vertices());
         parallel_for(
-            vertices.size(), settings.threads,
+            input.n_vertices(), settings.threads,
             [&](std::size_t b0, std::size_t b1) {
                 std::unique_ptr<EvalScratch> w = scratches.take();
-                for (std::size_t i = b0; i < b1; ++i) {
-                    const std::uint32_t v = vertices[i];
-                    keys[i] = mesh.removable(v) ? tracker.evaluate(v, apex[v], *w) : infinity;
-                }
+                for (std::size_t u = b0; u < b1; ++u)
+                    keys[u] = key_of(static_cast<std::uint32_t>(u), *w);
                 scratches.give_back(std::move(w));
             },
             8);
-        for (std::size_t i = 0; i < vertices.size(); ++i) {
-            if (mesh.removable(vertices[i]))
-                queue.put(vertices[i], keys[i]);
-            else
-                queue.drop(vertices[i]);
-        }
-    };
-    {
-        std::vector<std::uint32_t> all(input.n_vertices());
-        for (std::uint32_t v = 0; v < input.n_vertices(); ++v) all[v] = v;
-        evaluate_all(all);
+        for (std::uint32_t u = 0; u < input.n_vertices(); ++u) queue.put(u, keys[u]);
     }
 
     const std::size_t start_faces = mesh.face_count();

@@ -236,8 +236,9 @@ private:
     //! thread-independent order.
     //! note: why coarse: in a bin the collapses are tried in memory order, so a 50M-face pass
     //! sweeps its arrays instead of jumping at random (measured: 10M -> 100k 6.3 s against 8.3 s
-    //! with the full 32-bit order, 50M -> 500k 32 s against 48 s), while the Hausdorff
-    //! distances of the paper's meshes at 10 % stay within a few % of the full order's.
+    //! with the full 32-bit order, 50M -> 500k 32 s against 48 s), while on six meshes at 10 %
+    //! the mean distances stay within 1 % of the full order's and the maxima are the same on
+    //! five (armadillo's forward one 11 % larger, its reverse one 23 % smaller).
     static void sort_candidates(Big<Candidate>& c, Big<Candidate>& scratch)
     {
         constexpr int shift = 23 - 4;                     // drop all but 4 of the 23 mantissa bits
