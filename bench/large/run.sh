@@ -8,8 +8,9 @@
 # 22: 9.7k; 707: 10.0M), written once to binary PLY in CACHE_DIR (default build/large-inputs)
 # through the Python module. Each compare pair is one surface (seed 1) at two resolutions, as a
 # scan and its coarse level: their distance shrinks with the coarse mesh's edges. (Two seeds
-# gave two surfaces 0.016 apart at every size, twice the 500k mesh's edge but a third of the 10k
-# one's, so a 50M query tested more faces than a 1M one: 2.8x the time per query.)
+# gave two surfaces a mean 0.016 apart, measured at 1M/10k, with the same bumps at every size:
+# about twice the 500k mesh's edge but a third of the 10k one's (edges estimated from the face
+# counts), so a 50M query tested more faces than a 1M one: 2.8x the time per query.)
 # SCALE (default 1) divides the large sizes by SCALE² for a trial run. Whole processes, wall time and peak RSS by /usr/bin/time; warm (each command run once
 # untimed right before its timed runs; the fastest of three for commands under 30 s). Needs
 # ~25 GB free disk at scale 1 and ~12 GB of memory.
@@ -37,7 +38,7 @@ run() {  # run LABEL INPUT_FACES CMD... -> "LABEL seconds peak_MB bytes_per_tria
   # guest freed back to the host, and a process touching it again pays ~1-2 ms per MB in host
   # page faults (seconds for a 50M run; it made `info` of the 50M file take 2.9-6.4 s cold).
   # A command under 30 s is timed three times and its fastest run kept (the VM's neighbours
-  # moved single runs by up to 40 % within minutes); a longer one once. So a ratio of a large
+  # moved single runs by up to half within minutes); a longer one once. So a ratio of a large
   # run to a small one errs high, never low.
   "$@" >/dev/null 2>&1 || true
   local s="" kb="" runs=1 i=0

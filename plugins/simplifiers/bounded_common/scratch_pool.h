@@ -9,10 +9,10 @@
 namespace meshdiff::bounded {
 
 //! \brief Objects lent to the threads of a parallel loop, one per running thread: take() at the
-//! start of a range, give_back() at its end. Why not one per item: the items' scratches pushed
-//! each other out of the cache (envelope: a batch on one thread took 1.5x the time of the same
-//! checks one after another). Why not thread_local: LeakSanitizer's exit check crashed on the
-//! dynamic TLS of a plugin.
+//! start of a range, give_back() at its end. One per thread, not one per item, so a batch of 64
+//! envelope checks holds two 35 KiB projection scratches instead of 64 (measured: no faster and
+//! no slower). Not thread_local: LeakSanitizer's exit check crashed on the dynamic TLS of a
+//! plugin.
 template <class T>
 class ScratchPool
 {
