@@ -229,20 +229,22 @@ private:
         return cost;
     }
 
-    //! Stable counting sort by the cost's exponent and top 4 mantissa bits (costs within
-    //! 1/16 of each other share a bin), as meshoptimizer's sortEdgeCollapses [Kapoulkine,
-    //! simplifier.cpp]; non-negative floats order as their bit patterns, and no collapse (key
-    //! ~0) goes last. A bin keeps the collection order, which is face order: a total,
-    //! thread-independent order.
+    //! Stable counting sort by the cost's exponent and top 3 mantissa bits (costs within
+    //! 1/8 of each other share a bin), after meshoptimizer's sortEdgeCollapses [Kapoulkine,
+    //! simplifier.cpp], which keeps 4; non-negative floats order as their bit patterns, and no
+    //! collapse (key ~0) goes last. A bin keeps the collection order, which is face order: a
+    //! total, thread-independent order.
     //! note: why coarse: in a bin the collapses are tried in memory order, so a 50M-face pass
     //! sweeps its arrays instead of jumping at random (measured: 10M -> 100k 6.3 s against 8.3 s
-    //! with the full 32-bit order, 50M -> 500k 32 s against 48 s), while on six meshes at 10 %
-    //! the mean distances stay within 1 % of the full order's and the maxima are the same on
-    //! five (armadillo's forward one 11 % larger, its reverse one 23 % smaller).
+    //! with the full 32-bit order, 50M -> 500k 32 s against 48 s with 4 bits, and 26.9 s against
+    //! 30.5 s with 3 bits against 4, interleaved). On six meshes at 10 % the mean distances stay
+    //! within 1 % of 4 bits' and the maxima move both ways (igea's forward one 10 % larger,
+    //! rocker-arm's 10 % smaller); 2 bits lost quality (fandisk's maximum 33 % larger).
     static void sort_candidates(Big<Candidate>& c, Big<Candidate>& scratch)
     {
-        constexpr int shift = 23 - 4;                     // drop all but 4 of the 23 mantissa bits
-        constexpr std::uint32_t none = (0xFFu << 4) + 1;  // above +inf's bin (0xFF0)
+        constexpr int bits = 3;  // mantissa bits kept of the 23
+        constexpr int shift = 23 - bits;
+        constexpr std::uint32_t none = (0xFFu << bits) + 1;  // above +inf's bin
         std::vector<std::uint32_t> start(none + 2, 0);
         auto bin = [](const Candidate& x) {
             return x.key == ~std::uint32_t{0} ? none : std::min(none - 1, x.key >> shift);

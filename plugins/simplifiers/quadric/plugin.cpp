@@ -124,7 +124,7 @@ void register_components(Registrar& r)
              "weighted RMS distance from the placed vertex to the input planes merged into it "
              "(an estimate, not a Hausdorff bound). vertex_origin is the surviving input vertex "
              "of each collapse chain.",
-         .version = "1.2",
+         .version = "1.3",
          .params = params(),
          .bytes_per_face = 155},
         [] { return std::unique_ptr<Simplifier>(new QuadricSimplifier); });

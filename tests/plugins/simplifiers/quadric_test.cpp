@@ -367,7 +367,7 @@ TEST_P(QuadricSchedule, FlippedFacesGiveTheSameVerticesOrAsGoodAResult)
         EXPECT_EQ(a.vertex_origin, b.vertex_origin);
         return;
     }
-    // the passes try collapses of one cost bin (1/16 apart) in collection order, and a flipped
+    // the passes try collapses of one cost bin (1/8 apart) in collection order, and a flipped
     // face changes from which face an edge is collected: another result, as close to the input
     const double ha = test::hausdorff_upper(in, a.mesh).symmetric();
     const double hb = test::hausdorff_upper(in, b.mesh).symmetric();
