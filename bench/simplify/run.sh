@@ -35,6 +35,10 @@ echo "input: gen:isosurface?resolution=$res ($(head -2 "$fine" | tail -1 | awk '
 printf "%-26s %9s %9s %9s %9s %11s\n" method wall_s cpu_s rss_MB faces H_sym
 row() { # label, output, extra arguments after the target (unquoted, may be empty), command...
   local label=$1 out=$2 extra=$3; shift 3
+  # warm, as bench/run.sh: the same command once untimed right before (the first row of a run
+  # otherwise pays the VM's page faults on memory the guest handed back: 0.94 s against 0.75 s)
+  # shellcheck disable=SC2086
+  "$@" "$out" "$target" $extra >/dev/null
   # shellcheck disable=SC2086
   /usr/bin/time -f "%M" -o /tmp/meshdiff_simplify_rss "$@" "$out" "$target" $extra \
     >/tmp/meshdiff_simplify_out
