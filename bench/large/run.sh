@@ -11,9 +11,10 @@
 # gave two surfaces a mean 0.016 apart, measured at 1M/10k, with the same bumps at every size:
 # about twice the 500k mesh's edge but a third of the 10k one's (edges estimated from the face
 # counts), so a 50M query tested more faces than a 1M one: 2.8x the time per query.)
-# SCALE (default 1) divides the large sizes by SCALE² for a trial run. Whole processes, wall time and peak RSS by /usr/bin/time; warm (each command run once
-# untimed right before its timed runs; the fastest of three for commands under 30 s). Needs
-# ~25 GB free disk at scale 1 and ~12 GB of memory.
+# SCALE (default 1) divides the large sizes by SCALE² for a trial run. Whole processes, wall
+# time and peak RSS by /usr/bin/time; warm (each command run once untimed right before its timed
+# runs; the fastest of three for commands under 30 s). Needs ~25 GB free disk at scale 1 and
+# ~12 GB of memory.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 build=$(realpath "${1:-$root/build}")

@@ -54,6 +54,15 @@ void expect_same_result(const SimplifyResult& a, const SimplifyResult& b)
     EXPECT_EQ(a.compressed_bytes, b.compressed_bytes);
 }
 
+double scalar_of(const SimplifyResult& result, const std::string& key)
+{
+    for (const auto& [k, v] : result.scalars)
+        if (k == key)
+            return v;
+    ADD_FAILURE() << "no scalar " << key;
+    return -1;
+}
+
 void expect_faces_near(const SimplifyResult& result, std::size_t target, double relative)
 {
     const double faces = static_cast<double>(result.mesh.n_faces());

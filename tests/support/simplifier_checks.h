@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <string>
 
 #include "meshdiff/mesh.h"
 #include "meshdiff/simplifier.h"
@@ -23,6 +24,9 @@ void expect_valid_result(const TriangleMesh& input, const SimplifyResult& result
 //! GoogleTest failures unless two results are identical: positions, faces, vertex origins,
 //! reported error, compressed bytes (the determinism every method promises).
 void expect_same_result(const SimplifyResult& a, const SimplifyResult& b);
+
+//! The result's scalar named `key`; a test failure (and -1) when there is none.
+double scalar_of(const SimplifyResult& result, const std::string& key);
 
 //! |faces − target| <= relative · target.
 void expect_faces_near(const SimplifyResult& result, std::size_t target, double relative = 0.005);

@@ -54,17 +54,17 @@ Vec3 mid(const Vec3& a, const Vec3& b)
 }
 
 //! Collapses refused, by what refused them: the topology and fold checks of plan_collapse, or
-//! a bound check (by_bound: the sum of the three that follow).
+//! one of the three checks of Bounds::check.
 struct Rejections
 {
-    std::size_t by_topology = 0, orientation = 0, to_input = 0, to_output = 0, by_bound = 0;
+    std::size_t by_topology = 0, orientation = 0, to_input = 0, to_output = 0;
+    std::size_t by_bound() const { return orientation + to_input + to_output; }
     Rejections& operator+=(const Rejections& o)
     {
         by_topology += o.by_topology;
         orientation += o.orientation;
         to_input += o.to_input;
         to_output += o.to_output;
-        by_bound += o.by_bound;
         return *this;
     }
 };
@@ -451,10 +451,8 @@ SimplifyResult simplify(const TriangleMesh& input, const Settings& settings, Pro
                 ++it.work.rejected.by_topology;
                 continue;
             }
-            if (!bounds.check(it.plan, it.work, scratch)) {
-                ++it.work.rejected.by_bound;
-                continue;
-            }
+            if (!bounds.check(it.plan, it.work, scratch))
+                continue;  // counted by the check that refused it
             it.found = true;
             return;
         }
@@ -555,7 +553,7 @@ SimplifyResult simplify(const TriangleMesh& input, const Settings& settings, Pro
     }
     result.scalars = {{"guaranteed_bound", settings.epsilon},
                       {"collapses", static_cast<double>(collapses)},
-                      {"rejected_by_bound", static_cast<double>(rejected.by_bound)},
+                      {"rejected_by_bound", static_cast<double>(rejected.by_bound())},
                       {"rejected_orientation", static_cast<double>(rejected.orientation)},
                       {"rejected_to_input", static_cast<double>(rejected.to_input)},
                       {"rejected_to_output", static_cast<double>(rejected.to_output)},

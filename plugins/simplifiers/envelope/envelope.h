@@ -48,10 +48,10 @@ struct Settings
 //! new face may turn by more than max_normal_change_deg, nor face away from the input face
 //! closest to its centroid (a fold that stays inside the envelope is still refused).
 //! Order: batches of up to 64 queued vertices, cheapest first (ties by vertex index), whose
-//! 2-rings are disjoint are planned and checked at once, then committed in queue order; a check
-//! that read something an earlier commit of its batch wrote is made again at its turn. So every
-//! collapse is proven against the mesh it is applied to, and the result is the same at any
-//! thread count.
+//! closed 1-rings are disjoint (three edges apart or more) are planned and checked at once,
+//! then committed in queue order; a check that read something an earlier commit of its batch
+//! wrote is made again at its turn. So every collapse is proven against the mesh it is applied
+//! to, and the result is the same at any thread count.
 //! \return the mesh, reported_error = ε (the guaranteed bound), vertex_origin, warnings when the
 //! face target is not reached, scalars guaranteed_bound, collapses, rejected_by_bound (and by
 //! which check: rejected_orientation, rejected_to_input, rejected_to_output),

@@ -85,9 +85,9 @@ public:
                     has_v = true;
                     continue;
                 }
-                for (std::uint32_t& w : t)
-                    if (w == u)
-                        w = v;
+                for (std::uint32_t& x : t)
+                    if (x == u)
+                        x = v;
                 w.raw.push_back(t);
             }
             if (!has_v || w.raw.empty())
@@ -193,7 +193,7 @@ private:
             points.insert(points.end(), covered_[f].begin(), covered_[f].end());
     }
 
-    //! max over points_ of the distance to the nearest of `faces`; infinity once it exceeds
+    //! max over `points` of the distance to the nearest of `faces`; infinity once it exceeds
     //! `cutoff` (that fan can neither win nor tie). The test is on the rounded square root, as
     //! the errors are compared, so a fan whose error rounds to the cutoff is never cut.
     double fan_error(const std::vector<Face>& faces, const std::vector<std::uint32_t>& points,

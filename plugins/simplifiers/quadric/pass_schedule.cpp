@@ -237,9 +237,10 @@ private:
     //! note: why coarse: in a bin the collapses are tried in memory order, so a 50M-face pass
     //! sweeps its arrays instead of jumping at random (measured: 10M -> 100k 6.3 s against 8.3 s
     //! with the full 32-bit order, 50M -> 500k 32 s against 48 s with 4 bits, and 26.9 s against
-    //! 30.5 s with 3 bits against 4, interleaved). On six meshes at 10 % the mean distances stay
-    //! within 1 % of 4 bits' and the maxima move both ways (igea's forward one 10 % larger,
-    //! rocker-arm's 10 % smaller); 2 bits lost quality (fandisk's maximum 33 % larger).
+    //! 30.5 s with 3 bits against 4, interleaved). The width moves the distances no more than any
+    //! other change of order: over 13 meshes at 10 % and 2 %, the largest distance against a
+    //! full sort's was +0.5 % (2 bits), +1.3 % (3), -4.3 % (4), -2.6 % (5), -1.7 % (6) as a
+    //! geometric mean, single meshes moving by up to +-50 % at every width; means within 1 %.
     static void sort_candidates(Big<Candidate>& c, Big<Candidate>& scratch)
     {
         constexpr int bits = 3;  // mantissa bits kept of the 23

@@ -68,25 +68,25 @@ struct Settings
 //!      (area-weighted) planes of the incident faces plus the boundary constraint planes.
 //!      Vertices on an edge with more than two faces, and vertices whose faces form more than
 //!      one fan, are locked (never moved or removed), so non-manifold input gives a result.
-//!   2. Schedule::Passes (default), after meshoptimizer's simplifier [Kapoulkine,
-//!      meshoptimizer 0.18, simplifier.cpp]: each pass evaluates every live edge once (in
-//!      parallel, over fixed blocks of faces), sorts the collapses into bins of cost (the float
-//!      cost's exponent and top 4 mantissa bits, as meshoptimizer's sortEdgeCollapses: costs
-//!      within 1/16 share a bin, which keeps face order, so a pass sweeps memory) and tries
-//!      them in that order, each evaluated again exactly; an edge with an end that survived a collapse of this pass is
+//!   2. Schedule::Passes (default), after meshoptimizer's simplifier [Kapoulkine, meshoptimizer
+//!      0.18, simplifier.cpp]: each pass evaluates every live edge once (in parallel, over fixed
+//!      blocks of faces), sorts the collapses into bins of cost (the float cost's exponent and top
+//!      3 mantissa bits, after meshoptimizer's sortEdgeCollapses, which keeps 4: costs within 1/8
+//!      share a bin, which keeps face order, so a pass sweeps memory) and tries them in that order,
+//!      each evaluated again exactly; an edge with an end that survived a collapse of this pass is
 //!      skipped (its cost is stale), and the pass ends when the target is met, or at the first
-//!      collapse costing more than 1.5x the cost of the goal-th cheapest one (goal = the
-//!      collapses still needed) once it has done a sixth of the goal. Passes repeat until the
-//!      target is met or a pass does nothing; dead faces and vertices are compacted away
-//!      (order kept) once a quarter of the faces died. About 7 passes take 1M faces to 100k;
-//!      the work falls geometrically and the dense, sorted arrays are far kinder to the cache
-//!      than a heap's 2-ring updates: ~3x faster than Schedule::Heap on one thread, with the
-//!      same checks and placement. The measured Hausdorff distance is larger (2.7e-4 against
-//!      1.9e-4 on a smooth 1M-face isosurface to 100k faces, 1.5x): the collapses are not
-//!      strictly cheapest first, which shows on the few worst spots (the quadric errors
-//!      themselves are not larger). The strict order is what costs: the heap evaluates the
-//!      survivor's 2-ring again after every collapse (dozens of edge evaluations and heap moves,
-//!      each a cache miss), while a pass evaluates each edge once, in face order.
+//!      collapse costing more than 1.5x the cost of the goal-th cheapest one (goal = the collapses
+//!      still needed) once it has done a sixth of the goal. Passes repeat until the target is met
+//!      or a pass does nothing; dead faces and vertices are compacted away (order kept) once a
+//!      quarter of the faces died. About 7 passes take 1M faces to 100k; the work falls
+//!      geometrically and the dense, sorted arrays are far kinder to the cache than a heap's 2-ring
+//!      updates: ~3x faster than Schedule::Heap on one thread, with the same checks and placement.
+//!      The measured Hausdorff distance is larger (2.8e-4 against 1.9e-4 on a smooth 1M-face
+//!      isosurface to 100k faces, 1.5x): the collapses are not strictly cheapest first, which shows
+//!      on the few worst spots (the quadric errors themselves are not larger). The strict order is
+//!      what costs: the heap evaluates the survivor's 2-ring again after every collapse (dozens of
+//!      edge evaluations and heap moves, each a cache miss), while a pass evaluates each edge once,
+//!      in face order.
 //!      Schedule::Heap: every vertex keeps its cheapest edge; an indexed binary heap over
 //!      vertices orders them (GH's strict order). Costs are checked again when popped (lazy
 //!      update), and after each collapse the survivor's ring and the ring's rings are evaluated

@@ -205,14 +205,9 @@ TEST(EnvelopeTest, BatchesGiveTheSameResultAtAnyThreadCountAndRecheckWhatTheySha
     s.threads = 2;
     const SimplifyResult two = envelope::simplify(in, s);
     test::expect_same_result(one, two);
-    auto scalar = [&](const char* name) {
-        const auto it = std::find_if(two.scalars.begin(), two.scalars.end(),
-                                     [&](const auto& kv) { return kv.first == name; });
-        return it == two.scalars.end() ? -1.0 : it->second;
-    };
-    EXPECT_GT(scalar("rechecked"), 0.0);
-    EXPECT_GT(scalar("batches"), 0.0);
-    EXPECT_LT(scalar("batches"), scalar("collapses"));
+    EXPECT_GT(test::scalar_of(two, "rechecked"), 0.0);
+    EXPECT_GT(test::scalar_of(two, "batches"), 0.0);
+    EXPECT_LT(test::scalar_of(two, "batches"), test::scalar_of(two, "collapses"));
     expect_within_bound(in, two, s.epsilon);
 }
 

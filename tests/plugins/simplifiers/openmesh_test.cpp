@@ -29,15 +29,6 @@ bool has_warning(const SimplifyResult& r, const std::string& text)
                        [&](const std::string& w) { return w.find(text) != std::string::npos; });
 }
 
-double scalar(const SimplifyResult& r, const std::string& key)
-{
-    for (const auto& [k, v] : r.scalars)
-        if (k == key)
-            return v;
-    ADD_FAILURE() << "no scalar " << key;
-    return -1;
-}
-
 // Halfedge collapses never move a vertex: each output vertex is exactly its origin.
 void expect_positions_are_origins(const TriangleMesh& input, const SimplifyResult& r)
 {
@@ -77,9 +68,9 @@ TEST_P(RealMesh, FaceTargetReached)
     test::expect_faces_near(r, target);
     EXPECT_EQ(input.positions, copy.positions);
     EXPECT_EQ(input.faces, copy.faces);
-    EXPECT_EQ(scalar(r, "skipped_faces") > 0, has_warning(r, "input faces skipped"));
+    EXPECT_EQ(test::scalar_of(r, "skipped_faces") > 0, has_warning(r, "input faces skipped"));
     std::cout << GetParam().file << ": target " << target << " reached " << r.mesh.n_faces()
-              << ", skipped " << scalar(r, "skipped_faces") << "\n";
+              << ", skipped " << test::scalar_of(r, "skipped_faces") << "\n";
 }
 
 INSTANTIATE_TEST_SUITE_P(OpenMesh, RealMesh,
@@ -104,8 +95,8 @@ TEST(OpenMesh, FandiskClosedManifoldUnflippedAndErrorAgainstHausdorff)
     EXPECT_TRUE(r.warnings.empty());
     const test::HausdorffUpper h = test::hausdorff_upper(input, r.mesh);
     std::cout << "fandisk 10%: reported " << r.reported_error << ", hausdorff in->out " << h.a_to_b
-              << ", out->in " << h.b_to_a << ", max quadric " << scalar(r, "max_quadric_error")
-              << "\n";
+              << ", out->in " << h.b_to_a << ", max quadric "
+              << test::scalar_of(r, "max_quadric_error") << "\n";
     EXPECT_GT(r.reported_error, 0);
     EXPECT_LE(r.reported_error, h.symmetric());
     EXPECT_GE(r.reported_error, 0.05 * h.symmetric());
@@ -207,7 +198,7 @@ TEST_P(Degenerate, SkipsRefusedFacesWithAWarning)
         om::simplify(input, {SimplifyTarget::Kind::Ratio, 0.3}, {}, Progress::none());
     test::expect_valid_result(input, r);
     expect_positions_are_origins(input, r);
-    const double skipped = scalar(r, "skipped_faces");
+    const double skipped = test::scalar_of(r, "skipped_faces");
     std::cout << GetParam() << ": skipped " << skipped << ", reached " << r.mesh.n_faces() << "\n";
     EXPECT_GT(skipped, 0);
     EXPECT_TRUE(has_warning(r, std::to_string(static_cast<long>(skipped)) + " of " +
